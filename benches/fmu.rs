@@ -11,8 +11,8 @@ mod fmu_support;
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use fmu_support::*;
-use pelvic_assist::model::{Design, Model};
-use pelvic_assist::sim::{SimConfig, SimContext, Simulator};
+use pelvic_core::model::{Design, Model};
+use pelvic_core::sim::{SimConfig, SimContext, Simulator};
 use std::hint::black_box;
 use std::ptr::null_mut;
 use std::time::{Duration, Instant};

@@ -1,9 +1,9 @@
 //! Hot paths of the physics: one right-hand side, one time-only sample, one gait cycle.
 use criterion::{criterion_group, criterion_main, Criterion};
 use nalgebra::Vector3;
-use pelvic_assist::model::kinematics::Side;
-use pelvic_assist::model::{Design, Model};
-use pelvic_assist::sim::{SimContext, Simulator};
+use pelvic_core::model::kinematics::Side;
+use pelvic_core::model::{Design, Model};
+use pelvic_core::sim::{SimContext, Simulator};
 use std::hint::black_box;
 
 fn benches(c: &mut Criterion) {

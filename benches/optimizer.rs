@@ -1,10 +1,10 @@
 //! One optimizer generation on the real design problem: ask, evaluate the default population
 //! (16 designs, one gait cycle each, in parallel with rayon), tell.
+use bipop_cmaes::{Cmaes, CmaesConfig};
 use criterion::{criterion_group, criterion_main, Criterion};
-use pelvic_assist::model::Design;
-use pelvic_assist::optimize::cmaes::{Cmaes, CmaesConfig};
-use pelvic_assist::optimize::problem::{DesignProblem, ObjectiveSpec};
-use pelvic_assist::sim::SimContext;
+use pelvic_core::model::Design;
+use pelvic_core::optimize::problem::{DesignProblem, ObjectiveSpec};
+use pelvic_core::sim::SimContext;
 use rayon::prelude::*;
 use std::collections::BTreeMap;
 

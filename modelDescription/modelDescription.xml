@@ -2,11 +2,11 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="PelvicAssist"
-  guid="{2bc342f6-c9c1-8d66-9ab7-355ce3bd9254}"
+  guid="{044ce5ef-dd1f-8d67-9629-212478878aa6}"
   description="Pelvis and passive pelvic assist device during treadmill walking: Newton–Euler dynamics of the pelvis (ψ, θ, φ) with six spring–mass rods and body-weight support, prescribed single-support gait (Fukuchi 2018, OpenSim gait2354), fixed-step RK4 landing on every stance switch"
-  version="0.1.0"
+  version="0.2.0"
   license="MIT"
-  generationTool="pelvic-assist 0.1.0"
+  generationTool="pelvic-assist 0.2.0"
   variableNamingConvention="structured"
   numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="PelvicAssist" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>

@@ -24,14 +24,14 @@ fi
 
 step "format and lint"
 cargo fmt --all -- --check
-cargo clippy --release --all-targets --locked -- -D warnings
+cargo clippy --release --workspace --all-targets --locked -- -D warnings
 
-step "build (release): library, cdylib, command line, FMU"
-cargo build --release --locked --bins --lib
-cargo run --release --locked --bin fmu_build
+step "build (release): every crate, the FMU's cdylib, the command line, the FMU"
+cargo build --release --locked --workspace
+cargo run --release --locked -p fmu_build
 
 step "Rust tests"
-cargo test --release --locked
+cargo test --release --locked --workspace
 
 step "Python venv (fmpy, pytest)"
 VENV=${VENV:-$PWD/.venv}

@@ -1,14 +1,14 @@
 //! `pelvic-assist`: simulate a design, optimize one, run the paper's study, build the FMU.
 
+use bipop_cmaes::RestartStrategy;
 use clap::{Args, Parser, Subcommand};
-use pelvic_assist::case::Case;
-use pelvic_assist::model::Design;
-use pelvic_assist::optimize::cmaes::RestartStrategy;
-use pelvic_assist::optimize::job::{self, JobProgress, OptimizeJob};
-use pelvic_assist::optimize::problem::ObjectiveSpec;
-use pelvic_assist::optimize::study::{self, StudyOptions};
-use pelvic_assist::sim::csv::trajectory_csv;
-use pelvic_assist::sim::{Simulator, Status};
+use pelvic_assist::study::{self, StudyOptions};
+use pelvic_core::case::Case;
+use pelvic_core::model::Design;
+use pelvic_core::optimize::job::{self, JobProgress, OptimizeJob};
+use pelvic_core::optimize::problem::ObjectiveSpec;
+use pelvic_core::sim::csv::trajectory_csv;
+use pelvic_core::sim::{Simulator, Status};
 use std::collections::BTreeMap;
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -460,7 +460,7 @@ fn run_study(opts: &StudyOptions, quiet: bool) -> Result<(), String> {
 fn package_fmu(out: &std::path::Path) -> Result<(), String> {
     let exe = std::env::current_exe().map_err(|e| format!("cannot locate this executable: {e}"))?;
     let dir = exe.parent().ok_or("the executable has no directory")?;
-    let so = dir.join(pelvic_assist::fmi::package::cdylib_name());
+    let so = dir.join(pelvic_fmu::package::cdylib_name());
     if !so.exists() {
         return Err(format!(
             "{} not found: build it with `cargo build --release` (or run `cargo run --release --bin fmu_build`)",
@@ -470,8 +470,7 @@ fn package_fmu(out: &std::path::Path) -> Result<(), String> {
     if let Some(parent) = out.parent().filter(|p| !p.as_os_str().is_empty()) {
         std::fs::create_dir_all(parent).map_err(|e| format!("{}: {e}", parent.display()))?;
     }
-    pelvic_assist::fmi::package::build_fmu(out, &so)
-        .map_err(|e| format!("{}: {e}", out.display()))?;
+    pelvic_fmu::package::build_fmu(out, &so).map_err(|e| format!("{}: {e}", out.display()))?;
     println!("wrote {} (from {})", out.display(), so.display());
     Ok(())
 }

@@ -5,9 +5,9 @@
 mod fmu_support;
 
 use fmu_support::*;
-use pelvic_assist::fmi::variables::{self as table, Access};
-use pelvic_assist::model::Design;
-use pelvic_assist::sim::{SimContext, Simulator};
+use pelvic_core::model::Design;
+use pelvic_core::sim::{SimContext, Simulator};
+use pelvic_fmu::variables::{self as table, Access};
 use std::ffi::{c_int, CStr};
 use std::ptr::null_mut;
 
@@ -20,8 +20,8 @@ fn vr(name: &str) -> Vr {
 /// The library's simulator for the FMU's default parameters (Table 2, ability 0).
 fn library_sim(design: &Design, ability: f64, t0: f64) -> Simulator {
     let ctx = SimContext::new(
-        pelvic_assist::model::Model::default_model(),
-        pelvic_assist::sim::SimConfig::default(),
+        pelvic_core::model::Model::default_model(),
+        pelvic_core::sim::SimConfig::default(),
         false,
     )
     .unwrap();
@@ -65,8 +65,8 @@ fn exports_and_model_description() {
             "default"
         );
     }
-    assert_eq!(f.guid, pelvic_assist::fmi::guid());
-    assert_eq!(f.xml, pelvic_assist::fmi::model_description_xml());
+    assert_eq!(f.guid, pelvic_fmu::guid());
+    assert_eq!(f.xml, pelvic_fmu::model_description_xml());
     // Variables: the table, in order, value reference = position.
     let vars = table::variables();
     assert_eq!(f.vars.len(), vars.len());

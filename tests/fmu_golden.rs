@@ -2,8 +2,8 @@
 //! `docs/FMU.md` are what the library generates (regenerate both with
 //! `cargo run --bin fmu_build -- --write-golden`).
 
-use pelvic_assist::fmi::package::{with_current_variables, FMU_MD};
-use pelvic_assist::fmi::{guid, model_description_xml};
+use pelvic_fmu::package::{with_current_variables, FMU_MD};
+use pelvic_fmu::{guid, model_description_xml};
 use std::path::Path;
 
 const REGENERATE: &str = "regenerate with `cargo run --bin fmu_build -- --write-golden`";

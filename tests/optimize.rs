@@ -1,10 +1,10 @@
 //! The design optimizer on the pelvic problem, and a small end-to-end study.
 
-use pelvic_assist::model::Design;
-use pelvic_assist::optimize::job::{self, OptimizeJob};
-use pelvic_assist::optimize::problem::{DesignProblem, ObjectiveSpec};
-use pelvic_assist::optimize::study::{self, StudyOptions};
-use pelvic_assist::sim::SimContext;
+use pelvic_assist::study::{self, StudyOptions};
+use pelvic_core::model::Design;
+use pelvic_core::optimize::job::{self, OptimizeJob};
+use pelvic_core::optimize::problem::{DesignProblem, ObjectiveSpec};
+use pelvic_core::sim::SimContext;
 use std::collections::BTreeMap;
 use std::sync::atomic::AtomicBool;
 
@@ -250,7 +250,7 @@ fn a_small_study_writes_every_file_and_improves_on_the_start() {
         .unwrap();
         assert_eq!(sv.len(), 56); // 55 design values + ability
         for name in sv.keys() {
-            let v = pelvic_assist::fmi::variables::by_name(name)
+            let v = pelvic_fmu::variables::by_name(name)
                 .unwrap_or_else(|| panic!("{name} is not an FMU variable"));
             assert!(v.start.is_some(), "{name} is not a parameter");
         }

@@ -3,13 +3,13 @@
 mod common;
 use common::{random_design, Rng};
 use nalgebra::{Matrix3, Vector3};
-use pelvic_assist::model::device::{Design, Rod};
-use pelvic_assist::model::dynamics::{Model, Options};
-use pelvic_assist::model::fourier::FourierSeries;
-use pelvic_assist::model::gait::GaitReference;
-use pelvic_assist::model::kinematics::{PelvisKinematics, Side};
-use pelvic_assist::model::Subject;
-use pelvic_assist::sim::{Outputs, SimConfig, SimContext, Simulator};
+use pelvic_core::model::device::{Design, Rod};
+use pelvic_core::model::dynamics::{Model, Options};
+use pelvic_core::model::fourier::FourierSeries;
+use pelvic_core::model::gait::GaitReference;
+use pelvic_core::model::kinematics::{PelvisKinematics, Side};
+use pelvic_core::model::Subject;
+use pelvic_core::sim::{Outputs, SimConfig, SimContext, Simulator};
 use std::sync::Arc;
 
 #[test]

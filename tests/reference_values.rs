@@ -1,9 +1,9 @@
 //! MODEL.md §8: values from an independent implementation of the same specification.
 
 use nalgebra::Vector3;
-use pelvic_assist::model::kinematics::Side;
-use pelvic_assist::model::{Design, Model};
-use pelvic_assist::sim::{SimContext, Simulator};
+use pelvic_core::model::kinematics::Side;
+use pelvic_core::model::{Design, Model};
+use pelvic_core::sim::{SimContext, Simulator};
 
 /// (t, stance, q̈ on the reference state, τ_d), Table 2 design, ability 0.
 const REFERENCE: [(f64, Side, [f64; 3], [f64; 3]); 3] = [

@@ -1,10 +1,10 @@
 //! Bad input gets a clear error naming the value; failing runs stop cleanly without NaN.
 
 use nalgebra::Vector3;
-use pelvic_assist::model::device::{Design, Rod};
-use pelvic_assist::model::kinematics::{stance_leg_ik, PelvisKinematics, Side};
-use pelvic_assist::model::{Model, ModelError};
-use pelvic_assist::sim::{SimConfig, SimContext, Simulator, Status};
+use pelvic_core::model::device::{Design, Rod};
+use pelvic_core::model::kinematics::{stance_leg_ik, PelvisKinematics, Side};
+use pelvic_core::model::{Model, ModelError};
+use pelvic_core::sim::{SimConfig, SimContext, Simulator, Status};
 
 fn bw() -> f64 {
     Model::default_model().body_weight_n()
@@ -187,8 +187,8 @@ fn stance_leg_ik_closes_the_chain_and_reports_unreachable_poses() {
         // Hip angles reproduce the thigh direction: R_P·Rx(f)·Ry(γ)·(0,0,−1)·l_t = knee − hip.
         let [f, a, _] = p.hip;
         let dir = kin.r
-            * pelvic_assist::model::kinematics::rot_x(f)
-            * pelvic_assist::model::kinematics::rot_y(a)
+            * pelvic_core::model::kinematics::rot_x(f)
+            * pelvic_core::model::kinematics::rot_y(a)
             * Vector3::new(0.0, 0.0, -lt);
         assert!(
             (dir - (p.knee - hip)).norm() < 1e-9,

@@ -1,7 +1,7 @@
 //! Helpers shared by the integration tests.
 #![allow(dead_code)]
 
-use pelvic_assist::model::device::{Design, Rod, KEEP_OUT_RADIUS_M};
+use pelvic_core::model::device::{Design, Rod, KEEP_OUT_RADIUS_M};
 
 /// A small deterministic generator (SplitMix64) so tests need no extra crate.
 pub struct Rng(pub u64);
@@ -49,9 +49,4 @@ pub fn random_design(rng: &mut Rng, body_weight_n: f64) -> Design {
         rods,
         f_g_n: rng.uniform(0.0, body_weight_n),
     }
-}
-
-/// Path of the shared gait data beside the checkout.
-pub fn gait_data_dir() -> std::path::PathBuf {
-    std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/gait-data")
 }

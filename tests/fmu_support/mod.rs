@@ -233,14 +233,14 @@ fn build() -> PathBuf {
     let target = target_dir();
     let so = target
         .join("release")
-        .join(pelvic_assist::fmi::package::cdylib_name());
+        .join(pelvic_fmu::package::cdylib_name());
     // `cargo build` and `cargo test` resolve features differently (dev-dependencies), so a
     // nested build would recompile the library every time: reuse a release cdylib that is
     // newer than every input of the library.
     if !is_fresh(&so) {
         let cargo = std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
         let st = std::process::Command::new(cargo)
-            .args(["build", "--release", "--lib"])
+            .args(["build", "--release", "-p", "pelvic-fmu", "--lib"])
             .env("CARGO_TARGET_DIR", &target)
             .current_dir(env!("CARGO_MANIFEST_DIR"))
             .status()
@@ -254,7 +254,7 @@ fn build() -> PathBuf {
         .rsplit_once('-')
         .map_or(stem.clone(), |(a, _)| a.to_string());
     let out = target.join("fmu-test").join(stem).join("PelvicAssist.fmu");
-    pelvic_assist::fmi::package::build_fmu(&out, &so).expect("package the FMU");
+    pelvic_fmu::package::build_fmu(&out, &so).expect("package the FMU");
     out
 }
 
@@ -281,7 +281,7 @@ fn is_fresh(so: &Path) -> bool {
         return false;
     };
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
-    ["src", "data", "docs/FMU.md", "Cargo.toml", "Cargo.lock"]
+    ["crates", "data", "docs/FMU.md", "Cargo.toml", "Cargo.lock"]
         .iter()
         .all(|p| newest(&root.join(p)) <= built)
 }
@@ -395,8 +395,8 @@ pub fn fmu() -> &'static Fmu {
         let dir = unpack(&path);
         let so = dir
             .join("binaries")
-            .join(pelvic_assist::fmi::package::platform())
-            .join(pelvic_assist::fmi::package::binary_name());
+            .join(pelvic_fmu::package::platform())
+            .join(pelvic_fmu::package::binary_name());
         let xml = std::fs::read_to_string(dir.join("modelDescription.xml")).expect("XML");
         let (guid, vars, outputs, initial_unknowns) = parse(&xml);
         let by_name = vars

@@ -8,14 +8,14 @@ use super::variables::{
     by_vr, fmi_param_name, Access, Causality, ContextKey, OutputId, Params, VarType, Variability,
     Variable, N_INPUTS,
 };
-use crate::case::Case;
-use crate::model::fourier::Harmonics;
-use crate::model::kinematics::{rot_x, rot_y, rot_z};
-use crate::model::ModelError;
-use crate::sim::{
+use nalgebra::Vector3;
+use pelvic_core::case::Case;
+use pelvic_core::model::fourier::Harmonics;
+use pelvic_core::model::kinematics::{rot_x, rot_y, rot_z};
+use pelvic_core::model::ModelError;
+use pelvic_core::sim::{
     Outputs, SimConfig, SimContext, SimSnapshot, Simulator, Status as SimStatus, Tunnel,
 };
-use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 use std::collections::HashSet;
 use std::panic::{catch_unwind, AssertUnwindSafe};
@@ -992,7 +992,7 @@ mod tests {
     fn outputs_follow_the_simulator() {
         let (mut i, _) = initialized();
         let ctx = i.simulator().unwrap().context().clone();
-        let mut sim = Simulator::new(ctx, &crate::model::Design::table2(), 0.0, 0.0).unwrap();
+        let mut sim = Simulator::new(ctx, &pelvic_core::model::Design::table2(), 0.0, 0.0).unwrap();
         for k in 0..50 {
             let t = k as f64 * 0.01;
             assert_eq!(i.do_step(t, 0.01).unwrap(), Status::Ok);

@@ -4,12 +4,12 @@
 use super::variables::{variables, Causality, VarType, Variable};
 use super::xml::{escape, model_description_xml, real};
 use super::MODEL_IDENTIFIER;
-use crate::model::Design;
+use pelvic_core::model::Design;
 use std::io::{self, Write};
 use std::path::Path;
 
 /// The user documentation (`docs/FMU.md`), the source of `documentation/index.html`.
-pub const FMU_MD: &str = include_str!("../../docs/FMU.md");
+pub const FMU_MD: &str = include_str!("../../../docs/FMU.md");
 
 /// Marker lines around the generated variable table in `docs/FMU.md`.
 pub const BEGIN_VARIABLES: &str =
@@ -47,10 +47,10 @@ pub fn binary_name() -> String {
 }
 
 /// The file name of the shared library cargo builds for this crate
-/// (`libpelvic_assist.so` on Linux).
+/// (`libpelvic_fmu.so` on Linux).
 pub fn cdylib_name() -> String {
     format!(
-        "{}pelvic_assist{}",
+        "{}pelvic_fmu{}",
         std::env::consts::DLL_PREFIX,
         std::env::consts::DLL_SUFFIX
     )

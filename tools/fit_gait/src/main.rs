@@ -1,12 +1,12 @@
 //! Fits the Fourier coefficients of the gait reference (MODEL.md §3) to the mean curves of
-//! `shared/gait-data/` and writes `data/gait_reference.json` (coefficients, provenance, fit
+//! `data/raw/gait-data/` (a copy of the project's shared gait data, with its provenance) and writes `data/gait_reference.json` (coefficients, provenance, fit
 //! residuals) and `data/normal_band.csv` (healthy ±1 SD band for plots, model sign convention).
 //!
 //! Usage: `cargo run --bin fit_gait -- [GAIT_DATA_DIR] [OUT_DIR]`
-//! (defaults `../shared/gait-data` and `data`). The output is deterministic.
+//! (defaults `data/raw/gait-data` and `data`). The output is deterministic.
 
-use pelvic_assist::model::fourier::FourierSeries;
-use pelvic_assist::model::gait::{GaitCoefficients, Residual, StoredSignal};
+use pelvic_core::model::fourier::FourierSeries;
+use pelvic_core::model::gait::{GaitCoefficients, Residual, StoredSignal};
 use std::collections::BTreeMap;
 use std::error::Error;
 use std::fs;
@@ -115,7 +115,7 @@ fn main() -> Result<(), Box<dyn Error>> {
     let data = Path::new(
         args.get(1)
             .map(String::as_str)
-            .unwrap_or("../shared/gait-data"),
+            .unwrap_or("data/raw/gait-data"),
     );
     let out = Path::new(args.get(2).map(String::as_str).unwrap_or("data"));
     let chosen = Table::read(&data.join("chosen_trajectories_101.csv"), ',')?;
@@ -188,7 +188,7 @@ fn main() -> Result<(), Box<dyn Error>> {
 
     let coeffs = GaitCoefficients {
         provenance: vec![
-            "Fitted by tools/fit_gait.rs (cargo run --bin fit_gait) from the project's shared gait data.".into(),
+            "Fitted by tools/fit_gait (cargo run -p fit_gait) from data/raw/gait-data/ (see data/README.md for provenance and licences).".into(),
             "Pelvis and leg angles: mean of 8 healthy young adults on a treadmill at 0.57-0.64 m/s (mean 0.606 m/s), Fukuchi, Fukuchi & Duarte 2018, PeerJ 6:e4640, data doi 10.6084/m9.figshare.5722711 (CC BY 4.0); subjects 7, 9, 12, 14, 16 (trial T02), 15, 21, 23 (T01).".into(),
             "Pelvis COM shapes: OpenSim gait2354 example trial subject01_walk1 (opensim-org/opensim-models, Pipelines/Gait2354_Simbody, about 1.12 m/s), mean removed, symmetrised, rescaled to slow-walking peak-to-peak excursions (vertical 0.025 m, mediolateral 0.070 m, fore-aft 0.018 m).".into(),
             format!("Least squares (QR) on rows 0-99 at phase s = row/100 (row 100 repeats row 0), {STORED_HARMONICS} harmonics stored; truncating to fewer harmonics gives the least-squares fit with fewer, since the columns are orthogonal on the equispaced rows."),

@@ -3,14 +3,14 @@
 //! paper's own Table 2 design through our model, sensitivity to manufacturing errors, and the
 //! stability of every optimum over many cycles (optionally with a periodic objective too).
 
-use crate::case::Case;
-use crate::model::device::Design;
-use crate::optimize::cmaes::RestartStrategy;
-use crate::optimize::job::{self, JobProgress, OptimizeJob, OptimizeResult};
-use crate::optimize::problem::ObjectiveSpec;
 use crate::report::plot::{self, Band, Trace};
-use crate::sim::csv::trajectory_csv;
-use crate::sim::{Outputs, RunSummary, SimContext, Simulator};
+use bipop_cmaes::RestartStrategy;
+use pelvic_core::case::Case;
+use pelvic_core::model::device::Design;
+use pelvic_core::optimize::job::{self, JobProgress, OptimizeJob, OptimizeResult};
+use pelvic_core::optimize::problem::ObjectiveSpec;
+use pelvic_core::sim::csv::trajectory_csv;
+use pelvic_core::sim::{Outputs, RunSummary, SimContext, Simulator};
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
@@ -147,11 +147,11 @@ pub struct StudyResult {
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct OptimizeResultLite {
     /// One cycle: objective, RMS/max (deg).
-    pub one_cycle: crate::sim::CycleStats,
+    pub one_cycle: pelvic_core::sim::CycleStats,
     /// Stability over many cycles.
-    pub stability: crate::optimize::stability::Stability,
+    pub stability: pelvic_core::analysis::stability::Stability,
     /// Springs.
-    pub springs: Vec<crate::optimize::fabrication::SpringSpec>,
+    pub springs: Vec<pelvic_core::analysis::fabrication::SpringSpec>,
     /// Fraction of the cycle in which the stance leg cannot reach the ankle.
     pub unreachable_fraction: f64,
 }
@@ -320,7 +320,7 @@ pub fn run(
                 &dir.join(format!("{name}.design.json")),
                 &res.design.to_json(),
             )?;
-            let start_values = crate::fmi::variables::design_start_values(&res.design, pc.ability);
+            let start_values = pelvic_fmu::variables::design_start_values(&res.design, pc.ability);
             write(
                 &dir.join(format!("{name}.fmu_start_values.json")),
                 &serde_json::to_string_pretty(&start_values).map_err(|e| e.to_string())?,
@@ -389,12 +389,12 @@ pub fn run(
     let t2 = Design::table2();
     let (sim2, rows2, one) = record_cycles(&ctx, &t2, 0.0, 1)?;
     let table2 = OptimizeResultLite {
-        one_cycle: crate::sim::CycleStats {
+        one_cycle: pelvic_core::sim::CycleStats {
             objective: one.objective,
             ..one.total
         },
-        stability: crate::optimize::stability::analyze(&ctx, &t2, 0.0, opts.stability_cycles),
-        springs: crate::optimize::fabrication::springs(&sim2, &rows2),
+        stability: pelvic_core::analysis::stability::analyze(&ctx, &t2, 0.0, opts.stability_cycles),
+        springs: pelvic_core::analysis::fabrication::springs(&sim2, &rows2),
         unreachable_fraction: rows2.iter().filter(|o| o.reach_ratio > 1.0).count() as f64
             / rows2.len().max(1) as f64,
     };

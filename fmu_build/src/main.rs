@@ -9,15 +9,17 @@
 //! * `--out PATH`: write the FMU there instead.
 //! * `--so PATH`: package this shared library instead of building one.
 
-use pelvic_assist::fmi::package::{build_fmu, cdylib_name, with_current_variables};
-use pelvic_assist::fmi::{guid, model_description_xml};
+use pelvic_fmu::package::{build_fmu, cdylib_name, with_current_variables};
+use pelvic_fmu::{guid, model_description_xml};
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode};
 
 const USAGE: &str = "usage: fmu_build [--write-golden] [--out PATH] [--so PATH]";
 
+/// The workspace root (this package lives in `<root>/fmu_build`).
 fn manifest_dir() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+    let here = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
+    here.parent().map(Path::to_path_buf).unwrap_or(here)
 }
 
 /// The target directory cargo uses: `CARGO_TARGET_DIR`, else `<crate>/target`.
@@ -61,12 +63,14 @@ fn write_golden() -> Result<(), String> {
 fn build_cdylib() -> Result<PathBuf, String> {
     let cargo = std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
     let status = Command::new(cargo)
-        .args(["build", "--release", "--lib"])
+        .args(["build", "--release", "-p", "pelvic-fmu", "--lib"])
         .current_dir(manifest_dir())
         .status()
         .map_err(|e| format!("cannot run cargo: {e}"))?;
     if !status.success() {
-        return Err(format!("cargo build --release --lib failed ({status})"));
+        return Err(format!(
+            "cargo build --release -p pelvic-fmu --lib failed ({status})"
+        ));
     }
     Ok(target_dir().join("release").join(cdylib_name()))
 }

@@ -1,4 +1,4 @@
-//! Integration tests of the bounded CMA-ES (`pelvic_assist::optimize::cmaes`).
+//! Integration tests of the bounded CMA-ES (`bipop_cmaes`).
 //!
 //! Run them in release mode: `cargo test --release --test cmaes`.
 
@@ -6,11 +6,11 @@ use std::ops::ControlFlow;
 use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
 use std::sync::Arc;
 
-use nalgebra::DMatrix;
-use pelvic_assist::optimize::cmaes::{
+use bipop_cmaes::{
     minimize, minimize_with_state, Cmaes, CmaesConfig, CmaesError, Regime, RestartStrategy,
     Termination,
 };
+use nalgebra::DMatrix;
 
 // ---------------------------------------------------------------------------------------
 // Test problems
@@ -119,7 +119,7 @@ fn run_serial(
     hi: &[f64],
     config: &CmaesConfig,
     f: impl Fn(&[f64]) -> f64,
-) -> pelvic_assist::optimize::cmaes::CmaesResult {
+) -> bipop_cmaes::CmaesResult {
     let mut es = Cmaes::new(lo, hi, config).expect("valid configuration");
     while !es.is_finished() {
         let xs = es.ask();
@@ -379,7 +379,7 @@ fn progress_callback_can_stop_early_and_keeps_the_best() {
 // Reproducibility
 // ---------------------------------------------------------------------------------------
 
-fn fingerprint(r: &pelvic_assist::optimize::cmaes::CmaesResult) -> Vec<u64> {
+fn fingerprint(r: &bipop_cmaes::CmaesResult) -> Vec<u64> {
     let mut v: Vec<u64> = r.best_x.iter().map(|x| x.to_bits()).collect();
     v.push(r.best_f.to_bits());
     v.extend(r.history.iter().map(|x| x.to_bits()));

@@ -1,12 +1,22 @@
 //! The committed Fourier coefficients reproduce the shared gait data within their stated
 //! residuals, and the analytic derivatives agree with finite differences.
 
-mod common;
-use pelvic_assist::model::fourier::FourierSeries;
-use pelvic_assist::model::gait::{
+use pelvic_core::model::fourier::FourierSeries;
+use pelvic_core::model::gait::{
     GaitCoefficients, GaitReference, EMBEDDED_COEFFICIENTS, SIGNAL_NAMES,
 };
 use std::collections::HashMap;
+use std::path::{Path, PathBuf};
+
+/// The workspace root (this package lives in `<root>/tools/fit_gait`).
+fn root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
+}
+
+/// The raw gait curves committed in the repository (`data/raw/gait-data`, with provenance).
+fn gait_data_dir() -> PathBuf {
+    root().join("data/raw/gait-data")
+}
 
 fn read_csv(path: &std::path::Path) -> HashMap<String, Vec<f64>> {
     let text = std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
@@ -32,7 +42,7 @@ fn coefficients() -> GaitCoefficients {
 
 #[test]
 fn committed_coefficients_reproduce_the_data_within_the_stated_residual() {
-    let data = read_csv(&common::gait_data_dir().join("chosen_trajectories_101.csv"));
+    let data = read_csv(&gait_data_dir().join("chosen_trajectories_101.csv"));
     let coeffs = coefficients();
     let deg = std::f64::consts::PI / 180.0;
     let mean = |v: &[f64]| v[..100].iter().sum::<f64>() / 100.0;
@@ -187,7 +197,7 @@ fn analytic_derivatives_match_finite_differences() {
                 [a.qdd_d[j], b.qdd_d[j], c.qdd_d[j]],
             );
         }
-        let legs = |s: &pelvic_assist::model::gait::GaitSample| {
+        let legs = |s: &pelvic_core::model::gait::GaitSample| {
             [s.left.flexion, s.left.adduction, s.left.knee, s.right.knee]
         };
         for j in 0..4 {
@@ -241,7 +251,7 @@ fn every_signal_is_present_and_the_harmonic_count_is_validated() {
 fn the_fitting_tool_reproduces_the_committed_file() {
     let out = std::env::temp_dir().join(format!("pelvic-fit-{}", std::process::id()));
     let status = std::process::Command::new(env!("CARGO_BIN_EXE_fit_gait"))
-        .arg(common::gait_data_dir())
+        .arg(gait_data_dir())
         .arg(&out)
         .output()
         .unwrap();
@@ -256,13 +266,10 @@ fn the_fitting_tool_reproduces_the_committed_file() {
     assert_eq!(
         fresh,
         coefficients(),
-        "data/gait_reference.json is stale: run `cargo run --bin fit_gait`"
+        "data/gait_reference.json is stale: run `cargo run -p fit_gait`"
     );
     let band = std::fs::read_to_string(out.join("normal_band.csv")).unwrap();
-    let committed = std::fs::read_to_string(
-        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("data/normal_band.csv"),
-    )
-    .unwrap();
+    let committed = std::fs::read_to_string(root().join("data/normal_band.csv")).unwrap();
     assert_eq!(band, committed, "data/normal_band.csv is stale");
     let _ = std::fs::remove_dir_all(out);
 }

@@ -6,7 +6,7 @@ use super::variables::{
     unit_definitions, variables, Access, Causality, EnumType, VarType, Variable, N_INPUTS,
 };
 use super::MODEL_IDENTIFIER;
-use crate::model::gait::DEFAULT_STRIDE_TIME_S;
+use pelvic_core::model::gait::DEFAULT_STRIDE_TIME_S;
 use std::fmt::Write as _;
 use std::sync::OnceLock;
 
@@ -167,7 +167,7 @@ fn render(guid: &str) -> String {
     out!(
         r#"  <DefaultExperiment startTime="0.0" stopTime="{}" stepSize="{}"/>"#,
         real(2.0 * DEFAULT_STRIDE_TIME_S),
-        real(crate::sim::SimConfig::default().max_step_s)
+        real(pelvic_core::sim::SimConfig::default().max_step_s)
     );
 
     out!("  <ModelVariables>");

@@ -1,13 +1,13 @@
 //! An optimization job: what to optimize (as a JSON-able object, so many jobs can be farmed
 //! out), the ask/tell loop evaluating each generation in parallel, and the result.
 
+use crate::analysis::fabrication::{self, SpringSpec};
+use crate::analysis::stability::{self, Stability};
 use crate::case::Case;
 use crate::model::Design;
-use crate::optimize::cmaes::{Cmaes, CmaesConfig, RestartStrategy};
-use crate::optimize::fabrication::{self, SpringSpec};
 use crate::optimize::problem::{DesignProblem, ObjectiveSpec};
-use crate::optimize::stability::{self, Stability};
 use crate::sim::{CycleStats, Simulator};
+use bipop_cmaes::{Cmaes, CmaesConfig, RestartStrategy};
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;

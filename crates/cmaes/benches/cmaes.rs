@@ -7,8 +7,8 @@
 
 use std::hint::black_box;
 
+use bipop_cmaes::{Cmaes, CmaesConfig, RestartStrategy};
 use criterion::{criterion_group, criterion_main, Criterion};
-use pelvic_assist::optimize::cmaes::{Cmaes, CmaesConfig, RestartStrategy};
 
 fn fresh(n: usize, seed: u64) -> Cmaes {
     let config = CmaesConfig {

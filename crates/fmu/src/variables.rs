@@ -9,13 +9,13 @@
 //! Value references are the 0-based positions in the table (one namespace for every type); the
 //! ModelStructure index of a variable is its position + 1.
 
-use crate::model::device::{Design, DEFAULT_RODS, F_G_INFO, PRESETS, ROD_PARAMS};
-use crate::model::gait::{
+use pelvic_core::model::device::{Design, DEFAULT_RODS, F_G_INFO, PRESETS, ROD_PARAMS};
+use pelvic_core::model::gait::{
     GaitCoefficients, DEFAULT_BELT_SPEED_M_S, DEFAULT_HARMONICS, DEFAULT_STRIDE_TIME_S,
     EMBEDDED_COEFFICIENTS,
 };
-use crate::model::subject::Subject;
-use crate::sim::{Outputs, SimConfig};
+use pelvic_core::model::subject::Subject;
+use pelvic_core::sim::{Outputs, SimConfig};
 use serde::{Deserialize, Serialize};
 use std::sync::OnceLock;
 

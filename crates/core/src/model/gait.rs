@@ -12,7 +12,7 @@ use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 
 /// The committed coefficient file (JSON), embedded in the library.
-pub const EMBEDDED_COEFFICIENTS: &str = include_str!("../../data/gait_reference.json");
+pub const EMBEDDED_COEFFICIENTS: &str = include_str!("../../../../data/gait_reference.json");
 
 /// Default number of harmonics (8: at 0.69 Hz stride frequency about the customary 6 Hz
 /// low-pass of gait kinematics; MODEL.md §3).
