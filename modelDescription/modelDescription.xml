@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="PelvicAssist"
-  guid="{044ce5ef-dd1f-8d67-9629-212478878aa6}"
+  guid="{fce5b898-c821-8cb5-8dad-22a800226848}"
   description="Pelvis and passive pelvic assist device during treadmill walking: Newton–Euler dynamics of the pelvis (ψ, θ, φ) with six spring–mass rods and body-weight support, prescribed single-support gait (Fukuchi 2018, OpenSim gait2354), fixed-step RK4 landing on every stance switch"
   version="0.2.0"
   license="MIT"
@@ -76,15 +76,15 @@
       <Real unit="rad" displayUnit="deg" min="-3.141592653589793" max="3.141592653589793" start="-1.22"/>
     </ScalarVariable>
     <!-- index 3 -->
-    <ScalarVariable name="device.rod[1].anchor_x" valueReference="2" description="rod 1 x_o (m): spring anchor X in the treadmill frame (+ right); √(x_o² + y_o²) ≥ 0.166 m" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="device.rod[1].x_o" valueReference="2" description="rod 1 x_o (m): spring anchor X in the treadmill frame (+ right); √(x_o² + y_o²) ≥ 0.166 m" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" min="-1.5" max="1.5" start="0.35"/>
     </ScalarVariable>
     <!-- index 4 -->
-    <ScalarVariable name="device.rod[1].anchor_y" valueReference="3" description="rod 1 y_o (m): spring anchor Y in the treadmill frame (+ forward); √(x_o² + y_o²) ≥ 0.166 m" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="device.rod[1].y_o" valueReference="3" description="rod 1 y_o (m): spring anchor Y in the treadmill frame (+ forward); √(x_o² + y_o²) ≥ 0.166 m" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" min="-1.5" max="1.5" start="-0.94"/>
     </ScalarVariable>
     <!-- index 5 -->
-    <ScalarVariable name="device.rod[1].anchor_z" valueReference="4" description="rod 1 z_o (m): spring anchor Z in the treadmill frame (+ up, 0 = mean pelvis COM height)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="device.rod[1].z_o" valueReference="4" description="rod 1 z_o (m): spring anchor Z in the treadmill frame (+ up, 0 = mean pelvis COM height)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" min="-0.8" max="1.5" start="0.05"/>
     </ScalarVariable>
     <!-- index 6 -->
@@ -112,15 +112,15 @@
       <Real unit="rad" displayUnit="deg" min="-3.141592653589793" max="3.141592653589793" start="-0.95"/>
     </ScalarVariable>
     <!-- index 12 -->
-    <ScalarVariable name="device.rod[2].anchor_x" valueReference="11" description="rod 2 x_o (m): spring anchor X in the treadmill frame (+ right); √(x_o² + y_o²) ≥ 0.166 m" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="device.rod[2].x_o" valueReference="11" description="rod 2 x_o (m): spring anchor X in the treadmill frame (+ right); √(x_o² + y_o²) ≥ 0.166 m" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" min="-1.5" max="1.5" start="0.51"/>
     </ScalarVariable>
     <!-- index 13 -->
-    <ScalarVariable name="device.rod[2].anchor_y" valueReference="12" description="rod 2 y_o (m): spring anchor Y in the treadmill frame (+ forward); √(x_o² + y_o²) ≥ 0.166 m" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="device.rod[2].y_o" valueReference="12" description="rod 2 y_o (m): spring anchor Y in the treadmill frame (+ forward); √(x_o² + y_o²) ≥ 0.166 m" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" min="-1.5" max="1.5" start="-0.63"/>
     </ScalarVariable>
     <!-- index 14 -->
-    <ScalarVariable name="device.rod[2].anchor_z" valueReference="13" description="rod 2 z_o (m): spring anchor Z in the treadmill frame (+ up, 0 = mean pelvis COM height)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="device.rod[2].z_o" valueReference="13" description="rod 2 z_o (m): spring anchor Z in the treadmill frame (+ up, 0 = mean pelvis COM height)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" min="-0.8" max="1.5" start="0.05"/>
     </ScalarVariable>
     <!-- index 15 -->
@@ -148,15 +148,15 @@
       <Real unit="rad" displayUnit="deg" min="-3.141592653589793" max="3.141592653589793" start="2.26"/>
     </ScalarVariable>
     <!-- index 21 -->
-    <ScalarVariable name="device.rod[3].anchor_x" valueReference="20" description="rod 3 x_o (m): spring anchor X in the treadmill frame (+ right); √(x_o² + y_o²) ≥ 0.166 m" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="device.rod[3].x_o" valueReference="20" description="rod 3 x_o (m): spring anchor X in the treadmill frame (+ right); √(x_o² + y_o²) ≥ 0.166 m" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" min="-1.5" max="1.5" start="-0.68"/>
     </ScalarVariable>
     <!-- index 22 -->
-    <ScalarVariable name="device.rod[3].anchor_y" valueReference="21" description="rod 3 y_o (m): spring anchor Y in the treadmill frame (+ forward); √(x_o² + y_o²) ≥ 0.166 m" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="device.rod[3].y_o" valueReference="21" description="rod 3 y_o (m): spring anchor Y in the treadmill frame (+ forward); √(x_o² + y_o²) ≥ 0.166 m" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" min="-1.5" max="1.5" start="0.67"/>
     </ScalarVariable>
     <!-- index 23 -->
-    <ScalarVariable name="device.rod[3].anchor_z" valueReference="22" description="rod 3 z_o (m): spring anchor Z in the treadmill frame (+ up, 0 = mean pelvis COM height)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="device.rod[3].z_o" valueReference="22" description="rod 3 z_o (m): spring anchor Z in the treadmill frame (+ up, 0 = mean pelvis COM height)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" min="-0.8" max="1.5" start="0.38"/>
     </ScalarVariable>
     <!-- index 24 -->
@@ -184,15 +184,15 @@
       <Real unit="rad" displayUnit="deg" min="-3.141592653589793" max="3.141592653589793" start="-1.73"/>
     </ScalarVariable>
     <!-- index 30 -->
-    <ScalarVariable name="device.rod[4].anchor_x" valueReference="29" description="rod 4 x_o (m): spring anchor X in the treadmill frame (+ right); √(x_o² + y_o²) ≥ 0.166 m" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="device.rod[4].x_o" valueReference="29" description="rod 4 x_o (m): spring anchor X in the treadmill frame (+ right); √(x_o² + y_o²) ≥ 0.166 m" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" min="-1.5" max="1.5" start="-0.14"/>
     </ScalarVariable>
     <!-- index 31 -->
-    <ScalarVariable name="device.rod[4].anchor_y" valueReference="30" description="rod 4 y_o (m): spring anchor Y in the treadmill frame (+ forward); √(x_o² + y_o²) ≥ 0.166 m" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="device.rod[4].y_o" valueReference="30" description="rod 4 y_o (m): spring anchor Y in the treadmill frame (+ forward); √(x_o² + y_o²) ≥ 0.166 m" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" min="-1.5" max="1.5" start="-0.38"/>
     </ScalarVariable>
     <!-- index 32 -->
-    <ScalarVariable name="device.rod[4].anchor_z" valueReference="31" description="rod 4 z_o (m): spring anchor Z in the treadmill frame (+ up, 0 = mean pelvis COM height)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="device.rod[4].z_o" valueReference="31" description="rod 4 z_o (m): spring anchor Z in the treadmill frame (+ up, 0 = mean pelvis COM height)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" min="-0.8" max="1.5" start="-0.01"/>
     </ScalarVariable>
     <!-- index 33 -->
@@ -220,15 +220,15 @@
       <Real unit="rad" displayUnit="deg" min="-3.141592653589793" max="3.141592653589793" start="1.08"/>
     </ScalarVariable>
     <!-- index 39 -->
-    <ScalarVariable name="device.rod[5].anchor_x" valueReference="38" description="rod 5 x_o (m): spring anchor X in the treadmill frame (+ right); √(x_o² + y_o²) ≥ 0.166 m" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="device.rod[5].x_o" valueReference="38" description="rod 5 x_o (m): spring anchor X in the treadmill frame (+ right); √(x_o² + y_o²) ≥ 0.166 m" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" min="-1.5" max="1.5" start="1.36"/>
     </ScalarVariable>
     <!-- index 40 -->
-    <ScalarVariable name="device.rod[5].anchor_y" valueReference="39" description="rod 5 y_o (m): spring anchor Y in the treadmill frame (+ forward); √(x_o² + y_o²) ≥ 0.166 m" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="device.rod[5].y_o" valueReference="39" description="rod 5 y_o (m): spring anchor Y in the treadmill frame (+ forward); √(x_o² + y_o²) ≥ 0.166 m" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" min="-1.5" max="1.5" start="0.62"/>
     </ScalarVariable>
     <!-- index 41 -->
-    <ScalarVariable name="device.rod[5].anchor_z" valueReference="40" description="rod 5 z_o (m): spring anchor Z in the treadmill frame (+ up, 0 = mean pelvis COM height)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="device.rod[5].z_o" valueReference="40" description="rod 5 z_o (m): spring anchor Z in the treadmill frame (+ up, 0 = mean pelvis COM height)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" min="-0.8" max="1.5" start="0.25"/>
     </ScalarVariable>
     <!-- index 42 -->
@@ -256,15 +256,15 @@
       <Real unit="rad" displayUnit="deg" min="-3.141592653589793" max="3.141592653589793" start="-2.85"/>
     </ScalarVariable>
     <!-- index 48 -->
-    <ScalarVariable name="device.rod[6].anchor_x" valueReference="47" description="rod 6 x_o (m): spring anchor X in the treadmill frame (+ right); √(x_o² + y_o²) ≥ 0.166 m" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="device.rod[6].x_o" valueReference="47" description="rod 6 x_o (m): spring anchor X in the treadmill frame (+ right); √(x_o² + y_o²) ≥ 0.166 m" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" min="-1.5" max="1.5" start="-1.04"/>
     </ScalarVariable>
     <!-- index 49 -->
-    <ScalarVariable name="device.rod[6].anchor_y" valueReference="48" description="rod 6 y_o (m): spring anchor Y in the treadmill frame (+ forward); √(x_o² + y_o²) ≥ 0.166 m" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="device.rod[6].y_o" valueReference="48" description="rod 6 y_o (m): spring anchor Y in the treadmill frame (+ forward); √(x_o² + y_o²) ≥ 0.166 m" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" min="-1.5" max="1.5" start="-0.27"/>
     </ScalarVariable>
     <!-- index 50 -->
-    <ScalarVariable name="device.rod[6].anchor_z" valueReference="49" description="rod 6 z_o (m): spring anchor Z in the treadmill frame (+ up, 0 = mean pelvis COM height)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="device.rod[6].z_o" valueReference="49" description="rod 6 z_o (m): spring anchor Z in the treadmill frame (+ up, 0 = mean pelvis COM height)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" min="-0.8" max="1.5" start="0.06"/>
     </ScalarVariable>
     <!-- index 51 -->

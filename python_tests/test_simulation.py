@@ -10,12 +10,12 @@ from fmpy import simulate_fmu
 
 from conftest import STEP, STRIDE
 
-# JSON keys of a design rod -> FMU variable names.
+# JSON keys of a design rod -> FMU variable names (the key is the name plus its unit).
 ROD_KEYS = {
     "beta_rad": "beta",
-    "x_o_m": "anchor_x",
-    "y_o_m": "anchor_y",
-    "z_o_m": "anchor_z",
+    "x_o_m": "x_o",
+    "y_o_m": "y_o",
+    "z_o_m": "z_o",
     "k_n_per_m": "k",
     "delta_m": "delta",
     "m_kg": "m",

@@ -65,7 +65,7 @@ impl CaseArgs {
             stride_time_s: self.stride_time,
             harmonics: self.harmonics,
             max_step_s: self.step,
-            divergence_limit_deg: self.divergence_limit,
+            divergence_limit_rad: self.divergence_limit.to_radians(),
             upper_body_inertia: self.upper_body_inertia,
             ..Case::default()
         }

@@ -424,7 +424,11 @@ pub fn run(
             let (plus, dp) = rms_of(&ctx, &perturbed(&d0, &[(p, tol)], bw), pc0.ability);
             let (minus, dm) = rms_of(&ctx, &perturbed(&d0, &[(p, -tol)], bw), pc0.ability);
             SensitivityRow {
-                parameter: Design::param_name(p, d0.rods.len()),
+                parameter: pelvic_core::quantity::DesignValue::Rod(
+                    0,
+                    pelvic_core::quantity::RodValue::ALL[p],
+                )
+                .name(),
                 tolerance: tol,
                 plus_rms_deg: plus,
                 minus_rms_deg: minus,

@@ -461,7 +461,7 @@ fn keep_out_and_unbuildable_designs() {
     let i = Inst::new("keepout");
     assert_eq!(
         i.set_real(
-            &[vr("device.rod[2].anchor_x"), vr("device.rod[2].anchor_y")],
+            &[vr("device.rod[2].x_o"), vr("device.rod[2].y_o")],
             &[0.1, 0.1]
         ),
         OK
@@ -469,19 +469,19 @@ fn keep_out_and_unbuildable_designs() {
     assert_eq!(i.enter_init(), OK);
     assert_eq!(i.exit_init(), ERROR);
     assert!(i.logged("keep-out"), "{:?}", i.messages());
-    assert!(i.logged("device.rod[2].anchor_x"));
+    assert!(i.logged("device.rod[2].x_o"));
     // After initialization a tunable change is checked when set, and nothing changes.
     let i = Inst::new("keepout");
     i.init(0.0, None);
     assert_eq!(
         i.set_real(
-            &[vr("device.rod[2].anchor_x"), vr("device.rod[2].anchor_y")],
+            &[vr("device.rod[2].x_o"), vr("device.rod[2].y_o")],
             &[0.1, 0.1]
         ),
         ERROR
     );
     assert!(i.logged("keep-out"));
-    assert_eq!(i.real("device.rod[2].anchor_x"), 0.51);
+    assert_eq!(i.real("device.rod[2].x_o"), 0.51);
     // f_g above the subject's body weight.
     let i = Inst::new("fg");
     assert_eq!(i.set_real_by("subject.mass", 50.0), OK);

@@ -255,7 +255,7 @@ fn a_small_study_writes_every_file_and_improves_on_the_start() {
             assert!(v.start.is_some(), "{name} is not a parameter");
         }
         assert_eq!(sv["device.f_g"], r.design.f_g_n);
-        assert_eq!(sv["device.rod[3].anchor_y"], r.design.rods[2].y_o_m);
+        assert_eq!(sv["device.rod[3].y_o"], r.design.rods[2].y_o_m);
         assert_eq!(sv["device.rod[6].d_s"], r.design.rods[5].d_s_m);
         assert_eq!(sv["subject.ability"], c.ability);
         // The written design loads back, as `simulate --design` and the FMU read it.

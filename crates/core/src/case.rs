@@ -1,12 +1,15 @@
-//! A simulation case: subject, gait, physics options and integrator settings, as one serde
-//! object, so the command line, job files, the optimizer and reports build models alike.
+//! A simulation case: subject, gait, physics options, integrator and objective settings, as one
+//! serde object with one [`Default`], so the command line, job files, the optimizer, the study
+//! and the FMU build models alike. Radians inside; the bounds of every setting are those of
+//! its [`CaseValue`] definition.
 
 use crate::model::dynamics::{Model, Options};
 use crate::model::error::ModelError;
 use crate::model::gait::{
     GaitReference, DEFAULT_BELT_SPEED_M_S, DEFAULT_HARMONICS, DEFAULT_STRIDE_TIME_S,
 };
-use crate::model::subject::Subject;
+use crate::model::subject::{Subject, DEFAULT_MASS_KG, REFERENCE_HEIGHT_M};
+use crate::quantity::{self, CaseValue, ANGLE_IDS};
 use crate::sim::{SimConfig, SimContext, Tunnel};
 use serde::{Deserialize, Serialize};
 use std::sync::Arc;
@@ -15,27 +18,27 @@ use std::sync::Arc;
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct Case {
-    /// Body mass (kg).
+    /// Body mass (kg); default 70.
     pub mass_kg: f64,
-    /// Body height (m).
+    /// Body height (m); default 1.74.
     pub height_m: f64,
-    /// Treadmill speed (m/s).
+    /// Treadmill speed (m/s); default 0.6.
     pub belt_speed_m_s: f64,
-    /// Stride time (s).
+    /// Stride time (s); default 1.44.
     pub stride_time_s: f64,
-    /// Harmonics of the prescribed signals.
+    /// Harmonics of the prescribed signals; default 8.
     pub harmonics: usize,
     /// Add the upper body's inertial force at G (default off: weight only, as the paper).
     pub upper_body_inertia: bool,
-    /// Gravity (m/s²).
+    /// Gravity (m/s²); default 9.81.
     pub gravity_m_s2: f64,
-    /// Largest RK4 step (s).
+    /// Largest RK4 step (s); default 7.2 ms.
     pub max_step_s: f64,
-    /// Divergence limit (degrees, for people; radians inside).
-    pub divergence_limit_deg: f64,
-    /// Tunnel half-widths for ψ, θ, φ (rad).
+    /// Divergence limit on |ψ|, |θ|, |φ| (rad); default 60° = 1.047 rad.
+    pub divergence_limit_rad: f64,
+    /// Tunnel half-widths for ψ, θ, φ (rad); default (0.01, 0.005, 0.005).
     pub tunnel_width_rad: [f64; 3],
-    /// Tunnel exponents.
+    /// Tunnel exponents; default (6, 6, 6).
     pub tunnel_exponent: [i32; 3],
 }
 
@@ -44,15 +47,15 @@ impl Default for Case {
         let c = SimConfig::default();
         let o = Options::default();
         Case {
-            mass_kg: 70.0,
-            height_m: 1.74,
+            mass_kg: DEFAULT_MASS_KG,
+            height_m: REFERENCE_HEIGHT_M,
             belt_speed_m_s: DEFAULT_BELT_SPEED_M_S,
             stride_time_s: DEFAULT_STRIDE_TIME_S,
             harmonics: DEFAULT_HARMONICS,
             upper_body_inertia: o.upper_body_inertia,
             gravity_m_s2: o.gravity_m_s2,
             max_step_s: c.max_step_s,
-            divergence_limit_deg: c.divergence_limit_rad.to_degrees(),
+            divergence_limit_rad: c.divergence_limit_rad,
             tunnel_width_rad: c.tunnel.width_rad,
             tunnel_exponent: c.tunnel.exponent,
         }
@@ -60,8 +63,54 @@ impl Default for Case {
 }
 
 impl Case {
+    /// Every numeric setting with its definition and full name: `(name, definition, value)`.
+    /// The tunnel's per-angle values are named `width_psi`, `exponent_theta`, ….
+    pub fn values(&self) -> Vec<(String, CaseValue, f64)> {
+        let mut v = Vec::with_capacity(14);
+        for (q, x) in [
+            (CaseValue::Mass, self.mass_kg),
+            (CaseValue::Height, self.height_m),
+            (CaseValue::BeltSpeed, self.belt_speed_m_s),
+            (CaseValue::StrideTime, self.stride_time_s),
+            (CaseValue::Harmonics, self.harmonics as f64),
+            (CaseValue::Gravity, self.gravity_m_s2),
+            (CaseValue::MaxStep, self.max_step_s),
+            (CaseValue::DivergenceLimit, self.divergence_limit_rad),
+        ] {
+            v.push((q.quantity().id.to_string(), q, x));
+        }
+        for (j, angle) in ANGLE_IDS.iter().enumerate() {
+            let q = CaseValue::TunnelWidth;
+            v.push((
+                format!("{}_{angle}", q.quantity().id),
+                q,
+                self.tunnel_width_rad[j],
+            ));
+        }
+        for (j, angle) in ANGLE_IDS.iter().enumerate() {
+            let q = CaseValue::TunnelExponent;
+            v.push((
+                format!("{}_{angle}", q.quantity().id),
+                q,
+                f64::from(self.tunnel_exponent[j]),
+            ));
+        }
+        v
+    }
+
+    /// Check every setting against its admissible range (the error names the setting, its
+    /// value, unit and range).
+    pub fn validate(&self) -> Result<(), ModelError> {
+        for (name, q, x) in self.values() {
+            let def = q.quantity();
+            quantity::check(name, def, def.admissible, x)?;
+        }
+        Ok(())
+    }
+
     /// The model of this case.
     pub fn model(&self) -> Result<Model, ModelError> {
+        self.validate()?;
         let subject = Subject::from_mass_height(self.mass_kg, self.height_m)?;
         let gait =
             GaitReference::embedded(self.harmonics, self.stride_time_s, self.belt_speed_m_s)?;
@@ -77,7 +126,7 @@ impl Case {
     pub fn sim_config(&self) -> SimConfig {
         SimConfig {
             max_step_s: self.max_step_s,
-            divergence_limit_rad: self.divergence_limit_deg.to_radians(),
+            divergence_limit_rad: self.divergence_limit_rad,
             tunnel: Tunnel {
                 width_rad: self.tunnel_width_rad,
                 exponent: self.tunnel_exponent,
@@ -88,5 +137,27 @@ impl Case {
     /// A shared simulation context (`tabulate` for many runs on the canonical grid).
     pub fn context(&self, tabulate: bool) -> Result<Arc<SimContext>, ModelError> {
         SimContext::new(self.model()?, self.sim_config(), tabulate)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_default_case_is_valid_and_every_setting_is_checked() {
+        assert!(Case::default().validate().is_ok());
+        let c = Case {
+            stride_time_s: 1e6,
+            ..Case::default()
+        };
+        let e = c.validate().unwrap_err().to_string();
+        assert!(e.contains("stride_time") && e.contains("s"), "{e}");
+        let c = Case {
+            tunnel_width_rad: [0.01, f64::NAN, 0.005],
+            ..Case::default()
+        };
+        let e = c.validate().unwrap_err().to_string();
+        assert!(e.contains("width_theta"), "{e}");
     }
 }

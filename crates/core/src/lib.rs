@@ -13,4 +13,5 @@ pub mod analysis;
 pub mod case;
 pub mod model;
 pub mod optimize;
+pub mod quantity;
 pub mod sim;

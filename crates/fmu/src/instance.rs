@@ -168,7 +168,7 @@ pub fn deserialize_state(bytes: &[u8]) -> Result<FmuState, String> {
 fn describe(e: &ModelError) -> String {
     match e {
         ModelError::KeepOut { rod, .. } => format!(
-            "{e} (parameters device.rod[{rod}].anchor_x and device.rod[{rod}].anchor_y; set \
+            "{e} (parameters device.rod[{rod}].x_o and device.rod[{rod}].y_o; set \
              both in one fmi2SetReal call when moving an anchor across the keep-out circle)"
         ),
         ModelError::OutOfBounds {
@@ -1018,12 +1018,12 @@ mod tests {
         let e = i
             .set_values(
                 Family::Real,
-                &[vr("device.rod[1].anchor_x"), vr("device.rod[1].anchor_y")],
+                &[vr("device.rod[1].x_o"), vr("device.rod[1].y_o")],
                 &[0.1, 0.1],
             )
             .unwrap_err();
         assert!(e.contains("keep-out"), "{e}");
-        assert_eq!(get(&mut i, "device.rod[1].anchor_x"), 0.35);
+        assert_eq!(get(&mut i, "device.rod[1].x_o"), 0.35);
     }
 
     #[test]
@@ -1031,14 +1031,14 @@ mod tests {
         let (mut i, _) = instance();
         i.set_values(
             Family::Real,
-            &[vr("device.rod[4].anchor_x"), vr("device.rod[4].anchor_y")],
+            &[vr("device.rod[4].x_o"), vr("device.rod[4].y_o")],
             &[0.1, 0.05],
         )
         .unwrap();
         i.enter_initialization_mode().unwrap();
         let e = i.exit_initialization_mode().unwrap_err();
         assert!(
-            e.contains("rod 4") && e.contains("device.rod[4].anchor_x"),
+            e.contains("rod 4") && e.contains("device.rod[4].x_o"),
             "{e}"
         );
     }

@@ -9,12 +9,13 @@
 //! Value references are the 0-based positions in the table (one namespace for every type); the
 //! ModelStructure index of a variable is its position + 1.
 
-use pelvic_core::model::device::{Design, DEFAULT_RODS, F_G_INFO, PRESETS, ROD_PARAMS};
+use pelvic_core::model::device::{Design, DEFAULT_RODS, PRESETS};
 use pelvic_core::model::gait::{
     GaitCoefficients, DEFAULT_BELT_SPEED_M_S, DEFAULT_HARMONICS, DEFAULT_STRIDE_TIME_S,
     EMBEDDED_COEFFICIENTS,
 };
 use pelvic_core::model::subject::Subject;
+use pelvic_core::quantity::{CaseValue, DesignValue, RodValue, SUPPORT_FORCE};
 use pelvic_core::sim::{Outputs, SimConfig};
 use serde::{Deserialize, Serialize};
 use std::sync::OnceLock;
@@ -26,15 +27,9 @@ pub const N_DESIGN: usize = 9 * N_RODS + 1;
 /// Number of real inputs.
 pub const N_INPUTS: usize = 4;
 
-/// FMI names of the nine per-rod values, in [`ROD_PARAMS`] order (β, x_o, y_o, z_o, k, δ, m,
-/// d_m, d_s).
-pub const ROD_FMI_NAMES: [&str; 9] = [
-    "beta", "anchor_x", "anchor_y", "anchor_z", "k", "delta", "m", "d_m", "d_s",
-];
-
 /// Largest subject mass accepted by [`Subject::from_mass_height`] (kg); sets the declared
 /// maximum of `device.f_g` (the subject's body weight is checked at initialization).
-const MAX_SUBJECT_MASS_KG: f64 = 300.0;
+const MAX_SUBJECT_MASS_KG: f64 = CaseValue::Mass.quantity().admissible.upper;
 /// Gravity of the FMU's model (m/s²), `Options::default()`.
 const GRAVITY_M_S2: f64 = 9.81;
 
@@ -593,17 +588,6 @@ fn display_unit_for(unit: &str) -> Option<&'static str> {
     }
 }
 
-fn static_unit(unit: &str) -> &'static str {
-    match unit {
-        "rad" => "rad",
-        "m" => "m",
-        "N/m" => "N/m",
-        "kg" => "kg",
-        "N" => "N",
-        other => panic!("unit {other} has no UnitDefinition"),
-    }
-}
-
 /// Largest harmonic count stored in the embedded gait coefficients.
 pub fn max_harmonics() -> usize {
     static MAX: OnceLock<usize> = OnceLock::new();
@@ -734,56 +718,50 @@ fn build() -> Vec<Variable> {
     });
 
     // --- Device design: 9 values per rod, then f_g (MODEL.md §4, Table 1). ---
-    for rod in 0..N_RODS {
-        for (k, info) in ROD_PARAMS.iter().enumerate() {
-            let unit = static_unit(info.unit);
-            let nominal = match info.name {
-                "k" => Some(100.0),
-                _ => None,
-            };
-            b.param(
-                format!("device.rod[{}].{}", rod + 1, ROD_FMI_NAMES[k]),
-                VarType::Real,
-                if info.tunable {
-                    Variability::Tunable
-                } else {
-                    Variability::Fixed
-                },
-                format!(
-                    "rod {} {} ({}): {}",
-                    rod + 1,
-                    info.name,
-                    info.unit,
-                    info.description
-                ),
-                Some(unit),
-                (Some(info.lower), Some(info.upper)),
-                nominal,
-                ParamId::Design(9 * rod + k),
-            );
-        }
-    }
-    b.param(
-        "device.f_g".into(),
-        VarType::Real,
-        if F_G_INFO.tunable {
+    for v in DesignValue::all(N_RODS) {
+        let q = v.quantity();
+        let variability = if q.tunable {
             Variability::Tunable
         } else {
             Variability::Fixed
-        },
-        format!(
-            "{} (N); at most the subject's body weight M·g, checked at initialization \
-             (686.7 N for 70 kg)",
-            F_G_INFO.description
-        ),
-        Some("N"),
-        (
-            Some(F_G_INFO.lower),
-            Some(MAX_SUBJECT_MASS_KG * GRAVITY_M_S2),
-        ),
-        Some(500.0),
-        ParamId::Design(9 * N_RODS),
-    );
+        };
+        let i = v.index(N_RODS);
+        match v {
+            DesignValue::Rod(rod, rv) => {
+                let r = q.admissible;
+                b.param(
+                    v.fmi_name(),
+                    VarType::Real,
+                    variability,
+                    format!(
+                        "rod {} {} ({}): {}",
+                        rod + 1,
+                        q.id,
+                        q.unit.symbol(),
+                        q.description
+                    ),
+                    Some(q.unit.symbol()),
+                    (Some(r.lower), Some(r.upper)),
+                    (rv == RodValue::K).then_some(100.0),
+                    ParamId::Design(i),
+                );
+            }
+            DesignValue::SupportForce => b.param(
+                v.fmi_name(),
+                VarType::Real,
+                variability,
+                format!(
+                    "{} (N); at most the subject's body weight M·g, checked at initialization \
+                     (686.7 N for 70 kg)",
+                    SUPPORT_FORCE.description
+                ),
+                Some(q.unit.symbol()),
+                (Some(0.0), Some(MAX_SUBJECT_MASS_KG * GRAVITY_M_S2)),
+                Some(500.0),
+                ParamId::Design(i),
+            ),
+        }
+    }
     b.param(
         "device.preset".into(),
         VarType::Enumeration(EnumType::Preset),
@@ -1120,19 +1098,10 @@ pub fn by_vr(vr: u32) -> Option<&'static Variable> {
     variables().get(vr as usize)
 }
 
-/// The FMU parameter name of a design name of the model (`rod3.k` → `device.rod[3].k`).
+/// The FMU parameter name of a design name of the model (`rod3.k` → `device.rod[3].k`); any
+/// other name is returned as it is.
 pub fn fmi_param_name(name: &str) -> String {
-    if name == "f_g" {
-        return "device.f_g".into();
-    }
-    if let Some(rest) = name.strip_prefix("rod") {
-        if let Some((num, p)) = rest.split_once('.') {
-            if let Some(k) = ROD_PARAMS.iter().position(|i| i.name == p) {
-                return format!("device.rod[{num}].{}", ROD_FMI_NAMES[k]);
-            }
-        }
-    }
-    name.to_string()
+    DesignValue::parse(name, N_RODS).map_or_else(|| name.to_string(), DesignValue::fmi_name)
 }
 
 /// FMU start values (variable name → value, SI units) that make an FMU run the case of
@@ -1143,11 +1112,9 @@ pub fn design_start_values(
     ability: f64,
 ) -> std::collections::BTreeMap<String, f64> {
     let rods = design.rods.len();
-    let mut m: std::collections::BTreeMap<String, f64> = design
-        .to_vec()
-        .into_iter()
-        .enumerate()
-        .map(|(i, v)| (fmi_param_name(&Design::param_name(i, rods)), v))
+    let mut m: std::collections::BTreeMap<String, f64> = DesignValue::all(rods)
+        .zip(design.to_vec())
+        .map(|(v, x)| (v.fmi_name(), x))
         .collect();
     m.insert("subject.ability".into(), ability);
     m
@@ -1219,20 +1186,16 @@ mod tests {
             .filter(|v| matches!(v.access, Access::Param(ParamId::Design(_))))
             .count();
         assert_eq!(params, 55);
-        assert_eq!(ROD_PARAMS.len(), ROD_FMI_NAMES.len());
         assert_eq!(
             by_name("device.f_g").unwrap().start,
             Some(675.6),
             "start values reproduce Table 2"
         );
+        assert_eq!(by_name("device.rod[3].x_o").unwrap().start, Some(-0.68));
         assert_eq!(
-            by_name("device.rod[3].anchor_x").unwrap().start,
-            Some(-0.68)
-        );
-        assert_eq!(
-            by_name("device.rod[1].x_o"),
+            by_name("device.rod[1].x_o_m"),
             None,
-            "structured FMI names, not the JSON keys"
+            "structured FMI names derived from the quantity id, not the JSON keys"
         );
         for u in unit_definitions() {
             assert!(vars.iter().any(|v| v.unit == Some(u.0)));
@@ -1242,9 +1205,9 @@ mod tests {
 
     #[test]
     fn tunable_flags_follow_the_device() {
-        for (k, info) in ROD_PARAMS.iter().enumerate() {
-            let v = by_name(&format!("device.rod[2].{}", ROD_FMI_NAMES[k])).unwrap();
-            assert_eq!(v.variability == Variability::Tunable, info.tunable);
+        for rv in RodValue::ALL {
+            let v = by_name(&DesignValue::Rod(1, rv).fmi_name()).unwrap();
+            assert_eq!(v.variability == Variability::Tunable, rv.quantity().tunable);
         }
         assert_eq!(
             by_name("device.f_g").unwrap().variability,

@@ -3,60 +3,21 @@
 //! support f_g. The design vector has 9 values per rod and f_g last (9n + 1 = 55 for n = 6).
 
 use crate::model::error::ModelError;
-use serde::{Deserialize, Serialize};
+use crate::quantity::{self, DesignValue, RodValue, SUPPORT_FORCE};
+use serde::de::{self, MapAccess, Visitor};
+use serde::ser::SerializeMap;
+use serde::{Deserialize, Deserializer, Serialize, Serializer};
 use std::f64::consts::PI;
 
 /// Number of rods of the paper's device.
 pub const DEFAULT_RODS: usize = 6;
 
-/// Minimum distance √(x_o² + y_o²) of an anchor from the vertical axis through the mean pelvis
-/// COM (m): the pelvis half-width; a keep-out, not a sign constraint (MODEL.md §4).
-pub const KEEP_OUT_RADIUS_M: f64 = 0.166;
+pub use crate::quantity::KEEP_OUT_RADIUS_M;
 
-/// Description of one per-rod parameter (Table 1).
+/// One rod of the device (SI units, names as in MODEL.md §4). As JSON an object whose keys
+/// are the [`RodValue`]s' JSON keys (`beta_rad`, `x_o_m`, …); every key is required, unknown
+/// and repeated keys are refused.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct ParamInfo {
-    /// Short name (`beta`, `x_o`, …); the full name is `rod{i}.{name}`.
-    pub name: &'static str,
-    /// SI unit.
-    pub unit: &'static str,
-    /// Lower bound (unit).
-    pub lower: f64,
-    /// Upper bound (unit).
-    pub upper: f64,
-    /// What it is.
-    pub description: &'static str,
-    /// Whether a fitted device could change it while in use (a spring pretension screw, a
-    /// sliding mass): these are `tunable` FMU parameters; the rest are fixed by construction.
-    pub tunable: bool,
-}
-
-/// The nine per-rod parameters in design-vector order, with the bounds of Table 1.
-pub const ROD_PARAMS: [ParamInfo; 9] = [
-    ParamInfo { name: "beta", unit: "rad", lower: -PI, upper: PI, description: "rod direction in the pelvis transverse plane, u = (cos β, sin β, 0) in P", tunable: false },
-    ParamInfo { name: "x_o", unit: "m", lower: -1.5, upper: 1.5, description: "spring anchor X in the treadmill frame (+ right); √(x_o² + y_o²) ≥ 0.166 m", tunable: true },
-    ParamInfo { name: "y_o", unit: "m", lower: -1.5, upper: 1.5, description: "spring anchor Y in the treadmill frame (+ forward); √(x_o² + y_o²) ≥ 0.166 m", tunable: true },
-    ParamInfo { name: "z_o", unit: "m", lower: -0.8, upper: 1.5, description: "spring anchor Z in the treadmill frame (+ up, 0 = mean pelvis COM height)", tunable: true },
-    ParamInfo { name: "k", unit: "N/m", lower: 0.0, upper: 150.0, description: "spring stiffness", tunable: false },
-    ParamInfo { name: "delta", unit: "m", lower: -0.35, upper: 0.35, description: "initial stretch δ: unstretched length L0 = L* − δ, L* the length at the start in the reference pose", tunable: true },
-    ParamInfo { name: "m", unit: "kg", lower: 0.0, upper: 1.5, description: "point mass on the rod", tunable: false },
-    ParamInfo { name: "d_m", unit: "m", lower: 0.166, upper: 1.0, description: "distance of the point mass from the pelvis COM along the rod", tunable: true },
-    ParamInfo { name: "d_s", unit: "m", lower: 0.166, upper: 1.0, description: "distance of the spring attachment from the pelvis COM along the rod", tunable: false },
-];
-
-/// Body-weight support f_g: upward force at the pelvis COM (N), bounds [0, BW].
-pub const F_G_INFO: ParamInfo = ParamInfo {
-    name: "f_g",
-    unit: "N",
-    lower: 0.0,
-    upper: f64::NAN, // body weight: depends on the subject, see [`Design::bounds`]
-    description: "body-weight support, a vertical upward force at the pelvis COM",
-    tunable: true,
-};
-
-/// One rod of the device (SI units, names as in MODEL.md §4).
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
 pub struct Rod {
     /// Rod direction β (rad) in the pelvis transverse plane.
     pub beta_rad: f64,
@@ -79,32 +40,49 @@ pub struct Rod {
 }
 
 impl Rod {
-    fn to_array(self) -> [f64; 9] {
-        [
-            self.beta_rad,
-            self.x_o_m,
-            self.y_o_m,
-            self.z_o_m,
-            self.k_n_per_m,
-            self.delta_m,
-            self.m_kg,
-            self.d_m_m,
-            self.d_s_m,
-        ]
-    }
-    fn from_array(a: &[f64]) -> Rod {
-        Rod {
-            beta_rad: a[0],
-            x_o_m: a[1],
-            y_o_m: a[2],
-            z_o_m: a[3],
-            k_n_per_m: a[4],
-            delta_m: a[5],
-            m_kg: a[6],
-            d_m_m: a[7],
-            d_s_m: a[8],
+    /// The value `v` of this rod (unit of `v`).
+    pub fn get(&self, v: RodValue) -> f64 {
+        match v {
+            RodValue::Beta => self.beta_rad,
+            RodValue::XO => self.x_o_m,
+            RodValue::YO => self.y_o_m,
+            RodValue::ZO => self.z_o_m,
+            RodValue::K => self.k_n_per_m,
+            RodValue::Delta => self.delta_m,
+            RodValue::M => self.m_kg,
+            RodValue::DM => self.d_m_m,
+            RodValue::DS => self.d_s_m,
         }
     }
+
+    /// Set the value `v` of this rod to `x` (unit of `v`).
+    pub fn set(&mut self, v: RodValue, x: f64) {
+        let field = match v {
+            RodValue::Beta => &mut self.beta_rad,
+            RodValue::XO => &mut self.x_o_m,
+            RodValue::YO => &mut self.y_o_m,
+            RodValue::ZO => &mut self.z_o_m,
+            RodValue::K => &mut self.k_n_per_m,
+            RodValue::Delta => &mut self.delta_m,
+            RodValue::M => &mut self.m_kg,
+            RodValue::DM => &mut self.d_m_m,
+            RodValue::DS => &mut self.d_s_m,
+        };
+        *field = x;
+    }
+
+    fn to_array(self) -> [f64; 9] {
+        RodValue::ALL.map(|v| self.get(v))
+    }
+
+    fn from_array(a: &[f64]) -> Rod {
+        let mut r = Rod::inactive();
+        for v in RodValue::ALL {
+            r.set(v, a[v.index()]);
+        }
+        r
+    }
+
     /// A rod that does nothing: no spring, no mass (anchor on the keep-out circle).
     pub fn inactive() -> Rod {
         Rod {
@@ -125,13 +103,11 @@ impl Rod {
 ///
 /// As JSON: `{"f_g_N": 675.6, "rods": [{"beta_rad": …, "x_o_m": …, …}, …]}`; every key carries
 /// its unit.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct Design {
     /// The rods, in order (rod 1 first).
     pub rods: Vec<Rod>,
     /// Body-weight support f_g (N), upward at the pelvis COM.
-    #[serde(rename = "f_g_N")]
     pub f_g_n: f64,
 }
 
@@ -179,27 +155,6 @@ impl Design {
         9 * rods + 1
     }
 
-    /// Full parameter name of design-vector entry `index` for `rods` rods (`rod1.beta`, …, `f_g`).
-    pub fn param_name(index: usize, rods: usize) -> String {
-        if index == 9 * rods {
-            F_G_INFO.name.to_string()
-        } else {
-            format!("rod{}.{}", index / 9 + 1, ROD_PARAMS[index % 9].name)
-        }
-    }
-
-    /// Description of design-vector entry `index` (f_g's upper bound is `body_weight_n`).
-    pub fn param_info(index: usize, rods: usize, body_weight_n: f64) -> ParamInfo {
-        if index == 9 * rods {
-            ParamInfo {
-                upper: body_weight_n,
-                ..F_G_INFO
-            }
-        } else {
-            ROD_PARAMS[index % 9]
-        }
-    }
-
     /// Flat design vector: rod 1's nine values, …, rod n's, then f_g.
     pub fn to_vec(&self) -> Vec<f64> {
         let mut v: Vec<f64> = self.rods.iter().flat_map(|r| r.to_array()).collect();
@@ -224,41 +179,29 @@ impl Design {
         })
     }
 
-    /// Lower and upper bounds of every design value (f_g up to `body_weight_n`).
+    /// The optimizer's search box (Table 1) of every design value: (lower, upper) vectors in
+    /// design-vector order, f_g up to `body_weight_n` (N).
     pub fn bounds(rods: usize, body_weight_n: f64) -> (Vec<f64>, Vec<f64>) {
-        (0..Self::len_for(rods))
-            .map(|i| {
-                let p = Self::param_info(i, rods, body_weight_n);
-                (p.lower, p.upper)
+        DesignValue::all(rods)
+            .map(|v| {
+                let r = v.search(body_weight_n);
+                (r.lower, r.upper)
             })
             .unzip()
     }
 
-    /// Check every value is finite, inside its bounds, and every anchor outside the keep-out.
-    /// The error names the first offending value.
+    /// Check every value is finite, inside its admissible range, and every anchor outside the
+    /// keep-out. The error names the first offending value.
     pub fn validate(&self, body_weight_n: f64) -> Result<(), ModelError> {
-        if self.rods.is_empty() {
+        let n = self.rods.len();
+        if n == 0 {
             return Err(ModelError::WrongLength {
                 expected: Self::len_for(DEFAULT_RODS),
                 got: 1,
             });
         }
-        let n = self.rods.len();
-        for (i, v) in self.to_vec().into_iter().enumerate() {
-            let name = Self::param_name(i, n);
-            if !v.is_finite() {
-                return Err(ModelError::NotFinite { name, value: v });
-            }
-            let p = Self::param_info(i, n, body_weight_n);
-            if v < p.lower || v > p.upper {
-                return Err(ModelError::OutOfBounds {
-                    name,
-                    value: v,
-                    lower: p.lower,
-                    upper: p.upper,
-                    unit: p.unit,
-                });
-            }
+        for (v, x) in DesignValue::all(n).zip(self.to_vec()) {
+            quantity::check(v.name(), v.quantity(), v.admissible(body_weight_n), x)?;
         }
         for (i, r) in self.rods.iter().enumerate() {
             let radius_m = r.x_o_m.hypot(r.y_o_m);
@@ -308,11 +251,6 @@ impl Design {
         d
     }
 
-    /// Read a design from JSON text (see the type's documentation for the format).
-    pub fn from_json(text: &str) -> Result<Design, String> {
-        serde_json::from_str(text).map_err(|e| format!("design JSON: {e}"))
-    }
-
     /// A preset name (`table2`, `none`) or a JSON file: a design object, or any object with a
     /// `design` field holding one (such as an optimizer result).
     pub fn load(spec: &str) -> Result<Design, String> {
@@ -334,5 +272,127 @@ impl Design {
     /// The design as pretty JSON.
     pub fn to_json(&self) -> String {
         serde_json::to_string_pretty(self).expect("a design always serializes")
+    }
+}
+
+// JSON: the keys are the quantities' JSON keys (`quantity::Quantity::json_key`), so the design
+// file format, the pins, the FMU variables and the error messages cannot drift apart.
+
+impl Serialize for Rod {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        let mut m = s.serialize_map(Some(RodValue::ALL.len()))?;
+        for v in RodValue::ALL {
+            m.serialize_entry(&v.quantity().json_key(), &self.get(v))?;
+        }
+        m.end()
+    }
+}
+
+impl<'de> Deserialize<'de> for Rod {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        struct RodVisitor;
+        impl<'de> Visitor<'de> for RodVisitor {
+            type Value = Rod;
+            fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+                f.write_str("a rod object with the keys ")?;
+                f.write_str(&rod_keys().join(", "))
+            }
+            fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> Result<Rod, A::Error> {
+                let mut values: [Option<f64>; 9] = [None; 9];
+                while let Some(key) = map.next_key::<String>()? {
+                    let v = RodValue::ALL
+                        .into_iter()
+                        .find(|v| v.quantity().json_key() == key)
+                        .ok_or_else(|| {
+                            de::Error::custom(format!(
+                                "unknown rod key `{key}` (the keys are {})",
+                                rod_keys().join(", ")
+                            ))
+                        })?;
+                    if values[v.index()].is_some() {
+                        return Err(de::Error::custom(format!("rod key `{key}` given twice")));
+                    }
+                    values[v.index()] = Some(map.next_value()?);
+                }
+                let mut rod = Rod::inactive();
+                for v in RodValue::ALL {
+                    let x = values[v.index()].ok_or_else(|| {
+                        de::Error::custom(format!("rod key `{}` missing", v.quantity().json_key()))
+                    })?;
+                    rod.set(v, x);
+                }
+                Ok(rod)
+            }
+        }
+        d.deserialize_map(RodVisitor)
+    }
+}
+
+fn rod_keys() -> Vec<String> {
+    RodValue::ALL.map(|v| v.quantity().json_key()).to_vec()
+}
+
+/// The design object's serde form: the support force's key derives from its quantity too.
+#[derive(Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct DesignJson {
+    rods: Vec<Rod>,
+    #[serde(rename = "f_g_N")]
+    f_g: f64,
+}
+
+impl Serialize for Design {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        let mut m = s.serialize_map(Some(2))?;
+        m.serialize_entry("rods", &self.rods)?;
+        m.serialize_entry(&SUPPORT_FORCE.json_key(), &self.f_g_n)?;
+        m.end()
+    }
+}
+
+impl<'de> Deserialize<'de> for Design {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        let j = DesignJson::deserialize(d)?;
+        Ok(Design {
+            rods: j.rods,
+            f_g_n: j.f_g,
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_support_key_of_the_serde_form_is_the_quantity_s() {
+        // `DesignJson` spells the key for serde's derive; it must be the quantity's key.
+        assert_eq!(SUPPORT_FORCE.json_key(), "f_g_N");
+        let text = Design::table2().to_json();
+        assert!(text.contains("\"f_g_N\""));
+        assert!(text.contains("\"x_o_m\""));
+        let back: Design = serde_json::from_str(&text).unwrap();
+        assert_eq!(back, Design::table2());
+    }
+
+    #[test]
+    fn rod_json_refuses_unknown_repeated_and_missing_keys() {
+        let good = serde_json::to_string(&Rod::inactive()).unwrap();
+        assert!(serde_json::from_str::<Rod>(&good).is_ok());
+        let unknown = good.replacen("\"x_o_m\"", "\"anchor_x\"", 1);
+        let e = serde_json::from_str::<Rod>(&unknown)
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("unknown rod key `anchor_x`"), "{e}");
+        let repeated = good.replacen("\"y_o_m\"", "\"x_o_m\"", 1);
+        let e = serde_json::from_str::<Rod>(&repeated)
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("given twice"), "{e}");
+        let missing = r#"{"beta_rad": 0.0}"#;
+        let e = serde_json::from_str::<Rod>(missing)
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("missing"), "{e}");
     }
 }

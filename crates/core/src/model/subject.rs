@@ -3,10 +3,14 @@
 //! Every field is public and may be overridden after [`Subject::from_mass_height`].
 
 use crate::model::error::ModelError;
+use crate::quantity::{self, CaseValue};
 use serde::{Deserialize, Serialize};
 
-/// Height at which the fixed lengths of MODEL.md §2 are given (m).
+/// Height at which the fixed lengths of MODEL.md §2 are given (m); the default subject's.
 pub const REFERENCE_HEIGHT_M: f64 = 1.74;
+
+/// The default subject's body mass (kg), MODEL.md §2.
+pub const DEFAULT_MASS_KG: f64 = 70.0;
 
 /// Segment parameters of one subject (SI units throughout).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -52,23 +56,9 @@ pub struct Subject {
 impl Subject {
     /// Winter 2009 proportions for body mass `mass_kg` and height `height_m`.
     pub fn from_mass_height(mass_kg: f64, height_m: f64) -> Result<Self, ModelError> {
-        for (name, v, lo, hi) in [
-            ("subject.mass_kg", mass_kg, 10.0, 300.0),
-            ("subject.height_m", height_m, 0.8, 2.5),
-        ] {
-            if !v.is_finite() {
-                return Err(ModelError::NotFinite {
-                    name: name.into(),
-                    value: v,
-                });
-            }
-            if !(lo..=hi).contains(&v) {
-                return Err(ModelError::InvalidParameter {
-                    name: name.into(),
-                    value: v,
-                    reason: format!("must lie in [{lo}, {hi}]"),
-                });
-            }
+        for (q, v) in [(CaseValue::Mass, mass_kg), (CaseValue::Height, height_m)] {
+            let def = q.quantity();
+            quantity::check(def.id, def, def.admissible, v)?;
         }
         let m = mass_kg;
         let sh = height_m / REFERENCE_HEIGHT_M;
@@ -102,7 +92,8 @@ impl Subject {
 
     /// The default subject: 70 kg, 1.74 m.
     pub fn default_subject() -> Self {
-        Self::from_mass_height(70.0, 1.74).expect("default subject is valid")
+        Self::from_mass_height(DEFAULT_MASS_KG, REFERENCE_HEIGHT_M)
+            .expect("default subject is valid")
     }
 
     /// Body weight M·g (N) for gravity `g_m_s2`.

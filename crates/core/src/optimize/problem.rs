@@ -4,6 +4,7 @@
 
 use crate::model::device::{Design, KEEP_OUT_RADIUS_M};
 use crate::model::error::ModelError;
+use crate::quantity::{self, DesignValue, RodValue};
 use crate::sim::{RunSummary, SimContext, Simulator};
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
@@ -98,44 +99,31 @@ impl DesignProblem {
         for i in 0..base.len() {
             base[i] = base[i].clamp(lower[i], upper[i]);
         }
-        let names: Vec<String> = (0..base.len())
-            .map(|i| Design::param_name(i, rods))
-            .collect();
+        let mut pinned = vec![false; base.len()];
         for (name, &v) in pins {
-            let i = names.iter().position(|n| n == name).ok_or_else(|| {
-                ModelError::InvalidParameter {
-                    name: name.clone(),
-                    value: v,
-                    reason: format!(
-                        "no such design parameter (names are {} … {}, f_g)",
-                        names[0],
-                        names[names.len() - 2]
-                    ),
-                }
+            let q = DesignValue::parse(name, rods).ok_or_else(|| ModelError::InvalidParameter {
+                name: name.clone(),
+                value: v,
+                reason: format!(
+                    "no such design parameter (names are {} … {}, {})",
+                    DesignValue::Rod(0, RodValue::Beta),
+                    DesignValue::Rod(rods - 1, RodValue::DS),
+                    DesignValue::SupportForce
+                ),
             })?;
-            if !v.is_finite() {
-                return Err(ModelError::NotFinite {
-                    name: name.clone(),
-                    value: v,
-                });
-            }
-            if v < lower[i] || v > upper[i] {
-                let p = Design::param_info(i, rods, bw);
-                return Err(ModelError::OutOfBounds {
-                    name: name.clone(),
-                    value: v,
-                    lower: lower[i],
-                    upper: upper[i],
-                    unit: p.unit,
-                });
-            }
+            quantity::check(q.name(), q.quantity(), q.search(bw), v)?;
+            let i = q.index(rods);
             base[i] = v;
+            pinned[i] = true;
         }
         // An anchor whose both coordinates are pinned inside the keep-out can never be valid.
         for r in 0..rods {
-            let (xn, yn) = (&names[9 * r + 1], &names[9 * r + 2]);
-            if let (Some(&x), Some(&y)) = (pins.get(xn), pins.get(yn)) {
-                let radius_m = x.hypot(y);
+            let (xi, yi) = (
+                DesignValue::Rod(r, RodValue::XO).index(rods),
+                DesignValue::Rod(r, RodValue::YO).index(rods),
+            );
+            if pinned[xi] && pinned[yi] {
+                let radius_m = base[xi].hypot(base[yi]);
                 if radius_m < KEEP_OUT_RADIUS_M {
                     return Err(ModelError::KeepOut {
                         rod: r + 1,
@@ -145,9 +133,7 @@ impl DesignProblem {
                 }
             }
         }
-        let free = (0..base.len())
-            .filter(|i| !pins.contains_key(&names[*i]))
-            .collect();
+        let free = (0..base.len()).filter(|&i| !pinned[i]).collect();
         Ok(DesignProblem {
             ctx,
             ability,

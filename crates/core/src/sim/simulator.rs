@@ -4,6 +4,7 @@ use crate::model::dynamics::{Device, Model, SpringState, TimeSample};
 use crate::model::error::ModelError;
 use crate::model::kinematics::{PelvisKinematics, Side};
 use crate::model::Design;
+use crate::quantity::{self, CaseValue, ANGLE_IDS};
 use crate::sim::table::GaitTable;
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
@@ -61,47 +62,29 @@ impl Default for SimConfig {
 }
 
 impl SimConfig {
-    /// Check the settings.
+    /// Check the settings against the admissible ranges of their [`CaseValue`]s.
     pub fn validate(&self) -> Result<(), ModelError> {
-        let bad = |name: &str, value: f64, reason: &str| {
-            Err(ModelError::InvalidParameter {
-                name: name.into(),
-                value,
-                reason: reason.into(),
-            })
+        let check = |name: &str, q: CaseValue, v: f64| {
+            let def = q.quantity();
+            quantity::check(name, def, def.admissible, v)
         };
-        if !(self.max_step_s.is_finite() && self.max_step_s > 0.0) {
-            return bad(
-                "max_step_s",
-                self.max_step_s,
-                "the integrator step must be > 0 s",
-            );
-        }
-        if !(self.divergence_limit_rad.is_finite()
-            && self.divergence_limit_rad > 0.0
-            && self.divergence_limit_rad < 1.5)
-        {
-            return bad(
-                "divergence_limit_rad",
-                self.divergence_limit_rad,
-                "must be in (0, 1.5) rad (below the gimbal singularity at 90°)",
-            );
-        }
-        for j in 0..3 {
-            if !(self.tunnel.width_rad[j].is_finite() && self.tunnel.width_rad[j] > 0.0) {
-                return bad(
-                    "tunnel.width_rad",
-                    self.tunnel.width_rad[j],
-                    "tunnel widths must be > 0 rad",
-                );
-            }
-            if !(1..=12).contains(&self.tunnel.exponent[j]) {
-                return bad(
-                    "tunnel.exponent",
-                    self.tunnel.exponent[j] as f64,
-                    "tunnel exponents must be integers in 1..=12",
-                );
-            }
+        check("max_step", CaseValue::MaxStep, self.max_step_s)?;
+        check(
+            "divergence_limit",
+            CaseValue::DivergenceLimit,
+            self.divergence_limit_rad,
+        )?;
+        for (j, angle) in ANGLE_IDS.iter().enumerate() {
+            check(
+                &format!("width_{angle}"),
+                CaseValue::TunnelWidth,
+                self.tunnel.width_rad[j],
+            )?;
+            check(
+                &format!("exponent_{angle}"),
+                CaseValue::TunnelExponent,
+                f64::from(self.tunnel.exponent[j]),
+            )?;
         }
         Ok(())
     }

@@ -1,0 +1,508 @@
+//! One definition per quantity.
+//!
+//! Every design value and every case setting is defined here once: its identifier, its unit,
+//! the range a user may simulate (admissible), the optimizer's search box where it is a design
+//! value, and what it is. Every name people and programs see derives from that definition by
+//! one rule, never by translating one spelling into another:
+//!
+//! | where | rule | example |
+//! |---|---|---|
+//! | JSON key (designs, cases, jobs) | `{id}_{unit key}` | `x_o_m`, `k_n_per_m`, `f_g_N`, `stride_time_s` |
+//! | pin / error message | `rod{i}.{id}`, or `{id}` | `rod3.x_o`, `f_g` |
+//! | FMU variable | `{group}.{id}`, rods `device.rod[{i}].{id}` | `device.rod[3].x_o`, `gait.stride_time` |
+//! | command-line flag | `--{id}` with `_` → `-` | `--stride-time` |
+//! | report row | `{symbol} ({unit})` | `x_o (m)` |
+//!
+//! Values are SI inside (radians, metres, seconds); degrees appear only where people read
+//! (reports, the command line's divergence limit).
+
+use std::f64::consts::PI;
+use std::fmt;
+
+/// An SI unit, with the spelling used in JSON keys and the one used in FMI `unit` attributes.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Unit {
+    /// radian
+    Rad,
+    /// metre
+    M,
+    /// newton per metre (spring stiffness)
+    NPerM,
+    /// kilogram
+    Kg,
+    /// newton
+    N,
+    /// second
+    S,
+    /// metre per second
+    MPerS,
+    /// metre per second squared
+    MPerS2,
+    /// no unit (a fraction, a count, a switch)
+    One,
+}
+
+impl Unit {
+    /// The symbol people read and FMI `unit` attributes use (`N/m`, `m/s2`; "" for [`Unit::One`]).
+    pub const fn symbol(self) -> &'static str {
+        match self {
+            Unit::Rad => "rad",
+            Unit::M => "m",
+            Unit::NPerM => "N/m",
+            Unit::Kg => "kg",
+            Unit::N => "N",
+            Unit::S => "s",
+            Unit::MPerS => "m/s",
+            Unit::MPerS2 => "m/s2",
+            Unit::One => "",
+        }
+    }
+
+    /// The suffix of JSON keys (`x_o_m`, `k_n_per_m`, `f_g_N`; none for [`Unit::One`]).
+    pub const fn key_suffix(self) -> &'static str {
+        match self {
+            Unit::Rad => "_rad",
+            Unit::M => "_m",
+            Unit::NPerM => "_n_per_m",
+            Unit::Kg => "_kg",
+            Unit::N => "_N",
+            Unit::S => "_s",
+            Unit::MPerS => "_m_s",
+            Unit::MPerS2 => "_m_s2",
+            Unit::One => "",
+        }
+    }
+}
+
+/// A closed interval [lower, upper] in the quantity's unit.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Range {
+    /// Lower end (unit of the quantity).
+    pub lower: f64,
+    /// Upper end (unit of the quantity).
+    pub upper: f64,
+}
+
+impl Range {
+    /// [lower, upper].
+    pub const fn new(lower: f64, upper: f64) -> Range {
+        Range { lower, upper }
+    }
+
+    /// Whether `v` lies in the interval (NaN never does).
+    pub fn contains(&self, v: f64) -> bool {
+        v >= self.lower && v <= self.upper
+    }
+}
+
+impl fmt::Display for Range {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "[{}, {}]", self.lower, self.upper)
+    }
+}
+
+/// The definition of one quantity.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Quantity {
+    /// Identifier: every name derives from it (see the module documentation).
+    pub id: &'static str,
+    /// How people write it in reports (β, x_o, …).
+    pub symbol: &'static str,
+    /// SI unit.
+    pub unit: Unit,
+    /// The values a run accepts (unit of the quantity).
+    pub admissible: Range,
+    /// The optimizer's search box (Table 1) for design values; `None` for settings that are
+    /// not searched.
+    pub search: Option<Range>,
+    /// The FMU variable group (`device`, `subject`, `gait`, `objective`, `solver`).
+    pub group: &'static str,
+    /// Whether a fitted device or a running experiment may change it (an FMU `tunable`
+    /// parameter); the rest are fixed by construction.
+    pub tunable: bool,
+    /// What it is.
+    pub description: &'static str,
+}
+
+impl Quantity {
+    /// The JSON key: `{id}{unit suffix}` (`x_o_m`).
+    pub fn json_key(&self) -> String {
+        format!("{}{}", self.id, self.unit.key_suffix())
+    }
+
+    /// The command-line flag without dashes: `stride-time`.
+    pub fn flag(&self) -> String {
+        self.id.replace('_', "-")
+    }
+
+    /// The FMU variable name of a quantity outside the rods: `{group}.{id}`.
+    pub fn fmi_name(&self) -> String {
+        format!("{}.{}", self.group, self.id)
+    }
+
+    /// The report row label: `x_o (m)`, or the symbol alone without a unit.
+    pub fn label(&self) -> String {
+        match self.unit {
+            Unit::One => self.symbol.to_string(),
+            u => format!("{} ({})", self.symbol, u.symbol()),
+        }
+    }
+}
+
+/// Minimum distance √(x_o² + y_o²) of an anchor from the vertical axis through the mean pelvis
+/// COM (m): the pelvis half-width; a keep-out, not a sign constraint (MODEL.md §4).
+pub const KEEP_OUT_RADIUS_M: f64 = 0.166;
+
+/// The nine values of one rod, in design-vector order (MODEL.md §4, Table 1).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum RodValue {
+    /// Rod direction β in the pelvis transverse plane (rad).
+    Beta,
+    /// Spring anchor X in the treadmill frame (m).
+    XO,
+    /// Spring anchor Y in the treadmill frame (m).
+    YO,
+    /// Spring anchor Z in the treadmill frame (m).
+    ZO,
+    /// Spring stiffness k (N/m).
+    K,
+    /// Initial stretch δ (m).
+    Delta,
+    /// Point mass m (kg).
+    M,
+    /// Distance of the point mass from the pelvis COM along the rod (m).
+    DM,
+    /// Distance of the spring attachment from the pelvis COM along the rod (m).
+    DS,
+}
+
+const fn design(
+    id: &'static str,
+    symbol: &'static str,
+    unit: Unit,
+    lower: f64,
+    upper: f64,
+    tunable: bool,
+    description: &'static str,
+) -> Quantity {
+    Quantity {
+        id,
+        symbol,
+        unit,
+        admissible: Range::new(lower, upper),
+        search: Some(Range::new(lower, upper)),
+        group: "device",
+        tunable,
+        description,
+    }
+}
+
+const ROD_QUANTITIES: [Quantity; 9] = [
+    design("beta", "β", Unit::Rad, -PI, PI, false, "rod direction in the pelvis transverse plane, u = (cos β, sin β, 0) in P"),
+    design("x_o", "x_o", Unit::M, -1.5, 1.5, true, "spring anchor X in the treadmill frame (+ right); √(x_o² + y_o²) ≥ 0.166 m"),
+    design("y_o", "y_o", Unit::M, -1.5, 1.5, true, "spring anchor Y in the treadmill frame (+ forward); √(x_o² + y_o²) ≥ 0.166 m"),
+    design("z_o", "z_o", Unit::M, -0.8, 1.5, true, "spring anchor Z in the treadmill frame (+ up, 0 = mean pelvis COM height)"),
+    design("k", "k", Unit::NPerM, 0.0, 150.0, false, "spring stiffness"),
+    design("delta", "δ", Unit::M, -0.35, 0.35, true, "initial stretch δ: unstretched length L0 = L* − δ, L* the length at the start in the reference pose"),
+    design("m", "m", Unit::Kg, 0.0, 1.5, false, "point mass on the rod"),
+    design("d_m", "d_m", Unit::M, 0.166, 1.0, true, "distance of the point mass from the pelvis COM along the rod"),
+    design("d_s", "d_s", Unit::M, 0.166, 1.0, false, "distance of the spring attachment from the pelvis COM along the rod"),
+];
+
+impl RodValue {
+    /// The nine values in design-vector order.
+    pub const ALL: [RodValue; 9] = [
+        RodValue::Beta,
+        RodValue::XO,
+        RodValue::YO,
+        RodValue::ZO,
+        RodValue::K,
+        RodValue::Delta,
+        RodValue::M,
+        RodValue::DM,
+        RodValue::DS,
+    ];
+
+    /// Position within a rod's nine values.
+    pub const fn index(self) -> usize {
+        self as usize
+    }
+
+    /// Its definition.
+    pub const fn quantity(self) -> &'static Quantity {
+        &ROD_QUANTITIES[self as usize]
+    }
+
+    /// The value with identifier `id` (`x_o`).
+    pub fn from_id(id: &str) -> Option<RodValue> {
+        Self::ALL.into_iter().find(|v| v.quantity().id == id)
+    }
+}
+
+/// The body-weight support f_g: an upward force at the pelvis COM (N). Its search box and
+/// admissible range end at the subject's body weight, so they are given by
+/// [`DesignValue::search`] and [`DesignValue::admissible`] for a body weight.
+pub const SUPPORT_FORCE: Quantity = Quantity {
+    id: "f_g",
+    symbol: "f_g",
+    unit: Unit::N,
+    admissible: Range::new(0.0, f64::INFINITY),
+    search: Some(Range::new(0.0, f64::INFINITY)),
+    group: "device",
+    tunable: true,
+    description: "body-weight support, a vertical upward force at the pelvis COM",
+};
+
+/// One entry of the design vector: a value of rod `i` (1-based in names, 0-based here) or the
+/// support force, which comes last.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum DesignValue {
+    /// Value `.1` of rod `.0` (0-based).
+    Rod(usize, RodValue),
+    /// The body-weight support f_g.
+    SupportForce,
+}
+
+impl DesignValue {
+    /// The entry at position `index` of the design vector of a device with `rods` rods
+    /// (`None` past its end).
+    pub fn at(index: usize, rods: usize) -> Option<DesignValue> {
+        if index < 9 * rods {
+            Some(DesignValue::Rod(index / 9, RodValue::ALL[index % 9]))
+        } else if index == 9 * rods {
+            Some(DesignValue::SupportForce)
+        } else {
+            None
+        }
+    }
+
+    /// Every entry of a device with `rods` rods, in design-vector order.
+    pub fn all(rods: usize) -> impl Iterator<Item = DesignValue> {
+        (0..=9 * rods).filter_map(move |i| DesignValue::at(i, rods))
+    }
+
+    /// Position in the design vector of a device with `rods` rods.
+    pub fn index(self, rods: usize) -> usize {
+        match self {
+            DesignValue::Rod(r, v) => 9 * r + v.index(),
+            DesignValue::SupportForce => 9 * rods,
+        }
+    }
+
+    /// Its definition.
+    pub fn quantity(self) -> &'static Quantity {
+        match self {
+            DesignValue::Rod(_, v) => v.quantity(),
+            DesignValue::SupportForce => &SUPPORT_FORCE,
+        }
+    }
+
+    /// The name of pins and error messages: `rod3.x_o`, `f_g`.
+    pub fn name(self) -> String {
+        match self {
+            DesignValue::Rod(r, v) => format!("rod{}.{}", r + 1, v.quantity().id),
+            DesignValue::SupportForce => SUPPORT_FORCE.id.to_string(),
+        }
+    }
+
+    /// The FMU variable name: `device.rod[3].x_o`, `device.f_g`.
+    pub fn fmi_name(self) -> String {
+        match self {
+            DesignValue::Rod(r, v) => format!("device.rod[{}].{}", r + 1, v.quantity().id),
+            DesignValue::SupportForce => SUPPORT_FORCE.fmi_name(),
+        }
+    }
+
+    /// The entry named `name` (`rod3.x_o`, `f_g`) of a device with `rods` rods.
+    pub fn parse(name: &str, rods: usize) -> Option<DesignValue> {
+        if name == SUPPORT_FORCE.id {
+            return Some(DesignValue::SupportForce);
+        }
+        let (rod, id) = name.strip_prefix("rod")?.split_once('.')?;
+        let r: usize = rod.parse().ok()?;
+        (1..=rods)
+            .contains(&r)
+            .then_some(())
+            .and(RodValue::from_id(id))
+            .map(|v| DesignValue::Rod(r - 1, v))
+    }
+
+    /// The optimizer's search box (Table 1; f_g up to the body weight `body_weight_n`, N).
+    pub fn search(self, body_weight_n: f64) -> Range {
+        match self {
+            DesignValue::Rod(_, v) => v.quantity().search.unwrap_or(v.quantity().admissible),
+            DesignValue::SupportForce => Range::new(0.0, body_weight_n),
+        }
+    }
+
+    /// The values a run accepts (f_g up to the body weight `body_weight_n`, N).
+    pub fn admissible(self, body_weight_n: f64) -> Range {
+        match self {
+            DesignValue::Rod(_, v) => v.quantity().admissible,
+            DesignValue::SupportForce => Range::new(0.0, body_weight_n),
+        }
+    }
+}
+
+impl fmt::Display for DesignValue {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&self.name())
+    }
+}
+
+/// The settings of a [`crate::case::Case`] that are numbers with a unit and a range.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum CaseValue {
+    /// Body mass M (kg).
+    Mass,
+    /// Body height H (m).
+    Height,
+    /// Treadmill belt speed v (m/s).
+    BeltSpeed,
+    /// Stride time T (s).
+    StrideTime,
+    /// Fourier harmonics of the prescribed gait signals.
+    Harmonics,
+    /// Gravitational acceleration g (m/s²).
+    Gravity,
+    /// Largest RK4 step (s).
+    MaxStep,
+    /// Divergence limit on |ψ|, |θ|, |φ| (rad).
+    DivergenceLimit,
+    /// Tunnel half-width d_j of the objective (rad), j = 0, 1, 2 for ψ, θ, φ.
+    TunnelWidth,
+    /// Tunnel exponent n_j of the objective.
+    TunnelExponent,
+}
+
+const fn setting(
+    id: &'static str,
+    symbol: &'static str,
+    unit: Unit,
+    lower: f64,
+    upper: f64,
+    group: &'static str,
+    description: &'static str,
+) -> Quantity {
+    Quantity {
+        id,
+        symbol,
+        unit,
+        admissible: Range::new(lower, upper),
+        search: None,
+        group,
+        tunable: false,
+        description,
+    }
+}
+
+const CASE_QUANTITIES: [Quantity; 10] = [
+    setting("mass", "M", Unit::Kg, 10.0, 300.0, "subject", "body mass M (segment masses scale with it, Winter 2009)"),
+    setting("height", "H", Unit::M, 0.8, 2.5, "subject", "body height H (segment lengths scale with it)"),
+    setting("belt_speed", "v", Unit::MPerS, 0.0, 3.0, "gait", "treadmill belt speed v (the belt surface moves towards −Y)"),
+    setting("stride_time", "T", Unit::S, 0.4, 4.0, "gait", "stride time T (one gait cycle; right stance for the first half)"),
+    setting("harmonics", "harmonics", Unit::One, 1.0, 24.0, "gait", "Fourier harmonics of every prescribed gait signal (8 ≈ a 6 Hz low-pass at T = 1.44 s)"),
+    setting("gravity", "g", Unit::MPerS2, 0.0, 30.0, "subject", "gravitational acceleration g, along −Z"),
+    setting("max_step", "h_max", Unit::S, 1e-6, 0.1, "solver", "largest step of the fixed-step RK4 integrator; every interval between stance switches and requested times is cut into equal steps no longer than this"),
+    setting("divergence_limit", "limit", Unit::Rad, 1.0 * PI / 180.0, 85.0 * PI / 180.0, "solver", "the run stops as diverged when |ψ|, |θ| or |φ| exceeds this"),
+    setting("width", "d", Unit::Rad, 1e-6, 1.0, "objective", "tunnel half-width d_j in the objective ∫ Σ ((q − q_d)/d)^n dt"),
+    setting("exponent", "n", Unit::One, 1.0, 12.0, "objective", "tunnel exponent n_j in the objective (|x|^n)"),
+];
+
+impl CaseValue {
+    /// Every setting.
+    pub const ALL: [CaseValue; 10] = [
+        CaseValue::Mass,
+        CaseValue::Height,
+        CaseValue::BeltSpeed,
+        CaseValue::StrideTime,
+        CaseValue::Harmonics,
+        CaseValue::Gravity,
+        CaseValue::MaxStep,
+        CaseValue::DivergenceLimit,
+        CaseValue::TunnelWidth,
+        CaseValue::TunnelExponent,
+    ];
+
+    /// Its definition.
+    pub const fn quantity(self) -> &'static Quantity {
+        &CASE_QUANTITIES[self as usize]
+    }
+}
+
+/// The pelvis angles in the order of q = (ψ, θ, φ): identifiers used in every name
+/// (`psi`, `theta`, `phi`).
+pub const ANGLE_IDS: [&str; 3] = ["psi", "theta", "phi"];
+
+/// The pelvic ability a ∈ [0, 1]: the patient produces a·τ_d of the healthy hip torque.
+pub const ABILITY: Quantity = Quantity {
+    id: "ability",
+    symbol: "a",
+    unit: Unit::One,
+    admissible: Range::new(0.0, 1.0),
+    search: None,
+    group: "subject",
+    tunable: true,
+    description: "pelvic ability a: the patient produces a·τ_d of the healthy stance-hip torque τ_d (0 = none, 1 = healthy)",
+};
+
+/// Whether `v` is a finite value in the admissible range of `q`, as a typed error naming the
+/// quantity otherwise (`name` is the quantity's full name, e.g. `rod3.k`).
+pub fn check(
+    name: impl Into<String>,
+    q: &Quantity,
+    range: Range,
+    v: f64,
+) -> Result<(), crate::model::ModelError> {
+    if !v.is_finite() {
+        return Err(crate::model::ModelError::NotFinite {
+            name: name.into(),
+            value: v,
+        });
+    }
+    if !range.contains(v) {
+        return Err(crate::model::ModelError::OutOfBounds {
+            name: name.into(),
+            value: v,
+            lower: range.lower,
+            upper: range.upper,
+            unit: q.unit.symbol(),
+        });
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn names_derive_from_one_identifier() {
+        let v = DesignValue::Rod(2, RodValue::XO);
+        assert_eq!(v.name(), "rod3.x_o");
+        assert_eq!(v.fmi_name(), "device.rod[3].x_o");
+        assert_eq!(v.quantity().json_key(), "x_o_m");
+        assert_eq!(DesignValue::parse("rod3.x_o", 6), Some(v));
+        assert_eq!(DesignValue::parse("rod7.x_o", 6), None);
+        assert_eq!(DesignValue::parse("rod0.x_o", 6), None);
+        assert_eq!(DesignValue::parse("rod1.anchor_x", 6), None);
+        assert_eq!(SUPPORT_FORCE.json_key(), "f_g_N");
+        assert_eq!(RodValue::K.quantity().json_key(), "k_n_per_m");
+        assert_eq!(CaseValue::StrideTime.quantity().flag(), "stride-time");
+        assert_eq!(
+            CaseValue::StrideTime.quantity().fmi_name(),
+            "gait.stride_time"
+        );
+    }
+
+    #[test]
+    fn design_vector_positions_round_trip() {
+        for (i, v) in DesignValue::all(6).enumerate() {
+            assert_eq!(v.index(6), i);
+            assert_eq!(DesignValue::at(i, 6), Some(v));
+            assert_eq!(DesignValue::parse(&v.name(), 6), Some(v));
+        }
+        assert_eq!(DesignValue::all(6).count(), 55);
+        assert_eq!(DesignValue::at(55, 6), None);
+    }
+}
