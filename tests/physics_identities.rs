@@ -91,7 +91,7 @@ fn hips_at_g_model(
 fn energy(sim: &Simulator) -> f64 {
     let model = sim.model();
     let t = sim.time();
-    let (_, stance) = model.stance_interval(t);
+    let stance = model.stance(t).side;
     let ts = model.time_sample(t, stance);
     let mut tot = sim.device().fixed;
     tot += &ts.swing;
@@ -300,7 +300,7 @@ fn time_never_drifts_and_steps_land_on_switches() {
 fn angular_momentum(sim: &Simulator, design: &Design) -> Vector3<f64> {
     let model = sim.model();
     let t = sim.time();
-    let (_, stance) = model.stance_interval(t);
+    let stance = model.stance(t).side;
     let g = model.gait.sample(t);
     let kin = PelvisKinematics::new(&sim.q(), &sim.qd());
     let w = kin.omega_p;

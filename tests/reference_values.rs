@@ -32,7 +32,7 @@ fn accelerations_and_healthy_torque_match_the_reference_implementation() {
     let model = Model::default_model();
     let dev = model.build_device(&Design::table2(), 0.0).unwrap();
     for (t, side, qdd_ref, tau_ref) in REFERENCE {
-        assert_eq!(Side::stance_at(t, model.period()), side);
+        assert_eq!(model.stance(t).side, side);
         let ts = model.time_sample(t, side);
         let qdd = model
             .forward(&dev, &ts, &ts.q_d, &ts.qd_d, &Vector3::zeros(), 0.0)

@@ -821,7 +821,7 @@ impl Instance {
         };
         let model = sim.model();
         let t = sim.time();
-        let (_, stance) = model.stance_interval(t);
+        let stance = model.stance(t).side;
         // The reach ratio of the stance-leg inverse kinematics, |hip − ankle| / leg length,
         // from the COM series alone (a quarter of a full gait sample: this runs every step
         // until the warning is given).

@@ -19,7 +19,7 @@ use crate::model::gait::{
     GaitReference, GaitSample, DEFAULT_BELT_SPEED_M_S, DEFAULT_HARMONICS, DEFAULT_STRIDE_TIME_S,
 };
 use crate::model::kinematics::{
-    skew, stance_leg_ik, swing_leg, LegGeometry, PelvisKinematics, RelativeBody, Side,
+    skew, stance_leg_ik, swing_leg, LegGeometry, PelvisKinematics, RelativeBody, Side, Stance,
     StanceLegPose,
 };
 use crate::model::subject::Subject;
@@ -194,6 +194,19 @@ pub struct TimeSample {
     pub swing: MassTensors,
 }
 
+/// The per-instant data of the pelvis and its device at (t, q, q̇), in the spirit of
+/// pinocchio's `Data`: computed once by [`Model::pose`] and read by forward and inverse
+/// dynamics, the hip force and the outputs.
+#[derive(Clone, Copy, Debug)]
+pub struct Pose<'a> {
+    /// The time-only data of the instant (prescribed motion, τ_d, swing leg).
+    pub ts: &'a TimeSample,
+    /// Rotation, angular velocity and Ė_P·q̇ of the pelvis.
+    pub kin: PelvisKinematics,
+    /// The bodies of S: pelvis, point masses and swing leg (P frame).
+    pub bodies: MassTensors,
+}
+
 /// One spring of a built device: geometry in P, anchor in N, unstretched length.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct DeviceRod {
@@ -335,22 +348,22 @@ impl Model {
         self.ankle_height_m
     }
 
-    /// Start of the stance interval containing `t_s`, and its side.
-    pub fn stance_interval(&self, t_s: f64) -> (f64, Side) {
-        let half = self.period() / 2.0;
-        let k = (t_s / half).floor();
-        (k * half, Side::stance_at(t_s, self.period()))
+    /// The stance interval containing `t_s` (s).
+    pub fn stance(&self, t_s: f64) -> Stance {
+        Stance::at(t_s, self.period())
     }
 
     /// Stance ankle position A(t) on the belt (m, N frame) for stance `side` at `t_s`:
     /// (σ·|hip x|, v·(t_mid − t), −H_a), t_mid the middle of the stance interval.
     pub fn stance_ankle(&self, t_s: f64, side: Side) -> Vector3<f64> {
-        let half = self.period() / 2.0;
-        let k = (t_s / half).floor();
-        let t_mid = (k + 0.5) * half;
+        self.ankle_at(t_s, side, self.stance(t_s).mid_s)
+    }
+
+    /// The ankle at `t_s` of a stance of `side` whose middle is `t_mid_s`, at height `−H_a`.
+    fn ankle_at(&self, t_s: f64, side: Side, t_mid_s: f64) -> Vector3<f64> {
         Vector3::new(
             side.sign() * self.subject.hip_right_m[0].abs(),
-            self.gait.belt_speed_m_s * (t_mid - t_s),
+            self.gait.belt_speed_m_s * (t_mid_s - t_s),
             -self.ankle_height_m,
         )
     }
@@ -363,23 +376,21 @@ impl Model {
         for i in 0..=2 * n {
             // Both stance intervals, ends included (approached from inside).
             let frac = (i % (n + 1)) as f64 / n as f64;
-            let (t, side) = if i <= n {
-                (frac * 0.5 * period, Side::Right)
+            let (t, stance) = if i <= n {
+                (frac * 0.5 * period, Stance::of_half_cycle(0, period))
             } else {
-                ((0.5 + frac * 0.5) * period, Side::Left)
+                (
+                    (0.5 + frac * 0.5) * period,
+                    Stance::of_half_cycle(1, period),
+                )
             };
+            let side = stance.side;
             let t_in = t.clamp(0.0, period * 0.999_999_999);
             let g = self.gait.sample(t_in);
             let kin = PelvisKinematics::new(&g.q_d, &g.qd_d);
             let hip = g.r_g + kin.r * self.hip(side);
-            let half = 0.5 * period;
-            let t_mid = if side == Side::Right {
-                0.5 * half
-            } else {
-                1.5 * half
-            };
             let dx = hip.x - side.sign() * self.subject.hip_right_m[0].abs();
-            let dy = hip.y - self.gait.belt_speed_m_s * (t_mid - t);
+            let dy = hip.y - self.gait.belt_speed_m_s * (stance.mid_s - t);
             let room = reach * reach - dx * dx - dy * dy;
             h_a = h_a.min(room.max(0.0).sqrt() - hip.z);
         }
@@ -550,21 +561,59 @@ impl Model {
         Ok(moment)
     }
 
-    /// The balance τ^P = M α + b of a device at (ts, q, q̇): pelvis kinematics, M and b.
-    fn assemble(
+    /// The per-instant data of a device at (ts, q, q̇): built once, read by forward and
+    /// inverse dynamics, the hip force and the outputs.
+    pub fn pose<'a>(
         &self,
         dev: &Device,
-        ts: &TimeSample,
+        ts: &'a TimeSample,
         q: &Vector3<f64>,
         qd: &Vector3<f64>,
+    ) -> Pose<'a> {
+        let mut bodies = dev.fixed;
+        bodies += &ts.swing;
+        Pose {
+            ts,
+            kin: PelvisKinematics::new(q, qd),
+            bodies,
+        }
+    }
+
+    /// The balance τ^P = M α + b at `pose` (M, b), with an extra upward force at G
+    /// `f_extra_n` (N); each spring's state is written into `springs` when given. Errors on a
+    /// collapsed spring.
+    pub fn balance_at(
+        &self,
+        dev: &Device,
+        pose: &Pose,
         f_extra_n: f64,
-    ) -> Result<(PelvisKinematics, Matrix3<f64>, Vector3<f64>), ModelError> {
-        let kin = PelvisKinematics::new(q, qd);
-        let mut tot = dev.fixed;
-        tot += &ts.swing;
-        let sm = self.spring_moment(dev, &kin, &ts.r_g, ts.stance, ts.t, None)?;
-        let (m, b) = self.balance(&tot, ts, &kin, dev.f_g_n + f_extra_n, sm);
-        Ok((kin, m, b))
+        springs: Option<&mut [SpringState]>,
+    ) -> Result<(Matrix3<f64>, Vector3<f64>), ModelError> {
+        let ts = pose.ts;
+        let sm = self.spring_moment(dev, &pose.kin, &ts.r_g, ts.stance, ts.t, springs)?;
+        Ok(self.balance(&pose.bodies, ts, &pose.kin, dev.f_g_n + f_extra_n, sm))
+    }
+
+    /// q̈ (rad/s²) from the balance (M, b) at `pose` for a stance hip torque `tau_n` (N·m, N).
+    pub fn solve_at(
+        &self,
+        pose: &Pose,
+        m: &Matrix3<f64>,
+        b: &Vector3<f64>,
+        tau_n: &Vector3<f64>,
+    ) -> Result<Vector3<f64>, ModelError> {
+        let kin = &pose.kin;
+        let singular = ModelError::Singular { time_s: pose.ts.t };
+        let rhs = kin.r.transpose() * tau_n - b;
+        let alpha = m.try_inverse().ok_or_else(|| singular.clone())? * rhs;
+        let qdd = kin
+            .e_p_solve(&(alpha - kin.edot_qd))
+            .ok_or_else(|| singular.clone())?;
+        if qdd.iter().all(|v| v.is_finite()) {
+            Ok(qdd)
+        } else {
+            Err(singular)
+        }
     }
 
     /// Forward dynamics: q̈ (rad/s²) at time sample `ts`, state (q, q̇), for a device, a stance
@@ -578,20 +627,9 @@ impl Model {
         tau_n: &Vector3<f64>,
         f_extra_n: f64,
     ) -> Result<Vector3<f64>, ModelError> {
-        let (kin, m, b) = self.assemble(dev, ts, q, qd, f_extra_n)?;
-        let rhs = kin.r.transpose() * tau_n - b;
-        let alpha = m
-            .try_inverse()
-            .ok_or(ModelError::Singular { time_s: ts.t })?
-            * rhs;
-        let qdd = kin
-            .e_p_solve(&(alpha - kin.edot_qd))
-            .ok_or(ModelError::Singular { time_s: ts.t })?;
-        if qdd.iter().all(|v| v.is_finite()) {
-            Ok(qdd)
-        } else {
-            Err(ModelError::Singular { time_s: ts.t })
-        }
+        let pose = self.pose(dev, ts, q, qd);
+        let (m, b) = self.balance_at(dev, &pose, f_extra_n, None)?;
+        self.solve_at(&pose, &m, &b, tau_n)
     }
 
     /// Inverse dynamics: the stance hip torque τ_h (N·m, N frame) that produces q̈.
@@ -604,28 +642,26 @@ impl Model {
         qdd: &Vector3<f64>,
         f_extra_n: f64,
     ) -> Result<Vector3<f64>, ModelError> {
-        let (kin, m, b) = self.assemble(dev, ts, q, qd, f_extra_n)?;
+        let pose = self.pose(dev, ts, q, qd);
+        let (m, b) = self.balance_at(dev, &pose, f_extra_n, None)?;
+        let kin = &pose.kin;
         let alpha = kin.e_p() * qdd + kin.edot_qd;
         Ok(kin.r * (m * alpha + b))
     }
 
     /// Force of the stance thigh on the pelvis at H (N, N frame), from the Newton equation of
-    /// S, given the state and its q̈, and the springs' states.
-    #[allow(clippy::too_many_arguments)]
+    /// S at `pose` with its q̈ `qdd` (rad/s²), the extra upward force `f_extra_n` (N) and the
+    /// springs' states.
     pub fn hip_force(
         &self,
         dev: &Device,
-        ts: &TimeSample,
-        q: &Vector3<f64>,
-        qd: &Vector3<f64>,
+        pose: &Pose,
         qdd: &Vector3<f64>,
         f_extra_n: f64,
         springs: &[SpringState],
     ) -> Vector3<f64> {
         let g = self.options.gravity_m_s2;
-        let kin = PelvisKinematics::new(q, qd);
-        let mut tot = dev.fixed;
-        tot += &ts.swing;
+        let (kin, tot, ts) = (&pose.kin, &pose.bodies, pose.ts);
         let w = kin.omega_p;
         let alpha = kin.e_p() * qdd + kin.edot_qd;
         let a_rel = kin.r.transpose() * (ts.a_g + Vector3::new(0.0, 0.0, g));

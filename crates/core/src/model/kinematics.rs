@@ -129,11 +129,9 @@ impl Side {
             Side::Left => Side::Right,
         }
     }
-    /// Stance side at time `t_s` (s) of a stride of `period_s` s: right for the first half of
-    /// each cycle. Exactly at a switch the side of the interval that *starts* there is returned.
-    pub fn stance_at(t_s: f64, period_s: f64) -> Side {
-        let half = (2.0 * t_s / period_s).floor() as i64;
-        if half.rem_euclid(2) == 0 {
+    /// The stance side of half cycle `half_index` (any integer; even = right stance).
+    pub fn of_half_cycle(half_index: i64) -> Side {
+        if half_index.rem_euclid(2) == 0 {
             Side::Right
         } else {
             Side::Left
@@ -152,6 +150,40 @@ impl Side {
         match self {
             Side::Right => 0,
             Side::Left => 1,
+        }
+    }
+}
+
+/// The stance interval an instant belongs to: the one function that tells the stance side
+/// from time. Half cycle k = ⌊t / (T/2)⌋ spans [k·T/2, (k+1)·T/2); even k is right stance.
+/// Exactly at a switch the interval that *starts* there is returned.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Stance {
+    /// The stance leg.
+    pub side: Side,
+    /// Index k of the half cycle (any integer).
+    pub half_index: i64,
+    /// Start k·T/2 of the interval (s).
+    pub start_s: f64,
+    /// Middle (k + ½)·T/2 of the interval (s): the ankle passes under the hip.
+    pub mid_s: f64,
+}
+
+impl Stance {
+    /// The stance interval containing `t_s` (s) in a stride of `period_s` (s).
+    pub fn at(t_s: f64, period_s: f64) -> Stance {
+        Stance::of_half_cycle((t_s / (0.5 * period_s)).floor() as i64, period_s)
+    }
+
+    /// Half cycle `half_index` of a stride of `period_s` (s).
+    pub fn of_half_cycle(half_index: i64, period_s: f64) -> Stance {
+        let half = 0.5 * period_s;
+        let k = half_index as f64;
+        Stance {
+            side: Side::of_half_cycle(half_index),
+            half_index,
+            start_s: k * half,
+            mid_s: (k + 0.5) * half,
         }
     }
 }

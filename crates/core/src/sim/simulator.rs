@@ -2,7 +2,7 @@
 
 use crate::model::dynamics::{Device, Model, SpringState, TimeSample};
 use crate::model::error::ModelError;
-use crate::model::kinematics::{PelvisKinematics, Side};
+use crate::model::kinematics::Side;
 use crate::model::Design;
 use crate::quantity::{self, CaseValue, ANGLE_IDS};
 use crate::sim::table::GaitTable;
@@ -348,10 +348,6 @@ impl Simulator {
     pub fn time(&self) -> f64 {
         self.t
     }
-    /// Start time (s).
-    pub fn start_time(&self) -> f64 {
-        self.t0
-    }
     /// Pelvis angles (rad).
     pub fn q(&self) -> Vector3<f64> {
         self.q
@@ -590,11 +586,7 @@ impl Simulator {
         let ta0 = self.t;
         let n = SimContext::steps_for(seg_end - ta0, ctx.config.max_step_s);
         let h = (seg_end - ta0) / n as f64;
-        let side = if half_index.rem_euclid(2) == 0 {
-            Side::Right
-        } else {
-            Side::Left
-        };
+        let side = Side::of_half_cycle(half_index);
         let hs = half_index as f64 * half;
         let on_grid = ctx.table.as_ref().filter(|tb| {
             tb.steps_per_half == n
@@ -780,42 +772,27 @@ impl Simulator {
     pub fn outputs(&self) -> Outputs {
         let model = &self.ctx.model;
         let t = self.t;
-        let (_, stance) = model.stance_interval(t);
+        let stance = model.stance(t).side;
         let ts = model.time_sample(t, stance);
         let tau_patient = ts.tau_d * self.ability + self.tau_ext_n;
-        let kin = PelvisKinematics::new(&self.q, &self.qd);
+        let pose = model.pose(&self.device, &ts, &self.q, &self.qd);
+        let kin = &pose.kin;
         let mut springs = vec![SpringState::default(); self.device.rods.len()];
         let running = self.status == Status::Running;
-        let sm = model.spring_moment(&self.device, &kin, &ts.r_g, stance, t, Some(&mut springs));
-        let qdd = if running && sm.is_ok() {
-            model
-                .forward(
-                    &self.device,
-                    &ts,
-                    &self.q,
-                    &self.qd,
-                    &tau_patient,
-                    self.f_ext_n,
-                )
-                .unwrap_or_else(|_| Vector3::zeros())
-        } else {
-            Vector3::zeros()
+        let balance = model.balance_at(&self.device, &pose, self.f_ext_n, Some(&mut springs));
+        let qdd = match balance {
+            Ok((m, b)) if running => model
+                .solve_at(&pose, &m, &b, &tau_patient)
+                .unwrap_or_else(|_| Vector3::zeros()),
+            _ => Vector3::zeros(),
         };
         let device_moment_n = springs
             .iter()
             .zip(&self.device.rods)
             .map(|(s, r)| (kin.r * r.attach_p).cross(&s.force_n))
             .sum();
-        let hip_force_n = model.hip_force(
-            &self.device,
-            &ts,
-            &self.q,
-            &self.qd,
-            &qdd,
-            self.f_ext_n,
-            &springs,
-        );
-        let pose = model.stance_pose(t, stance, &ts.r_g, &kin.r);
+        let hip_force_n = model.hip_force(&self.device, &pose, &qdd, self.f_ext_n, &springs);
+        let leg = model.stance_pose(t, stance, &ts.r_g, &kin.r);
         let ground_reaction_n =
             model.ground_reaction(t, stance, &self.q, &self.qd, &qdd, &hip_force_n);
         let clean = |v: Vector3<f64>| v.map(|x| if x.is_finite() { x } else { 0.0 });
@@ -851,10 +828,10 @@ impl Simulator {
             springs,
             hip_force_n: clean(hip_force_n),
             ground_reaction_n: clean(ground_reaction_n),
-            stance_knee_rad: pose.knee_flexion,
-            stance_ankle_rad: pose.ankle,
-            stance_hip_rad: pose.hip,
-            reach_ratio: pose.reach_ratio,
+            stance_knee_rad: leg.knee_flexion,
+            stance_ankle_rad: leg.ankle,
+            stance_hip_rad: leg.hip,
+            reach_ratio: leg.reach_ratio,
         }
     }
 }

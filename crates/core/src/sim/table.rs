@@ -10,10 +10,6 @@ use crate::model::kinematics::Side;
 pub struct GaitTable {
     /// Steps per half cycle.
     pub steps_per_half: usize,
-    /// Step length (s).
-    pub step_s: f64,
-    /// Stride time the table was built for (s).
-    pub period_s: f64,
     samples: Vec<TimeSample>,
 }
 
@@ -24,7 +20,8 @@ impl GaitTable {
         let half = 0.5 * period;
         let h = half / steps_per_half as f64;
         let mut samples = Vec::with_capacity(2 * steps_per_half * 3);
-        for (j, side) in [(0usize, Side::Right), (1, Side::Left)] {
+        for j in 0..2usize {
+            let side = Side::of_half_cycle(j as i64);
             let start = j as f64 * half;
             for k in 0..steps_per_half {
                 let ta = start + k as f64 * h;
@@ -40,8 +37,6 @@ impl GaitTable {
         }
         GaitTable {
             steps_per_half,
-            step_s: h,
-            period_s: period,
             samples,
         }
     }
