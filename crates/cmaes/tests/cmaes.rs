@@ -6,6 +6,7 @@ use std::ops::ControlFlow;
 use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
 use std::sync::Arc;
 
+use bipop_cmaes::rng::SplitMix64;
 use bipop_cmaes::{
     minimize, minimize_with_state, Cmaes, CmaesConfig, CmaesError, Regime, RestartStrategy,
     Termination,
@@ -16,26 +17,12 @@ use nalgebra::DMatrix;
 // Test problems
 // ---------------------------------------------------------------------------------------
 
-/// Small seeded generator for building test problems (independent of the optimizer's).
-struct TestRng(u64);
-
-impl TestRng {
-    fn next(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-    fn uniform(&mut self) -> f64 {
-        (self.next() >> 11) as f64 / (1u64 << 53) as f64
-    }
-    fn normal(&mut self) -> f64 {
-        // Box-Muller, one deviate per call.
-        let u1 = 1.0 - self.uniform();
-        let u2 = self.uniform();
-        (-2.0 * u1.ln()).sqrt() * (2.0 * std::f64::consts::PI * u2).cos()
-    }
+/// Standard normal deviate for building test problems (Box–Muller, one deviate per call),
+/// drawn from the crate's public SplitMix64, independently of the optimizer's own stream.
+fn normal(rng: &mut SplitMix64) -> f64 {
+    let u1 = 1.0 - rng.uniform();
+    let u2 = rng.uniform();
+    (-2.0 * u1.ln()).sqrt() * (2.0 * std::f64::consts::PI * u2).cos()
 }
 
 /// A shifted and rotated problem: `z = R (x − x*)`, `f(x) = kernel(z)`.
@@ -50,9 +37,9 @@ impl Problem {
     /// Random orthogonal matrix (Q of the QR factorization of a Gaussian matrix) and an
     /// optimum drawn uniformly in `[-4, 4]^n`.
     fn new(n: usize, seed: u64, rotate: bool) -> Self {
-        let mut rng = TestRng(seed);
+        let mut rng = SplitMix64::new(seed);
         let rot = if rotate {
-            let g = DMatrix::from_fn(n, n, |_, _| rng.normal());
+            let g = DMatrix::from_fn(n, n, |_, _| normal(&mut rng));
             let q = g.qr().q();
             (0..n * n).map(|k| q[(k / n, k % n)]).collect()
         } else {
@@ -60,7 +47,7 @@ impl Problem {
                 .map(|k| if k / n == k % n { 1.0 } else { 0.0 })
                 .collect()
         };
-        let shift = (0..n).map(|_| -4.0 + 8.0 * rng.uniform()).collect();
+        let shift = (0..n).map(|_| rng.uniform_in(-4.0, 4.0)).collect();
         Self { n, rot, shift }
     }
 
@@ -495,7 +482,7 @@ fn optimum_on_the_boundary_is_found_to_1e_8() {
 }
 
 #[test]
-fn keep_out_constraint_puts_the_optimum_on_the_circle() {
+fn excluded_disc_constraint_puts_the_optimum_on_the_circle() {
     let n = 6;
     let (lo, hi) = boxed(n, -5.0, 5.0);
     let feasible = |x: &[f64]| x[0] * x[0] + x[1] * x[1] >= 1.0;
@@ -522,7 +509,7 @@ fn keep_out_constraint_puts_the_optimum_on_the_circle() {
         },
         |_| ControlFlow::Continue(()),
     );
-    // The mean starts inside the keep-out disc, yet resampling kept every evaluated
+    // The mean starts inside the excluded disc, yet resampling kept every evaluated
     // point feasible.
     assert_eq!(evaluated_infeasible.load(Ordering::Relaxed), 0);
     assert_eq!(r.infeasible_evaluations, 0);
