@@ -1,5 +1,18 @@
 //! The optimizer [`Cmaes`]: the ask/tell interface over a sequence of runs, the best point,
 //! the exact evaluation budget and the feasibility hook.
+//!
+//! **Budget.** The total number of objective evaluations over all restarts never exceeds
+//! `max_evals`: when fewer than λ evaluations remain, the last generation is *truncated* to
+//! the remaining count. Its points are evaluated and can become the best point, but the
+//! distribution is not updated from a partial generation (the budget is then spent anyway).
+//!
+//! **Feasibility hook.** [`Cmaes::with_constraint`] installs a test on user coordinates. A
+//! candidate that fails it is resampled from the same distribution, up to `max_resamples`
+//! times; if it is still infeasible it is passed to the objective anyway, which is expected
+//! to penalize it. Resampling happens in [`Cmaes::ask`] and never costs an evaluation.
+//!
+//! **Randomness** is drawn only in [`Cmaes::ask`] and at restarts, on the calling thread,
+//! so that the evaluation of a generation may be parallel without changing anything.
 
 use nalgebra::DMatrix;
 

@@ -1,6 +1,32 @@
 //! One CMA-ES run in genotype coordinates: sampling, the update of the distribution
 //! (active CMA, cumulative step-size adaptation, lazy eigendecomposition) and the run-level
 //! termination criteria.
+//!
+//! One *run* is the (μ/μ_w, λ)-CMA-ES of Hansen's tutorial ("The CMA Evolution Strategy:
+//! A Tutorial", arXiv:1604.00772, Table 1 and eqs. (39)–(47)), with the default strategy
+//! parameters given there:
+//!
+//! * **active CMA**: the λ−μ worst candidates get negative recombination weights in the
+//!   rank-μ update, scaled by `min(α_μ⁻, α_μeff⁻, α_posdef⁻)` (tutorial eq. (53)) and, per
+//!   candidate, by `n / ‖C^{-1/2} y‖²` (eq. (46)) so that the covariance matrix stays
+//!   positive definite;
+//! * rank-one update through the evolution path `p_c`, with the `h_σ` stall;
+//! * cumulative step-size adaptation (CSA) through the conjugate path `p_σ`; the exponent
+//!   of the step-size change is capped at 1 per generation as a safeguard;
+//! * the eigendecomposition `C = B D² Bᵀ` is refreshed lazily, every
+//!   `max(1, 0.3 / (n (c₁ + c_μ)))` generations: the tutorial's choice
+//!   `1 / (10 n (c₁ + c_μ))` (appendix B.2, 0.7 generation at n = 55, i.e. every
+//!   generation) multiplied by three, so that at n = 55 with the default population it
+//!   happens every third generation: the eigendecomposition (~0.3 ms at n = 55) then no
+//!   longer dominates, and the optimizer's overhead stays near 9–12 µs of CPU per
+//!   evaluation (see `benches/cmaes.rs` and the README), while `C` changes by less than 1% between two
+//!   decompositions. Samples are drawn with the (possibly stale) factor, and the updates
+//!   use the very same factor, so the algorithm stays consistent: `C^{-1/2} y = B z`
+//!   exactly.
+//!
+//! A run ends on the termination criteria of the tutorial's appendix B.3 and of pycma (see
+//! `Termination`): `TolFun`, `TolFunHist`, `TolX`, `TolUpX`, stagnation, condition number
+//! of `C` above `tol_condition`, no effect of an axis or of a coordinate.
 
 use std::collections::VecDeque;
 
