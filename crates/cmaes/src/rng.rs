@@ -4,7 +4,7 @@
 //! [`SplitMix64`] is public: it seeds the optimizer's own generator, and it is small and good
 //! enough for seeded test data, random restarts or Monte Carlo draws in code that uses this
 //! crate, so that such code needs no copy of its own. The optimizer samples its candidates
-//! with xoshiro256** (Blackman & Vigna 2018), seeded by four SplitMix64 outputs, and draws
+//! with `xoshiro256**` (Blackman & Vigna 2018), seeded by four SplitMix64 outputs, and draws
 //! normal deviates by Marsaglia's polar method; that generator is internal.
 //!
 //! Neither generator is cryptographically secure.
