@@ -23,18 +23,14 @@ ROD_KEYS = {
     "d_s_m": "d_s",
 }
 
-# CLI CSV columns -> FMU outputs.
-COLUMNS = {
-    "psi": "pelvis.psi", "theta": "pelvis.theta", "phi": "pelvis.phi",
-    "psi_d": "reference.psi", "theta_d": "reference.theta", "phi_d": "reference.phi",
-    "psi_dot": "pelvis.psi_dot", "theta_dot": "pelvis.theta_dot", "phi_dot": "pelvis.phi_dot",
-    "stance": "stance.side", "objective": "objective.value",
-    "tau_patient_x": "hip.torque_patient_x", "tau_patient_y": "hip.torque_patient_y",
-    "tau_needed_z": "hip.torque_needed_z", "device_moment_y": "device.moment_y",
-    "spring1_length": "device.rod[1].length", "spring4_tension": "device.rod[4].tension",
-    "hip_force_z": "hip.force_z", "ground_reaction_z": "stance.ground_reaction_z",
-    "stance_knee": "stance.knee", "reach_ratio": "stance.reach_ratio",
-}
+# The CLI's CSV names its columns as the FMU names its outputs (one name per quantity).
+COLUMNS = [
+    "pelvis.psi", "pelvis.theta", "pelvis.phi", "reference.psi", "reference.theta", "reference.phi",
+    "pelvis.psi_dot", "pelvis.theta_dot", "pelvis.phi_dot", "stance.side", "objective.value",
+    "hip.torque_patient_x", "hip.torque_patient_y", "hip.torque_needed_z", "device.moment_y",
+    "device.rod[1].length", "device.rod[4].tension", "hip.force_z", "stance.ground_reaction_z",
+    "stance.knee", "stance.reach_ratio",
+]
 
 
 def run_cli(cli, tmp_path, design, ability, support, cycles):
@@ -43,24 +39,27 @@ def run_cli(cli, tmp_path, design, ability, support, cycles):
     if support is not None:
         cmd += ["--support", str(support)]
     subprocess.run(cmd, check=True, capture_output=True, text=True)
-    return np.genfromtxt(out, delimiter=",", names=True)
+    with open(out) as f:
+        header = f.readline().strip().split(",")
+    data = np.loadtxt(out, delimiter=",", skiprows=1, ndmin=2)
+    return {name: data[:, k] for k, name in enumerate(header)}
 
 
 def compare(cli_rows, fmu_rows):
-    assert len(cli_rows) == len(fmu_rows)
+    assert len(cli_rows["time"]) == len(fmu_rows)
     np.testing.assert_allclose(fmu_rows["time"], cli_rows["time"], rtol=0, atol=1e-12)
-    for col, name in COLUMNS.items():
+    for name in COLUMNS:
         # The ground reaction differentiates the stance-leg positions twice over ±0.1 ms
         # (1/ε² = 1e8): the 1e-16 round-off of the two time grids shows at 1e-7 relative.
-        tol = 1e-5 if col.startswith("ground_reaction") else 1e-9
-        np.testing.assert_allclose(fmu_rows[name], cli_rows[col], rtol=tol, atol=tol, err_msg=col)
+        tol = 1e-5 if "ground_reaction" in name else 1e-9
+        np.testing.assert_allclose(fmu_rows[name], cli_rows[name], rtol=tol, atol=tol, err_msg=name)
 
 
 def test_default_run_is_the_table2_case(fmu_path, cli_path, tmp_path):
     """No start values set: the paper's Table 2 case, as `simulate --design table2`."""
     cycles = 3
     cli = run_cli(cli_path, tmp_path, "table2", 0.0, None, cycles)
-    res = simulate_fmu(fmu_path, stop_time=cycles * STRIDE, output_interval=STEP, output=list(COLUMNS.values()))
+    res = simulate_fmu(fmu_path, stop_time=cycles * STRIDE, output_interval=STEP, output=COLUMNS)
     compare(cli, res)
 
 
@@ -83,7 +82,7 @@ def test_design_start_values_agree_with_the_cli(fmu_path, cli_path, tmp_path):
     cycles = 4
     cli = run_cli(cli_path, tmp_path, str(path), 0.3, 650.0, cycles)
     res = simulate_fmu(fmu_path, stop_time=cycles * STRIDE, output_interval=STEP, start_values=start,
-                       output=list(COLUMNS.values()))
+                       output=COLUMNS)
     compare(cli, res)
     # and it is a different run from the default one
     default = simulate_fmu(fmu_path, stop_time=cycles * STRIDE, output_interval=STEP, output=["pelvis.phi"])
@@ -131,5 +130,5 @@ def test_study_designs_run_in_the_fmu_from_their_start_values_file(fmu_path, cli
     cycles = 2
     cli = run_cli(cli_path, tmp_path, str(out / "ability60_free.design.json"), 0.6, None, cycles)
     res = simulate_fmu(fmu_path, stop_time=cycles * STRIDE, output_interval=STEP, start_values=start,
-                       output=list(COLUMNS.values()))
+                       output=COLUMNS)
     compare(cli, res)

@@ -266,9 +266,20 @@ fn cli_csv_matches_the_library() {
     let mut lines = text.lines();
     let header: Vec<&str> = lines.next().unwrap().split(',').collect();
     assert_eq!(
-        &header[..7],
-        &["time", "psi", "theta", "phi", "psi_d", "theta_d", "phi_d"]
+        &header[..4],
+        &["time", "pelvis.psi", "pelvis.theta", "pelvis.phi"]
     );
+    for name in [
+        "reference.psi",
+        "reference.theta",
+        "reference.phi",
+        "stance.side",
+    ] {
+        assert!(
+            header.contains(&name),
+            "the CSV names its columns as the FMU: {name}"
+        );
+    }
     let last: Vec<f64> = lines
         .last()
         .unwrap()

@@ -10,10 +10,12 @@
 //!   by every run of an optimization.
 
 pub mod csv;
+mod output;
 mod simulator;
 mod table;
 
 pub use crate::model::dynamics::TimeSample;
+pub use output::Output;
 pub use simulator::{
     CycleStats, Outputs, RunSummary, SimConfig, SimContext, SimSnapshot, Simulator, Status, Tunnel,
 };
