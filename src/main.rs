@@ -196,7 +196,7 @@ fn simulate(
     out: Option<&str>,
     case: &Case,
 ) -> Result<(), String> {
-    let mut design = Design::load(design)?;
+    let mut design = Design::load(design).map_err(|e| e.to_string())?;
     if let Some(f) = support {
         design.f_g_n = f;
     }
@@ -400,7 +400,7 @@ fn optimize(a: OptimizeArgs, case: &CaseArgs) -> Result<(), String> {
     }
     let stop = stop_flag();
     let pb = progress_bar(a.quiet, job.max_evals, &job.name);
-    let res = job::run(&job, &mut |p| show(&pb, p), &stop)?;
+    let res = job::run(&job, &mut |p| show(&pb, p), &stop).map_err(|e| e.to_string())?;
     pb.finish_and_clear();
     let r = &res.one_cycle.rms_deg;
     println!(

@@ -310,7 +310,8 @@ pub fn run(
                 100.0 * pc.ability,
                 evals
             ));
-            let res = job::run(&job, &mut |p| progress(&name, p), stop)?;
+            let res =
+                job::run(&job, &mut |p| progress(&name, p), stop).map_err(|e| e.to_string())?;
             log(&format!(
                 "  objective {:.4e} (start {:.3e}); RMS {:.2}°, {:.2}°, {:.2}°; support {:.0} % BW; {:.1} s",
                 res.objective, res.start_objective, res.one_cycle.rms_deg[0], res.one_cycle.rms_deg[1], res.one_cycle.rms_deg[2],

@@ -15,12 +15,14 @@ use std::sync::Arc;
 #[test]
 fn forward_of_inverse_is_identity() {
     let model = Model::default_model();
-    let mut rng = Rng(7);
+    let mut rng = Rng::new(7);
     let mut worst: f64 = 0.0;
     for case in 0..400 {
         let design = random_design(&mut rng, model.body_weight_n());
-        let dev = model.build_device(&design, rng.uniform(0.0, 1.44)).unwrap();
-        let t = rng.uniform(0.0, 3.0);
+        let dev = model
+            .build_device(&design, rng.uniform_in(0.0, 1.44))
+            .unwrap();
+        let t = rng.uniform_in(0.0, 3.0);
         let side = if case % 2 == 0 {
             Side::Right
         } else {
@@ -28,21 +30,21 @@ fn forward_of_inverse_is_identity() {
         };
         let ts = model.time_sample(t, side);
         let q = Vector3::new(
-            rng.uniform(-0.5, 0.5),
-            rng.uniform(-0.5, 0.5),
-            rng.uniform(-0.5, 0.5),
+            rng.uniform_in(-0.5, 0.5),
+            rng.uniform_in(-0.5, 0.5),
+            rng.uniform_in(-0.5, 0.5),
         );
         let qd = Vector3::new(
-            rng.uniform(-2.0, 2.0),
-            rng.uniform(-2.0, 2.0),
-            rng.uniform(-2.0, 2.0),
+            rng.uniform_in(-2.0, 2.0),
+            rng.uniform_in(-2.0, 2.0),
+            rng.uniform_in(-2.0, 2.0),
         );
         let qdd = Vector3::new(
-            rng.uniform(-20.0, 20.0),
-            rng.uniform(-20.0, 20.0),
-            rng.uniform(-20.0, 20.0),
+            rng.uniform_in(-20.0, 20.0),
+            rng.uniform_in(-20.0, 20.0),
+            rng.uniform_in(-20.0, 20.0),
         );
-        let f_extra = rng.uniform(-50.0, 50.0);
+        let f_extra = rng.uniform_in(-50.0, 50.0);
         let tau = match model.inverse(&dev, &ts, &q, &qd, &qdd, f_extra) {
             Ok(t) => t,
             Err(_) => continue, // a random spring may be collapsed at a random pose

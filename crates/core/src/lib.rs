@@ -8,6 +8,7 @@
 //! * [`optimize`]: the design problem on top of the generic CMA-ES, and the optimizer job.
 //! * [`analysis`]: stability (Floquet) and fabrication views of a design.
 #![deny(unsafe_code)]
+#![deny(missing_docs)]
 
 pub mod analysis;
 pub mod case;

@@ -14,6 +14,35 @@ pub const DEFAULT_RODS: usize = 6;
 
 pub use crate::quantity::KEEP_OUT_RADIUS_M;
 
+/// Why a design could not be loaded by [`Design::load`].
+#[derive(Debug, thiserror::Error)]
+pub enum DesignFileError {
+    /// Neither a preset nor a readable file.
+    #[error("`{spec}` is neither a preset (table2, none) nor a readable file: {source}")]
+    Unreadable {
+        /// What was asked for.
+        spec: String,
+        /// The I/O error.
+        source: std::io::Error,
+    },
+    /// The file is not JSON.
+    #[error("{path}: not JSON: {source}")]
+    NotJson {
+        /// The file.
+        path: String,
+        /// The parse error.
+        source: serde_json::Error,
+    },
+    /// The JSON is not a design.
+    #[error("{path}: not a design: {source}")]
+    NotADesign {
+        /// The file.
+        path: String,
+        /// What is wrong with it.
+        source: serde_json::Error,
+    },
+}
+
 /// One rod of the device (SI units, names as in MODEL.md §4). As JSON an object whose keys
 /// are the [`RodValue`]s' JSON keys (`beta_rad`, `x_o_m`, …); every key is required, unknown
 /// and repeated keys are refused.
@@ -253,20 +282,24 @@ impl Design {
 
     /// A preset name (`table2`, `none`) or a JSON file: a design object, or any object with a
     /// `design` field holding one (such as an optimizer result).
-    pub fn load(spec: &str) -> Result<Design, String> {
+    pub fn load(spec: &str) -> Result<Design, DesignFileError> {
         if let Some(d) = Self::preset(spec) {
             return Ok(d);
         }
-        let text = std::fs::read_to_string(spec).map_err(|e| {
-            format!(
-                "`{spec}` is neither a preset ({}) nor a readable file: {e}",
-                PRESETS.join(", ")
-            )
+        let text = std::fs::read_to_string(spec).map_err(|source| DesignFileError::Unreadable {
+            spec: spec.to_string(),
+            source,
         })?;
         let value: serde_json::Value =
-            serde_json::from_str(&text).map_err(|e| format!("{spec}: not JSON: {e}"))?;
+            serde_json::from_str(&text).map_err(|source| DesignFileError::NotJson {
+                path: spec.to_string(),
+                source,
+            })?;
         let inner = value.get("design").cloned().unwrap_or(value);
-        serde_json::from_value(inner).map_err(|e| format!("{spec}: not a design: {e}"))
+        serde_json::from_value(inner).map_err(|source| DesignFileError::NotADesign {
+            path: spec.to_string(),
+            source,
+        })
     }
 
     /// The design as pretty JSON.
@@ -332,31 +365,62 @@ fn rod_keys() -> Vec<String> {
     RodValue::ALL.map(|v| v.quantity().json_key()).to_vec()
 }
 
-/// The design object's serde form: the support force's key derives from its quantity too.
-#[derive(Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-struct DesignJson {
-    rods: Vec<Rod>,
-    #[serde(rename = "f_g_N")]
-    f_g: f64,
-}
-
 impl Serialize for Design {
     fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
         let mut m = s.serialize_map(Some(2))?;
-        m.serialize_entry("rods", &self.rods)?;
+        m.serialize_entry(RODS_KEY, &self.rods)?;
         m.serialize_entry(&SUPPORT_FORCE.json_key(), &self.f_g_n)?;
         m.end()
     }
 }
 
+/// The key of the rod list in a design object.
+const RODS_KEY: &str = "rods";
+
 impl<'de> Deserialize<'de> for Design {
     fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
-        let j = DesignJson::deserialize(d)?;
-        Ok(Design {
-            rods: j.rods,
-            f_g_n: j.f_g,
-        })
+        struct DesignVisitor;
+        impl<'de> Visitor<'de> for DesignVisitor {
+            type Value = Design;
+            fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+                write!(
+                    f,
+                    "a design object with the keys `{}` and `{RODS_KEY}`",
+                    SUPPORT_FORCE.json_key()
+                )
+            }
+            fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> Result<Design, A::Error> {
+                let support_key = SUPPORT_FORCE.json_key();
+                let (mut rods, mut f_g_n): (Option<Vec<Rod>>, Option<f64>) = (None, None);
+                while let Some(key) = map.next_key::<String>()? {
+                    if key == RODS_KEY {
+                        if rods.is_some() {
+                            return Err(de::Error::custom("design key `rods` given twice"));
+                        }
+                        rods = Some(map.next_value()?);
+                    } else if key == support_key {
+                        if f_g_n.is_some() {
+                            return Err(de::Error::custom(format!(
+                                "design key `{support_key}` given twice"
+                            )));
+                        }
+                        f_g_n = Some(map.next_value()?);
+                    } else {
+                        return Err(de::Error::custom(format!(
+                            "unknown design key `{key}` (the keys are `{support_key}` and \
+                             `{RODS_KEY}`)"
+                        )));
+                    }
+                }
+                Ok(Design {
+                    rods: rods.ok_or_else(|| de::Error::missing_field(RODS_KEY))?,
+                    f_g_n: f_g_n.ok_or_else(|| {
+                        de::Error::custom(format!("design key `{support_key}` missing"))
+                    })?,
+                })
+            }
+        }
+        d.deserialize_map(DesignVisitor)
     }
 }
 
@@ -365,14 +429,34 @@ mod tests {
     use super::*;
 
     #[test]
-    fn the_support_key_of_the_serde_form_is_the_quantity_s() {
-        // `DesignJson` spells the key for serde's derive; it must be the quantity's key.
-        assert_eq!(SUPPORT_FORCE.json_key(), "f_g_N");
+    fn design_json_round_trips_with_the_quantity_keys() {
         let text = Design::table2().to_json();
         assert!(text.contains("\"f_g_N\""));
         assert!(text.contains("\"x_o_m\""));
         let back: Design = serde_json::from_str(&text).unwrap();
         assert_eq!(back, Design::table2());
+    }
+
+    #[test]
+    fn the_committed_study_designs_still_load_and_write_back_the_same_text() {
+        let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../docs/study");
+        let mut n = 0;
+        for e in std::fs::read_dir(dir).unwrap() {
+            let path = e.unwrap().path();
+            if path.to_string_lossy().ends_with(".design.json") {
+                let text = std::fs::read_to_string(&path).unwrap();
+                let d = Design::load(path.to_str().unwrap()).unwrap();
+                assert_eq!(d.rods.len(), 6);
+                assert_eq!(
+                    d.to_json().trim_end(),
+                    text.trim_end(),
+                    "{}",
+                    path.display()
+                );
+                n += 1;
+            }
+        }
+        assert_eq!(n, 10, "the ten designs of docs/study");
     }
 
     #[test]

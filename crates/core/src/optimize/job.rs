@@ -4,10 +4,11 @@
 use crate::analysis::fabrication::{self, SpringSpec};
 use crate::analysis::stability::{self, Stability};
 use crate::case::Case;
-use crate::model::Design;
+use crate::model::device::DesignFileError;
+use crate::model::{Design, ModelError};
 use crate::optimize::problem::{DesignProblem, ObjectiveSpec};
 use crate::sim::{CycleStats, Simulator};
-use bipop_cmaes::{Cmaes, CmaesConfig, RestartStrategy};
+use bipop_cmaes::{Cmaes, CmaesConfig, CmaesError, RestartStrategy};
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
@@ -119,20 +120,39 @@ pub struct OptimizeResult {
     pub springs: Vec<SpringSpec>,
 }
 
+/// Why a job could not run.
+#[derive(Debug, thiserror::Error)]
+pub enum JobError {
+    /// The case, the ability or a pin is invalid.
+    #[error(transparent)]
+    Model(#[from] ModelError),
+    /// The start design could not be loaded.
+    #[error(transparent)]
+    StartDesign(#[from] DesignFileError),
+    /// Every design value is pinned.
+    #[error("every design value is pinned: nothing to optimize")]
+    AllPinned,
+    /// The optimizer refused its settings or its bounds.
+    #[error("optimizer: {0}")]
+    Optimizer(#[from] CmaesError),
+    /// The budget allowed no evaluation.
+    #[error("the optimizer made no evaluation (budget 0?)")]
+    NoEvaluation,
+}
+
 /// Run `job`. `progress` is called after every generation; setting `stop` ends the search
 /// after the current generation, keeping the best design so far.
 pub fn run(
     job: &OptimizeJob,
     progress: &mut dyn FnMut(&JobProgress),
     stop: &AtomicBool,
-) -> Result<OptimizeResult, String> {
+) -> Result<OptimizeResult, JobError> {
     let t_start = Instant::now();
-    let ctx = job.case.context(true).map_err(|e| e.to_string())?;
+    let ctx = job.case.context(true)?;
     let start = Design::load(&job.start)?;
-    let problem = DesignProblem::new(ctx.clone(), job.ability, job.objective, &start, &job.pins)
-        .map_err(|e| e.to_string())?;
+    let problem = DesignProblem::new(ctx.clone(), job.ability, job.objective, &start, &job.pins)?;
     if problem.free.is_empty() {
-        return Err("every design value is pinned: nothing to optimize".into());
+        return Err(JobError::AllPinned);
     }
     let (lo, hi) = problem.free_bounds();
     let mut x0 = problem.free_start();
@@ -154,9 +174,8 @@ pub fn run(
         ..CmaesConfig::default()
     };
     let feasible_problem = problem.clone();
-    let mut es = Cmaes::new(&lo, &hi, &config)
-        .map_err(|e| e.to_string())?
-        .with_constraint(move |x| feasible_problem.feasible(x));
+    let mut es =
+        Cmaes::new(&lo, &hi, &config)?.with_constraint(move |x| feasible_problem.feasible(x));
     let mut best: Option<(Vec<f64>, f64, [f64; 3])> = None;
     let mut history = Vec::new();
     let mut interrupted = false;
@@ -181,7 +200,7 @@ pub fn run(
             }
         }
         let costs: Vec<f64> = evals.iter().map(|(f, _)| f.max(1e-300).log10()).collect();
-        es.tell(&costs).map_err(|e| e.to_string())?;
+        es.tell(&costs)?;
         let b = best.as_ref().expect("at least one evaluation");
         history.push([es.evaluations() as f64, b.1]);
         let p = es.progress();
@@ -200,11 +219,10 @@ pub fn run(
         }
     }
     let wall_time_s = t_start.elapsed().as_secs_f64();
-    let (bx, bf, _) = best.ok_or("the optimizer made no evaluation (budget 0?)")?;
+    let (bx, bf, _) = best.ok_or(JobError::NoEvaluation)?;
     let design = problem.design(&bx);
     // The paper's one-cycle view of the optimum, its trajectory and its springs.
-    let mut sim =
-        Simulator::new(ctx.clone(), &design, job.ability, 0.0).map_err(|e| e.to_string())?;
+    let mut sim = Simulator::new(ctx.clone(), &design, job.ability, 0.0)?;
     let mut rows = Vec::new();
     let one = sim.run_cycles(1, Some(&mut rows));
     let springs = fabrication::springs(&sim, &rows);
