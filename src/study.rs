@@ -207,7 +207,7 @@ fn figure(
         pct: &pct,
         deg: [&d[0], &d[1], &d[2]],
     };
-    plot::plot_tracking(&dir.join(stem), title, &actual, &desired, band)
+    plot::plot_tracking(&dir.join(stem), title, &actual, &desired, band).map_err(|e| e.to_string())
 }
 
 fn rms_of(ctx: &Arc<SimContext>, design: &Design, ability: f64) -> ([f64; 3], bool) {
@@ -376,7 +376,8 @@ pub fn run(
                 &format!("{name}: best objective"),
                 &ev,
                 &bf,
-            )?;
+            )
+            .map_err(|e| e.to_string())?;
             if periodic {
                 periodic_cases.push((pc, res));
             } else {
@@ -487,7 +488,8 @@ pub fn run(
         "RMS error, mean of ψ, θ, φ (deg)",
         &overall,
         Some(nominal_overall),
-    )?;
+    )
+    .map_err(|e| e.to_string())?;
 
     let result = StudyResult {
         options: opts.clone(),

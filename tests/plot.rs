@@ -83,19 +83,29 @@ fn embedded_band_parses() {
 
 #[test]
 fn band_parse_errors_and_skips() {
-    assert!(Band::parse("").unwrap_err().contains("empty"));
+    assert!(Band::parse("").unwrap_err().to_string().contains("empty"));
     assert!(Band::parse("# only a comment\n").is_err());
     let header = "pct_gait_cycle,psi_mean_deg,psi_sd_deg,theta_mean_deg,theta_sd_deg,phi_mean_deg,phi_sd_deg";
-    assert!(Band::parse(header).unwrap_err().contains("no data row"));
+    assert!(Band::parse(header)
+        .unwrap_err()
+        .to_string()
+        .contains("no data row"));
     assert!(Band::parse("pct,psi\n0,1\n")
         .unwrap_err()
+        .to_string()
         .contains("pct_gait_cycle"));
     let short = format!("{header}\n0,1,2\n");
-    assert!(Band::parse(&short).unwrap_err().contains("line 2"));
+    assert!(Band::parse(&short)
+        .unwrap_err()
+        .to_string()
+        .contains("line 2"));
     let bad = format!("{header}\n0,1,x,1,1,1,1\n");
-    assert!(Band::parse(&bad).unwrap_err().contains("'x'"));
+    assert!(Band::parse(&bad).unwrap_err().to_string().contains("'x'"));
     let neg = format!("{header}\n0,1,-1,1,1,1,1\n");
-    assert!(Band::parse(&neg).unwrap_err().contains("negative SD"));
+    assert!(Band::parse(&neg)
+        .unwrap_err()
+        .to_string()
+        .contains("negative SD"));
     // A non-finite row is skipped, the others kept.
     let nan = format!("# c\n{header}\n0,1,1,1,1,1,1\n1,NaN,1,1,1,1,1\n2,1,1,1,1,1,1\n");
     let b = Band::parse(&nan).unwrap();
@@ -202,30 +212,40 @@ fn tracking_bad_input_is_err() {
         pct: &[],
         deg: [&[], &[], &[]],
     };
-    let e = plot_tracking(&stem, "t", &empty, &ok, &band).unwrap_err();
+    let e = plot_tracking(&stem, "t", &empty, &ok, &band)
+        .unwrap_err()
+        .to_string();
     assert!(e.contains("actual") && e.contains("empty"), "{e}");
-    let e = plot_tracking(&stem, "t", &ok, &empty, &band).unwrap_err();
+    let e = plot_tracking(&stem, "t", &ok, &empty, &band)
+        .unwrap_err()
+        .to_string();
     assert!(e.contains("desired"), "{e}");
     let short = [1.0, 2.0];
     let ragged = Trace {
         pct: &x,
         deg: [&y, &short, &y],
     };
-    let e = plot_tracking(&stem, "t", &ragged, &ok, &band).unwrap_err();
+    let e = plot_tracking(&stem, "t", &ragged, &ok, &band)
+        .unwrap_err()
+        .to_string();
     assert!(e.contains("theta has 2 samples but pct has 3"), "{e}");
     let nan = [f64::NAN; 3];
     let all_nan = Trace {
         pct: &x,
         deg: [&nan, &nan, &nan],
     };
-    let e = plot_tracking(&stem, "t", &all_nan, &all_nan, &band).unwrap_err();
+    let e = plot_tracking(&stem, "t", &all_nan, &all_nan, &band)
+        .unwrap_err()
+        .to_string();
     assert!(e.contains("no finite"), "{e}");
     let far = [0.0, 1e300, 2.0];
     let huge = Trace {
         pct: &far,
         deg: [&y, &y, &y],
     };
-    let e = plot_tracking(&stem, "t", &huge, &ok, &band).unwrap_err();
+    let e = plot_tracking(&stem, "t", &huge, &ok, &band)
+        .unwrap_err()
+        .to_string();
     assert!(e.contains("cycles"), "{e}");
     // Values near f64::MAX give an infinite axis width: an Err, not a hang in the tick code.
     let wide = [-1e308, 0.0, 1e308];
@@ -233,11 +253,15 @@ fn tracking_bad_input_is_err() {
         pct: &x,
         deg: [&y, &wide, &y],
     };
-    let e = plot_tracking(&stem, "t", &too_wide, &ok, &band).unwrap_err();
+    let e = plot_tracking(&stem, "t", &too_wide, &ok, &band)
+        .unwrap_err()
+        .to_string();
     assert!(e.contains("theta") && e.contains("too wide"), "{e}");
     let mut broken = band.clone();
     broken.sd_deg[1].pop();
-    let e = plot_tracking(&stem, "t", &ok, &ok, &broken).unwrap_err();
+    let e = plot_tracking(&stem, "t", &ok, &ok, &broken)
+        .unwrap_err()
+        .to_string();
     assert!(e.contains("band"), "{e}");
     // Nothing was written by the failures.
     assert!(!dir.join("bad.png").exists());
@@ -253,7 +277,9 @@ fn tracking_bad_input_is_err() {
     // A path that cannot be written is an Err, not a panic.
     let blocker = dir.join("file");
     fs::write(&blocker, "x").unwrap();
-    let e = plot_tracking(&blocker.join("sub").join("fig"), "t", &ok, &ok, &band).unwrap_err();
+    let e = plot_tracking(&blocker.join("sub").join("fig"), "t", &ok, &ok, &band)
+        .unwrap_err()
+        .to_string();
     assert!(e.contains("cannot"), "{e}");
 }
 
@@ -286,13 +312,21 @@ fn convergence_figure() {
         assert!(svg.contains(s), "SVG lacks '{s}'");
     }
 
-    let e = plot_convergence(&dir.join("x"), "t", &[], &[]).unwrap_err();
+    let e = plot_convergence(&dir.join("x"), "t", &[], &[])
+        .unwrap_err()
+        .to_string();
     assert!(e.contains("empty"), "{e}");
-    let e = plot_convergence(&dir.join("x"), "t", &[1.0, 2.0], &[1.0]).unwrap_err();
+    let e = plot_convergence(&dir.join("x"), "t", &[1.0, 2.0], &[1.0])
+        .unwrap_err()
+        .to_string();
     assert!(e.contains("2 evaluation counts but 1"), "{e}");
-    let e = plot_convergence(&dir.join("x"), "t", &[1.0], &[-1.0]).unwrap_err();
+    let e = plot_convergence(&dir.join("x"), "t", &[1.0], &[-1.0])
+        .unwrap_err()
+        .to_string();
     assert!(e.contains("positive"), "{e}");
-    let e = plot_convergence(&dir.join("x"), "t", &[-1e308, 1e308], &[1.0, 0.5]).unwrap_err();
+    let e = plot_convergence(&dir.join("x"), "t", &[-1e308, 1e308], &[1.0, 0.5])
+        .unwrap_err()
+        .to_string();
     assert!(e.contains("too wide"), "{e}");
     // A single point still plots.
     plot_convergence(&dir.join("one"), "t", &[10.0], &[0.5]).unwrap();
@@ -338,15 +372,21 @@ fn histogram_figure() {
 
     assert!(plot_histogram(&dir.join("x"), "t", "x", &[], None)
         .unwrap_err()
+        .to_string()
         .contains("empty"));
     assert!(
         plot_histogram(&dir.join("x"), "t", "x", &[f64::NAN], Some(1.0))
             .unwrap_err()
+            .to_string()
             .contains("finite")
     );
-    let e = plot_histogram(&dir.join("x"), "t", "x", &[-1e308, 1e308], None).unwrap_err();
+    let e = plot_histogram(&dir.join("x"), "t", "x", &[-1e308, 1e308], None)
+        .unwrap_err()
+        .to_string();
     assert!(e.contains("too wide"), "{e}");
-    let e = plot_histogram(&dir.join("x"), "t", "x", &[0.0], Some(f64::MAX)).unwrap_err();
+    let e = plot_histogram(&dir.join("x"), "t", "x", &[0.0], Some(f64::MAX))
+        .unwrap_err()
+        .to_string();
     assert!(e.contains("too wide"), "{e}");
     // Degenerate samples and a far-away reference still plot.
     plot_histogram(&dir.join("same"), "t", "x", &[3.0; 10], Some(f64::NAN)).unwrap();
