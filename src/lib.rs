@@ -1,6 +1,26 @@
-//! pelvic-assist, the application: the paper's study and its report and figures. The command
-//! line (`src/main.rs`) drives it; the physics is `pelvic_core`, the FMU `pelvic_fmu`.
+//! pelvic-assist, the application: the command line, the paper's study, and its report and
+//! figures. The physics is `pelvic_core`, the FMU `pelvic_fmu`, the optimizer `bipop_cmaes`.
+//!
+//! Modules, and what each may import (a module never imports one listed above it):
+//!
+//! * `src/main.rs`: the command line; may import everything.
+//! * [`study`]: the paper's study; imports [`report`], [`error`], [`files`], `pelvic_core`,
+//!   `pelvic_fmu`.
+//! * [`report`]: figures and report documents; imports `pelvic_core` and [`study`]'s result
+//!   types (for the study's report), never the command line.
+//! * [`files`]: reading and writing files with errors that name them; imports [`error`].
+//! * [`error`]: the application's [`Error`]; imports the error types of [`report::plot`] and
+//!   `pelvic_core`.
+//!
+//! Units: values are SI inside (s, m, N, kg, rad) and named or documented with their unit;
+//! degrees and percent appear only in what people read (figures, reports, terminal output,
+//! and the `_deg` fields of results).
 #![deny(unsafe_code)]
+#![deny(missing_docs)]
 
+pub mod error;
+pub mod files;
 pub mod report;
 pub mod study;
+
+pub use error::{Error, Result};

@@ -448,7 +448,8 @@ fn run_study(opts: &StudyOptions, quiet: bool) -> Result<(), String> {
             }
         },
         &stop,
-    )?;
+    )
+    .map_err(|e| e.to_string())?;
     println!(
         "study finished in {:.1} s: {}",
         res.wall_time_s,

@@ -2,9 +2,15 @@
 //! study's report document.
 //!
 //! * [`plot`]: SVG and PNG figures rendered in Rust with an embedded font, so they are the
-//!   same on any machine (no system fonts, no Python).
+//!   same on any machine (no system fonts, no Python);
+//! * [`document`]: a generic document (headings, paragraphs, tables, images) rendered to
+//!   Markdown and HTML;
+//! * [`study_report`]: the study's report, built from its result.
 //!
-//! What it may import: `pelvic_core`, the plotting crates and, for the study's report only,
-//! [`crate::study`]'s result types; never [`crate::cli`].
+//! What it may import: `pelvic_core`, the plotting crates and, for [`study_report`] only,
+//! [`crate::study`]'s result types; never the command line. [`plot`] and [`document`] import
+//! nothing of this crate.
 
+pub mod document;
 pub mod plot;
+pub mod study_report;

@@ -1,0 +1,94 @@
+//! The application's one error type: what the command line and the study can fail with.
+//!
+//! Every message names what went wrong and, for files, which file; the command line prints it
+//! after `error: `. Errors of `pelvic_core` that are still plain strings (`Design::load`,
+//! `optimize::job::run`) are carried as they are.
+
+use std::num::ParseFloatError;
+use std::path::PathBuf;
+
+use pelvic_core::model::error::ModelError;
+
+use crate::report::plot::FigureError;
+
+/// An error of the application layer.
+#[derive(Debug, thiserror::Error)]
+pub enum Error {
+    /// A file or folder could not be read, written or created.
+    #[error("{}: {source}", path.display())]
+    Io {
+        /// The file or folder.
+        path: PathBuf,
+        /// The I/O error.
+        source: std::io::Error,
+    },
+    /// A JSON file could not be parsed, or a value could not be written as JSON to it.
+    #[error("{}: {source}", path.display())]
+    Json {
+        /// The file read or to be written.
+        path: PathBuf,
+        /// The JSON error.
+        source: serde_json::Error,
+    },
+    /// The model rejected the case, the design or the ability.
+    #[error(transparent)]
+    Model(#[from] ModelError),
+    /// A design preset or file could not be loaded (`pelvic_core`'s `Design::load`).
+    #[error("{0}")]
+    Design(String),
+    /// The optimization job failed (`pelvic_core`'s `optimize::job::run`).
+    #[error("{0}")]
+    Job(String),
+    /// A figure could not be drawn or written.
+    #[error(transparent)]
+    Figure(#[from] FigureError),
+    /// `--cycles 0`: a simulation needs at least one gait cycle.
+    #[error("--cycles must be at least 1")]
+    NoCycles,
+    /// `--budget` is not a positive finite scale.
+    #[error("--budget must be > 0 (got {0})")]
+    Budget(f64),
+    /// A `--pin` without `=`.
+    #[error("--pin `{0}`: expected NAME=VALUE")]
+    PinSyntax(String),
+    /// A `--pin` whose value is not a number.
+    #[error("--pin `{pin}`: {source}")]
+    PinValue {
+        /// The argument as given.
+        pin: String,
+        /// Why the value is not a number.
+        source: ParseFloatError,
+    },
+    /// An unknown `--restart` strategy.
+    #[error("--restart `{0}`: expected none, ipop or bipop")]
+    Restart(String),
+    /// The study found no ability-0 case to analyse the sensitivity of.
+    #[error("no ability-0 case")]
+    NoAbilityZeroCase,
+    /// This executable's path could not be found (to locate the FMU's cdylib beside it).
+    #[error("cannot locate this executable: {0}")]
+    CurrentExe(std::io::Error),
+    /// This executable's path has no parent directory.
+    #[error("the executable has no directory")]
+    ExeDir,
+    /// The FMU's cdylib is not beside this executable.
+    #[error("{} not found: build it with `cargo build --release` (or run `cargo run --release --bin fmu_build`)", .0.display())]
+    NoCdylib(PathBuf),
+}
+
+/// The application's result.
+pub type Result<T, E = Error> = std::result::Result<T, E>;
+
+impl Error {
+    /// An I/O error on `path`.
+    pub fn io(path: impl Into<PathBuf>) -> impl FnOnce(std::io::Error) -> Error {
+        let path = path.into();
+        move |source| Error::Io { path, source }
+    }
+
+    /// A JSON error on `path`.
+    pub fn json(path: impl Into<PathBuf>) -> impl FnOnce(serde_json::Error) -> Error {
+        let path = path.into();
+        move |source| Error::Json { path, source }
+    }
+}

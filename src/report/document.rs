@@ -1,0 +1,125 @@
+//! A generic report document: headings, paragraphs, tables and images, rendered to Markdown
+//! and to a standalone HTML page from the same blocks.
+
+use std::fmt::Write as _;
+
+/// A report as blocks, rendered to Markdown and to HTML from the same content.
+pub struct Doc {
+    /// The HTML page's title.
+    title: String,
+    blocks: Vec<Block>,
+}
+
+/// One block of a [`Doc`].
+enum Block {
+    Heading(usize, String),
+    Para(String),
+    Table(Vec<String>, Vec<Vec<String>>),
+    Image(String, String),
+}
+
+/// `s` with the HTML special characters `&`, `<` and `>` escaped.
+fn esc(s: &str) -> String {
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+}
+
+impl Doc {
+    /// An empty document whose HTML page is titled `title`.
+    pub fn new(title: &str) -> Doc {
+        Doc {
+            title: title.to_string(),
+            blocks: Vec::new(),
+        }
+    }
+    /// A heading of `level` (1 = the title).
+    pub fn h(&mut self, level: usize, s: &str) {
+        self.blocks.push(Block::Heading(level, s.into()));
+    }
+    /// A paragraph (`**` marks bold in the Markdown and is dropped in the HTML).
+    pub fn p(&mut self, s: &str) {
+        self.blocks.push(Block::Para(s.into()));
+    }
+    /// A table: a header row and the rows, cells as text.
+    pub fn table(&mut self, header: &[&str], rows: Vec<Vec<String>>) {
+        self.blocks.push(Block::Table(
+            header.iter().map(|s| s.to_string()).collect(),
+            rows,
+        ));
+    }
+    /// An image `src` (a path relative to the document) with its caption `alt`.
+    pub fn img(&mut self, alt: &str, src: &str) {
+        self.blocks.push(Block::Image(alt.into(), src.into()));
+    }
+    /// Markdown text.
+    pub fn markdown(&self) -> String {
+        let mut s = String::new();
+        for b in &self.blocks {
+            match b {
+                Block::Heading(l, t) => {
+                    let _ = writeln!(s, "{} {t}\n", "#".repeat(*l));
+                }
+                Block::Para(t) => {
+                    let _ = writeln!(s, "{t}\n");
+                }
+                Block::Table(h, rows) => {
+                    let _ = writeln!(s, "| {} |", h.join(" | "));
+                    let _ = writeln!(s, "|{}", "---|".repeat(h.len()));
+                    for r in rows {
+                        let _ = writeln!(s, "| {} |", r.join(" | "));
+                    }
+                    s.push('\n');
+                }
+                Block::Image(alt, src) => {
+                    let _ = writeln!(s, "![{alt}]({src})\n");
+                }
+            }
+        }
+        s
+    }
+    /// A standalone HTML page.
+    pub fn html(&self) -> String {
+        let mut s = format!(
+            "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>{}</title>\n",
+            esc(&self.title)
+        );
+        s.push_str("<style>body{font-family:sans-serif;max-width:1100px;margin:2em auto;line-height:1.4}table{border-collapse:collapse;margin:1em 0}td,th{border:1px solid #bbb;padding:3px 8px;text-align:right}th{background:#eee}img{max-width:100%}</style></head><body>\n");
+        for b in &self.blocks {
+            match b {
+                Block::Heading(l, t) => {
+                    let _ = writeln!(s, "<h{l}>{}</h{l}>", esc(t));
+                }
+                Block::Para(t) => {
+                    let _ = writeln!(s, "<p>{}</p>", esc(t).replace("**", ""));
+                }
+                Block::Table(h, rows) => {
+                    s.push_str("<table><tr>");
+                    for c in h {
+                        let _ = write!(s, "<th>{}</th>", esc(c));
+                    }
+                    s.push_str("</tr>\n");
+                    for r in rows {
+                        s.push_str("<tr>");
+                        for c in r {
+                            let _ = write!(s, "<td>{}</td>", esc(c));
+                        }
+                        s.push_str("</tr>\n");
+                    }
+                    s.push_str("</table>\n");
+                }
+                Block::Image(alt, src) => {
+                    let _ = writeln!(
+                        s,
+                        "<figure><img src=\"{}\" alt=\"{}\"><figcaption>{}</figcaption></figure>",
+                        esc(src),
+                        esc(alt),
+                        esc(alt)
+                    );
+                }
+            }
+        }
+        s.push_str("</body></html>\n");
+        s
+    }
+}

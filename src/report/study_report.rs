@@ -1,0 +1,232 @@
+//! The study's report document (`report.md`, `report.html`): what [`crate::study::run`] found, as
+//! tables and figures.
+
+use pelvic_core::optimize::job::OptimizeResult;
+
+use super::document::Doc;
+use crate::study::{PaperCase, StudyResult, SUPPORT_TOLERANCE};
+
+/// Three angles (deg) as `a / b / c` with two decimals.
+fn f3(v: [f64; 3]) -> String {
+    format!("{:.2} / {:.2} / {:.2}", v[0], v[1], v[2])
+}
+
+/// The study's report: its setup, the optima (paper and periodic objectives), the paper's Table 2
+/// design, every design with its figures and springs, and the sensitivity analyses; `bw_n` is the
+/// body weight (N).
+pub fn study_report(r: &StudyResult, bw_n: f64) -> Doc {
+    let o = &r.options;
+    let mut d = Doc::new("pelvic-assist study");
+    d.h(1, "pelvic-assist: optimal passive pelvic devices (the paper's Section V, reproduced and extended)");
+    d.p(&format!(
+        "Subject {} kg, {} m; treadmill {} m/s, stride {} s; {} harmonics; RK4 step {} ms. Budget {} evaluations per case (--budget {}), BIPOP active CMA-ES, seed {}. Total wall time {:.1} s on {} threads.",
+        o.case.mass_kg, o.case.height_m, o.case.belt_speed_m_s, o.case.stride_time_s, o.case.harmonics, o.case.max_step_s * 1e3,
+        r.cases.first().map(|c| c.1.job.max_evals).unwrap_or(0), o.budget, o.seed, r.wall_time_s, rayon::current_num_threads()
+    ));
+    d.p("Errors are actual − desired pelvis angles over one gait cycle from the reference start (the paper's objective), in degrees as ψ rotation / θ obliquity / φ tilt. 'Stable' means Newton's method found a periodic gait (fixed point of the cycle map) and all six Floquet multipliers lie inside the unit circle.");
+    let summary = |set: &[(PaperCase, OptimizeResult)]| -> Vec<Vec<String>> {
+        set.iter()
+            .map(|(c, res)| {
+                let st = &res.stability;
+                let last = st
+                    .rms_deg_per_cycle
+                    .last()
+                    .copied()
+                    .unwrap_or([f64::NAN; 3]);
+                vec![
+                    c.name.clone(),
+                    format!("{:.0} %", 100.0 * c.ability),
+                    format!(
+                        "{:.1} %{}",
+                        100.0 * res.support_fraction_bw,
+                        if c.support_fixed_bw.is_some() {
+                            " (fixed)"
+                        } else {
+                            ""
+                        }
+                    ),
+                    c.paper_support_bw
+                        .map(|p| format!("{:.0} %", 100.0 * p))
+                        .unwrap_or_default(),
+                    format!("{:.3e}", res.one_cycle.objective),
+                    f3(res.one_cycle.rms_deg),
+                    f3(res.one_cycle.max_deg),
+                    format!("{}/{}", st.cycles_completed, st.cycles),
+                    f3(last),
+                    format!(
+                        "{:.3}{}",
+                        st.spectral_radius,
+                        if st.stable {
+                            " stable"
+                        } else if st.periodic_orbit_found {
+                            " unstable"
+                        } else {
+                            " no orbit"
+                        }
+                    ),
+                    format!("{:.1}", res.wall_time_s),
+                    res.evaluations.to_string(),
+                ]
+            })
+            .collect()
+    };
+    let header = [
+        "case",
+        "ability",
+        "support f_g (BW)",
+        "paper",
+        "objective",
+        "RMS ψ/θ/φ (°)",
+        "max ψ/θ/φ (°)",
+        "cycles ok",
+        "RMS last cycle (°)",
+        "Floquet radius",
+        "time (s)",
+        "evaluations",
+    ];
+    d.h(2, "Optima (the paper's one-cycle objective)");
+    d.table(&header, summary(&r.cases));
+    if !r.periodic_cases.is_empty() {
+        d.h(
+            2,
+            &format!(
+                "Optima with the periodic objective ({} cycles + cycle-to-cycle mismatch penalty)",
+                o.periodic_cycles
+            ),
+        );
+        d.table(&header, summary(&r.periodic_cases));
+    }
+    let t2 = &r.table2;
+    d.h(2, "The paper's Table 2 design in this model (ability 0 %)");
+    d.p(&format!(
+        "Objective {:.3e}; RMS {} °, max {} °; {} of {} cycles before divergence; Floquet radius {:.3}; the stance leg cannot reach the ankle during {:.0} % of the cycle (knee reported straight). Our subject and gait data differ from the paper's, so its optimum is not optimal here.",
+        t2.one_cycle.objective, f3(t2.one_cycle.rms_deg), f3(t2.one_cycle.max_deg), t2.stability.cycles_completed, t2.stability.cycles, t2.stability.spectral_radius, 100.0 * t2.unreachable_fraction
+    ));
+    d.img(
+        "Table 2 design: tilt, obliquity, rotation over the cycle",
+        "table2_paper_tracking.png",
+    );
+    d.h(2, "Designs (Table 2 style)");
+    for (c, res) in r.cases.iter().chain(r.periodic_cases.iter()) {
+        d.h(
+            3,
+            &format!(
+                "{} (f_g = {:.1} N = {:.1} % BW)",
+                res.job.name,
+                res.design.f_g_n,
+                100.0 * res.design.f_g_n / bw_n
+            ),
+        );
+        let rows = [
+            "β (rad)", "x_o (m)", "y_o (m)", "z_o (m)", "k (N/m)", "δ (m)", "m (kg)", "d_m (m)",
+            "d_s (m)",
+        ]
+        .iter()
+        .enumerate()
+        .map(|(p, label)| {
+            let mut row = vec![label.to_string()];
+            row.extend(res.design.rods.iter().map(|rod| {
+                let v = [
+                    rod.beta_rad,
+                    rod.x_o_m,
+                    rod.y_o_m,
+                    rod.z_o_m,
+                    rod.k_n_per_m,
+                    rod.delta_m,
+                    rod.m_kg,
+                    rod.d_m_m,
+                    rod.d_s_m,
+                ][p];
+                format!("{v:.3}")
+            }));
+            row
+        })
+        .collect();
+        let mut h = vec!["".to_string()];
+        h.extend((1..=res.design.rods.len()).map(|i| format!("i={i}")));
+        let hr: Vec<&str> = h.iter().map(String::as_str).collect();
+        d.table(&hr, rows);
+        d.img(
+            &format!("{}: actual vs desired, healthy ±1 SD band", res.job.name),
+            &format!("{}_tracking.png", res.job.name),
+        );
+        d.img(
+            &format!("{}: {} cycles", res.job.name, o.stability_cycles),
+            &format!("{}_tracking_{}cycles.png", res.job.name, o.stability_cycles),
+        );
+        let springs: Vec<Vec<String>> = res
+            .springs
+            .iter()
+            .map(|s| {
+                vec![
+                    s.rod.to_string(),
+                    format!("{:.1}", s.k_n_per_m),
+                    format!("{:.3}", s.unstretched_length_m),
+                    if s.needs_pulley {
+                        "yes".into()
+                    } else {
+                        "no".into()
+                    },
+                    if s.ever_pushes {
+                        "yes".into()
+                    } else {
+                        "no".into()
+                    },
+                    format!("{:.3} – {:.3}", s.length_range_m[0], s.length_range_m[1]),
+                    format!("{:.1} – {:.1}", s.tension_range_n[0], s.tension_range_n[1]),
+                    format!("{:.1}", s.peak_force_n),
+                ]
+            })
+            .collect();
+        d.p(&format!("Fabrication view, {} (one cycle):", c.name));
+        d.table(
+            &[
+                "rod",
+                "k (N/m)",
+                "L0 (m)",
+                "pulley (L0 < 0)",
+                "pushes",
+                "length range (m)",
+                "tension range (N)",
+                "peak force (N)",
+            ],
+            springs,
+        );
+    }
+    d.h(
+        2,
+        "Sensitivity of the ability-0 % optimum (the paper's Table 3 tolerances)",
+    );
+    d.p(&format!("Nominal RMS {} °. Rod 1's values perturbed one at a time by ± the tolerance (values kept inside their bounds, anchors outside the keep-out):", f3(r.monte_carlo.nominal_rms_deg)));
+    d.table(
+        &[
+            "parameter",
+            "tolerance",
+            "RMS +tol ψ/θ/φ (°)",
+            "RMS −tol ψ/θ/φ (°)",
+            "diverged",
+        ],
+        r.sensitivity
+            .iter()
+            .map(|s| {
+                vec![
+                    s.parameter.clone(),
+                    format!("{:.0} %", 100.0 * s.tolerance),
+                    f3(s.plus_rms_deg),
+                    f3(s.minus_rms_deg),
+                    format!("{:?}", s.diverged),
+                ]
+            })
+            .collect(),
+    );
+    let mc = &r.monte_carlo;
+    d.p(&format!(
+        "Monte Carlo: {} samples, every value uniform within ± its Table 3 tolerance (support ±{:.0} %): RMS 5th percentile {} °, median {} °, 95th percentile {} °, worst {} °; {} diverged.",
+        mc.samples, 100.0 * SUPPORT_TOLERANCE, f3(mc.rms_percentiles_deg[0]), f3(mc.rms_percentiles_deg[1]), f3(mc.rms_percentiles_deg[2]), f3(mc.rms_max_deg), mc.diverged
+    ));
+    d.img(
+        "Monte Carlo distribution of the RMS error",
+        "sensitivity_monte_carlo.png",
+    );
+    d
+}

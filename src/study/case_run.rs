@@ -1,0 +1,124 @@
+//! One case of the study: optimize, record, and write its files and figures.
+
+use std::collections::BTreeMap;
+use std::sync::atomic::AtomicBool;
+
+use bipop_cmaes::RestartStrategy;
+use pelvic_core::optimize::job::{self, JobProgress, OptimizeJob, OptimizeResult};
+use pelvic_core::optimize::problem::ObjectiveSpec;
+use pelvic_core::sim::csv::trajectory_csv;
+
+use super::recording::{first_cycle, record_cycles, tracking_figure};
+use super::{PaperCase, Setup};
+use crate::error::{Error, Result};
+use crate::files::{to_json, write_text};
+use crate::report::plot;
+
+/// Optimize paper case `pc` (the `k`-th, seeded `seed + k`) with objective `spec` (`periodic`:
+/// the periodic variant, `_periodic` added to its name), then write into the output folder
+/// `<name>.design.json`, `.fmu_start_values.json`, `.result.json`, `.trajectory.csv`,
+/// `.trajectory_<n>cycles.csv` and the figures `<name>_tracking`, `<name>_tracking_<n>cycles`
+/// and `<name>_convergence`.
+pub(super) fn run_case(
+    setup: &Setup,
+    k: usize,
+    pc: &PaperCase,
+    (periodic, spec): (bool, ObjectiveSpec),
+    log: &mut dyn FnMut(&str),
+    progress: &mut dyn FnMut(&str, &JobProgress),
+    stop: &AtomicBool,
+) -> Result<OptimizeResult> {
+    let opts = setup.opts;
+    let dir = &opts.out_dir;
+    let evals = setup.evals;
+    let name = if periodic {
+        format!("{}_periodic", pc.name)
+    } else {
+        pc.name.clone()
+    };
+    let mut pins = BTreeMap::new();
+    if let Some(f) = pc.support_fixed_bw {
+        pins.insert("f_g".to_string(), f * setup.bw_n);
+    }
+    let job = OptimizeJob {
+        name: name.clone(),
+        case: opts.case.clone(),
+        ability: pc.ability,
+        start: "table2".into(),
+        pins,
+        max_evals: evals,
+        seed: opts.seed + k as u64,
+        objective: spec,
+        restart: RestartStrategy::Bipop,
+        stability_cycles: opts.stability_cycles,
+        ..OptimizeJob::default()
+    };
+    log(&format!(
+        "case {name}: ability {:.0} %, {} evaluations",
+        100.0 * pc.ability,
+        evals
+    ));
+    let res = job::run(&job, &mut |p| progress(&name, p), stop).map_err(Error::Job)?;
+    log(&format!(
+        "  objective {:.4e} (start {:.3e}); RMS {:.2}°, {:.2}°, {:.2}°; support {:.0} % BW; {:.1} s",
+        res.objective, res.start_objective, res.one_cycle.rms_deg[0], res.one_cycle.rms_deg[1], res.one_cycle.rms_deg[2],
+        100.0 * res.support_fraction_bw, res.wall_time_s
+    ));
+    write_text(
+        &dir.join(format!("{name}.design.json")),
+        &res.design.to_json(),
+    )?;
+    let start_values = pelvic_fmu::variables::design_start_values(&res.design, pc.ability);
+    let path = dir.join(format!("{name}.fmu_start_values.json"));
+    write_text(&path, &to_json(&path, &start_values)?)?;
+    let path = dir.join(format!("{name}.result.json"));
+    write_text(&path, &to_json(&path, &res)?)?;
+    // One recording serves both files: the first cycle is its prefix.
+    let (_, rows10, _) = record_cycles(&setup.ctx, &res.design, pc.ability, opts.stability_cycles)?;
+    let rows = first_cycle(&rows10, setup.period_s);
+    write_text(
+        &dir.join(format!("{name}.trajectory.csv")),
+        &trajectory_csv(rows),
+    )?;
+    write_text(
+        &dir.join(format!(
+            "{name}.trajectory_{}cycles.csv",
+            opts.stability_cycles
+        )),
+        &trajectory_csv(&rows10),
+    )?;
+    let title = format!(
+        "ability {:.0} %, support {:.0} % BW{}",
+        100.0 * pc.ability,
+        100.0 * res.support_fraction_bw,
+        if periodic {
+            " (periodic objective)"
+        } else {
+            ""
+        }
+    );
+    tracking_figure(
+        dir,
+        &format!("{name}_tracking"),
+        &title,
+        rows,
+        setup.period_s,
+        &setup.band,
+    )?;
+    tracking_figure(
+        dir,
+        &format!("{name}_tracking_{}cycles", opts.stability_cycles),
+        &format!("{title}, {} cycles", opts.stability_cycles),
+        &rows10,
+        setup.period_s,
+        &setup.band,
+    )?;
+    let (ev, bf): (Vec<f64>, Vec<f64>) = res.history.iter().map(|h| (h[0], h[1])).unzip();
+    plot::plot_convergence(
+        &dir.join(format!("{name}_convergence")),
+        &format!("{name}: best objective"),
+        &ev,
+        &bf,
+    )?;
+    Ok(res)
+}

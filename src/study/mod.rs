@@ -1,0 +1,237 @@
+//! The paper's Section V study, reproduced and extended: optimal devices for ability 30/60/90 %
+//! (support free), 60 % with support fixed at 30 % BW, 0 % (the paper's Table 2 case), the
+//! paper's own Table 2 design through our model, sensitivity to manufacturing errors, and the
+//! stability of every optimum over many cycles (optionally with a periodic objective too).
+
+//!
+//! This file holds the options, the paper's cases and the orchestration; each step is its own
+//! file: `case_run` (one case: optimize, record, files, figures), `table2` (the paper's design
+//! through this model), `sensitivity` (one at a time), `monte_carlo`, and `recording` (the
+//! recorded runs the trajectory files and tracking figures are made from). The report document
+//! is built by [`crate::report::study_report`].
+//!
+//! What it may import: `pelvic_core`, `pelvic_fmu` (start values), [`crate::report`],
+//! [`crate::error`] and [`crate::files`]; never the command line.
+
+use std::path::PathBuf;
+use std::sync::atomic::AtomicBool;
+use std::sync::Arc;
+use std::time::Instant;
+
+use pelvic_core::case::Case;
+use pelvic_core::optimize::job::{JobProgress, OptimizeResult};
+use pelvic_core::optimize::problem::ObjectiveSpec;
+use pelvic_core::sim::SimContext;
+use serde::{Deserialize, Serialize};
+
+use crate::error::{Error, Result};
+use crate::files::{to_json, write_text};
+use crate::report::plot::Band;
+use crate::report::study_report::study_report;
+
+mod case_run;
+mod monte_carlo;
+mod recording;
+mod sensitivity;
+mod table2;
+
+pub use monte_carlo::{MonteCarlo, SUPPORT_TOLERANCE};
+pub use sensitivity::{SensitivityRow, TABLE3_TOLERANCE};
+pub use table2::OptimizeResultLite;
+
+/// Evaluations per case at `--budget 1`.
+pub const DEFAULT_EVALS_PER_CASE: u64 = 100_000;
+
+/// Settings of the study.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct StudyOptions {
+    /// Output directory.
+    pub out_dir: PathBuf,
+    /// Scales the evaluation budget of every case (1 = 100 000 evaluations).
+    pub budget: f64,
+    /// Seed of the first case (each case adds its index).
+    pub seed: u64,
+    /// Also run every case with the periodic objective over `periodic_cycles` cycles.
+    pub periodic: bool,
+    /// Cycles of the periodic objective.
+    pub periodic_cycles: usize,
+    /// Cycles of the stability check.
+    pub stability_cycles: usize,
+    /// Monte Carlo samples of the sensitivity analysis.
+    pub monte_carlo_samples: usize,
+    /// Subject, gait and integrator.
+    pub case: Case,
+}
+
+impl Default for StudyOptions {
+    fn default() -> Self {
+        StudyOptions {
+            out_dir: PathBuf::from("results"),
+            budget: 1.0,
+            seed: 1,
+            periodic: false,
+            periodic_cycles: 5,
+            stability_cycles: 10,
+            monte_carlo_samples: 300,
+            case: Case::default(),
+        }
+    }
+}
+
+/// One paper case.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct PaperCase {
+    /// File-name label.
+    pub name: String,
+    /// Ability a.
+    pub ability: f64,
+    /// f_g pinned as a fraction of BW (None: free).
+    pub support_fixed_bw: Option<f64>,
+    /// The paper's support fraction found for this case (None: not reported).
+    pub paper_support_bw: Option<f64>,
+}
+
+/// The paper's cases, in its order.
+pub fn paper_cases() -> Vec<PaperCase> {
+    let c = |name: &str, a: f64, fixed: Option<f64>, paper: Option<f64>| PaperCase {
+        name: name.into(),
+        ability: a,
+        support_fixed_bw: fixed,
+        paper_support_bw: paper,
+    };
+    vec![
+        c("ability30_free", 0.3, None, Some(0.76)),
+        c("ability60_free", 0.6, None, Some(0.52)),
+        c("ability90_free", 0.9, None, Some(0.14)),
+        c("ability60_support30", 0.6, Some(0.30), Some(0.30)),
+        c("ability0_free", 0.0, None, Some(0.98)),
+    ]
+}
+
+/// Everything the study found.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct StudyResult {
+    /// Options used.
+    pub options: StudyOptions,
+    /// Per case (paper objective), and with the periodic objective when asked.
+    pub cases: Vec<(PaperCase, OptimizeResult)>,
+    /// The periodic-objective optima (same order), when asked.
+    pub periodic_cases: Vec<(PaperCase, OptimizeResult)>,
+    /// The paper's Table 2 design in our model at ability 0: one cycle stats and stability.
+    pub table2: OptimizeResultLite,
+    /// Sensitivity of the 0 % optimum to rod 1's tolerances.
+    pub sensitivity: Vec<SensitivityRow>,
+    /// Monte Carlo over every value.
+    pub monte_carlo: MonteCarlo,
+    /// Total wall time (s).
+    pub wall_time_s: f64,
+}
+
+/// What every step of one study shares.
+struct Setup<'a> {
+    /// The study's options (the output folder is `opts.out_dir`).
+    opts: &'a StudyOptions,
+    /// The tabulated simulation context of `opts.case`.
+    ctx: Arc<SimContext>,
+    /// Gait period (s).
+    period_s: f64,
+    /// Body weight (N).
+    bw_n: f64,
+    /// The healthy band drawn behind every tracking figure.
+    band: Band,
+    /// Evaluation budget of each case.
+    evals: u64,
+}
+
+/// Run the study, writing every file into `opts.out_dir`; `log` receives progress lines.
+pub fn run(
+    opts: &StudyOptions,
+    log: &mut dyn FnMut(&str),
+    progress: &mut dyn FnMut(&str, &JobProgress),
+    stop: &AtomicBool,
+) -> Result<StudyResult> {
+    let t0 = Instant::now();
+    let dir = &opts.out_dir;
+    std::fs::create_dir_all(dir).map_err(Error::io(dir))?;
+    if !(opts.budget > 0.0 && opts.budget.is_finite()) {
+        return Err(Error::Budget(opts.budget));
+    }
+    let ctx = opts.case.context(true)?;
+    let setup = Setup {
+        opts,
+        period_s: ctx.model.period(),
+        bw_n: ctx.model.body_weight_n(),
+        ctx,
+        band: Band::embedded(),
+        evals: ((DEFAULT_EVALS_PER_CASE as f64 * opts.budget).round() as u64).max(20),
+    };
+    let mut cases = Vec::new();
+    let mut periodic_cases = Vec::new();
+    let variants: Vec<(bool, ObjectiveSpec)> = std::iter::once((false, ObjectiveSpec::default()))
+        .chain(opts.periodic.then_some((
+            true,
+            ObjectiveSpec {
+                cycles: opts.periodic_cycles,
+                periodic: true,
+            },
+        )))
+        .collect();
+    for variant in variants {
+        for (k, pc) in paper_cases().into_iter().enumerate() {
+            let res = case_run::run_case(&setup, k, &pc, variant, log, progress, stop)?;
+            if variant.0 {
+                periodic_cases.push((pc, res));
+            } else {
+                cases.push((pc, res));
+            }
+        }
+    }
+    // The paper's own Table 2 design through our model.
+    log("the paper's Table 2 design at ability 0");
+    let table2 = table2::check(
+        &setup.ctx,
+        opts.stability_cycles,
+        setup.period_s,
+        &setup.band,
+        dir,
+    )?;
+
+    // Sensitivity of the 0 % optimum (the paper's Table 3 analysis).
+    log("sensitivity of the ability-0 optimum");
+    let (pc0, r0) = cases
+        .iter()
+        .find(|(c, _)| c.ability == 0.0)
+        .ok_or(Error::NoAbilityZeroCase)?;
+    let d0 = r0.design.clone();
+    let sensitivity = sensitivity::one_at_a_time(&setup.ctx, &d0, pc0.ability, setup.bw_n);
+    let monte_carlo = monte_carlo::run(
+        &setup.ctx,
+        &d0,
+        pc0.ability,
+        setup.bw_n,
+        opts.monte_carlo_samples,
+        opts.seed,
+        dir,
+    )?;
+
+    let result = StudyResult {
+        options: opts.clone(),
+        cases,
+        periodic_cases,
+        table2,
+        sensitivity,
+        monte_carlo,
+        wall_time_s: t0.elapsed().as_secs_f64(),
+    };
+    let path = dir.join("study.json");
+    write_text(&path, &to_json(&path, &result)?)?;
+    let doc = study_report(&result, setup.bw_n);
+    write_text(&dir.join("report.md"), &doc.markdown())?;
+    write_text(&dir.join("report.html"), &doc.html())?;
+    log(&format!(
+        "wrote {} ({:.1} s)",
+        dir.join("report.md").display(),
+        result.wall_time_s
+    ));
+    Ok(result)
+}

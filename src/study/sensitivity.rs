@@ -1,0 +1,75 @@
+//! One-at-a-time sensitivity (the paper's Table 3 analysis): rod 1's values perturbed by ± their
+//! tolerance, one at a time.
+
+use std::sync::Arc;
+
+use pelvic_core::model::device::Design;
+use pelvic_core::sim::{SimContext, Simulator};
+use serde::{Deserialize, Serialize};
+
+/// Table 3 of the paper: tolerances (fraction) for β, x_o, y_o, z_o, k, δ, m, d_m, d_s.
+pub const TABLE3_TOLERANCE: [f64; 9] = [0.02, 0.03, 0.01, 0.05, 0.04, 0.02, 0.01, 0.03, 0.02];
+
+/// One sensitivity row: rod 1's parameter perturbed by ±tolerance.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct SensitivityRow {
+    /// Parameter (`rod1.beta`, …).
+    pub parameter: String,
+    /// Tolerance (fraction of the value).
+    pub tolerance: f64,
+    /// RMS errors ψ, θ, φ (deg) with +tolerance.
+    pub plus_rms_deg: [f64; 3],
+    /// With −tolerance.
+    pub minus_rms_deg: [f64; 3],
+    /// Whether each run (+, −) diverged.
+    pub diverged: [bool; 2],
+}
+
+/// One cycle of `design` at pelvic `ability`: the RMS errors ψ, θ, φ (deg) and whether it failed
+/// (NaN errors when the simulator rejects the design).
+pub(super) fn rms_of(ctx: &Arc<SimContext>, design: &Design, ability: f64) -> ([f64; 3], bool) {
+    match Simulator::new(ctx.clone(), design, ability, 0.0) {
+        Ok(mut s) => {
+            let r = s.run_cycles(1, None);
+            (r.total.rms_deg, r.failure.is_some())
+        }
+        Err(_) => ([f64::NAN; 3], true),
+    }
+}
+
+/// Scale the values of `base` at the indices of `changes` by (1 + fraction) and bring them back
+/// into the bounds (body weight `bw_n`, N) and outside the keep-out.
+pub(super) fn perturbed(base: &Design, changes: &[(usize, f64)], bw_n: f64) -> Design {
+    let mut v = base.to_vec();
+    let n = base.rods.len();
+    let (lo, hi) = Design::bounds(n, bw_n);
+    for &(i, f) in changes {
+        v[i] = (v[i] * (1.0 + f)).clamp(lo[i], hi[i]);
+    }
+    Design::from_slice(&v)
+        .expect("same length")
+        .pushed_out_of_keep_out()
+}
+
+/// Rod 1's nine values of `d0`, each perturbed by ± its Table 3 tolerance, one cycle each.
+pub(super) fn one_at_a_time(
+    ctx: &Arc<SimContext>,
+    d0: &Design,
+    ability: f64,
+    bw_n: f64,
+) -> Vec<SensitivityRow> {
+    (0..9)
+        .map(|p| {
+            let tol = TABLE3_TOLERANCE[p];
+            let (plus, dp) = rms_of(ctx, &perturbed(d0, &[(p, tol)], bw_n), ability);
+            let (minus, dm) = rms_of(ctx, &perturbed(d0, &[(p, -tol)], bw_n), ability);
+            SensitivityRow {
+                parameter: Design::param_name(p, d0.rods.len()),
+                tolerance: tol,
+                plus_rms_deg: plus,
+                minus_rms_deg: minus,
+                diverged: [dp, dm],
+            }
+        })
+        .collect()
+}
