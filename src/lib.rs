@@ -3,11 +3,11 @@
 //!
 //! Modules, and what each may import (a module never imports one listed above it):
 //!
-//! * `src/main.rs`: the command line; may import everything.
+//! * [`cli`]: the command line (`src/main.rs` only calls [`cli::main`]); may import everything.
 //! * [`study`]: the paper's study; imports [`report`], [`error`], [`files`], `pelvic_core`,
 //!   `pelvic_fmu`.
 //! * [`report`]: figures and report documents; imports `pelvic_core` and [`study`]'s result
-//!   types (for the study's report), never the command line.
+//!   types (for the study's report), never [`cli`].
 //! * [`files`]: reading and writing files with errors that name them; imports [`error`].
 //! * [`error`]: the application's [`Error`]; imports the error types of [`report::plot`] and
 //!   `pelvic_core`.
@@ -18,6 +18,7 @@
 #![deny(unsafe_code)]
 #![deny(missing_docs)]
 
+pub mod cli;
 pub mod error;
 pub mod files;
 pub mod report;

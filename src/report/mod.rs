@@ -8,7 +8,7 @@
 //! * [`study_report`]: the study's report, built from its result.
 //!
 //! What it may import: `pelvic_core`, the plotting crates and, for [`study_report`] only,
-//! [`crate::study`]'s result types; never the command line. [`plot`] and [`document`] import
+//! [`crate::study`]'s result types; never [`crate::cli`]. [`plot`] and [`document`] import
 //! nothing of this crate.
 
 pub mod document;

@@ -11,7 +11,7 @@
 //! is built by [`crate::report::study_report`].
 //!
 //! What it may import: `pelvic_core`, `pelvic_fmu` (start values), [`crate::report`],
-//! [`crate::error`] and [`crate::files`]; never the command line.
+//! [`crate::error`] and [`crate::files`]; never [`crate::cli`].
 
 use std::path::PathBuf;
 use std::sync::atomic::AtomicBool;

@@ -1,0 +1,149 @@
+//! The command line: `simulate`, `optimize`, `study` and `fmu`, each in its own file; this file
+//! parses the arguments and dispatches. `src/main.rs` only calls [`main`].
+//!
+//! What it may import: everything (it is the application's top).
+
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use clap::{Parser, Subcommand};
+
+use crate::study::StudyOptions;
+use case_args::CaseArgs;
+use optimize::OptimizeArgs;
+
+mod case_args;
+mod fmu;
+mod optimize;
+mod progress;
+mod simulate;
+mod study;
+
+#[derive(Parser)]
+#[command(
+    name = "pelvic-assist",
+    version,
+    about = "Passive pelvic assist devices: simulate, optimize, study, FMU"
+)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Simulate one design and write its trajectory as CSV.
+    Simulate {
+        /// A preset (`table2`, `none`) or a design JSON file (also an optimizer result file).
+        #[arg(long, default_value = "table2")]
+        design: String,
+        /// Pelvic ability a ∈ [0, 1]: the patient's hip torque is a·τ_d.
+        #[arg(long, default_value_t = 0.0)]
+        ability: f64,
+        /// Body-weight support f_g (N); overrides the design's.
+        #[arg(long)]
+        support: Option<f64>,
+        /// Gait cycles to simulate.
+        #[arg(long, default_value_t = 1)]
+        cycles: usize,
+        /// Trajectory CSV to write (seconds, radians, N, N·m, m).
+        #[arg(long)]
+        out: Option<String>,
+        #[command(flatten)]
+        case: CaseArgs,
+    },
+    /// Optimize a design (CMA-ES); writes a JSON result (design, objective, errors, budget).
+    Optimize {
+        #[command(flatten)]
+        args: OptimizeArgs,
+        #[command(flatten)]
+        case: CaseArgs,
+    },
+    /// Package the FMU from the cdylib built beside this executable (`cargo build --release`
+    /// builds both); `cargo run --release --bin fmu_build` also builds it first.
+    Fmu {
+        /// Where to write the FMU.
+        #[arg(long, default_value = "target/fmu/PelvicAssist.fmu")]
+        out: PathBuf,
+    },
+    /// The paper's study (the main job): every case, figures, report.md/html in --out.
+    Study {
+        /// Output directory.
+        #[arg(long, default_value = "results")]
+        out: PathBuf,
+        /// Scale of the evaluation budget (1 = 100 000 evaluations per case).
+        #[arg(long, default_value_t = 1.0)]
+        budget: f64,
+        /// Seed.
+        #[arg(long, default_value_t = 1)]
+        seed: u64,
+        /// Also run every case with the periodic objective.
+        #[arg(long)]
+        periodic: bool,
+        /// Cycles of the periodic objective.
+        #[arg(long, default_value_t = 5)]
+        periodic_cycles: usize,
+        /// Monte Carlo samples of the sensitivity analysis.
+        #[arg(long, default_value_t = 300)]
+        monte_carlo: usize,
+        /// No progress bars.
+        #[arg(long)]
+        quiet: bool,
+        #[command(flatten)]
+        case: CaseArgs,
+    },
+}
+
+/// Parse the command line, run the subcommand and report an error as `error: <message>` on
+/// stderr with exit code 1 (a usage error of the parser itself exits with 2).
+pub fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let res = match cli.command {
+        Command::Simulate {
+            design,
+            ability,
+            support,
+            cycles,
+            out,
+            case,
+        } => simulate::simulate(
+            &design,
+            ability,
+            support,
+            cycles,
+            out.as_deref(),
+            &case.case(),
+        ),
+        Command::Optimize { args, case } => optimize::optimize(args, &case),
+        Command::Fmu { out } => fmu::package_fmu(&out),
+        Command::Study {
+            out,
+            budget,
+            seed,
+            periodic,
+            periodic_cycles,
+            monte_carlo,
+            quiet,
+            case,
+        } => {
+            let opts = StudyOptions {
+                out_dir: out,
+                budget,
+                seed,
+                periodic,
+                periodic_cycles,
+                monte_carlo_samples: monte_carlo,
+                case: case.case(),
+                ..StudyOptions::default()
+            };
+            study::run_study(&opts, quiet)
+        }
+    };
+    match res {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("error: {e}");
+            ExitCode::FAILURE
+        }
+    }
+}

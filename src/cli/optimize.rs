@@ -1,0 +1,150 @@
+//! `pelvic-assist optimize`: a design optimization job from a file and/or options, its result
+//! JSON.
+
+use std::collections::BTreeMap;
+use std::path::PathBuf;
+
+use bipop_cmaes::RestartStrategy;
+use clap::Args;
+use pelvic_core::optimize::job::{self, OptimizeJob};
+use pelvic_core::optimize::problem::ObjectiveSpec;
+
+use super::case_args::CaseArgs;
+use super::progress::{progress_bar, show, stop_flag};
+use crate::error::{Error, Result};
+use crate::files::{read_text, to_json, write_text};
+
+/// Options of `optimize` (each overrides the job file's field).
+#[derive(Args, Clone, Debug)]
+pub(super) struct OptimizeArgs {
+    /// A JSON job file (see `OptimizeJob`); the options below override its fields (its `case`
+    /// replaces the subject/gait options).
+    #[arg(long)]
+    job: Option<PathBuf>,
+    /// Pelvic ability a ∈ [0, 1].
+    #[arg(long)]
+    ability: Option<f64>,
+    /// Pin a design value: NAME=VALUE in SI units (e.g. f_g=206, rod1.k=100); repeatable.
+    #[arg(long = "pin", value_name = "NAME=VALUE")]
+    pins: Vec<String>,
+    /// A JSON file of pinned values: {"f_g": 206.0, "rod1.k": 100.0}.
+    #[arg(long)]
+    pins_file: Option<PathBuf>,
+    /// Exact evaluation budget.
+    #[arg(long)]
+    evals: Option<u64>,
+    /// Random seed.
+    #[arg(long)]
+    seed: Option<u64>,
+    /// Start design: preset or JSON file.
+    #[arg(long)]
+    start: Option<String>,
+    /// Cycles per evaluation (the paper: 1).
+    #[arg(long)]
+    cycles: Option<usize>,
+    /// Add the cycle-to-cycle mismatch penalty (a periodic gait).
+    #[arg(long)]
+    periodic: bool,
+    /// Restart strategy: none, ipop, bipop.
+    #[arg(long)]
+    restart: Option<String>,
+    /// Result JSON to write.
+    #[arg(long, default_value = "optimum.json")]
+    out: PathBuf,
+    /// No progress bar.
+    #[arg(long)]
+    quiet: bool,
+}
+
+/// `NAME=VALUE` of a `--pin`.
+fn parse_pin(p: &str) -> Result<(String, f64)> {
+    let (name, value) = p
+        .split_once('=')
+        .ok_or_else(|| Error::PinSyntax(p.to_string()))?;
+    let v: f64 = value.trim().parse().map_err(|source| Error::PinValue {
+        pin: p.to_string(),
+        source,
+    })?;
+    Ok((name.trim().to_string(), v))
+}
+
+/// The job of `a` (its file, or the `case` options), with `a`'s overrides.
+fn job_of(a: &OptimizeArgs, case: &CaseArgs) -> Result<OptimizeJob> {
+    let mut job = match &a.job {
+        Some(path) => {
+            serde_json::from_str::<OptimizeJob>(&read_text(path)?).map_err(Error::json(path))?
+        }
+        None => OptimizeJob {
+            case: case.case(),
+            ..OptimizeJob::default()
+        },
+    };
+    if let Some(v) = a.ability {
+        job.ability = v;
+    }
+    if let Some(path) = &a.pins_file {
+        let pins: BTreeMap<String, f64> =
+            serde_json::from_str(&read_text(path)?).map_err(Error::json(path))?;
+        job.pins.extend(pins);
+    }
+    for p in &a.pins {
+        let (name, v) = parse_pin(p)?;
+        job.pins.insert(name, v);
+    }
+    if let Some(v) = a.evals {
+        job.max_evals = v;
+    }
+    if let Some(v) = a.seed {
+        job.seed = v;
+    }
+    if let Some(v) = &a.start {
+        job.start = v.clone();
+    }
+    if let Some(c) = a.cycles {
+        job.objective = ObjectiveSpec {
+            cycles: c,
+            ..job.objective
+        };
+    }
+    if a.periodic {
+        job.objective.periodic = true;
+    }
+    if let Some(r) = &a.restart {
+        job.restart = match r.as_str() {
+            "none" => RestartStrategy::None,
+            "ipop" => RestartStrategy::Ipop,
+            "bipop" => RestartStrategy::Bipop,
+            other => return Err(Error::Restart(other.to_string())),
+        };
+    }
+    Ok(job)
+}
+
+/// Run the job of `a`, print its summary and write its result JSON.
+pub(super) fn optimize(a: OptimizeArgs, case: &CaseArgs) -> Result<()> {
+    let job = job_of(&a, case)?;
+    let stop = stop_flag();
+    let pb = progress_bar(a.quiet, job.max_evals, &job.name);
+    let res = job::run(&job, &mut |p| show(&pb, p), &stop).map_err(Error::Job)?;
+    pb.finish_and_clear();
+    let r = &res.one_cycle.rms_deg;
+    println!(
+        "objective {:.4e} (start {:.3e}); one-cycle RMS ψ {:.2}°, θ {:.2}°, φ {:.2}°; support {:.1} % BW; {} evaluations in {:.1} s{}",
+        res.objective, res.start_objective, r[0], r[1], r[2], 100.0 * res.support_fraction_bw, res.evaluations, res.wall_time_s,
+        if res.interrupted { " (interrupted: best so far)" } else { "" }
+    );
+    println!(
+        "stability over {} cycles: {} completed, Floquet radius {:.3} ({})",
+        res.stability.cycles,
+        res.stability.cycles_completed,
+        res.stability.spectral_radius,
+        if res.stability.stable {
+            "stable periodic gait"
+        } else {
+            "not a stable periodic gait"
+        }
+    );
+    write_text(&a.out, &to_json(&a.out, &res)?)?;
+    println!("wrote {}", a.out.display());
+    Ok(())
+}

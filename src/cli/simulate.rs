@@ -1,0 +1,87 @@
+//! `pelvic-assist simulate`: one design over some cycles, its errors and its trajectory CSV.
+
+use std::path::Path;
+use std::time::Instant;
+
+use pelvic_core::case::Case;
+use pelvic_core::model::Design;
+use pelvic_core::sim::csv::trajectory_csv;
+use pelvic_core::sim::{Simulator, Status};
+
+use crate::error::{Error, Result};
+use crate::files::write_text;
+
+/// Simulate `design` (preset or file) at pelvic `ability` (0..=1) for `cycles` cycles, with
+/// the support force `support_n` (N) if given; print the errors and write the trajectory to
+/// `out` if given.
+pub(super) fn simulate(
+    design: &str,
+    ability: f64,
+    support_n: Option<f64>,
+    cycles: usize,
+    out: Option<&str>,
+    case: &Case,
+) -> Result<()> {
+    let mut design = Design::load(design).map_err(Error::Design)?;
+    if let Some(f) = support_n {
+        design.f_g_n = f;
+    }
+    if cycles == 0 {
+        return Err(Error::NoCycles);
+    }
+    let ctx = case.context(true)?;
+    // Timed run: the simulation alone, as the optimizer runs it.
+    let mut sim = Simulator::new(ctx.clone(), &design, ability, 0.0)?;
+    let t = Instant::now();
+    let summary = sim.run_cycles(cycles, None);
+    let wall = t.elapsed();
+    println!(
+        "design: {} rods, f_g = {:.1} N ({:.1} % BW), ability {:.0} %",
+        design.rods.len(),
+        design.f_g_n,
+        100.0 * design.f_g_n / ctx.model.body_weight_n(),
+        100.0 * ability
+    );
+    println!(
+        "objective (per cycle, MODEL.md §6): {:.6e}",
+        summary.objective
+    );
+    let t3 = |v: [f64; 3]| format!("psi {:.3}°, theta {:.3}°, phi {:.3}°", v[0], v[1], v[2]);
+    println!("RMS error: {}", t3(summary.total.rms_deg));
+    println!("max error: {}", t3(summary.total.max_deg));
+    if summary.per_cycle.len() > 1 {
+        for (i, c) in summary.per_cycle.iter().enumerate() {
+            println!("  cycle {:>2}: RMS {}", i + 1, t3(c.rms_deg));
+        }
+    }
+    match &summary.failure {
+        None => println!(
+            "finished {} cycle(s) ({:.3} s simulated)",
+            cycles, summary.duration_s
+        ),
+        Some(Status::Diverged { time_s, message } | Status::Collapsed { time_s, message }) => {
+            println!("STOPPED at t = {time_s:.4} s: {message}")
+        }
+        Some(Status::Running) => {}
+    }
+    println!(
+        "simulation wall time: {:.3} ms ({} RK4 steps)",
+        wall.as_secs_f64() * 1e3,
+        sim.steps()
+    );
+    if let Some(path) = out {
+        let mut sim = Simulator::new(ctx, &design, ability, 0.0)?;
+        let mut rows = Vec::new();
+        sim.run_cycles(cycles, Some(&mut rows));
+        let unreachable = rows.iter().filter(|o| o.reach_ratio > 1.0).count();
+        if unreachable > 0 {
+            println!(
+                "warning: the stance leg cannot reach the ankle in {:.1} % of the samples (knee reported straight; see reach_ratio)",
+                100.0 * unreachable as f64 / rows.len() as f64
+            );
+        }
+        write_text(Path::new(path), &trajectory_csv(&rows))?;
+        println!("wrote {path} ({} rows)", rows.len());
+    }
+    Ok(())
+}
