@@ -1,6 +1,7 @@
 //! The design optimizer on the pelvic problem, and a small end-to-end study.
 
 use pelvic_assist::study::{self, StudyOptions};
+use pelvic_assist::Error;
 use pelvic_core::model::Design;
 use pelvic_core::optimize::job::{self, OptimizeJob};
 use pelvic_core::optimize::problem::{DesignProblem, ObjectiveSpec};
@@ -285,5 +286,20 @@ fn a_small_study_writes_every_file_and_improves_on_the_start() {
     let md = std::fs::read_to_string(dir.join("report.md")).unwrap();
     assert!(md.contains("ability60_support30") && md.contains("Floquet"));
     assert_eq!(res.sensitivity.len(), 9);
+    let _ = std::fs::remove_dir_all(dir);
+}
+
+#[test]
+fn a_study_with_no_budget_is_a_typed_error_naming_the_flag() {
+    let dir = std::env::temp_dir().join(format!("pelvic-study-nobudget-{}", std::process::id()));
+    let opts = StudyOptions {
+        out_dir: dir.clone(),
+        budget: 0.0,
+        ..StudyOptions::default()
+    };
+    let stop = AtomicBool::new(false);
+    let e = study::run(&opts, &mut |_| {}, &mut |_, _| {}, &stop).unwrap_err();
+    assert!(matches!(e, Error::Budget(b) if b == 0.0), "{e:?}");
+    assert_eq!(e.to_string(), "--budget must be > 0 (got 0)");
     let _ = std::fs::remove_dir_all(dir);
 }

@@ -5,7 +5,9 @@ use std::fs;
 use std::io::BufReader;
 use std::path::PathBuf;
 
-use pelvic_assist::report::plot::{plot_convergence, plot_histogram, plot_tracking, Band, Trace};
+use pelvic_assist::report::plot::{
+    plot_convergence, plot_histogram, plot_tracking, Band, FigureError, Trace,
+};
 
 /// A fresh output folder under cargo's per-target temp dir.
 fn out_dir(name: &str) -> PathBuf {
@@ -83,6 +85,7 @@ fn embedded_band_parses() {
 
 #[test]
 fn band_parse_errors_and_skips() {
+    assert!(matches!(Band::parse(""), Err(FigureError::Band(_))));
     assert!(Band::parse("").unwrap_err().to_string().contains("empty"));
     assert!(Band::parse("# only a comment\n").is_err());
     let header = "pct_gait_cycle,psi_mean_deg,psi_sd_deg,theta_mean_deg,theta_sd_deg,phi_mean_deg,phi_sd_deg";
@@ -277,10 +280,17 @@ fn tracking_bad_input_is_err() {
     // A path that cannot be written is an Err, not a panic.
     let blocker = dir.join("file");
     fs::write(&blocker, "x").unwrap();
-    let e = plot_tracking(&blocker.join("sub").join("fig"), "t", &ok, &ok, &band)
-        .unwrap_err()
-        .to_string();
-    assert!(e.contains("cannot"), "{e}");
+    let e = plot_tracking(&blocker.join("sub").join("fig"), "t", &ok, &ok, &band).unwrap_err();
+    assert!(
+        matches!(&e, FigureError::Create { path, .. } if path.ends_with("sub")),
+        "{e:?}"
+    );
+    assert!(e.to_string().contains("cannot"), "{e}");
+    // Bad input is told apart from a failure to write.
+    assert!(matches!(
+        plot_tracking(&stem, "t", &empty, &ok, &band),
+        Err(FigureError::Input(_))
+    ));
 }
 
 #[test]

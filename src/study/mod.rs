@@ -45,21 +45,21 @@ pub const DEFAULT_EVALS_PER_CASE: u64 = 100_000;
 /// Settings of the study.
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct StudyOptions {
-    /// Output directory.
+    /// Output directory (created if missing).
     pub out_dir: PathBuf,
-    /// Scales the evaluation budget of every case (1 = 100 000 evaluations).
+    /// Scales the evaluation budget of every case (1 = [`DEFAULT_EVALS_PER_CASE`]); > 0.
     pub budget: f64,
     /// Seed of the first case (each case adds its index).
     pub seed: u64,
     /// Also run every case with the periodic objective over `periodic_cycles` cycles.
     pub periodic: bool,
-    /// Cycles of the periodic objective.
+    /// Gait cycles of the periodic objective.
     pub periodic_cycles: usize,
-    /// Cycles of the stability check.
+    /// Gait cycles of the stability check (and of the `_<n>cycles` files and figures).
     pub stability_cycles: usize,
     /// Monte Carlo samples of the sensitivity analysis.
     pub monte_carlo_samples: usize,
-    /// Subject, gait and integrator.
+    /// Subject, gait and integrator (SI units, see [`Case`]).
     pub case: Case,
 }
 
@@ -78,16 +78,17 @@ impl Default for StudyOptions {
     }
 }
 
-/// One paper case.
+/// One paper case: a pelvic ability, with the support force free or pinned.
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct PaperCase {
-    /// File-name label.
+    /// File-name label (`ability60_support30`, …).
     pub name: String,
-    /// Ability a.
+    /// Pelvic ability a ∈ [0, 1] (fraction of the desired hip torque the patient provides).
     pub ability: f64,
-    /// f_g pinned as a fraction of BW (None: free).
+    /// Body-weight support f_g pinned as a fraction of the body weight (None: optimized).
     pub support_fixed_bw: Option<f64>,
-    /// The paper's support fraction found for this case (None: not reported).
+    /// The paper's support found for this case, as a fraction of the body weight (None: not
+    /// reported).
     pub paper_support_bw: Option<f64>,
 }
 
@@ -117,11 +118,12 @@ pub struct StudyResult {
     pub cases: Vec<(PaperCase, OptimizeResult)>,
     /// The periodic-objective optima (same order), when asked.
     pub periodic_cases: Vec<(PaperCase, OptimizeResult)>,
-    /// The paper's Table 2 design in our model at ability 0: one cycle stats and stability.
+    /// The paper's Table 2 design in our model at ability 0: one cycle's statistics, stability
+    /// and springs.
     pub table2: OptimizeResultLite,
     /// Sensitivity of the 0 % optimum to rod 1's tolerances.
     pub sensitivity: Vec<SensitivityRow>,
-    /// Monte Carlo over every value.
+    /// Monte Carlo over every design value.
     pub monte_carlo: MonteCarlo,
     /// Total wall time (s).
     pub wall_time_s: f64,

@@ -15,10 +15,10 @@ use crate::report::plot;
 /// Tolerance assumed for the support force in the Monte Carlo (fraction; not in Table 3).
 pub const SUPPORT_TOLERANCE: f64 = 0.01;
 
-/// Monte Carlo over all values with Table 3 tolerances.
+/// Monte Carlo over all design values with the Table 3 tolerances (uniform within ± each).
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct MonteCarlo {
-    /// Samples.
+    /// Samples drawn.
     pub samples: usize,
     /// Samples that diverged within the cycle.
     pub diverged: usize,

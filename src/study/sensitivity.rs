@@ -7,7 +7,8 @@ use pelvic_core::model::device::Design;
 use pelvic_core::sim::{SimContext, Simulator};
 use serde::{Deserialize, Serialize};
 
-/// Table 3 of the paper: tolerances (fraction) for β, x_o, y_o, z_o, k, δ, m, d_m, d_s.
+/// Table 3 of the paper: tolerances (fraction of the value) for β, x_o, y_o, z_o, k, δ, m, d_m,
+/// d_s, in the order of a rod's values in `Design::to_vec`.
 pub const TABLE3_TOLERANCE: [f64; 9] = [0.02, 0.03, 0.01, 0.05, 0.04, 0.02, 0.01, 0.03, 0.02];
 
 /// One sensitivity row: rod 1's parameter perturbed by ±tolerance.

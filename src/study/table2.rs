@@ -16,16 +16,16 @@ use crate::error::Result;
 use crate::files::write_text;
 use crate::report::plot::Band;
 
-/// A design evaluated without optimizing.
+/// A design evaluated without optimizing (the paper's Table 2 design).
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct OptimizeResultLite {
-    /// One cycle: objective, RMS/max (deg).
+    /// One cycle from the reference start: objective, RMS and largest errors (deg).
     pub one_cycle: CycleStats,
-    /// Stability over many cycles.
+    /// Stability over the study's stability cycles.
     pub stability: Stability,
-    /// Springs.
+    /// The springs to build (one per rod with a spring; SI units).
     pub springs: Vec<SpringSpec>,
-    /// Fraction of the cycle in which the stance leg cannot reach the ankle.
+    /// Fraction (0..=1) of the cycle's samples in which the stance leg cannot reach the ankle.
     pub unreachable_fraction: f64,
 }
 
