@@ -1,7 +1,7 @@
 //! pelvic-assist, the application: the command line, the paper's study, and its report and
 //! figures. The physics is `pelvic_core`, the FMU `pelvic_fmu`, the optimizer `bipop_cmaes`.
 //!
-//! Modules, and what each may import (a module never imports one listed above it):
+//! Modules, and what each may import:
 //!
 //! * [`cli`]: the command line (`src/main.rs` only calls [`cli::main`]); may import everything.
 //! * [`study`]: the paper's study; imports [`report`], [`error`], [`files`], `pelvic_core`,

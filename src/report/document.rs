@@ -123,3 +123,27 @@ impl Doc {
         s
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn markdown_and_html_render_the_same_blocks() {
+        let mut d = Doc::new("t & u");
+        d.h(2, "A <b>");
+        d.p("**bold** text");
+        d.table(&["x", "y"], vec![vec!["1".into(), "2".into()]]);
+        d.img("cap", "f.png");
+        assert_eq!(
+            d.markdown(),
+            "## A <b>\n\n**bold** text\n\n| x | y |\n|---|---|\n| 1 | 2 |\n\n![cap](f.png)\n\n"
+        );
+        let html = d.html();
+        assert!(html.contains("<title>t &amp; u</title>"));
+        assert!(html.contains("<h2>A &lt;b&gt;</h2>\n<p>bold text</p>\n"));
+        assert!(html.contains("<tr><th>x</th><th>y</th></tr>\n<tr><td>1</td><td>2</td></tr>\n"));
+        assert!(html.contains("<img src=\"f.png\" alt=\"cap\"><figcaption>cap</figcaption>"));
+        assert!(html.ends_with("</body></html>\n"));
+    }
+}

@@ -122,3 +122,32 @@ pub(super) fn run(
     )?;
     Ok(monte_carlo)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The study's samples depend on these exact numbers: the standard SplitMix64 stream
+    /// (`uniform` = top 53 bits / 2^53), which any replacement must reproduce bit for bit.
+    #[test]
+    fn splitmix_is_the_standard_stream() {
+        let mut rng = SplitMix(1 ^ 0x5EED);
+        let want = [
+            0xbe3f_90b2_0967_4eec_u64,
+            0xd072_d109_88ea_5d5f,
+            0x7808_063b_effa_aa2b,
+        ];
+        for w in want {
+            assert_eq!(rng.uniform(), (w >> 11) as f64 / (1u64 << 53) as f64);
+        }
+    }
+
+    #[test]
+    fn percentile_is_nearest_rank() {
+        let v = [1.0, 2.0, 3.0, 4.0, 5.0];
+        assert_eq!(percentile(&v, 0.0), 1.0);
+        assert_eq!(percentile(&v, 0.5), 3.0);
+        assert_eq!(percentile(&v, 0.95), 5.0);
+        assert!(percentile(&[], 0.5).is_nan());
+    }
+}
