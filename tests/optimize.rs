@@ -1,5 +1,6 @@
 //! The design optimizer on the pelvic problem, and a small end-to-end study.
 
+use bipop_cmaes::CmaesConfig;
 use pelvic_assist::study::{self, StudyOptions};
 use pelvic_assist::Error;
 use pelvic_core::model::Design;
@@ -17,8 +18,11 @@ fn small_job(seed: u64) -> OptimizeJob {
         name: "t".into(),
         ability: 0.6,
         pins,
-        max_evals: 600,
-        seed,
+        cmaes: CmaesConfig {
+            max_evals: 600,
+            seed,
+            ..OptimizeJob::default().cmaes
+        },
         stability_cycles: 3,
         ..OptimizeJob::default()
     }
@@ -150,7 +154,10 @@ fn anchors_pinned_inside_the_keep_out_are_refused_and_a_start_inside_is_repaired
     std::fs::write(&path, start.to_json()).unwrap();
     let job = OptimizeJob {
         start: path.to_str().unwrap().into(),
-        max_evals: 100,
+        cmaes: CmaesConfig {
+            max_evals: 100,
+            ..OptimizeJob::default().cmaes
+        },
         stability_cycles: 1,
         ..OptimizeJob::default()
     };

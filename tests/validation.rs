@@ -332,7 +332,7 @@ fn cli_optimize_runs_a_job_file_with_pins_and_writes_a_loadable_result() {
     let dir = std::env::temp_dir().join(format!("pelvic-job-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let job = dir.join("job.json");
-    std::fs::write(&job, r#"{"name": "cli", "ability": 0.6, "max_evals": 200, "seed": 4, "pins": {"rod1.k": 90.0}, "stability_cycles": 2}"#).unwrap();
+    std::fs::write(&job, r#"{"name": "cli", "ability": 0.6, "cmaes": {"max_evals": 200, "seed": 4}, "pins": {"rod1.k": 90.0}, "stability_cycles": 2}"#).unwrap();
     let out = dir.join("result.json");
     let run = std::process::Command::new(exe)
         .args(["optimize", "--quiet", "--pin", "f_g=206", "--job"])

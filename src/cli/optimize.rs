@@ -92,10 +92,10 @@ fn job_of(a: &OptimizeArgs, case: &CaseArgs) -> Result<OptimizeJob> {
         job.pins.insert(name, v);
     }
     if let Some(v) = a.evals {
-        job.max_evals = v;
+        job.cmaes.max_evals = v;
     }
     if let Some(v) = a.seed {
-        job.seed = v;
+        job.cmaes.seed = v;
     }
     if let Some(v) = &a.start {
         job.start = v.clone();
@@ -110,7 +110,7 @@ fn job_of(a: &OptimizeArgs, case: &CaseArgs) -> Result<OptimizeJob> {
         job.objective.periodic = true;
     }
     if let Some(r) = &a.restart {
-        job.restart = match r.as_str() {
+        job.cmaes.restart = match r.as_str() {
             "none" => RestartStrategy::None,
             "ipop" => RestartStrategy::Ipop,
             "bipop" => RestartStrategy::Bipop,
@@ -124,7 +124,7 @@ fn job_of(a: &OptimizeArgs, case: &CaseArgs) -> Result<OptimizeJob> {
 pub(super) fn optimize(a: OptimizeArgs, case: &CaseArgs) -> Result<()> {
     let job = job_of(&a, case)?;
     let stop = stop_flag();
-    let pb = progress_bar(a.quiet, job.max_evals, &job.name);
+    let pb = progress_bar(a.quiet, job.cmaes.max_evals, &job.name);
     let res = job::run(&job, &mut |p| show(&pb, p), &stop)?;
     pb.finish_and_clear();
     let r = &res.one_cycle.rms_deg;

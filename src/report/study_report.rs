@@ -21,7 +21,7 @@ pub fn study_report(r: &StudyResult, bw_n: f64) -> Doc {
     d.p(&format!(
         "Subject {} kg, {} m; treadmill {} m/s, stride {} s; {} harmonics; RK4 step {} ms. Budget {} evaluations per case (--budget {}), BIPOP active CMA-ES, seed {}. Total wall time {:.1} s on {} threads.",
         o.case.mass_kg, o.case.height_m, o.case.belt_speed_m_s, o.case.stride_time_s, o.case.harmonics, o.case.max_step_s * 1e3,
-        r.cases.first().map(|c| c.1.job.max_evals).unwrap_or(0), o.budget, o.seed, r.wall_time_s, rayon::current_num_threads()
+        r.cases.first().map(|c| c.1.job.cmaes.max_evals).unwrap_or(0), o.budget, o.seed, r.wall_time_s, rayon::current_num_threads()
     ));
     d.p("Errors are actual − desired pelvis angles over one gait cycle from the reference start (the paper's objective), in degrees as ψ rotation / θ obliquity / φ tilt. 'Stable' means Newton's method found a periodic gait (fixed point of the cycle map) and all six Floquet multipliers lie inside the unit circle.");
     let summary = |set: &[(PaperCase, OptimizeResult)]| -> Vec<Vec<String>> {

@@ -3,7 +3,7 @@
 use std::collections::BTreeMap;
 use std::sync::atomic::AtomicBool;
 
-use bipop_cmaes::RestartStrategy;
+use bipop_cmaes::{CmaesConfig, RestartStrategy};
 use pelvic_core::optimize::job::{self, JobProgress, OptimizeJob, OptimizeResult};
 use pelvic_core::optimize::problem::ObjectiveSpec;
 use pelvic_core::sim::csv::trajectory_csv;
@@ -46,10 +46,13 @@ pub(super) fn run_case(
         ability: pc.ability,
         start: "table2".into(),
         pins,
-        max_evals: evals,
-        seed: opts.seed + k as u64,
         objective: spec,
-        restart: RestartStrategy::Bipop,
+        cmaes: CmaesConfig {
+            max_evals: evals,
+            seed: opts.seed + k as u64,
+            restart: RestartStrategy::Bipop,
+            ..OptimizeJob::default().cmaes
+        },
         stability_cycles: opts.stability_cycles,
         ..OptimizeJob::default()
     };

@@ -63,39 +63,65 @@ impl Default for Case {
 }
 
 impl Case {
-    /// Every numeric setting with its definition and full name: `(name, definition, value)`.
-    /// The tunnel's per-angle values are named `width_psi`, `exponent_theta`, ….
-    pub fn values(&self) -> Vec<(String, CaseValue, f64)> {
+    /// Every numeric setting: its full name, its definition and, for the tunnel's per-angle
+    /// values, the angle (0, 1, 2 for ψ, θ, φ; else 0). The per-angle values are named
+    /// `width_psi`, `exponent_theta`, ….
+    pub fn entries() -> Vec<(String, CaseValue, usize)> {
         let mut v = Vec::with_capacity(14);
-        for (q, x) in [
-            (CaseValue::Mass, self.mass_kg),
-            (CaseValue::Height, self.height_m),
-            (CaseValue::BeltSpeed, self.belt_speed_m_s),
-            (CaseValue::StrideTime, self.stride_time_s),
-            (CaseValue::Harmonics, self.harmonics as f64),
-            (CaseValue::Gravity, self.gravity_m_s2),
-            (CaseValue::MaxStep, self.max_step_s),
-            (CaseValue::DivergenceLimit, self.divergence_limit_rad),
-        ] {
-            v.push((q.quantity().id.to_string(), q, x));
-        }
-        for (j, angle) in ANGLE_IDS.iter().enumerate() {
-            let q = CaseValue::TunnelWidth;
-            v.push((
-                format!("{}_{angle}", q.quantity().id),
-                q,
-                self.tunnel_width_rad[j],
-            ));
-        }
-        for (j, angle) in ANGLE_IDS.iter().enumerate() {
-            let q = CaseValue::TunnelExponent;
-            v.push((
-                format!("{}_{angle}", q.quantity().id),
-                q,
-                f64::from(self.tunnel_exponent[j]),
-            ));
+        for q in CaseValue::ALL {
+            if matches!(q, CaseValue::TunnelWidth | CaseValue::TunnelExponent) {
+                for (j, angle) in ANGLE_IDS.iter().enumerate() {
+                    v.push((format!("{}_{angle}", q.quantity().id), q, j));
+                }
+            } else {
+                v.push((q.quantity().id.to_string(), q, 0));
+            }
         }
         v
+    }
+
+    /// The value of setting `q` (angle `j` for the tunnel's), SI units.
+    pub fn get(&self, q: CaseValue, j: usize) -> f64 {
+        match q {
+            CaseValue::Mass => self.mass_kg,
+            CaseValue::Height => self.height_m,
+            CaseValue::BeltSpeed => self.belt_speed_m_s,
+            CaseValue::StrideTime => self.stride_time_s,
+            CaseValue::Harmonics => self.harmonics as f64,
+            CaseValue::Gravity => self.gravity_m_s2,
+            CaseValue::MaxStep => self.max_step_s,
+            CaseValue::DivergenceLimit => self.divergence_limit_rad,
+            CaseValue::TunnelWidth => self.tunnel_width_rad[j],
+            CaseValue::TunnelExponent => f64::from(self.tunnel_exponent[j]),
+        }
+    }
+
+    /// Set setting `q` (angle `j` for the tunnel's) to `x` (SI units; whole numbers for the
+    /// harmonics and exponents, which are truncated, and checked by [`Case::validate`]).
+    pub fn set(&mut self, q: CaseValue, j: usize, x: f64) {
+        match q {
+            CaseValue::Mass => self.mass_kg = x,
+            CaseValue::Height => self.height_m = x,
+            CaseValue::BeltSpeed => self.belt_speed_m_s = x,
+            CaseValue::StrideTime => self.stride_time_s = x,
+            CaseValue::Harmonics => self.harmonics = x as usize,
+            CaseValue::Gravity => self.gravity_m_s2 = x,
+            CaseValue::MaxStep => self.max_step_s = x,
+            CaseValue::DivergenceLimit => self.divergence_limit_rad = x,
+            CaseValue::TunnelWidth => self.tunnel_width_rad[j] = x,
+            CaseValue::TunnelExponent => self.tunnel_exponent[j] = x as i32,
+        }
+    }
+
+    /// Every numeric setting with its definition and full name: `(name, definition, value)`.
+    pub fn values(&self) -> Vec<(String, CaseValue, f64)> {
+        Self::entries()
+            .into_iter()
+            .map(|(name, q, j)| {
+                let x = self.get(q, j);
+                (name, q, x)
+            })
+            .collect()
     }
 
     /// Check every setting against its admissible range (the error names the setting, its
@@ -143,6 +169,18 @@ impl Case {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn every_setting_reads_back_what_was_set() {
+        let mut c = Case::default();
+        for (k, (_, q, j)) in Case::entries().into_iter().enumerate() {
+            c.set(q, j, (k + 2) as f64);
+        }
+        for (k, (_, q, j)) in Case::entries().into_iter().enumerate() {
+            assert_eq!(c.get(q, j), (k + 2) as f64);
+        }
+        assert_eq!(Case::entries().len(), 14);
+    }
 
     #[test]
     fn the_default_case_is_valid_and_every_setting_is_checked() {

@@ -15,6 +15,9 @@ use std::collections::BTreeMap;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::Instant;
 
+/// The evaluation budget of a job unless set (the study's per case).
+pub const DEFAULT_MAX_EVALS: u64 = 100_000;
+
 /// One optimization: subject/gait case, ability, pinned values, budget, seed.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
@@ -29,18 +32,15 @@ pub struct OptimizeJob {
     pub start: String,
     /// Pinned design values by name (`f_g`, `rod1.k`, …; SI units), removed from the search.
     pub pins: BTreeMap<String, f64>,
-    /// Exact evaluation budget over all restarts.
-    pub max_evals: u64,
-    /// Random seed (same seed, same result, whatever the thread count).
-    pub seed: u64,
     /// Objective: cycles and periodicity penalty.
     pub objective: ObjectiveSpec,
-    /// Restart strategy.
-    pub restart: RestartStrategy,
-    /// Initial step size, fraction of each box width.
-    pub initial_sigma: f64,
-    /// Population size of the first run (default 4 + ⌊3 ln n⌋).
-    pub population_size: Option<usize>,
+    /// The optimizer's settings: exact evaluation budget over all restarts (`max_evals`,
+    /// default here 100 000), seed (default 1; same seed, same result, whatever the thread
+    /// count), restart strategy, initial step size as a fraction of each box width, population
+    /// size, tolerances. Its `initial_mean` is ignored: the search starts from `start`. A field
+    /// missing from a job file's `cmaes` object keeps the job's default above.
+    #[serde(deserialize_with = "cmaes_over_job_default")]
+    pub cmaes: CmaesConfig,
     /// Cycles simulated for the stability report of the optimum.
     pub stability_cycles: usize,
 }
@@ -53,15 +53,33 @@ impl Default for OptimizeJob {
             ability: 0.0,
             start: "table2".into(),
             pins: BTreeMap::new(),
-            max_evals: 100_000,
-            seed: 1,
             objective: ObjectiveSpec::default(),
-            restart: RestartStrategy::Bipop,
-            initial_sigma: 0.3,
-            population_size: None,
+            cmaes: CmaesConfig {
+                max_evals: DEFAULT_MAX_EVALS,
+                seed: 1,
+                restart: RestartStrategy::Bipop,
+                ..CmaesConfig::default()
+            },
             stability_cycles: 10,
         }
     }
+}
+
+/// A job file's `cmaes` object laid over the job's default settings, so that `{"seed": 4}`
+/// keeps the job's default budget rather than the optimizer crate's.
+fn cmaes_over_job_default<'de, D: serde::Deserializer<'de>>(d: D) -> Result<CmaesConfig, D::Error> {
+    use serde::de::Error;
+    let given = serde_json::Value::deserialize(d)?;
+    let serde_json::Value::Object(given) = given else {
+        return Err(D::Error::custom(
+            "`cmaes` must be an object of optimizer settings",
+        ));
+    };
+    let mut base = serde_json::to_value(OptimizeJob::default().cmaes).map_err(D::Error::custom)?;
+    if let Some(b) = base.as_object_mut() {
+        b.extend(given);
+    }
+    serde_json::from_value(base).map_err(D::Error::custom)
 }
 
 /// What the progress callback sees after each generation.
@@ -166,12 +184,7 @@ pub fn run(
     let start_eval = problem.evaluate(&problem.free_start());
     let config = CmaesConfig {
         initial_mean: Some(x0),
-        initial_sigma: job.initial_sigma,
-        population_size: job.population_size,
-        restart: job.restart,
-        max_evals: job.max_evals,
-        seed: job.seed,
-        ..CmaesConfig::default()
+        ..job.cmaes.clone()
     };
     let feasible_problem = problem.clone();
     let mut es =
@@ -207,7 +220,7 @@ pub fn run(
         progress(&JobProgress {
             generation: p.generation,
             evaluations: p.evaluations,
-            max_evals: job.max_evals,
+            max_evals: job.cmaes.max_evals,
             best_objective: b.1,
             best_rms_deg: b.2,
             restart: p.restart,
@@ -249,4 +262,24 @@ pub fn run(
         stability,
         springs,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_partial_cmaes_object_keeps_the_job_defaults() {
+        let job: OptimizeJob = serde_json::from_str(r#"{"cmaes": {"seed": 4}}"#).unwrap();
+        assert_eq!(job.cmaes.seed, 4);
+        assert_eq!(job.cmaes.max_evals, DEFAULT_MAX_EVALS);
+        let job: OptimizeJob = serde_json::from_str("{}").unwrap();
+        assert_eq!(job, OptimizeJob::default());
+        let text = serde_json::to_string(&OptimizeJob::default()).unwrap();
+        assert_eq!(
+            serde_json::from_str::<OptimizeJob>(&text).unwrap(),
+            OptimizeJob::default()
+        );
+        assert!(serde_json::from_str::<OptimizeJob>(r#"{"cmaes": 3}"#).is_err());
+    }
 }
