@@ -1,7 +1,7 @@
 //! Builds the FMU: `cargo run --release --bin fmu_build`.
 //!
-//! Runs `cargo build --release --lib` (honouring `CARGO_TARGET_DIR`) and packages the cdylib
-//! as `<target dir>/fmu/PelvicAssist.fmu`.
+//! Runs `cargo build --release -p pelvic-fmu-cdylib --lib` (honouring `CARGO_TARGET_DIR`)
+//! and packages that cdylib as `<target dir>/fmu/PelvicAssist.fmu`.
 //!
 //! Options:
 //! * `--write-golden`: rewrite `modelDescription/modelDescription.xml` and the generated
@@ -9,7 +9,7 @@
 //! * `--out PATH`: write the FMU there instead.
 //! * `--so PATH`: package this shared library instead of building one.
 
-use pelvic_fmu::package::{build_fmu, cdylib_name, with_current_variables};
+use pelvic_fmu::package::{build_fmu, cdylib_name, with_current_variables, CDYLIB_PACKAGE};
 use pelvic_fmu::{guid, model_description_xml};
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode};
@@ -63,13 +63,13 @@ fn write_golden() -> Result<(), String> {
 fn build_cdylib() -> Result<PathBuf, String> {
     let cargo = std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
     let status = Command::new(cargo)
-        .args(["build", "--release", "-p", "pelvic-fmu", "--lib"])
+        .args(["build", "--release", "-p", CDYLIB_PACKAGE, "--lib"])
         .current_dir(manifest_dir())
         .status()
         .map_err(|e| format!("cannot run cargo: {e}"))?;
     if !status.success() {
         return Err(format!(
-            "cargo build --release -p pelvic-fmu --lib failed ({status})"
+            "cargo build --release -p {CDYLIB_PACKAGE} --lib failed ({status})"
         ));
     }
     Ok(target_dir().join("release").join(cdylib_name()))

@@ -3,7 +3,7 @@
 //! quick-xml, and drive instances only through the FMI 2.0 C ABI.
 //!
 //! The FMU is `$PELVIC_FMU` when set; otherwise the release cdylib is built (`cargo build
-//! --release --lib`, a no-op when up to date) and packaged with the library's own packaging
+//! --release -p pelvic-fmu-cdylib --lib`, a no-op when up to date) and packaged with the library's own packaging
 //! code into `<target>/fmu-test/<binary>/PelvicAssist.fmu`.
 #![allow(dead_code, non_snake_case)]
 
@@ -240,12 +240,21 @@ fn build() -> PathBuf {
     if !is_fresh(&so) {
         let cargo = std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
         let st = std::process::Command::new(cargo)
-            .args(["build", "--release", "-p", "pelvic-fmu", "--lib"])
+            .args([
+                "build",
+                "--release",
+                "-p",
+                pelvic_fmu::package::CDYLIB_PACKAGE,
+                "--lib",
+            ])
             .env("CARGO_TARGET_DIR", &target)
             .current_dir(env!("CARGO_MANIFEST_DIR"))
             .status()
             .expect("run cargo build");
-        assert!(st.success(), "cargo build --release --lib failed");
+        assert!(
+            st.success(),
+            "cargo build --release -p pelvic-fmu-cdylib --lib failed"
+        );
     }
     let exe = std::env::current_exe().unwrap();
     let stem = exe.file_stem().unwrap().to_string_lossy().into_owned();

@@ -1,23 +1,30 @@
-//! FMI 2.0 Co-Simulation FMU of the model (`PelvicAssist.fmu`); see `docs/FMU.md`.
+//! FMI 2.0 Co-Simulation FMU of the model (`PelvicAssist.fmu`); see `docs/FMU.md`. The
+//! generic FMI machinery (state machine, guard, logging, XML writing, FMU-state framing,
+//! the C ABI, packaging) is `fmi2_glue`; this crate is the model's side of it, and the
+//! shared library is the thin crate `pelvic-fmu-cdylib` (`crates/fmu-cdylib`).
 //!
-//! * [`variables`]: the one ordered variable table; everything below is derived from it.
-//! * [`xml`]: `modelDescription.xml` and the instantiation token (GUID).
-//! * [`state`]: the FMI 2.0 state machine (modes, functions, allowed-state masks).
-//! * [`instance`]: one instance in safe Rust (the guard, get/set, stepping, FMU states).
-//! * [`logging`]: log categories and debug-logging switches.
-//! * [`abi`]: the 34 exported `fmi2*` C functions: the only `unsafe` code of the crate.
+//! * [`variables`]: the one ordered variable table (rows built in [`table`]); everything
+//!   below is derived from it. [`params`] and [`outputs`] say where each value lives.
+//! * [`description`]: the rest of `modelDescription.xml` (units, enumerations, log
+//!   categories, capabilities) and the GUID.
+//! * [`instance`]: [`PelvisFmu`], the model behind an instance (get/set, [`fmi2_glue::FmuModel`]);
+//!   [`step`]: `fmi2DoStep`; [`snapshot`]: the FMU state.
 //! * [`package`]: the `.fmu` archive and its HTML documentation.
-#![warn(missing_docs)]
+#![deny(unsafe_code)]
+#![deny(missing_docs)]
 
-pub mod abi;
+pub mod description;
 pub mod instance;
-pub mod logging;
+pub mod outputs;
 pub mod package;
-pub mod state;
+pub mod params;
+pub mod snapshot;
+pub mod step;
+pub mod table;
 pub mod variables;
-pub mod xml;
 
-pub use xml::{guid, model_description_xml};
+pub use description::{guid, model_description_xml};
+pub use instance::PelvisFmu;
 
 /// The FMU's model identifier (binary name, `modelIdentifier` attribute).
 pub const MODEL_IDENTIFIER: &str = "PelvicAssist";

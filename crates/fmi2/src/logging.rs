@@ -5,16 +5,22 @@
 //! of calls that still return `fmi2OK`) only when debug logging is on
 //! (`fmi2Instantiate(…, loggingOn)` or `fmi2SetDebugLogging`) and its category is enabled.
 
-/// The LogCategories of the FMU (declared in modelDescription.xml).
+use crate::state::Status;
+
+/// Where log messages go: (status, category, text). The C ABI forwards them to the host's
+/// `fmi2CallbackLogger`.
+pub type LogSink = Box<dyn Fn(Status, Category, &str)>;
+
+/// The LogCategories every FMU of this glue declares in modelDescription.xml.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Category {
     /// Errors: illegal calls, bad arguments, failed initialization.
     StatusError,
-    /// Warnings: ignored log categories, the stance leg out of reach.
+    /// Warnings: ignored log categories, the model's own warnings.
     StatusWarning,
     /// Every FMI call with its arguments.
     FmiCall,
-    /// Simulation events: stance switches, divergence, tunable parameter changes.
+    /// Simulation events of the model (e.g. a `fmi2Discard` of `fmi2DoStep`).
     Events,
 }
 
@@ -37,21 +43,17 @@ impl Category {
         }
     }
 
-    /// The category's description in modelDescription.xml.
-    pub fn description(self) -> &'static str {
+    /// A generic description for modelDescription.xml; a model gives its own through
+    /// [`crate::ModelInfo::log_category_description`].
+    pub fn generic_description(self) -> &'static str {
         match self {
             Category::StatusError => {
                 "errors: illegal call sequences, invalid arguments or parameter values, failed \
                  initialization (always reported)"
             }
-            Category::StatusWarning => {
-                "warnings: unknown log categories, the stance leg out of reach"
-            }
+            Category::StatusWarning => "warnings (always reported when the status is not fmi2OK)",
             Category::FmiCall => "every FMI function call with its arguments",
-            Category::Events => {
-                "simulation events: stance switches, divergence (fmi2Discard, always reported), \
-                 tunable parameter changes"
-            }
+            Category::Events => "simulation events",
         }
     }
 

@@ -1,6 +1,7 @@
-//! The 34 exported FMI 2.0 functions (25 common, 9 Co-Simulation), with the exact C
-//! signatures of `fmi2FunctionTypes.h`. This file and nothing else in the crate holds `unsafe`
-//! code; every block says why it is sound.
+//! The 34 FMI 2.0 functions (25 common, 9 Co-Simulation), with the exact C signatures of
+//! `fmi2FunctionTypes.h`, generic over the model, and [`export_fmi2!`](crate::export_fmi2),
+//! which exports them under their C names from a model's cdylib. This module and nothing
+//! else of an FMU built on this crate holds `unsafe` code; every block says why it is sound.
 //!
 //! Every function that takes an instance goes through one guard, [`with_instance`]: a null
 //! or foreign instance pointer is refused, then [`Instance::call`] checks the state machine,
@@ -9,13 +10,20 @@
 //!
 //! Enumerations coming from C (`fmi2Type`, `fmi2StatusKind`) are taken as `c_int` so that an
 //! out-of-range value is an error, not undefined behaviour.
+//!
+//! C types come from `core::ffi`, not `libc`: `core::ffi::c_int`, `c_uint`, `c_char` and
+//! `c_void` are the very types `libc` re-exports, so the ABI is the same and no dependency is
+//! needed.
 #![allow(non_snake_case)]
 
-use super::instance::{deserialize_state, serialize_state, Family, FmuState, Instance, LogSink};
-use super::logging::Category;
-use super::state::{Func, Status};
-use super::xml::guid;
-use std::ffi::{c_char, c_int, c_uint, c_void, CStr, CString};
+use crate::fmu_state::{deserialize_state, serialize_state, FmuState};
+use crate::instance::Instance;
+use crate::logging::{Category, LogSink};
+use crate::state::{Func, Status};
+use crate::variables::Family;
+use crate::FmuModel;
+use core::ffi::{c_char, c_int, c_uint, c_void, CStr};
+use std::ffi::CString;
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
 /// `fmi2Component`.
@@ -74,22 +82,28 @@ const FMI2_LAST_SUCCESSFUL_TIME: c_int = 2;
 const FMI2_TERMINATED: c_int = 3;
 
 /// Marks a live [`Component`]; zeroed when it is freed.
-const MAGIC: u64 = 0x5045_4c56_4153_5354; // "PELVASST"
+const MAGIC: u64 = 0x464d_4932_494e_5354; // "FMI2INST"
 /// Marks a live [`StateBox`].
-const STATE_MAGIC: u64 = 0x5045_4c56_5354_4154; // "PELVSTAT"
+const STATE_MAGIC: u64 = 0x464d_4932_5354_4154; // "FMI2STAT"
+
+/// The magic of a live instance of `M` (distinct per model: a component of another FMU in
+/// the same process is refused).
+const fn magic<M: FmuModel>() -> u64 {
+    MAGIC ^ u64::from_le_bytes(M::STATE_MAGIC)
+}
 
 /// What an `fmi2Component` points to.
 #[repr(C)]
-struct Component {
+struct Component<M: FmuModel> {
     magic: u64,
-    inst: Instance,
+    inst: Instance<M>,
 }
 
 /// What an `fmi2FMUstate` points to.
 #[repr(C)]
-struct StateBox {
+struct StateBox<S> {
     magic: u64,
-    state: FmuState,
+    state: FmuState<S>,
 }
 
 /// A logger bound to the host's callback, environment and instance name.
@@ -141,11 +155,11 @@ unsafe fn text(p: Fmi2String) -> Option<String> {
 /// The guard: resolve `c` to its instance and run `body` through [`Instance::call`]. A null
 /// pointer, or one that does not point to a live instance of this FMU, is `fmi2Error`
 /// (nothing can be logged without an instance). Runs under `catch_unwind` as a whole.
-fn with_instance(
+fn with_instance<M: FmuModel>(
     c: Fmi2Component,
     func: Func,
     args: impl FnOnce() -> String,
-    body: impl FnOnce(&mut Instance) -> Result<Status, String>,
+    body: impl FnOnce(&mut Instance<M>) -> Result<Status, String>,
 ) -> Fmi2Status {
     let run = || {
         if c.is_null() {
@@ -155,8 +169,8 @@ fn with_instance(
         // fmi2Instantiate returned and fmi2FreeInstance has not freed, i.e. a live, aligned
         // `Component`, used by one thread at a time. The magic number (zeroed at free) is a
         // defence in depth against stale or foreign pointers, not a proof.
-        let comp = unsafe { &mut *(c as *mut Component) };
-        if comp.magic != MAGIC {
+        let comp = unsafe { &mut *(c as *mut Component<M>) };
+        if comp.magic != magic::<M>() {
             return Status::Error;
         }
         comp.inst.call(func, args, body)
@@ -195,7 +209,10 @@ unsafe fn slice_mut<'a, T>(p: *mut T, n: usize, what: &str) -> Result<&'a mut [T
 }
 
 /// The state `s` if this instance created it and has not freed it.
-fn own_state<'a>(inst: &Instance, s: Fmi2FmuState) -> Result<&'a mut StateBox, String> {
+fn own_state<'a, M: FmuModel>(
+    inst: &Instance<M>,
+    s: Fmi2FmuState,
+) -> Result<&'a mut StateBox<M::Snapshot>, String> {
     if s.is_null() {
         return Err("the FMU state is NULL".into());
     }
@@ -209,7 +226,7 @@ fn own_state<'a>(inst: &Instance, s: Fmi2FmuState) -> Result<&'a mut StateBox, S
     // SAFETY: the address is in the instance's registry, so it is a live `StateBox` that this
     // instance allocated with Box::into_raw and has not freed; the FMI contract gives the
     // calling thread exclusive use of the instance and its states during the call.
-    let b = unsafe { &mut *(s as *mut StateBox) };
+    let b = unsafe { &mut *(s as *mut StateBox<M::Snapshot>) };
     debug_assert_eq!(b.magic, STATE_MAGIC);
     Ok(b)
 }
@@ -219,10 +236,10 @@ fn own_state<'a>(inst: &Instance, s: Fmi2FmuState) -> Result<&'a mut StateBox, S
 ///
 /// # Safety
 /// `slot` is not null and points to a writable `fmi2FMUstate`.
-unsafe fn put_state(
-    inst: &mut Instance,
+unsafe fn put_state<M: FmuModel>(
+    inst: &mut Instance<M>,
     slot: *mut Fmi2FmuState,
-    state: FmuState,
+    state: FmuState<M::Snapshot>,
 ) -> Result<(), String> {
     // SAFETY: the caller guarantees a valid, writable slot.
     let current = unsafe { *slot };
@@ -244,14 +261,12 @@ unsafe fn put_state(
 // Inquire platform and version number of the header files.
 
 /// `fmi2GetTypesPlatform`: "default".
-#[no_mangle]
-pub extern "C" fn fmi2GetTypesPlatform() -> *const c_char {
+pub fn fmi2GetTypesPlatform() -> *const c_char {
     c"default".as_ptr()
 }
 
 /// `fmi2GetVersion`: "2.0".
-#[no_mangle]
-pub extern "C" fn fmi2GetVersion() -> *const c_char {
+pub fn fmi2GetVersion() -> *const c_char {
     c"2.0".as_ptr()
 }
 
@@ -260,14 +275,13 @@ pub extern "C" fn fmi2GetVersion() -> *const c_char {
 /// # Safety
 /// `c` comes from `fmi2Instantiate`; `categories` holds `nCategories` C strings (or is null
 /// when `nCategories` is 0).
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SetDebugLogging(
+pub unsafe fn fmi2SetDebugLogging<M: FmuModel>(
     c: Fmi2Component,
     loggingOn: Fmi2Boolean,
     nCategories: usize,
     categories: *const Fmi2String,
 ) -> Fmi2Status {
-    with_instance(
+    with_instance::<M>(
         c,
         Func::SetDebugLogging,
         || format!("loggingOn={loggingOn}, nCategories={nCategories}"),
@@ -294,8 +308,7 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
 /// # Safety
 /// The strings are null or NUL-terminated; `functions` is null or points to an
 /// `fmi2CallbackFunctions` (its logger, if any, stays callable while the instance lives).
-#[no_mangle]
-pub unsafe extern "C" fn fmi2Instantiate(
+pub unsafe fn fmi2Instantiate<M: FmuModel>(
     instanceName: Fmi2String,
     fmuType: c_int,
     fmuGUID: Fmi2String,
@@ -337,22 +350,30 @@ pub unsafe extern "C" fn fmi2Instantiate(
         }
         // SAFETY: as above.
         match unsafe { text(fmuGUID) } {
-            None => return refuse(format!("the GUID is NULL (expected {})", guid())),
-            Some(g) if g != guid() => {
+            None => {
+                return refuse(format!(
+                    "the GUID is NULL (expected {})",
+                    M::description().guid()
+                ))
+            }
+            Some(g) if g != M::description().guid() => {
                 return refuse(format!(
                     "wrong GUID {g}: this binary belongs to the modelDescription.xml with guid {}",
-                    guid()
+                    M::description().guid()
                 ))
             }
             Some(_) => {}
         }
-        let inst = Instance::new(&name, log, loggingOn != 0);
+        let inst = Instance::<M>::new(&name, log, loggingOn != 0);
         inst.debug(Category::FmiCall, || {
             format!(
                 "fmi2Instantiate(instanceName={name}, fmuType=fmi2CoSimulation, loggingOn={loggingOn})"
             )
         });
-        Box::into_raw(Box::new(Component { magic: MAGIC, inst })) as Fmi2Component
+        Box::into_raw(Box::new(Component {
+            magic: magic::<M>(),
+            inst,
+        })) as Fmi2Component
     };
     catch_unwind(AssertUnwindSafe(run)).unwrap_or(std::ptr::null_mut())
 }
@@ -361,27 +382,26 @@ pub unsafe extern "C" fn fmi2Instantiate(
 ///
 /// # Safety
 /// `c` is null or comes from `fmi2Instantiate` and is not used afterwards.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2FreeInstance(c: Fmi2Component) {
+pub unsafe fn fmi2FreeInstance<M: FmuModel>(c: Fmi2Component) {
     let run = || {
         if c.is_null() {
             return;
         }
         // SAFETY: see `with_instance`.
-        let comp = unsafe { &mut *(c as *mut Component) };
-        if comp.magic != MAGIC {
+        let comp = unsafe { &mut *(c as *mut Component<M>) };
+        if comp.magic != magic::<M>() {
             return;
         }
         comp.inst
             .call(Func::FreeInstance, String::new, |_| Ok(Status::Ok));
         for s in comp.inst.states.drain() {
             // SAFETY: registered addresses are live boxes this instance allocated.
-            drop(unsafe { Box::from_raw(s as *mut StateBox) });
+            drop(unsafe { Box::from_raw(s as *mut StateBox<M::Snapshot>) });
         }
         comp.magic = 0;
         // SAFETY: `c` was allocated by fmi2Instantiate with Box::into_raw and the host does not
         // use it after this call.
-        drop(unsafe { Box::from_raw(c as *mut Component) });
+        drop(unsafe { Box::from_raw(c as *mut Component<M>) });
     };
     let _ = catch_unwind(AssertUnwindSafe(run));
 }
@@ -393,8 +413,7 @@ pub unsafe extern "C" fn fmi2FreeInstance(c: Fmi2Component) {
 ///
 /// # Safety
 /// `c` comes from `fmi2Instantiate`.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SetupExperiment(
+pub unsafe fn fmi2SetupExperiment<M: FmuModel>(
     c: Fmi2Component,
     toleranceDefined: Fmi2Boolean,
     tolerance: Fmi2Real,
@@ -402,7 +421,7 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
     stopTimeDefined: Fmi2Boolean,
     stopTime: Fmi2Real,
 ) -> Fmi2Status {
-    with_instance(
+    with_instance::<M>(
         c,
         Func::SetupExperiment,
         || {
@@ -425,9 +444,8 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
 ///
 /// # Safety
 /// `c` comes from `fmi2Instantiate`.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2EnterInitializationMode(c: Fmi2Component) -> Fmi2Status {
-    with_instance(c, Func::EnterInitializationMode, String::new, |i| {
+pub unsafe fn fmi2EnterInitializationMode<M: FmuModel>(c: Fmi2Component) -> Fmi2Status {
+    with_instance::<M>(c, Func::EnterInitializationMode, String::new, |i| {
         i.enter_initialization_mode()
     })
 }
@@ -437,9 +455,8 @@ pub unsafe extern "C" fn fmi2EnterInitializationMode(c: Fmi2Component) -> Fmi2St
 ///
 /// # Safety
 /// `c` comes from `fmi2Instantiate`.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2ExitInitializationMode(c: Fmi2Component) -> Fmi2Status {
-    with_instance(c, Func::ExitInitializationMode, String::new, |i| {
+pub unsafe fn fmi2ExitInitializationMode<M: FmuModel>(c: Fmi2Component) -> Fmi2Status {
+    with_instance::<M>(c, Func::ExitInitializationMode, String::new, |i| {
         i.exit_initialization_mode()
     })
 }
@@ -448,18 +465,16 @@ pub unsafe extern "C" fn fmi2ExitInitializationMode(c: Fmi2Component) -> Fmi2Sta
 ///
 /// # Safety
 /// `c` comes from `fmi2Instantiate`.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2Terminate(c: Fmi2Component) -> Fmi2Status {
-    with_instance(c, Func::Terminate, String::new, Instance::terminate)
+pub unsafe fn fmi2Terminate<M: FmuModel>(c: Fmi2Component) -> Fmi2Status {
+    with_instance::<M>(c, Func::Terminate, String::new, Instance::<M>::terminate)
 }
 
 /// `fmi2Reset`.
 ///
 /// # Safety
 /// `c` comes from `fmi2Instantiate`.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2Reset(c: Fmi2Component) -> Fmi2Status {
-    with_instance(c, Func::Reset, String::new, Instance::reset)
+pub unsafe fn fmi2Reset<M: FmuModel>(c: Fmi2Component) -> Fmi2Status {
+    with_instance::<M>(c, Func::Reset, String::new, Instance::<M>::reset)
 }
 
 // -------------------------------------------------------------------------------------------
@@ -476,14 +491,13 @@ macro_rules! getter {
         /// # Safety
         /// `c` comes from `fmi2Instantiate`; `vr` and `value` hold `nvr` elements (or are null
         /// when `nvr` is 0).
-        #[no_mangle]
-        pub unsafe extern "C" fn $name(
+        pub unsafe fn $name<M: FmuModel>(
             c: Fmi2Component,
             vr: *const Fmi2ValueReference,
             nvr: usize,
             value: *mut $t,
         ) -> Fmi2Status {
-            with_instance(c, $func, || vrs_text(vr, nvr), |inst| {
+            with_instance::<M>(c, $func, || vrs_text(vr, nvr), |inst| {
                 // SAFETY: the caller passes nvr value references and nvr writable values.
                 let vrs = unsafe { slice(vr, nvr, "vr[]") }?;
                 // SAFETY: as above.
@@ -516,14 +530,13 @@ macro_rules! setter {
         /// # Safety
         /// `c` comes from `fmi2Instantiate`; `vr` and `value` hold `nvr` elements (or are null
         /// when `nvr` is 0).
-        #[no_mangle]
-        pub unsafe extern "C" fn $name(
+        pub unsafe fn $name<M: FmuModel>(
             c: Fmi2Component,
             vr: *const Fmi2ValueReference,
             nvr: usize,
             value: *const $t,
         ) -> Fmi2Status {
-            with_instance(c, $func, || vrs_text(vr, nvr), |inst| {
+            with_instance::<M>(c, $func, || vrs_text(vr, nvr), |inst| {
                 // SAFETY: the caller passes nvr value references and nvr values.
                 let vrs = unsafe { slice(vr, nvr, "vr[]") }?;
                 // SAFETY: as above.
@@ -562,14 +575,13 @@ fn no_string_variables(vrs: &[Fmi2ValueReference]) -> Result<Status, String> {
 ///
 /// # Safety
 /// `c` comes from `fmi2Instantiate`; `vr` and `value` hold `nvr` elements.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetString(
+pub unsafe fn fmi2GetString<M: FmuModel>(
     c: Fmi2Component,
     vr: *const Fmi2ValueReference,
     nvr: usize,
     value: *mut Fmi2String,
 ) -> Fmi2Status {
-    with_instance(
+    with_instance::<M>(
         c,
         Func::GetString,
         || vrs_text(vr, nvr),
@@ -587,14 +599,13 @@ pub unsafe extern "C" fn fmi2GetString(
 ///
 /// # Safety
 /// `c` comes from `fmi2Instantiate`; `vr` and `value` hold `nvr` elements.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SetString(
+pub unsafe fn fmi2SetString<M: FmuModel>(
     c: Fmi2Component,
     vr: *const Fmi2ValueReference,
     nvr: usize,
     value: *const Fmi2String,
 ) -> Fmi2Status {
-    with_instance(
+    with_instance::<M>(
         c,
         Func::SetString,
         || vrs_text(vr, nvr),
@@ -617,12 +628,11 @@ pub unsafe extern "C" fn fmi2SetString(
 /// # Safety
 /// `c` comes from `fmi2Instantiate`; `FMUstate` is null or points to a writable
 /// `fmi2FMUstate`.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetFMUstate(
+pub unsafe fn fmi2GetFMUstate<M: FmuModel>(
     c: Fmi2Component,
     FMUstate: *mut Fmi2FmuState,
 ) -> Fmi2Status {
-    with_instance(
+    with_instance::<M>(
         c,
         Func::GetFmuState,
         || format!("FMUstate={FMUstate:p}"),
@@ -642,9 +652,8 @@ pub unsafe extern "C" fn fmi2GetFMUstate(
 ///
 /// # Safety
 /// `c` comes from `fmi2Instantiate`.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SetFMUstate(c: Fmi2Component, FMUstate: Fmi2FmuState) -> Fmi2Status {
-    with_instance(
+pub unsafe fn fmi2SetFMUstate<M: FmuModel>(c: Fmi2Component, FMUstate: Fmi2FmuState) -> Fmi2Status {
+    with_instance::<M>(
         c,
         Func::SetFmuState,
         || format!("FMUstate={FMUstate:p}"),
@@ -659,12 +668,11 @@ pub unsafe extern "C" fn fmi2SetFMUstate(c: Fmi2Component, FMUstate: Fmi2FmuStat
 ///
 /// # Safety
 /// `c` comes from `fmi2Instantiate`; `FMUstate` is null or points to an `fmi2FMUstate`.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2FreeFMUstate(
+pub unsafe fn fmi2FreeFMUstate<M: FmuModel>(
     c: Fmi2Component,
     FMUstate: *mut Fmi2FmuState,
 ) -> Fmi2Status {
-    with_instance(
+    with_instance::<M>(
         c,
         Func::FreeFmuState,
         || format!("FMUstate={FMUstate:p}"),
@@ -681,7 +689,7 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(
             inst.states.remove(&(s as usize));
             // SAFETY: `s` was registered, so it is a live box of ours; it is unregistered now and
             // the slot is cleared, so it cannot be freed twice through this instance.
-            drop(unsafe { Box::from_raw(s as *mut StateBox) });
+            drop(unsafe { Box::from_raw(s as *mut StateBox<M::Snapshot>) });
             // SAFETY: as above.
             unsafe { *FMUstate = std::ptr::null_mut() };
             Ok(Status::Ok)
@@ -693,13 +701,12 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(
 ///
 /// # Safety
 /// `c` comes from `fmi2Instantiate`; `size` is null or writable.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
+pub unsafe fn fmi2SerializedFMUstateSize<M: FmuModel>(
     c: Fmi2Component,
     FMUstate: Fmi2FmuState,
     size: *mut usize,
 ) -> Fmi2Status {
-    with_instance(
+    with_instance::<M>(
         c,
         Func::SerializedFmuStateSize,
         || format!("FMUstate={FMUstate:p}"),
@@ -708,7 +715,7 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
             if size.is_null() {
                 return Err("the size argument is NULL".into());
             }
-            let n = serialize_state(&b.state).len();
+            let n = serialize_state::<M>(&b.state).len();
             // SAFETY: non-null, and the host passes a writable size_t.
             unsafe { *size = n };
             Ok(Status::Ok)
@@ -720,20 +727,19 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
 ///
 /// # Safety
 /// `c` comes from `fmi2Instantiate`; `serializedState` holds `size` writable bytes.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SerializeFMUstate(
+pub unsafe fn fmi2SerializeFMUstate<M: FmuModel>(
     c: Fmi2Component,
     FMUstate: Fmi2FmuState,
     serializedState: *mut Fmi2Byte,
     size: usize,
 ) -> Fmi2Status {
-    with_instance(
+    with_instance::<M>(
         c,
         Func::SerializeFmuState,
         || format!("FMUstate={FMUstate:p}, size={size}"),
         |inst| {
             let b = own_state(inst, FMUstate)?;
-            let bytes = serialize_state(&b.state);
+            let bytes = serialize_state::<M>(&b.state);
             if size != bytes.len() {
                 return Err(format!(
                 "size = {size}, but the serialized state has {} bytes (fmi2SerializedFMUstateSize)",
@@ -754,14 +760,13 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
 /// # Safety
 /// `c` comes from `fmi2Instantiate`; `serializedState` holds `size` bytes; `FMUstate` points
 /// to a writable `fmi2FMUstate`.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
+pub unsafe fn fmi2DeSerializeFMUstate<M: FmuModel>(
     c: Fmi2Component,
     serializedState: *const Fmi2Byte,
     size: usize,
     FMUstate: *mut Fmi2FmuState,
 ) -> Fmi2Status {
-    with_instance(
+    with_instance::<M>(
         c,
         Func::DeSerializeFmuState,
         || format!("size={size}, FMUstate={FMUstate:p}"),
@@ -771,7 +776,7 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
             }
             // SAFETY: the host passes `size` readable bytes.
             let bytes = unsafe { slice(serializedState.cast::<u8>(), size, "serializedState") }?;
-            let state = deserialize_state(bytes)?;
+            let state = deserialize_state::<M>(bytes)?;
             // SAFETY: non-null, and the host passes a writable slot.
             unsafe { put_state(inst, FMUstate, state) }?;
             Ok(Status::Ok)
@@ -786,8 +791,7 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
 ///
 /// # Safety
 /// `c` comes from `fmi2Instantiate`.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
+pub unsafe fn fmi2GetDirectionalDerivative<M: FmuModel>(
     c: Fmi2Component,
     vUnknown_ref: *const Fmi2ValueReference,
     nUnknown: usize,
@@ -797,7 +801,7 @@ pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
     dvUnknown: *mut Fmi2Real,
 ) -> Fmi2Status {
     let _ = (vUnknown_ref, vKnown_ref, dvKnown, dvUnknown);
-    with_instance(
+    with_instance::<M>(
         c,
         Func::GetDirectionalDerivative,
         || format!("nUnknown={nUnknown}, nKnown={nKnown}"),
@@ -809,8 +813,7 @@ pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
 ///
 /// # Safety
 /// `c` comes from `fmi2Instantiate`.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
+pub unsafe fn fmi2SetRealInputDerivatives<M: FmuModel>(
     c: Fmi2Component,
     vr: *const Fmi2ValueReference,
     nvr: usize,
@@ -818,7 +821,7 @@ pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
     value: *const Fmi2Real,
 ) -> Fmi2Status {
     let _ = (order, value);
-    with_instance(
+    with_instance::<M>(
         c,
         Func::SetRealInputDerivatives,
         || vrs_text(vr, nvr),
@@ -835,8 +838,7 @@ pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
 ///
 /// # Safety
 /// `c` comes from `fmi2Instantiate`.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
+pub unsafe fn fmi2GetRealOutputDerivatives<M: FmuModel>(
     c: Fmi2Component,
     vr: *const Fmi2ValueReference,
     nvr: usize,
@@ -844,7 +846,7 @@ pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
     value: *mut Fmi2Real,
 ) -> Fmi2Status {
     let _ = (order, value);
-    with_instance(
+    with_instance::<M>(
         c,
         Func::GetRealOutputDerivatives,
         || vrs_text(vr, nvr),
@@ -857,9 +859,8 @@ pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
 ///
 /// # Safety
 /// `c` comes from `fmi2Instantiate`.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2CancelStep(c: Fmi2Component) -> Fmi2Status {
-    with_instance(c, Func::CancelStep, String::new, |_| {
+pub unsafe fn fmi2CancelStep<M: FmuModel>(c: Fmi2Component) -> Fmi2Status {
+    with_instance::<M>(c, Func::CancelStep, String::new, |_| {
         Err("fmi2DoStep never returns fmi2Pending, so there is no step to cancel".into())
     })
 }
@@ -872,14 +873,13 @@ pub unsafe extern "C" fn fmi2CancelStep(c: Fmi2Component) -> Fmi2Status {
 ///
 /// # Safety
 /// `c` comes from `fmi2Instantiate`.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2DoStep(
+pub unsafe fn fmi2DoStep<M: FmuModel>(
     c: Fmi2Component,
     currentCommunicationPoint: Fmi2Real,
     communicationStepSize: Fmi2Real,
     noSetFMUStatePriorToCurrentPoint: Fmi2Boolean,
 ) -> Fmi2Status {
-    with_instance(
+    with_instance::<M>(
         c,
         Func::DoStep,
         || {
@@ -904,7 +904,7 @@ fn kind_name(s: c_int) -> String {
 }
 
 /// A status kind this function cannot deliver: `fmi2Discard` with an explanation.
-fn no_status(inst: &Instance, func: Func, s: c_int) -> Result<Status, String> {
+fn no_status<M: FmuModel>(inst: &Instance<M>, func: Func, s: c_int) -> Result<Status, String> {
     inst.report(
         Status::Discard,
         Category::StatusWarning,
@@ -924,9 +924,8 @@ macro_rules! status_fn {
         ///
         /// # Safety
         /// `c` comes from `fmi2Instantiate`; `value` is null or writable.
-        #[no_mangle]
-        pub unsafe extern "C" fn $name(c: Fmi2Component, s: c_int, value: *mut $t) -> Fmi2Status {
-            with_instance(c, $func, || kind_name(s), |$inst| {
+        pub unsafe fn $name<M: FmuModel>(c: Fmi2Component, s: c_int, value: *mut $t) -> Fmi2Status {
+            with_instance::<M>(c, $func, || kind_name(s), |$inst| {
                 if value.is_null() {
                     return Err("the value argument is NULL".into());
                 }
@@ -968,3 +967,133 @@ status_fn!(
     /// steps): `fmi2Discard`.
     fmi2GetStringStatus, Func::GetStringStatus, Fmi2String, |inst, s| { let _ = (&inst, s); None }
 );
+
+// -------------------------------------------------------------------------------------------
+// Exports.
+
+/// Exports the 34 FMI 2.0 functions of a model from the cdylib it is invoked in:
+/// `fmi2_glue::export_fmi2!(MyModel);` expands to `#[no_mangle] pub extern "C" fn fmi2*`,
+/// each a one-line call of the generic function of [`crate::abi`] for `MyModel`.
+///
+/// `#[no_mangle]` and the forwarding `unsafe` blocks count as unsafe code: invoke the macro
+/// in one module with `#[allow(unsafe_code)]` and nothing else in it.
+#[macro_export]
+macro_rules! export_fmi2 {
+    ($model:ty) => {
+        /// `fmi2GetTypesPlatform`: "default".
+        #[no_mangle]
+        pub extern "C" fn fmi2GetTypesPlatform() -> *const ::core::ffi::c_char {
+            $crate::abi::fmi2GetTypesPlatform()
+        }
+
+        /// `fmi2GetVersion`: "2.0".
+        #[no_mangle]
+        pub extern "C" fn fmi2GetVersion() -> *const ::core::ffi::c_char {
+            $crate::abi::fmi2GetVersion()
+        }
+
+        $crate::__export_fmi2_forward! { $model;
+            fmi2SetDebugLogging(c: $crate::abi::Fmi2Component, loggingOn: $crate::abi::Fmi2Boolean,
+                nCategories: usize, categories: *const $crate::abi::Fmi2String)
+                -> $crate::abi::Fmi2Status;
+            fmi2Instantiate(instanceName: $crate::abi::Fmi2String, fmuType: ::core::ffi::c_int,
+                fmuGUID: $crate::abi::Fmi2String, fmuResourceLocation: $crate::abi::Fmi2String,
+                functions: *const $crate::abi::Fmi2CallbackFunctions,
+                visible: $crate::abi::Fmi2Boolean, loggingOn: $crate::abi::Fmi2Boolean)
+                -> $crate::abi::Fmi2Component;
+            fmi2FreeInstance(c: $crate::abi::Fmi2Component) -> ();
+            fmi2SetupExperiment(c: $crate::abi::Fmi2Component,
+                toleranceDefined: $crate::abi::Fmi2Boolean, tolerance: $crate::abi::Fmi2Real,
+                startTime: $crate::abi::Fmi2Real, stopTimeDefined: $crate::abi::Fmi2Boolean,
+                stopTime: $crate::abi::Fmi2Real) -> $crate::abi::Fmi2Status;
+            fmi2EnterInitializationMode(c: $crate::abi::Fmi2Component) -> $crate::abi::Fmi2Status;
+            fmi2ExitInitializationMode(c: $crate::abi::Fmi2Component) -> $crate::abi::Fmi2Status;
+            fmi2Terminate(c: $crate::abi::Fmi2Component) -> $crate::abi::Fmi2Status;
+            fmi2Reset(c: $crate::abi::Fmi2Component) -> $crate::abi::Fmi2Status;
+            fmi2GetReal(c: $crate::abi::Fmi2Component, vr: *const $crate::abi::Fmi2ValueReference,
+                nvr: usize, value: *mut $crate::abi::Fmi2Real) -> $crate::abi::Fmi2Status;
+            fmi2GetInteger(c: $crate::abi::Fmi2Component,
+                vr: *const $crate::abi::Fmi2ValueReference, nvr: usize,
+                value: *mut $crate::abi::Fmi2Integer) -> $crate::abi::Fmi2Status;
+            fmi2GetBoolean(c: $crate::abi::Fmi2Component,
+                vr: *const $crate::abi::Fmi2ValueReference, nvr: usize,
+                value: *mut $crate::abi::Fmi2Boolean) -> $crate::abi::Fmi2Status;
+            fmi2GetString(c: $crate::abi::Fmi2Component, vr: *const $crate::abi::Fmi2ValueReference,
+                nvr: usize, value: *mut $crate::abi::Fmi2String) -> $crate::abi::Fmi2Status;
+            fmi2SetReal(c: $crate::abi::Fmi2Component, vr: *const $crate::abi::Fmi2ValueReference,
+                nvr: usize, value: *const $crate::abi::Fmi2Real) -> $crate::abi::Fmi2Status;
+            fmi2SetInteger(c: $crate::abi::Fmi2Component,
+                vr: *const $crate::abi::Fmi2ValueReference, nvr: usize,
+                value: *const $crate::abi::Fmi2Integer) -> $crate::abi::Fmi2Status;
+            fmi2SetBoolean(c: $crate::abi::Fmi2Component,
+                vr: *const $crate::abi::Fmi2ValueReference, nvr: usize,
+                value: *const $crate::abi::Fmi2Boolean) -> $crate::abi::Fmi2Status;
+            fmi2SetString(c: $crate::abi::Fmi2Component, vr: *const $crate::abi::Fmi2ValueReference,
+                nvr: usize, value: *const $crate::abi::Fmi2String) -> $crate::abi::Fmi2Status;
+            fmi2GetFMUstate(c: $crate::abi::Fmi2Component, FMUstate: *mut $crate::abi::Fmi2FmuState)
+                -> $crate::abi::Fmi2Status;
+            fmi2SetFMUstate(c: $crate::abi::Fmi2Component, FMUstate: $crate::abi::Fmi2FmuState)
+                -> $crate::abi::Fmi2Status;
+            fmi2FreeFMUstate(c: $crate::abi::Fmi2Component,
+                FMUstate: *mut $crate::abi::Fmi2FmuState) -> $crate::abi::Fmi2Status;
+            fmi2SerializedFMUstateSize(c: $crate::abi::Fmi2Component,
+                FMUstate: $crate::abi::Fmi2FmuState, size: *mut usize) -> $crate::abi::Fmi2Status;
+            fmi2SerializeFMUstate(c: $crate::abi::Fmi2Component,
+                FMUstate: $crate::abi::Fmi2FmuState, serializedState: *mut $crate::abi::Fmi2Byte,
+                size: usize) -> $crate::abi::Fmi2Status;
+            fmi2DeSerializeFMUstate(c: $crate::abi::Fmi2Component,
+                serializedState: *const $crate::abi::Fmi2Byte, size: usize,
+                FMUstate: *mut $crate::abi::Fmi2FmuState) -> $crate::abi::Fmi2Status;
+            fmi2GetDirectionalDerivative(c: $crate::abi::Fmi2Component,
+                vUnknown_ref: *const $crate::abi::Fmi2ValueReference, nUnknown: usize,
+                vKnown_ref: *const $crate::abi::Fmi2ValueReference, nKnown: usize,
+                dvKnown: *const $crate::abi::Fmi2Real, dvUnknown: *mut $crate::abi::Fmi2Real)
+                -> $crate::abi::Fmi2Status;
+            fmi2SetRealInputDerivatives(c: $crate::abi::Fmi2Component,
+                vr: *const $crate::abi::Fmi2ValueReference, nvr: usize,
+                order: *const $crate::abi::Fmi2Integer, value: *const $crate::abi::Fmi2Real)
+                -> $crate::abi::Fmi2Status;
+            fmi2GetRealOutputDerivatives(c: $crate::abi::Fmi2Component,
+                vr: *const $crate::abi::Fmi2ValueReference, nvr: usize,
+                order: *const $crate::abi::Fmi2Integer, value: *mut $crate::abi::Fmi2Real)
+                -> $crate::abi::Fmi2Status;
+            fmi2DoStep(c: $crate::abi::Fmi2Component, currentCommunicationPoint: $crate::abi::Fmi2Real,
+                communicationStepSize: $crate::abi::Fmi2Real,
+                noSetFMUStatePriorToCurrentPoint: $crate::abi::Fmi2Boolean)
+                -> $crate::abi::Fmi2Status;
+            fmi2CancelStep(c: $crate::abi::Fmi2Component) -> $crate::abi::Fmi2Status;
+            fmi2GetStatus(c: $crate::abi::Fmi2Component, s: ::core::ffi::c_int,
+                value: *mut $crate::abi::Fmi2Status) -> $crate::abi::Fmi2Status;
+            fmi2GetRealStatus(c: $crate::abi::Fmi2Component, s: ::core::ffi::c_int,
+                value: *mut $crate::abi::Fmi2Real) -> $crate::abi::Fmi2Status;
+            fmi2GetIntegerStatus(c: $crate::abi::Fmi2Component, s: ::core::ffi::c_int,
+                value: *mut $crate::abi::Fmi2Integer) -> $crate::abi::Fmi2Status;
+            fmi2GetBooleanStatus(c: $crate::abi::Fmi2Component, s: ::core::ffi::c_int,
+                value: *mut $crate::abi::Fmi2Boolean) -> $crate::abi::Fmi2Status;
+            fmi2GetStringStatus(c: $crate::abi::Fmi2Component, s: ::core::ffi::c_int,
+                value: *mut $crate::abi::Fmi2String) -> $crate::abi::Fmi2Status;
+        }
+    };
+}
+
+/// The 32 functions of [`export_fmi2!`](crate::export_fmi2) that take pointers: each an
+/// `unsafe extern "C"` function forwarding its arguments to the generic one of the same name.
+#[doc(hidden)]
+#[macro_export]
+macro_rules! __export_fmi2_forward {
+    ($model:ty; $($name:ident($($arg:ident: $t:ty),* $(,)?) -> $ret:ty;)*) => {
+        $(
+            #[doc = concat!("`", stringify!($name), "`, forwarded to `fmi2_glue::abi::",
+                stringify!($name), "` for `", stringify!($model), "`.")]
+            ///
+            /// # Safety
+            /// The FMI 2.0 calling contract of this function (`fmi2FunctionTypes.h`).
+            #[no_mangle]
+            pub unsafe extern "C" fn $name($($arg: $t),*) -> $ret {
+                // SAFETY: the host's guarantees under the FMI 2.0 contract are exactly the
+                // contract of the generic function, passed on unchanged.
+                unsafe { $crate::abi::$name::<$model>($($arg),*) }
+            }
+        )*
+    };
+}

@@ -1,0 +1,97 @@
+//! FMU states (`fmi2FMUstate`) and their serialized form (`fmi2SerializeFMUstate`).
+//!
+//! A state is the instance's mode and the model's snapshot. Serialized, it is a header
+//! (the model's 8-byte magic, format version, hash of the instantiation token, payload
+//! length, payload checksum; little endian) followed by the postcard payload.
+
+use crate::state::Mode;
+use crate::FmuModel;
+use serde::{Deserialize, Serialize};
+
+/// Everything that makes up an instance's state: the mode and the model's snapshot.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct FmuState<S> {
+    /// The mode the instance returns to when the state is set.
+    pub mode: Mode,
+    /// The model's part.
+    pub model: S,
+}
+
+impl<S> FmuState<S> {
+    /// The mode the instance returns to when the state is set.
+    pub fn mode(&self) -> Mode {
+        self.mode
+    }
+}
+
+const STATE_FORMAT: u32 = 1;
+const HEADER_LEN: usize = 8 + 4 + 8 + 8 + 8;
+
+/// FNV-1a, 64 bits (the payload checksum).
+fn fnv1a64(bytes: &[u8]) -> u64 {
+    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+    for b in bytes {
+        h ^= u64::from(*b);
+        h = h.wrapping_mul(0x0000_0100_0000_01b3);
+    }
+    h
+}
+
+/// Serialize a state of model `M`.
+pub fn serialize_state<M: FmuModel>(s: &FmuState<M::Snapshot>) -> Vec<u8> {
+    let payload = postcard::to_allocvec(s).expect("an FMU state always serializes");
+    let mut out = Vec::with_capacity(HEADER_LEN + payload.len());
+    out.extend_from_slice(&M::STATE_MAGIC);
+    out.extend_from_slice(&STATE_FORMAT.to_le_bytes());
+    out.extend_from_slice(&M::description().token_hash().to_le_bytes());
+    out.extend_from_slice(&(payload.len() as u64).to_le_bytes());
+    out.extend_from_slice(&fnv1a64(&payload).to_le_bytes());
+    out.extend_from_slice(&payload);
+    out
+}
+
+/// Read a state written by [`serialize_state`]; every header field is checked, and so is
+/// the snapshot ([`FmuModel::check_snapshot`]).
+pub fn deserialize_state<M: FmuModel>(bytes: &[u8]) -> Result<FmuState<M::Snapshot>, String> {
+    if bytes.len() < HEADER_LEN {
+        return Err(format!(
+            "a serialized FMU state has at least {HEADER_LEN} bytes, got {}",
+            bytes.len()
+        ));
+    }
+    let u32_at = |i: usize| u32::from_le_bytes(bytes[i..i + 4].try_into().expect("4 bytes"));
+    let u64_at = |i: usize| u64::from_le_bytes(bytes[i..i + 8].try_into().expect("8 bytes"));
+    if bytes[..8] != M::STATE_MAGIC {
+        return Err("not a serialized state of this FMU (bad magic number)".into());
+    }
+    let format = u32_at(8);
+    if format != STATE_FORMAT {
+        return Err(format!(
+            "serialized state format {format} is not supported (this FMU writes format \
+             {STATE_FORMAT})"
+        ));
+    }
+    if u64_at(12) != M::description().token_hash() {
+        return Err(
+            "the serialized state was written by a different FMU (instantiation \
+                    token mismatch)"
+                .into(),
+        );
+    }
+    let len = u64_at(20);
+    if len != (bytes.len() - HEADER_LEN) as u64 {
+        return Err(format!(
+            "serialized state is {} bytes, its header says {}",
+            bytes.len(),
+            len + HEADER_LEN as u64
+        ));
+    }
+    let payload = &bytes[HEADER_LEN..];
+    if fnv1a64(payload) != u64_at(28) {
+        return Err("serialized state is corrupt (checksum mismatch)".into());
+    }
+    let s: FmuState<M::Snapshot> = postcard::from_bytes(payload)
+        .map_err(|e| format!("serialized state does not decode: {e}"))?;
+    M::check_snapshot(&s.model)?;
+    Ok(s)
+}

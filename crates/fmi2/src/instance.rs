@@ -1,0 +1,356 @@
+//! One FMU instance in safe Rust: the mode, the logger, the guard every exported function
+//! goes through, and the value-reference dispatch of `fmi2Get*`/`fmi2Set*`; the model's own
+//! behaviour is the [`FmuModel`] it holds. The C ABI ([`crate::abi`]) only converts pointers
+//! and calls these methods through [`Instance::call`].
+
+use crate::fmu_state::FmuState;
+use crate::logging::{Category, LogSettings, LogSink};
+use crate::state::{Func, Mode, Status};
+use crate::variables::{lookup, Causality, Family, SetValue, Variability, Variable};
+use crate::FmuModel;
+use std::collections::HashSet;
+use std::panic::{catch_unwind, AssertUnwindSafe};
+
+/// Tolerance for comparing communication points: 1e-9·max(1, |t|) s (importers accumulate
+/// round-off in their time grid).
+pub fn time_tolerance(t: f64) -> f64 {
+    1e-9 * t.abs().max(1.0)
+}
+
+/// What the glue keeps of an instance besides the model: its name, logger, debug-logging
+/// switches and mode. Models read it (mode, logging) and log through it.
+pub struct Context {
+    name: String,
+    sink: LogSink,
+    logging: LogSettings,
+    /// `loggingOn` of `fmi2Instantiate` (restored by `fmi2Reset`).
+    logging_on_at_instantiation: bool,
+    mode: Mode,
+}
+
+impl Context {
+    /// The instance name.
+    pub fn name(&self) -> &str {
+        &self.name
+    }
+    /// The current mode.
+    pub fn mode(&self) -> Mode {
+        self.mode
+    }
+    /// Pass a message on unconditionally (it explains a non-OK status).
+    pub fn report(&self, status: Status, category: Category, text: &str) {
+        (self.sink)(status, category, text);
+    }
+    /// Whether debug messages of `category` are passed on.
+    pub fn debug_enabled(&self, category: Category) -> bool {
+        self.logging.debug(category)
+    }
+    /// Pass a debug message on when its category is enabled.
+    pub fn debug(&self, category: Category, text: impl FnOnce() -> String) {
+        if self.logging.debug(category) {
+            (self.sink)(Status::Ok, category, &text());
+        }
+    }
+}
+
+fn panic_text(p: &(dyn std::any::Any + Send)) -> String {
+    if let Some(s) = p.downcast_ref::<&str>() {
+        (*s).to_string()
+    } else if let Some(s) = p.downcast_ref::<String>() {
+        s.clone()
+    } else {
+        "unknown panic payload".into()
+    }
+}
+
+/// A Boolean as the table stores it (0/1); other families unchanged.
+fn normalize(family: Family, x: f64) -> f64 {
+    if family == Family::Boolean {
+        f64::from(u8::from(x != 0.0))
+    } else {
+        x
+    }
+}
+
+/// One FMU instance of model `M`.
+pub struct Instance<M: FmuModel> {
+    ctx: Context,
+    model: M,
+    /// Addresses of the FMU states this instance created and has not freed (managed by the C
+    /// ABI, which never dereferences a state pointer that is not in this set).
+    pub(crate) states: HashSet<usize>,
+}
+
+impl<M: FmuModel> std::fmt::Debug for Instance<M> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Instance")
+            .field("name", &self.ctx.name)
+            .field("mode", &self.ctx.mode)
+            .finish_non_exhaustive()
+    }
+}
+
+impl<M: FmuModel> Instance<M> {
+    /// A new instance (`fmi2Instantiate` has checked its arguments).
+    pub fn new(name: &str, sink: LogSink, logging_on: bool) -> Self {
+        let ctx = Context {
+            name: name.to_string(),
+            sink,
+            logging: LogSettings::new(logging_on),
+            logging_on_at_instantiation: logging_on,
+            mode: Mode::Instantiated,
+        };
+        let model = M::instantiate(&ctx);
+        Instance {
+            ctx,
+            model,
+            states: HashSet::new(),
+        }
+    }
+
+    /// The instance name.
+    pub fn name(&self) -> &str {
+        &self.ctx.name
+    }
+    /// The current mode.
+    pub fn mode(&self) -> Mode {
+        self.ctx.mode
+    }
+    /// The glue's part of the instance.
+    pub fn context(&self) -> &Context {
+        &self.ctx
+    }
+    /// The model.
+    pub fn model(&self) -> &M {
+        &self.model
+    }
+
+    /// Pass a message on unconditionally (it explains a non-OK status).
+    pub fn report(&self, status: Status, category: Category, text: &str) {
+        self.ctx.report(status, category, text);
+    }
+
+    /// Pass a debug message on when its category is enabled.
+    pub fn debug(&self, category: Category, text: impl FnOnce() -> String) {
+        self.ctx.debug(category, text);
+    }
+
+    /// The guard every exported function goes through: logs the call (logFmiCall), checks
+    /// that `func` is allowed in the current mode ("illegal call sequence" otherwise), runs
+    /// `body` under `catch_unwind`, and turns the outcome into a status. An error (`Err`) is
+    /// logged and moves the instance to the Error mode; a panic is logged and moves it to
+    /// Fatal (only `fmi2FreeInstance` is accepted afterwards).
+    pub fn call(
+        &mut self,
+        func: Func,
+        args: impl FnOnce() -> String,
+        body: impl FnOnce(&mut Instance<M>) -> Result<Status, String>,
+    ) -> Status {
+        let outcome = catch_unwind(AssertUnwindSafe(|| {
+            self.debug(Category::FmiCall, || format!("{}({})", func.name(), args()));
+            if !func.allowed_in(self.ctx.mode) {
+                return Err(format!(
+                    "illegal call sequence: not allowed in state {:?} (allowed in {:?})",
+                    self.ctx.mode,
+                    func.allowed_modes()
+                ));
+            }
+            body(self)
+        }));
+        match outcome {
+            Ok(Ok(status)) => status,
+            Ok(Err(text)) => {
+                if self.ctx.mode != Mode::Fatal {
+                    self.ctx.mode = Mode::Error;
+                }
+                self.report(
+                    Status::Error,
+                    Category::StatusError,
+                    &format!("{}: {text}", func.name()),
+                );
+                Status::Error
+            }
+            Err(payload) => {
+                self.ctx.mode = Mode::Fatal;
+                let text = panic_text(payload.as_ref());
+                // The sink only formats and calls the host; guard it all the same.
+                let _ = catch_unwind(AssertUnwindSafe(|| {
+                    self.report(
+                        Status::Fatal,
+                        Category::StatusError,
+                        &format!(
+                            "{}: internal error (panic: {text}); the instance can only be freed",
+                            func.name()
+                        ),
+                    )
+                }));
+                Status::Fatal
+            }
+        }
+    }
+
+    // ---------------------------------------------------------------------------------------
+    // Logging, experiment, modes.
+
+    /// `fmi2SetDebugLogging`.
+    pub fn set_debug_logging(&mut self, on: bool, categories: &[String]) -> Result<Status, String> {
+        let unknown = self.ctx.logging.set(on, categories);
+        if unknown.is_empty() {
+            return Ok(Status::Ok);
+        }
+        let known: Vec<&str> = Category::ALL.iter().map(|c| c.name()).collect();
+        self.report(
+            Status::Warning,
+            Category::StatusWarning,
+            &format!(
+                "fmi2SetDebugLogging: unknown log categories {unknown:?} ignored (this FMU has \
+                 {known:?})"
+            ),
+        );
+        Ok(Status::Warning)
+    }
+
+    /// `fmi2SetupExperiment`.
+    pub fn setup_experiment(
+        &mut self,
+        tolerance: Option<f64>,
+        start_s: f64,
+        stop_s: Option<f64>,
+    ) -> Result<Status, String> {
+        self.model
+            .setup_experiment(&self.ctx, tolerance, start_s, stop_s)
+    }
+
+    /// `fmi2EnterInitializationMode`.
+    pub fn enter_initialization_mode(&mut self) -> Result<Status, String> {
+        self.ctx.mode = Mode::InitializationMode;
+        self.model.enter_initialization_mode(&self.ctx)
+    }
+
+    /// `fmi2ExitInitializationMode`.
+    pub fn exit_initialization_mode(&mut self) -> Result<Status, String> {
+        let status = self.model.exit_initialization_mode(&self.ctx)?;
+        self.ctx.mode = Mode::StepComplete;
+        Ok(status)
+    }
+
+    /// `fmi2Terminate`.
+    pub fn terminate(&mut self) -> Result<Status, String> {
+        let status = self.model.terminate(&self.ctx)?;
+        self.ctx.mode = Mode::Terminated;
+        Ok(status)
+    }
+
+    /// `fmi2Reset`: "the same state as if fmi2Instantiate would have been called": every
+    /// start value, the debug logging of `fmi2Instantiate`. The FMU states of the instance
+    /// stay valid.
+    pub fn reset(&mut self) -> Result<Status, String> {
+        self.ctx.mode = Mode::Instantiated;
+        self.ctx.logging = LogSettings::new(self.ctx.logging_on_at_instantiation);
+        self.model.reset(&self.ctx)
+    }
+
+    // ---------------------------------------------------------------------------------------
+    // Get and set.
+
+    /// `fmi2GetReal` / `fmi2GetInteger` / `fmi2GetBoolean` (booleans as 0/1): `out[i]` gets
+    /// the value of `vrs[i]`.
+    pub fn get_values(
+        &mut self,
+        family: Family,
+        vrs: &[u32],
+        mut out: impl FnMut(usize, f64),
+    ) -> Result<Status, String> {
+        let vars = M::variables();
+        for (i, &vr) in vrs.iter().enumerate() {
+            let v = lookup(vars, vr, family)?;
+            out(i, self.model.get(&self.ctx, v)?);
+        }
+        Ok(Status::Ok)
+    }
+
+    fn check_settable(&self, v: &Variable<M::Access>) -> Result<(), String> {
+        match v.causality {
+            Causality::Parameter => {
+                if self.ctx.mode == Mode::StepComplete && v.variability == Variability::Fixed {
+                    Err(format!(
+                        "`{}` is a fixed parameter: it can only be set before \
+                         fmi2ExitInitializationMode (only tunable parameters change between \
+                         steps)",
+                        v.name
+                    ))
+                } else {
+                    Ok(())
+                }
+            }
+            Causality::Input => Ok(()),
+            Causality::Output => Err(format!("`{}` is an output and cannot be set", v.name)),
+            Causality::Independent => Err(format!(
+                "`{}` is the independent variable and cannot be set",
+                v.name
+            )),
+        }
+    }
+
+    /// `fmi2SetReal` / `fmi2SetInteger` / `fmi2SetBoolean` (booleans as 0/1). The call is
+    /// atomic: every value is checked first (type, causality, variability, min/max), then the
+    /// model applies them all or, on error, none.
+    pub fn set_values<T: SetValue>(
+        &mut self,
+        family: Family,
+        vrs: &[u32],
+        vals: &[T],
+    ) -> Result<Status, String> {
+        let vars = M::variables();
+        for (&vr, &val) in vrs.iter().zip(vals) {
+            let v = lookup(vars, vr, family)?;
+            self.check_settable(v)?;
+            v.check_value(normalize(family, val.as_f64()))?;
+        }
+        let values = vrs
+            .iter()
+            .zip(vals)
+            .map(|(&vr, &val)| (&vars[vr as usize], normalize(family, val.as_f64())));
+        self.model.set(&self.ctx, values)
+    }
+
+    // ---------------------------------------------------------------------------------------
+    // Stepping and status.
+
+    /// `fmi2DoStep(t, h)`; a `fmi2Discard` moves the instance to StepFailed.
+    pub fn do_step(&mut self, t: f64, h: f64) -> Result<Status, String> {
+        let status = self.model.do_step(&self.ctx, t, h)?;
+        if status == Status::Discard {
+            self.ctx.mode = Mode::StepFailed;
+        }
+        Ok(status)
+    }
+
+    /// `fmi2LastSuccessfulTime`.
+    pub fn last_successful_time(&self) -> f64 {
+        self.model.last_successful_time()
+    }
+
+    /// `fmi2Terminated`.
+    pub fn terminated(&self) -> bool {
+        self.model.terminated()
+    }
+
+    // ---------------------------------------------------------------------------------------
+    // FMU state.
+
+    /// `fmi2GetFMUstate`: a copy of the instance's state.
+    pub fn capture_state(&self) -> FmuState<M::Snapshot> {
+        FmuState {
+            mode: self.ctx.mode,
+            model: self.model.snapshot(),
+        }
+    }
+
+    /// `fmi2SetFMUstate`: continue from `s` (its mode too).
+    pub fn restore_state(&mut self, s: &FmuState<M::Snapshot>) -> Result<Status, String> {
+        let status = self.model.restore(&self.ctx, s.mode, &s.model)?;
+        self.ctx.mode = s.mode;
+        Ok(status)
+    }
+}

@@ -1,0 +1,139 @@
+//! What `modelDescription.xml` says about this model beyond its variables (name,
+//! description, capabilities, units, enumeration types, log categories, default experiment),
+//! and the rendered description and GUID.
+
+use crate::variables::{PRESET, SIDE};
+use crate::PelvisFmu;
+use fmi2_glue::{Category, DefaultExperiment, EnumType, FmuModel, ModelInfo, UnitDef};
+use pelvic_core::model::gait::DEFAULT_STRIDE_TIME_S;
+use pelvic_core::sim::SimConfig;
+
+const DEG: f64 = 180.0 / std::f64::consts::PI;
+
+/// Every unit the table may use, with its SI decomposition (exponents of kg, m, s, rad, in
+/// that order) and display units.
+pub static UNITS: [UnitDef; 10] = [
+    UnitDef {
+        name: "s",
+        base: &[("s", 1)],
+        display: &[],
+    },
+    UnitDef {
+        name: "m",
+        base: &[("m", 1)],
+        display: &[],
+    },
+    UnitDef {
+        name: "kg",
+        base: &[("kg", 1)],
+        display: &[],
+    },
+    UnitDef {
+        name: "m/s",
+        base: &[("m", 1), ("s", -1)],
+        display: &[],
+    },
+    UnitDef {
+        name: "N",
+        base: &[("kg", 1), ("m", 1), ("s", -2)],
+        display: &[],
+    },
+    UnitDef {
+        name: "N/m",
+        base: &[("kg", 1), ("s", -2)],
+        display: &[],
+    },
+    UnitDef {
+        name: "N.m",
+        base: &[("kg", 1), ("m", 2), ("s", -2)],
+        display: &[],
+    },
+    UnitDef {
+        name: "rad",
+        base: &[("rad", 1)],
+        display: &[("deg", DEG)],
+    },
+    UnitDef {
+        name: "rad/s",
+        base: &[("s", -1), ("rad", 1)],
+        display: &[("deg/s", DEG)],
+    },
+    UnitDef {
+        name: "rad/s2",
+        base: &[("s", -2), ("rad", 1)],
+        display: &[("deg/s2", DEG)],
+    },
+];
+
+/// The enumeration types, in TypeDefinitions order.
+static ENUM_TYPES: [&EnumType; 2] = [&PRESET, &SIDE];
+
+/// The units the table uses, with their SI decomposition and display units.
+pub fn unit_definitions() -> Vec<UnitDef> {
+    fmi2_glue::variables::used_units(&UNITS, <PelvisFmu as FmuModel>::variables())
+}
+
+/// This FMU's description of each log category.
+pub fn log_category_description(c: Category) -> &'static str {
+    match c {
+        Category::StatusError => {
+            "errors: illegal call sequences, invalid arguments or parameter values, failed \
+             initialization (always reported)"
+        }
+        Category::StatusWarning => "warnings: unknown log categories, the stance leg out of reach",
+        Category::FmiCall => "every FMI function call with its arguments",
+        Category::Events => {
+            "simulation events: stance switches, divergence (fmi2Discard, always reported), \
+             tunable parameter changes"
+        }
+    }
+}
+
+/// The metadata of modelDescription.xml.
+pub fn info() -> ModelInfo {
+    ModelInfo {
+        model_name: crate::MODEL_IDENTIFIER,
+        description: "Pelvis and passive pelvic assist device during treadmill walking: \
+                      Newton–Euler dynamics of the pelvis (ψ, θ, φ) with six spring–mass rods \
+                      and body-weight support, prescribed single-support gait (Fukuchi 2018, \
+                      OpenSim gait2354), fixed-step RK4 landing on every stance switch",
+        version: env!("CARGO_PKG_VERSION"),
+        license: "MIT",
+        generation_tool: format!("pelvic-assist {}", env!("CARGO_PKG_VERSION")),
+        can_handle_variable_communication_step_size: true,
+        can_be_instantiated_only_once_per_process: false,
+        units: &UNITS,
+        enum_types: &ENUM_TYPES,
+        log_category_description,
+        default_experiment: DefaultExperiment {
+            start_s: 0.0,
+            stop_s: 2.0 * DEFAULT_STRIDE_TIME_S,
+            step_s: SimConfig::default().max_step_s,
+        },
+    }
+}
+
+/// The instantiation token (GUID), derived from the model description.
+pub fn guid() -> &'static str {
+    PelvisFmu::description().guid()
+}
+
+/// The complete `modelDescription.xml` text.
+pub fn model_description_xml() -> String {
+    PelvisFmu::description().xml().to_string()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn guid_is_stable_and_well_formed() {
+        let g = guid();
+        assert_eq!(g.len(), 38);
+        assert!(g.starts_with('{') && g.ends_with('}'));
+        assert_eq!(&g[15..16], "8", "version nibble");
+        assert!(model_description_xml().contains(g));
+        assert_eq!(fmi2_glue::Description::of::<PelvisFmu>().guid(), g);
+    }
+}
