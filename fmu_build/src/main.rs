@@ -1,6 +1,6 @@
 //! Builds the FMU: `cargo run --release --bin fmu_build`.
 //!
-//! Runs `cargo build --release -p pelvic-fmu-cdylib --lib` (honouring `CARGO_TARGET_DIR`)
+//! Runs `cargo build --release -p pelvic-fmu --lib` (honouring `CARGO_TARGET_DIR`)
 //! and packages that cdylib as `<target dir>/fmu/PelvicAssist.fmu`.
 //!
 //! Options:

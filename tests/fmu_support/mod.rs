@@ -3,7 +3,7 @@
 //! quick-xml, and drive instances only through the FMI 2.0 C ABI.
 //!
 //! The FMU is `$PELVIC_FMU` when set; otherwise the release cdylib is built (`cargo build
-//! --release -p pelvic-fmu-cdylib --lib`, a no-op when up to date) and packaged with the library's own packaging
+//! --release -p pelvic-fmu --lib`, a no-op when up to date) and packaged with the library's own packaging
 //! code into `<target>/fmu-test/<binary>/PelvicAssist.fmu`.
 #![allow(dead_code, non_snake_case)]
 
@@ -253,7 +253,7 @@ fn build() -> PathBuf {
             .expect("run cargo build");
         assert!(
             st.success(),
-            "cargo build --release -p pelvic-fmu-cdylib --lib failed"
+            "cargo build --release -p pelvic-fmu --lib failed"
         );
     }
     let exe = std::env::current_exe().unwrap();

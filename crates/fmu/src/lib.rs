@@ -1,7 +1,7 @@
 //! FMI 2.0 Co-Simulation FMU of the model (`PelvicAssist.fmu`); see `docs/FMU.md`. The
 //! generic FMI machinery (state machine, guard, logging, XML writing, FMU-state framing,
-//! the C ABI, packaging) is `fmi2_glue`; this crate is the model's side of it, and the
-//! shared library is the thin crate `pelvic-fmu-cdylib` (`crates/fmu-cdylib`).
+//! the C ABI, packaging) is `fmi2_glue`; this crate is the model's side of it, and its
+//! cdylib is the FMU's shared library.
 //!
 //! * [`variables`]: the one ordered variable table (rows built in [`table`]); everything
 //!   below is derived from it. [`params`] and [`outputs`] say where each value lives.
@@ -10,10 +10,14 @@
 //! * [`instance`]: [`PelvisFmu`], the model behind an instance (get/set, [`fmi2_glue::FmuModel`]);
 //!   [`step`]: `fmi2DoStep`; [`snapshot`]: the FMU state.
 //! * [`package`]: the `.fmu` archive and its HTML documentation.
+//! * [`exports`]: the 34 `fmi2*` C functions of the cdylib (`fmi2_glue::export_fmi2!`), the
+//!   only module allowed `unsafe_code`.
 #![deny(unsafe_code)]
 #![deny(missing_docs)]
 
 pub mod description;
+#[allow(unsafe_code)]
+pub mod exports;
 pub mod instance;
 pub mod outputs;
 pub mod package;

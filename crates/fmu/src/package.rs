@@ -14,10 +14,10 @@ use std::path::Path;
 /// The user documentation (`docs/FMU.md`), the source of `documentation/index.html`.
 pub const FMU_MD: &str = include_str!("../../../docs/FMU.md");
 
-/// The cargo package of the FMU's shared library (`crates/fmu-cdylib`).
-pub const CDYLIB_PACKAGE: &str = "pelvic-fmu-cdylib";
+/// The cargo package whose cdylib is the FMU's shared library (this one).
+pub const CDYLIB_PACKAGE: &str = "pelvic-fmu";
 /// The library target name of [`CDYLIB_PACKAGE`].
-pub const CDYLIB_LIB_NAME: &str = "pelvic_assist_fmu";
+pub const CDYLIB_LIB_NAME: &str = "pelvic_fmu";
 
 /// File name of the binary inside the FMU (`PelvicAssist.so` on Linux).
 pub fn binary_name() -> String {
@@ -25,7 +25,7 @@ pub fn binary_name() -> String {
 }
 
 /// The file name of the shared library cargo builds for [`CDYLIB_PACKAGE`]
-/// (`libpelvic_assist_fmu.so` on Linux), in `<target>/<profile>/`.
+/// (`libpelvic_fmu.so` on Linux), in `<target>/<profile>/`.
 pub fn cdylib_name() -> String {
     fmi2_glue::package::cdylib_file_name(CDYLIB_LIB_NAME)
 }
