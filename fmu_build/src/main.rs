@@ -9,6 +9,8 @@
 //! * `--out PATH`: write the FMU there instead.
 //! * `--so PATH`: package this shared library instead of building one.
 
+#![deny(missing_docs)]
+
 use pelvic_fmu::package::{build_fmu, cdylib_name, with_current_variables, CDYLIB_PACKAGE};
 use pelvic_fmu::{guid, model_description_xml};
 use std::path::{Path, PathBuf};

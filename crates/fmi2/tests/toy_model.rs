@@ -1,0 +1,241 @@
+//! The glue with a second, minimal model (a first-order lag y' = (u − y)/τ): its XML, the
+//! value-reference dispatch, the guard and FMU states work without any pelvis code.
+
+use fmi2_glue::fmu_state::{deserialize_state, serialize_state};
+use fmi2_glue::{
+    Category, Causality, Context, DefaultExperiment, Description, Family, FmuModel, Func, Initial,
+    Instance, Mode, ModelInfo, Status, UnitDef, VarType, Variability, Variable,
+};
+use serde::{Deserialize, Serialize};
+use std::sync::OnceLock;
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Key {
+    Time,
+    Tau,
+    U,
+    Y,
+}
+
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+struct Lag {
+    t: f64,
+    tau: f64,
+    u: f64,
+    y: f64,
+}
+
+fn var(name: &str, causality: Causality, variability: Variability, access: Key) -> Variable<Key> {
+    Variable {
+        name: name.into(),
+        value_reference: 0,
+        ty: VarType::Real,
+        causality,
+        variability,
+        initial: match causality {
+            Causality::Parameter => Some(Initial::Exact),
+            Causality::Output => Some(Initial::Calculated),
+            _ => None,
+        },
+        description: format!("the <{name}> & more"),
+        unit: Some("s"),
+        display_unit: None,
+        start: (causality == Causality::Parameter || causality == Causality::Input).then_some(1.0),
+        min: (access == Key::Tau).then_some(0.1),
+        max: None,
+        nominal: None,
+        access,
+    }
+}
+
+static UNITS: [UnitDef; 1] = [UnitDef {
+    name: "s",
+    base: &[("s", 1)],
+    display: &[],
+}];
+
+impl FmuModel for Lag {
+    type Access = Key;
+    type Snapshot = Lag;
+    const MODEL_IDENTIFIER: &'static str = "Lag";
+    const STATE_MAGIC: [u8; 8] = *b"LAGSTATE";
+
+    fn variables() -> &'static [Variable<Key>] {
+        static T: OnceLock<Vec<Variable<Key>>> = OnceLock::new();
+        T.get_or_init(|| {
+            let mut v = vec![
+                var(
+                    "time",
+                    Causality::Independent,
+                    Variability::Continuous,
+                    Key::Time,
+                ),
+                var("tau", Causality::Parameter, Variability::Fixed, Key::Tau),
+                var("u", Causality::Input, Variability::Continuous, Key::U),
+                var("y", Causality::Output, Variability::Continuous, Key::Y),
+            ];
+            for (i, x) in v.iter_mut().enumerate() {
+                x.value_reference = i as u32;
+            }
+            v
+        })
+    }
+    fn info() -> ModelInfo {
+        ModelInfo {
+            model_name: "Lag",
+            description: "a first-order lag",
+            version: "1",
+            license: "MIT",
+            generation_tool: "toy".into(),
+            can_handle_variable_communication_step_size: true,
+            can_be_instantiated_only_once_per_process: false,
+            units: &UNITS,
+            enum_types: &[],
+            log_category_description: Category::generic_description,
+            default_experiment: DefaultExperiment {
+                start_s: 0.0,
+                stop_s: 1.0,
+                step_s: 0.1,
+            },
+        }
+    }
+    fn description() -> &'static Description {
+        static D: OnceLock<Description> = OnceLock::new();
+        D.get_or_init(Description::of::<Self>)
+    }
+    fn output_dependencies(_: Key) -> &'static [usize] {
+        &[]
+    }
+    fn instantiate(_: &Context) -> Self {
+        Lag {
+            tau: 1.0,
+            u: 1.0,
+            ..Lag::default()
+        }
+    }
+    fn reset(&mut self, ctx: &Context) -> Result<Status, String> {
+        *self = Self::instantiate(ctx);
+        Ok(Status::Ok)
+    }
+    fn setup_experiment(
+        &mut self,
+        _: &Context,
+        _: Option<f64>,
+        start_s: f64,
+        _: Option<f64>,
+    ) -> Result<Status, String> {
+        self.t = start_s;
+        Ok(Status::Ok)
+    }
+    fn enter_initialization_mode(&mut self, _: &Context) -> Result<Status, String> {
+        Ok(Status::Ok)
+    }
+    fn exit_initialization_mode(&mut self, _: &Context) -> Result<Status, String> {
+        Ok(Status::Ok)
+    }
+    fn get(&mut self, _: &Context, v: &Variable<Key>) -> Result<f64, String> {
+        Ok(match v.access {
+            Key::Time => self.t,
+            Key::Tau => self.tau,
+            Key::U => self.u,
+            Key::Y => self.y,
+        })
+    }
+    fn set<'a>(
+        &mut self,
+        _: &Context,
+        values: impl Iterator<Item = (&'a Variable<Key>, f64)>,
+    ) -> Result<Status, String> {
+        for (v, x) in values {
+            match v.access {
+                Key::Tau => self.tau = x,
+                Key::U => self.u = x,
+                _ => unreachable!(),
+            }
+        }
+        Ok(Status::Ok)
+    }
+    fn do_step(&mut self, _: &Context, _t: f64, h: f64) -> Result<Status, String> {
+        self.y += h * (self.u - self.y) / self.tau;
+        self.t += h;
+        Ok(if self.y.abs() > 10.0 {
+            Status::Discard
+        } else {
+            Status::Ok
+        })
+    }
+    fn last_successful_time(&self) -> f64 {
+        self.t
+    }
+    fn terminated(&self) -> bool {
+        false
+    }
+    fn snapshot(&self) -> Lag {
+        self.clone()
+    }
+    fn restore(&mut self, _: &Context, _: Mode, s: &Lag) -> Result<Status, String> {
+        *self = s.clone();
+        Ok(Status::Ok)
+    }
+}
+
+fn instance() -> Instance<Lag> {
+    Instance::new("toy", Box::new(|_, _, _| {}), false)
+}
+
+#[test]
+fn xml_is_escaped_and_structured() {
+    let xml = Lag::description().xml();
+    assert!(xml.starts_with(
+        "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<fmiModelDescription\n  fmiVersion=\"2.0\"\n"
+    ));
+    assert!(xml.contains(&format!("  guid=\"{}\"", Lag::description().guid())));
+    assert!(xml.contains(r#"description="the &lt;tau&gt; &amp; more""#));
+    assert!(xml.contains(r#"<Real unit="s" min="0.1" start="1.0"/>"#));
+    assert!(xml.contains(r#"<Unknown index="4" dependencies=""/>"#));
+    assert!(xml.ends_with("</fmiModelDescription>\n"));
+}
+
+#[test]
+fn dispatch_guard_and_states() {
+    let mut i = instance();
+    assert!(i
+        .set_values(Family::Real, &[1], &[0.05])
+        .unwrap_err()
+        .contains("below its minimum"));
+    assert!(i
+        .set_values(Family::Real, &[3], &[1.0])
+        .unwrap_err()
+        .contains("is an output"));
+    i.set_values(Family::Real, &[1, 2], &[0.5, 2.0]).unwrap();
+    assert_eq!(
+        i.call(Func::DoStep, String::new, |i| i.do_step(0.0, 0.1)),
+        Status::Error,
+        "DoStep before initialization is an illegal call"
+    );
+    i.reset().unwrap();
+    i.setup_experiment(None, 0.0, None).unwrap();
+    i.enter_initialization_mode().unwrap();
+    i.exit_initialization_mode().unwrap();
+    assert_eq!(i.mode(), Mode::StepComplete);
+    assert!(i
+        .set_values(Family::Real, &[1], &[2.0])
+        .unwrap_err()
+        .contains("fixed parameter"));
+    i.do_step(0.0, 0.1).unwrap();
+    let bytes = serialize_state::<Lag>(&i.capture_state());
+    let back = deserialize_state::<Lag>(&bytes).unwrap();
+    let mut y = 0.0;
+    i.get_values(Family::Real, &[3], |_, v| y = v).unwrap();
+    let mut j = instance();
+    j.restore_state(&back).unwrap();
+    assert_eq!(j.mode(), Mode::StepComplete);
+    let mut y2 = f64::NAN;
+    j.get_values(Family::Real, &[3], |_, v| y2 = v).unwrap();
+    assert_eq!(y.to_bits(), y2.to_bits());
+    let mut bad = bytes.clone();
+    bad[0] ^= 1;
+    assert!(deserialize_state::<Lag>(&bad)
+        .unwrap_err()
+        .contains("bad magic"));
+}
