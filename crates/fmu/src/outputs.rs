@@ -77,7 +77,7 @@ impl OutputId {
         }
     }
 
-    /// The inputs (0..[`N_INPUTS`]: hip torque x, y, z, support force) this output depends on
+    /// The inputs (0..[`crate::variables::N_INPUTS`]: hip torque x, y, z, support force) this output depends on
     /// directly at the same instant (direct feedthrough); the rest depend on the state only.
     pub fn input_dependencies(self) -> &'static [usize] {
         match self {

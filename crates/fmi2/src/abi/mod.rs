@@ -1,9 +1,11 @@
 //! The 34 FMI 2.0 functions (25 common, 9 Co-Simulation), with the exact C signatures of
 //! `fmi2FunctionTypes.h`, generic over the model, and [`export_fmi2!`](crate::export_fmi2),
-//! which exports them under their C names from a model's cdylib. This module and nothing
-//! else of an FMU built on this crate holds `unsafe` code; every block says why it is sound.
+//! which exports them under their C names from a model's cdylib. This module (with its
+//! files: [`lifecycle`], [`values`], [`states`], [`step`], `export`) and nothing else of an
+//! FMU built on this crate holds `unsafe` code (the macro's expansion is written here too);
+//! every block says why it is sound.
 //!
-//! Every function that takes an instance goes through one guard, [`with_instance`]: a null
+//! Every function that takes an instance goes through one guard, `with_instance`: a null
 //! or foreign instance pointer is refused, then [`Instance::call`] checks the state machine,
 //! runs the body under `catch_unwind`, logs and maps the result to an `fmi2Status`. Nothing
 //! panics across the C ABI and nothing aborts the host.
@@ -263,10 +265,10 @@ fn vrs_text(vr: *const Fmi2ValueReference, nvr: usize) -> String {
 }
 
 mod export;
-mod lifecycle;
-mod states;
-mod step;
-mod values;
+pub mod lifecycle;
+pub mod states;
+pub mod step;
+pub mod values;
 
 pub use lifecycle::*;
 pub use states::*;
