@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="PelvicAssist"
-  guid="{fce5b898-c821-8cb5-8dad-22a800226848}"
+  guid="{ec2a0ac5-bbee-89e6-ae3a-8229a5a35188}"
   description="Pelvis and passive pelvic assist device during treadmill walking: Newton–Euler dynamics of the pelvis (ψ, θ, φ) with six spring–mass rods and body-weight support, prescribed single-support gait (Fukuchi 2018, OpenSim gait2354), fixed-step RK4 landing on every stance switch"
   version="0.2.0"
   license="MIT"
@@ -324,35 +324,35 @@
       <Integer min="1" max="24" start="8"/>
     </ScalarVariable>
     <!-- index 65 -->
-    <ScalarVariable name="objective.width_psi" valueReference="64" description="tunnel half-width d of psi in the objective ∫ Σ ((q − q_d)/d)^n dt" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="objective.width_psi" valueReference="64" description="tunnel half-width d in the objective ∫ Σ ((q − q_d)/d)^n dt, for psi" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="1e-6" max="1.0" start="0.01"/>
     </ScalarVariable>
     <!-- index 66 -->
-    <ScalarVariable name="objective.width_theta" valueReference="65" description="tunnel half-width d of theta in the objective ∫ Σ ((q − q_d)/d)^n dt" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="objective.width_theta" valueReference="65" description="tunnel half-width d in the objective ∫ Σ ((q − q_d)/d)^n dt, for theta" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="1e-6" max="1.0" start="0.005"/>
     </ScalarVariable>
     <!-- index 67 -->
-    <ScalarVariable name="objective.width_phi" valueReference="66" description="tunnel half-width d of phi in the objective ∫ Σ ((q − q_d)/d)^n dt" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="objective.width_phi" valueReference="66" description="tunnel half-width d in the objective ∫ Σ ((q − q_d)/d)^n dt, for phi" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="1e-6" max="1.0" start="0.005"/>
     </ScalarVariable>
     <!-- index 68 -->
-    <ScalarVariable name="objective.exponent_psi" valueReference="67" description="tunnel exponent n of psi in the objective (|x|^n)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="objective.exponent_psi" valueReference="67" description="tunnel exponent n in the objective (|x|^n), for psi" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="12" start="6"/>
     </ScalarVariable>
     <!-- index 69 -->
-    <ScalarVariable name="objective.exponent_theta" valueReference="68" description="tunnel exponent n of theta in the objective (|x|^n)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="objective.exponent_theta" valueReference="68" description="tunnel exponent n in the objective (|x|^n), for theta" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="12" start="6"/>
     </ScalarVariable>
     <!-- index 70 -->
-    <ScalarVariable name="objective.exponent_phi" valueReference="69" description="tunnel exponent n of phi in the objective (|x|^n)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="objective.exponent_phi" valueReference="69" description="tunnel exponent n in the objective (|x|^n), for phi" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="12" start="6"/>
     </ScalarVariable>
     <!-- index 71 -->
-    <ScalarVariable name="solver.max_step" valueReference="70" description="largest step of the fixed-step RK4 integrator; every communication step is cut into equal steps no longer than this, landing on every stance switch" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver.max_step" valueReference="70" description="largest step of the fixed-step RK4 integrator; every interval between stance switches and requested times is cut into equal steps no longer than this" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="1e-6" max="0.1" start="0.0072"/>
     </ScalarVariable>
     <!-- index 72 -->
-    <ScalarVariable name="solver.divergence_limit" valueReference="71" description="the run stops as diverged (fmi2Discard) when |ψ|, |θ| or |φ| exceeds this" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver.divergence_limit" valueReference="71" description="the run stops as diverged when |ψ|, |θ| or |φ| exceeds this" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.017453292519943295" max="1.4835298641951802" start="1.0471975511965976"/>
     </ScalarVariable>
     <!-- index 73 -->

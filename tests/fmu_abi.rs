@@ -42,7 +42,7 @@ fn outputs_of_sim(sim: &Simulator) -> Vec<f64> {
     real_outputs()
         .iter()
         .map(|(name, _)| match table::by_name(name).unwrap().access {
-            Access::Output(id) => id.eval(&o),
+            Access::Output(id) => id.value(&o),
             _ => unreachable!(),
         })
         .collect()

@@ -54,7 +54,6 @@ pub(super) fn run_case(
             ..OptimizeJob::default().cmaes
         },
         stability_cycles: opts.stability_cycles,
-        ..OptimizeJob::default()
     };
     log(&format!(
         "case {name}: ability {:.0} %, {} evaluations",

@@ -405,8 +405,8 @@ const CASE_QUANTITIES: [Quantity; 10] = [
     setting("gravity", "g", Unit::MPerS2, 0.0, 30.0, "subject", "gravitational acceleration g, along −Z"),
     setting("max_step", "h_max", Unit::S, 1e-6, 0.1, "solver", "largest step of the fixed-step RK4 integrator; every interval between stance switches and requested times is cut into equal steps no longer than this"),
     setting("divergence_limit", "limit", Unit::Rad, 1.0 * PI / 180.0, 85.0 * PI / 180.0, "solver", "the run stops as diverged when |ψ|, |θ| or |φ| exceeds this"),
-    setting("width", "d", Unit::Rad, 1e-6, 1.0, "objective", "tunnel half-width d_j in the objective ∫ Σ ((q − q_d)/d)^n dt"),
-    setting("exponent", "n", Unit::One, 1.0, 12.0, "objective", "tunnel exponent n_j in the objective (|x|^n)"),
+    setting("width", "d", Unit::Rad, 1e-6, 1.0, "objective", "tunnel half-width d in the objective ∫ Σ ((q − q_d)/d)^n dt"),
+    setting("exponent", "n", Unit::One, 1.0, 12.0, "objective", "tunnel exponent n in the objective (|x|^n)"),
 ];
 
 impl CaseValue {

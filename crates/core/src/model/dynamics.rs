@@ -19,8 +19,8 @@ use crate::model::gait::{
     GaitReference, GaitSample, DEFAULT_BELT_SPEED_M_S, DEFAULT_HARMONICS, DEFAULT_STRIDE_TIME_S,
 };
 use crate::model::kinematics::{
-    skew, stance_leg_ik, swing_leg, LegGeometry, PelvisKinematics, RelativeBody, Side, Stance,
-    StanceLegPose,
+    rotation, skew, stance_leg_ik, swing_leg, LegGeometry, PelvisKinematics, RelativeBody, Side,
+    Stance, StanceLegPose,
 };
 use crate::model::subject::Subject;
 use nalgebra::{Matrix3, Vector3};
@@ -700,6 +700,15 @@ impl Model {
             self.subject.shank_length_m,
             stance.sign(),
         )
+    }
+
+    /// The stance leg's hip–ankle distance over its length (l_t + l_s) at `t_s` (s) for pelvis
+    /// angles `q` (rad) on the prescribed COM path: above 1 the leg cannot reach the belt.
+    pub fn reach_ratio(&self, t_s: f64, q: &Vector3<f64>) -> f64 {
+        let stance = self.stance(t_s).side;
+        let r_g = self.gait.com_position(t_s);
+        self.stance_pose(t_s, stance, &r_g, &rotation(q))
+            .reach_ratio
     }
 
     /// As [`Model::stance_pose`], but an error when the leg cannot reach the ankle (for callers

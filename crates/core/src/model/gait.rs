@@ -215,6 +215,14 @@ impl GaitReference {
             .unwrap_or(0)
     }
 
+    /// The pelvis COM position alone at time `t_s` (s) (m, N frame): a quarter of the work of
+    /// [`GaitReference::sample`].
+    pub fn com_position(&self, t_s: f64) -> Vector3<f64> {
+        let period = self.stride_time_s;
+        let h = Harmonics::new(t_s / period, self.harmonics());
+        Vector3::from_fn(|i, _| self.com[i].eval_with(&h, period).p)
+    }
+
     /// The prescribed motion at time `t_s` (s).
     pub fn sample(&self, t_s: f64) -> GaitSample {
         let period = self.stride_time_s;

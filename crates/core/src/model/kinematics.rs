@@ -27,6 +27,31 @@ pub fn skew(v: &Vector3<f64>) -> Matrix3<f64> {
     Matrix3::new(0.0, -v.z, v.y, v.z, 0.0, -v.x, -v.y, v.x, 0.0)
 }
 
+/// The pelvis rotation R = Rz(ψ)·Ry(θ)·Rx(φ) of q = (ψ, θ, φ) (rad): N coordinates = R · P
+/// coordinates.
+pub fn rotation(q: &Vector3<f64>) -> Matrix3<f64> {
+    let (sps, cps) = q.x.sin_cos();
+    let (sth, cth) = q.y.sin_cos();
+    let (sph, cph) = q.z.sin_cos();
+    rotation_of(sps, cps, sth, cth, sph, cph)
+}
+
+/// R = Rz(ψ) Ry(θ) Rx(φ), written out from the sines and cosines of ψ, θ, φ.
+#[inline]
+fn rotation_of(sps: f64, cps: f64, sth: f64, cth: f64, sph: f64, cph: f64) -> Matrix3<f64> {
+    Matrix3::new(
+        cps * cth,
+        cps * sth * sph - sps * cph,
+        cps * sth * cph + sps * sph,
+        sps * cth,
+        sps * sth * sph + cps * cph,
+        sps * sth * cph - cps * sph,
+        -sth,
+        cth * sph,
+        cth * cph,
+    )
+}
+
 /// Pelvis angles and the maps from their rates to the angular velocity.
 #[derive(Clone, Copy, Debug)]
 pub struct PelvisKinematics {
@@ -48,18 +73,7 @@ impl PelvisKinematics {
         let (sps, cps) = q.x.sin_cos();
         let (sth, cth) = q.y.sin_cos();
         let (sph, cph) = q.z.sin_cos();
-        // R = Rz(ψ) Ry(θ) Rx(φ), written out.
-        let r = Matrix3::new(
-            cps * cth,
-            cps * sth * sph - sps * cph,
-            cps * sth * cph + sps * sph,
-            sps * cth,
-            sps * sth * sph + cps * cph,
-            sps * sth * cph - cps * sph,
-            -sth,
-            cth * sph,
-            cth * cph,
-        );
+        let r = rotation_of(sps, cps, sth, cth, sph, cph);
         let (psid, thd, phd) = (qd.x, qd.y, qd.z);
         let omega_p = Vector3::new(
             phd - psid * sth,

@@ -1,0 +1,313 @@
+//! The table itself: every variable of the FMU, in ModelVariables order (value reference =
+//! position), built once from the model's parameter metadata.
+
+use crate::outputs::OutputId;
+use crate::params::{ParamId, Params};
+use crate::variables::{
+    Access, Causality, Initial, VarType, Variability, Variable, ANGLE_NAMES, AXES, GRAVITY_M_S2,
+    MAX_SUBJECT_MASS_KG, N_RODS, PRESET, SIDE,
+};
+use pelvic_core::case::Case;
+use pelvic_core::model::gait::{GaitCoefficients, EMBEDDED_COEFFICIENTS};
+use pelvic_core::quantity::{CaseValue, DesignValue, Quantity, RodValue, Unit, ABILITY};
+use std::sync::OnceLock;
+
+/// The display unit of an SI unit (degrees for angles).
+fn display_unit_for(unit: &str) -> Option<&'static str> {
+    match unit {
+        "rad" => Some("deg"),
+        "rad/s" => Some("deg/s"),
+        "rad/s2" => Some("deg/s2"),
+        _ => None,
+    }
+}
+
+/// `tunable` for values a fitted device or a running experiment may change, else `fixed`.
+fn variability_of(q: &Quantity) -> Variability {
+    if q.tunable {
+        Variability::Tunable
+    } else {
+        Variability::Fixed
+    }
+}
+
+/// Largest harmonic count stored in the embedded gait coefficients.
+pub fn max_harmonics() -> usize {
+    static MAX: OnceLock<usize> = OnceLock::new();
+    *MAX.get_or_init(|| {
+        let c: GaitCoefficients = serde_json::from_str(EMBEDDED_COEFFICIENTS)
+            .expect("the embedded gait coefficients parse");
+        c.signals
+            .values()
+            .map(|s| s.series.harmonics())
+            .min()
+            .unwrap_or(0)
+    })
+}
+
+struct Builder {
+    vars: Vec<Variable>,
+}
+
+impl Builder {
+    fn push(&mut self, mut v: Variable) {
+        v.value_reference = self.vars.len() as u32;
+        self.vars.push(v);
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    fn param(
+        &mut self,
+        name: String,
+        ty: VarType,
+        variability: Variability,
+        description: String,
+        unit: Option<&'static str>,
+        bounds: (Option<f64>, Option<f64>),
+        nominal: Option<f64>,
+        id: ParamId,
+    ) {
+        let start = Params::default().get(id);
+        self.push(Variable {
+            name,
+            value_reference: 0,
+            ty,
+            causality: Causality::Parameter,
+            variability,
+            initial: Some(Initial::Exact),
+            description,
+            unit,
+            display_unit: unit.and_then(display_unit_for),
+            start: Some(start),
+            min: bounds.0,
+            max: bounds.1,
+            nominal,
+            access: Access::Param(id),
+        });
+    }
+
+    fn output(
+        &mut self,
+        name: String,
+        ty: VarType,
+        description: String,
+        unit: Option<&'static str>,
+        id: OutputId,
+    ) {
+        let variability = match ty {
+            VarType::Real => Variability::Continuous,
+            _ => Variability::Discrete,
+        };
+        self.push(Variable {
+            name,
+            value_reference: 0,
+            ty,
+            causality: Causality::Output,
+            variability,
+            initial: Some(Initial::Calculated),
+            description,
+            unit,
+            display_unit: unit.and_then(display_unit_for),
+            start: None,
+            min: None,
+            max: None,
+            nominal: None,
+            access: Access::Output(id),
+        });
+    }
+}
+
+/// Build the table (see [`crate::variables::variables`], which keeps it).
+pub(crate) fn build() -> Vec<Variable> {
+    let mut b = Builder { vars: Vec::new() };
+    b.push(Variable {
+        name: "time".into(),
+        value_reference: 0,
+        ty: VarType::Real,
+        causality: Causality::Independent,
+        variability: Variability::Continuous,
+        initial: None,
+        description: "simulation time (the communication time)".into(),
+        unit: Some("s"),
+        display_unit: None,
+        start: None,
+        min: None,
+        max: None,
+        nominal: None,
+        access: Access::Time,
+    });
+
+    // --- Device design: 9 values per rod, then f_g (MODEL.md §4, Table 1). ---
+    for v in DesignValue::all(N_RODS) {
+        let q = v.quantity();
+        let unit = Some(q.unit.symbol());
+        let id = ParamId::Design(v.index(N_RODS));
+        match v {
+            DesignValue::Rod(rod, rv) => b.param(
+                v.fmi_name(),
+                VarType::Real,
+                variability_of(q),
+                format!(
+                    "rod {} {} ({}): {}",
+                    rod + 1,
+                    q.id,
+                    q.unit.symbol(),
+                    q.description
+                ),
+                unit,
+                (Some(q.admissible.lower), Some(q.admissible.upper)),
+                (rv == RodValue::K).then_some(100.0),
+                id,
+            ),
+            DesignValue::SupportForce => b.param(
+                v.fmi_name(),
+                VarType::Real,
+                variability_of(q),
+                format!(
+                    "{} (N); at most the subject's body weight M·g, checked at initialization \
+                     (686.7 N for 70 kg)",
+                    q.description
+                ),
+                unit,
+                (Some(0.0), Some(MAX_SUBJECT_MASS_KG * GRAVITY_M_S2)),
+                Some(500.0),
+                id,
+            ),
+        }
+    }
+    b.param(
+        "device.preset".into(),
+        VarType::Enumeration(&PRESET),
+        Variability::Fixed,
+        "design preset: sets every device.* design value that is not set explicitly \
+         (0 = table2, 1 = none)"
+            .into(),
+        None,
+        (None, None),
+        None,
+        ParamId::Preset,
+    );
+
+    // --- Subject, gait, objective and integrator: the case's settings. ---
+    b.param(
+        ABILITY.fmi_name(),
+        VarType::Real,
+        variability_of(&ABILITY),
+        ABILITY.description.into(),
+        None,
+        (
+            Some(ABILITY.admissible.lower),
+            Some(ABILITY.admissible.upper),
+        ),
+        None,
+        ParamId::Ability,
+    );
+    let names: Vec<(String, CaseValue, usize)> = Case::entries();
+    let setting = |b: &mut Builder, q: CaseValue, j: usize| {
+        let (name, _, _) = names
+            .iter()
+            .find(|(_, nq, nj)| *nq == q && *nj == j)
+            .expect("every setting is an entry of the case");
+        let def = q.quantity();
+        let whole = matches!(q, CaseValue::Harmonics | CaseValue::TunnelExponent);
+        let angle = match q {
+            CaseValue::TunnelWidth | CaseValue::TunnelExponent => {
+                format!(", for {}", ANGLE_NAMES[j])
+            }
+            _ => String::new(),
+        };
+        b.param(
+            format!("{}.{name}", def.group),
+            if whole {
+                VarType::Integer
+            } else {
+                VarType::Real
+            },
+            variability_of(def),
+            format!("{}{angle}", def.description),
+            (def.unit != Unit::One).then_some(def.unit.symbol()),
+            (Some(def.admissible.lower), Some(def.admissible.upper)),
+            None,
+            ParamId::Case(q, j),
+        );
+    };
+    setting(&mut b, CaseValue::Mass, 0);
+    setting(&mut b, CaseValue::Height, 0);
+    b.param(
+        "subject.upper_body_inertia".into(),
+        VarType::Boolean,
+        Variability::Fixed,
+        "add the upper body's inertial force −m_u·a_G at the pelvis COM (false: its weight \
+         only, the paper's choice); applies to the healthy torque τ_d as well"
+            .into(),
+        None,
+        (None, None),
+        None,
+        ParamId::UpperBodyInertia,
+    );
+    for q in [
+        CaseValue::BeltSpeed,
+        CaseValue::StrideTime,
+        CaseValue::Harmonics,
+    ] {
+        setting(&mut b, q, 0);
+    }
+    for q in [CaseValue::TunnelWidth, CaseValue::TunnelExponent] {
+        for j in 0..3 {
+            setting(&mut b, q, j);
+        }
+    }
+    setting(&mut b, CaseValue::MaxStep, 0);
+    setting(&mut b, CaseValue::DivergenceLimit, 0);
+
+    // --- Inputs. ---
+    for (k, axis) in AXES.iter().enumerate() {
+        b.push(Variable {
+            name: format!("input.hip_torque_{axis}"),
+            value_reference: 0,
+            ty: VarType::Real,
+            causality: Causality::Input,
+            variability: Variability::Continuous,
+            initial: None,
+            description: format!(
+                "external stance-hip torque, {axis} component (N frame), added to the \
+                 patient's a·τ_d; held over each communication step"
+            ),
+            unit: Some("N.m"),
+            display_unit: None,
+            start: Some(0.0),
+            min: None,
+            max: None,
+            nominal: Some(10.0),
+            access: Access::Input(k),
+        });
+    }
+    b.push(Variable {
+        name: "input.support_force".into(),
+        value_reference: 0,
+        ty: VarType::Real,
+        causality: Causality::Input,
+        variability: Variability::Continuous,
+        initial: None,
+        description: "extra vertical (upward) support force at the pelvis COM, added to f_g; \
+                      held over each communication step"
+            .into(),
+        unit: Some("N"),
+        display_unit: None,
+        start: Some(0.0),
+        min: None,
+        max: None,
+        nominal: Some(100.0),
+        access: Access::Input(3),
+    });
+
+    // --- Outputs: the core's, in its order (the command line's CSV columns). ---
+    for o in OutputId::all(N_RODS) {
+        let ty = match o {
+            OutputId::StanceSide => VarType::Enumeration(&SIDE),
+            _ => VarType::Real,
+        };
+        b.output(o.name(), ty, o.description(), o.unit(), o);
+    }
+    b.vars
+}
