@@ -10,6 +10,9 @@ pub use error::ModelError;
 pub mod device;
 pub mod dynamics;
 pub mod kinematics;
+pub mod mass;
+pub mod springs;
+pub mod stance_leg;
 pub mod subject;
 
 pub use device::Design;

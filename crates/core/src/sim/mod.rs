@@ -9,14 +9,18 @@
 //!   the canonical grid (full half cycles from a switch time), read from a [`GaitTable`] shared
 //!   by every run of an optimization.
 
+mod config;
+mod context;
 pub mod csv;
 mod output;
+mod run;
 mod simulator;
 mod table;
 
 pub use crate::model::dynamics::TimeSample;
-pub use output::Output;
-pub use simulator::{
-    CycleStats, Outputs, RunSummary, SimConfig, SimContext, SimSnapshot, Simulator, Status, Tunnel,
-};
+pub use config::{SimConfig, Tunnel};
+pub use context::SimContext;
+pub use output::{Output, Outputs};
+pub use run::{CycleStats, RunSummary, Status};
+pub use simulator::{SimSnapshot, Simulator};
 pub use table::GaitTable;

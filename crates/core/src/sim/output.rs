@@ -1,8 +1,126 @@
-//! The outputs of a run, each defined once: its name (the CSV column and the FMU variable), its
-//! unit, what it is and how it is read from [`Outputs`].
+//! The outputs of a run: every output at one instant ([`Outputs`], computed once per instant
+//! by [`Simulator::outputs`] from one [`crate::model::dynamics::Pose`]), and each output defined
+//! once ([`Output`]: its name, the CSV column and the FMU variable, its unit, what it is and how
+//! it is read).
 
+use crate::model::dynamics::SpringState;
+use crate::model::kinematics::Side;
 use crate::quantity::{Unit, ANGLE_IDS};
-use crate::sim::Outputs;
+use crate::sim::run::Status;
+use crate::sim::simulator::Simulator;
+use nalgebra::Vector3;
+
+/// Every output of the model at one instant (SI; angles in rad).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Outputs {
+    /// Time (s).
+    pub t: f64,
+    /// Stance side (right = 1 leg in stance for s ∈ [0, ½)).
+    pub stance: Side,
+    /// Pelvis angles ψ, θ, φ (rad).
+    pub q: Vector3<f64>,
+    /// Rates (rad/s).
+    pub qd: Vector3<f64>,
+    /// Accelerations (rad/s²); zero when the run has ended.
+    pub qdd: Vector3<f64>,
+    /// Desired angles (rad).
+    pub q_d: Vector3<f64>,
+    /// Desired rates (rad/s).
+    pub qd_d: Vector3<f64>,
+    /// Tracking error q − q_d (rad).
+    pub error: Vector3<f64>,
+    /// Running objective since t0.
+    pub objective: f64,
+    /// Patient's stance-hip torque a·τ_d + external (N·m, N frame).
+    pub tau_patient_n: Vector3<f64>,
+    /// Healthy (needed) stance-hip torque τ_d (N·m, N frame).
+    pub tau_needed_n: Vector3<f64>,
+    /// Device moment on the pelvis about G (springs, N·m, N frame).
+    pub device_moment_n: Vector3<f64>,
+    /// Per spring: length (m), tension (N).
+    pub springs: Vec<SpringState>,
+    /// Force of the stance thigh on the pelvis at the hip (N, N frame).
+    pub hip_force_n: Vector3<f64>,
+    /// Ground reaction on the stance foot (N, N frame).
+    pub ground_reaction_n: Vector3<f64>,
+    /// Stance knee flexion (rad).
+    pub stance_knee_rad: f64,
+    /// Stance ankle angles (about belt X, about shank y) (rad).
+    pub stance_ankle_rad: [f64; 2],
+    /// Stance hip flexion, adduction, rotation (rad).
+    pub stance_hip_rad: [f64; 3],
+    /// Stance hip–ankle distance / leg length (> 1: out of reach, knee reported straight).
+    pub reach_ratio: f64,
+}
+
+impl Simulator {
+    /// All outputs at the current time.
+    pub fn outputs(&self) -> Outputs {
+        let model = &self.ctx.model;
+        let t = self.t;
+        let stance = model.stance(t).side;
+        let ts = model.time_sample(t, stance);
+        let tau_patient = ts.tau_d * self.ability + self.tau_ext_n;
+        let pose = model.pose(&self.device, &ts, &self.q, &self.qd);
+        let kin = &pose.kin;
+        let mut springs = vec![SpringState::default(); self.device.rods.len()];
+        let running = self.status == Status::Running;
+        let balance = model.balance_at(&self.device, &pose, self.f_ext_n, Some(&mut springs));
+        let qdd = match balance {
+            Ok((m, b)) if running => model
+                .solve_at(&pose, &m, &b, &tau_patient)
+                .unwrap_or_else(|_| Vector3::zeros()),
+            _ => Vector3::zeros(),
+        };
+        let device_moment_n = springs
+            .iter()
+            .zip(&self.device.rods)
+            .map(|(s, r)| (kin.r * r.attach_p).cross(&s.force_n))
+            .sum();
+        let hip_force_n = model.hip_force(&self.device, &pose, &qdd, self.f_ext_n, &springs);
+        let leg = model.stance_pose(t, stance, &ts.r_g, &kin.r);
+        let ground_reaction_n =
+            model.ground_reaction(t, stance, &self.q, &self.qd, &qdd, &hip_force_n);
+        let clean = |v: Vector3<f64>| v.map(|x| if x.is_finite() { x } else { 0.0 });
+        let springs = springs
+            .into_iter()
+            .map(|s| SpringState {
+                length_m: if s.length_m.is_finite() {
+                    s.length_m
+                } else {
+                    0.0
+                },
+                tension_n: if s.tension_n.is_finite() {
+                    s.tension_n
+                } else {
+                    0.0
+                },
+                force_n: clean(s.force_n),
+            })
+            .collect();
+        Outputs {
+            t,
+            stance,
+            q: self.q,
+            qd: self.qd,
+            qdd: clean(qdd),
+            q_d: ts.q_d,
+            qd_d: ts.qd_d,
+            error: self.q - ts.q_d,
+            objective: self.quad.objective,
+            tau_patient_n: tau_patient,
+            tau_needed_n: ts.tau_d,
+            device_moment_n: clean(device_moment_n),
+            springs,
+            hip_force_n: clean(hip_force_n),
+            ground_reaction_n: clean(ground_reaction_n),
+            stance_knee_rad: leg.knee_flexion,
+            stance_ankle_rad: leg.ankle,
+            stance_hip_rad: leg.hip,
+            reach_ratio: leg.reach_ratio,
+        }
+    }
+}
 
 /// Axis names of N-frame vector components.
 const AXES: [&str; 3] = ["x", "y", "z"];

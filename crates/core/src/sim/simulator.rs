@@ -1,212 +1,15 @@
-//! The simulator: state, stepping, divergence detection, objective and outputs.
+//! The simulator: state, stepping (RK4 landing on every stance switch), divergence and
+//! spring-collapse detection.
 
-use crate::model::dynamics::{Device, Model, SpringState, TimeSample};
+use crate::model::dynamics::{Device, Model, TimeSample};
 use crate::model::error::ModelError;
 use crate::model::kinematics::Side;
 use crate::model::Design;
-use crate::quantity::{self, CaseValue, ANGLE_IDS};
-use crate::sim::table::GaitTable;
+use crate::sim::context::SimContext;
+use crate::sim::run::{Quadrature, Status};
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 use std::sync::Arc;
-
-/// The tracking "tunnel" of the objective (MODEL.md §6): f = ∫ Σ_j ((q_j − q_dj)/d_j)^(n_j) dt.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-pub struct Tunnel {
-    /// Half-widths d_j for (ψ, θ, φ) (rad).
-    pub width_rad: [f64; 3],
-    /// Exponents n_j (|x|^n is used, so odd exponents are allowed too).
-    pub exponent: [i32; 3],
-}
-
-impl Default for Tunnel {
-    fn default() -> Self {
-        Tunnel {
-            width_rad: [0.01, 0.005, 0.005],
-            exponent: [6, 6, 6],
-        }
-    }
-}
-
-impl Tunnel {
-    /// Integrand Σ_j |e_j/d_j|^n_j for tracking error `e` (rad).
-    #[inline]
-    pub fn integrand(&self, e: &Vector3<f64>) -> f64 {
-        (0..3)
-            .map(|j| (e[j] / self.width_rad[j]).abs().powi(self.exponent[j]))
-            .sum()
-    }
-}
-
-/// Integrator and run settings.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-pub struct SimConfig {
-    /// Largest RK4 step (s). Default 7.2 ms, 1/100 of a half cycle at T = 1.44 s, from the
-    /// convergence study in the README: about 1e-7 rad over one cycle of the Table 2 design
-    /// against a tight run, under the 1e-6 rad goal with a margin for stiffer designs.
-    pub max_step_s: f64,
-    /// A run stops as diverged when |ψ|, |θ| or |φ| exceeds this (rad); default 60°.
-    pub divergence_limit_rad: f64,
-    /// Objective tunnel.
-    pub tunnel: Tunnel,
-}
-
-impl Default for SimConfig {
-    fn default() -> Self {
-        SimConfig {
-            max_step_s: 0.0072,
-            divergence_limit_rad: 60f64.to_radians(),
-            tunnel: Tunnel::default(),
-        }
-    }
-}
-
-impl SimConfig {
-    /// Check the settings against the admissible ranges of their [`CaseValue`]s.
-    pub fn validate(&self) -> Result<(), ModelError> {
-        let check = |name: &str, q: CaseValue, v: f64| {
-            let def = q.quantity();
-            quantity::check(name, def, def.admissible, v)
-        };
-        check("max_step", CaseValue::MaxStep, self.max_step_s)?;
-        check(
-            "divergence_limit",
-            CaseValue::DivergenceLimit,
-            self.divergence_limit_rad,
-        )?;
-        for (j, angle) in ANGLE_IDS.iter().enumerate() {
-            check(
-                &format!("width_{angle}"),
-                CaseValue::TunnelWidth,
-                self.tunnel.width_rad[j],
-            )?;
-            check(
-                &format!("exponent_{angle}"),
-                CaseValue::TunnelExponent,
-                f64::from(self.tunnel.exponent[j]),
-            )?;
-        }
-        Ok(())
-    }
-}
-
-/// Read-only context shared by every simulator of one job: the model, the settings, the
-/// optional table of time-only data and the divergence cost cap.
-#[derive(Debug)]
-pub struct SimContext {
-    /// The model.
-    pub model: Model,
-    /// Integrator and objective settings.
-    pub config: SimConfig,
-    /// Time-only data on the canonical grid.
-    pub table: Option<GaitTable>,
-    /// J_cap = ∫₀ᵀ Σ ((limit + |q_dj|)/d_j)^n_j dt: the largest one-cycle cost of a run that stays
-    /// inside the limit.
-    pub j_cap: f64,
-}
-
-impl SimContext {
-    /// A context; `tabulate` builds the table of time-only data (worth it when many runs follow).
-    pub fn new(model: Model, config: SimConfig, tabulate: bool) -> Result<Arc<Self>, ModelError> {
-        config.validate()?;
-        let half = 0.5 * model.period();
-        let steps = Self::steps_for(half, config.max_step_s);
-        let table = tabulate.then(|| GaitTable::new(&model, steps));
-        // J_cap by the trapezoidal rule on a periodic integrand (spectrally accurate).
-        let n = 4000;
-        let period = model.period();
-        let j_cap = (0..n)
-            .map(|i| {
-                let g = model.gait.sample(i as f64 * period / n as f64);
-                let e = g.q_d.map(|v| v.abs() + config.divergence_limit_rad);
-                config.tunnel.integrand(&e)
-            })
-            .sum::<f64>()
-            * period
-            / n as f64;
-        Ok(Arc::new(SimContext {
-            model,
-            config,
-            table,
-            j_cap,
-        }))
-    }
-
-    /// The default model and settings, tabulated.
-    pub fn default_context() -> Arc<Self> {
-        Self::new(Model::default_model(), SimConfig::default(), true).expect("defaults are valid")
-    }
-
-    /// Number of equal steps for an interval of `len_s` with steps ≤ `max_step_s`.
-    pub fn steps_for(len_s: f64, max_step_s: f64) -> usize {
-        ((len_s / max_step_s) * (1.0 - 1e-12)).ceil().max(1.0) as usize
-    }
-}
-
-/// How the run stands.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-pub enum Status {
-    /// Running normally.
-    Running,
-    /// Stopped: an angle left the limit (or the state became non-finite) at `time_s`.
-    Diverged {
-        /// Time of the step found beyond the limit (s).
-        time_s: f64,
-        /// The cause, in words.
-        message: String,
-    },
-    /// Stopped: a spring collapsed (a divergence for the objective).
-    Collapsed {
-        /// Time of the stage that found it (s).
-        time_s: f64,
-        /// The cause, in words.
-        message: String,
-    },
-}
-
-/// Accumulated tracking quadratures since the start (t0).
-#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
-struct Quadrature {
-    /// ∫ Σ |e_j/d_j|^n_j dt.
-    objective: f64,
-    /// ∫ e_j² dt (rad²·s).
-    sq_err: [f64; 3],
-    /// max |e_j| at the step ends (rad).
-    max_err: [f64; 3],
-}
-
-/// Tracking statistics of one cycle (or one horizon).
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-pub struct CycleStats {
-    /// Objective f over the interval (the paper's Eq. 8 when it is one cycle).
-    pub objective: f64,
-    /// RMS error of ψ, θ, φ (degrees, for people).
-    pub rms_deg: [f64; 3],
-    /// Largest error of ψ, θ, φ at the step ends (degrees).
-    pub max_deg: [f64; 3],
-}
-
-/// Result of [`Simulator::run_cycles`].
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-pub struct RunSummary {
-    /// Cycles asked for.
-    pub cycles: usize,
-    /// Simulated time reached (s from t0).
-    pub duration_s: f64,
-    /// `None` when the run finished; else the failure.
-    pub failure: Option<Status>,
-    /// Objective: the tracking cost per cycle when finished; J_cap·(2 − t_fail/(N·T)) when not.
-    pub objective: f64,
-    /// Statistics over the whole run (up to the failure).
-    pub total: CycleStats,
-    /// Statistics of each completed cycle.
-    pub per_cycle: Vec<CycleStats>,
-    /// State (q, q̇) at the end (rad, rad/s).
-    pub final_state: [f64; 6],
-    /// State at the start of the last cycle run (rad, rad/s): with `final_state`, the
-    /// cycle-to-cycle mismatch of a (nearly) periodic gait.
-    pub last_cycle_start_state: [f64; 6],
-}
 
 /// Snapshot of a simulator's mutable state (for FMU get/set/serialize state).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -223,65 +26,22 @@ pub struct SimSnapshot {
     t0: f64,
 }
 
-/// Every output of the model at one instant (SI; angles in rad).
-#[derive(Clone, Debug, Default, PartialEq)]
-pub struct Outputs {
-    /// Time (s).
-    pub t: f64,
-    /// Stance side (right = 1 leg in stance for s ∈ [0, ½)).
-    pub stance: Side,
-    /// Pelvis angles ψ, θ, φ (rad).
-    pub q: Vector3<f64>,
-    /// Rates (rad/s).
-    pub qd: Vector3<f64>,
-    /// Accelerations (rad/s²); zero when the run has ended.
-    pub qdd: Vector3<f64>,
-    /// Desired angles (rad).
-    pub q_d: Vector3<f64>,
-    /// Desired rates (rad/s).
-    pub qd_d: Vector3<f64>,
-    /// Tracking error q − q_d (rad).
-    pub error: Vector3<f64>,
-    /// Running objective since t0.
-    pub objective: f64,
-    /// Patient's stance-hip torque a·τ_d + external (N·m, N frame).
-    pub tau_patient_n: Vector3<f64>,
-    /// Healthy (needed) stance-hip torque τ_d (N·m, N frame).
-    pub tau_needed_n: Vector3<f64>,
-    /// Device moment on the pelvis about G (springs, N·m, N frame).
-    pub device_moment_n: Vector3<f64>,
-    /// Per spring: length (m), tension (N).
-    pub springs: Vec<SpringState>,
-    /// Force of the stance thigh on the pelvis at the hip (N, N frame).
-    pub hip_force_n: Vector3<f64>,
-    /// Ground reaction on the stance foot (N, N frame).
-    pub ground_reaction_n: Vector3<f64>,
-    /// Stance knee flexion (rad).
-    pub stance_knee_rad: f64,
-    /// Stance ankle angles (about belt X, about shank y) (rad).
-    pub stance_ankle_rad: [f64; 2],
-    /// Stance hip flexion, adduction, rotation (rad).
-    pub stance_hip_rad: [f64; 3],
-    /// Stance hip–ankle distance / leg length (> 1: out of reach, knee reported straight).
-    pub reach_ratio: f64,
-}
-
 /// The pelvis simulator.
 #[derive(Clone, Debug)]
 pub struct Simulator {
-    ctx: Arc<SimContext>,
-    device: Device,
-    design: Design,
-    ability: f64,
-    tau_ext_n: Vector3<f64>,
-    f_ext_n: f64,
-    t0: f64,
-    t: f64,
-    q: Vector3<f64>,
-    qd: Vector3<f64>,
-    quad: Quadrature,
-    status: Status,
-    steps: u64,
+    pub(super) ctx: Arc<SimContext>,
+    pub(super) device: Device,
+    pub(super) design: Design,
+    pub(super) ability: f64,
+    pub(super) tau_ext_n: Vector3<f64>,
+    pub(super) f_ext_n: f64,
+    pub(super) t0: f64,
+    pub(super) t: f64,
+    pub(super) q: Vector3<f64>,
+    pub(super) qd: Vector3<f64>,
+    pub(super) quad: Quadrature,
+    pub(super) status: Status,
+    pub(super) steps: u64,
 }
 
 const STATE: usize = 10;
@@ -680,158 +440,10 @@ impl Simulator {
         Ok(())
     }
 
-    fn stats_between(
-        a: &Quadrature,
-        b: &Quadrature,
-        duration_s: f64,
-        max_err: [f64; 3],
-    ) -> CycleStats {
-        let rms = |j: usize| {
-            if duration_s > 0.0 {
-                ((b.sq_err[j] - a.sq_err[j]).max(0.0) / duration_s)
-                    .sqrt()
-                    .to_degrees()
-            } else {
-                0.0
-            }
-        };
-        CycleStats {
-            objective: b.objective - a.objective,
-            rms_deg: [rms(0), rms(1), rms(2)],
-            max_deg: max_err.map(f64::to_degrees),
-        }
-    }
-
-    /// Run `cycles` gait cycles from the current time; per-cycle and total statistics, and the
-    /// objective (MODEL.md §6; per cycle for several cycles). When `record` is given, the
-    /// outputs at every step end (and the start) are appended to it.
-    pub fn run_cycles(
-        &mut self,
-        cycles: usize,
-        mut record: Option<&mut Vec<Outputs>>,
-    ) -> RunSummary {
-        let period = self.ctx.model.period();
-        let start = self.t;
-        let q_start = self.quad;
-        let mut per_cycle = Vec::with_capacity(cycles);
-        let mut failure = None;
-        if let Some(r) = record.as_deref_mut() {
-            r.push(self.outputs());
-        }
-        let mut last_cycle_start_state = self.state6();
-        for c in 0..cycles {
-            last_cycle_start_state = self.state6();
-            let q_a = self.quad;
-            let target = start + (c + 1) as f64 * period;
-            let total_max = self.quad.max_err;
-            self.quad.max_err = [0.0; 3];
-            let res = match record.as_deref_mut() {
-                Some(r) => self.advance_with(target, &mut |s| r.push(s.outputs())),
-                None => self.advance_to(target),
-            };
-            let cycle_max = self.quad.max_err;
-            for j in 0..3 {
-                self.quad.max_err[j] = total_max[j].max(cycle_max[j]);
-            }
-            if res.is_err() {
-                failure = Some(self.status.clone());
-                break;
-            }
-            per_cycle.push(Self::stats_between(&q_a, &self.quad, period, cycle_max));
-        }
-        let duration_s = self.t - start;
-        let total = Self::stats_between(&q_start, &self.quad, duration_s, self.quad.max_err);
-        let objective = match &failure {
-            None => total.objective / cycles.max(1) as f64,
-            Some(Status::Diverged { time_s, .. }) | Some(Status::Collapsed { time_s, .. }) => {
-                let frac = ((time_s - start) / (cycles.max(1) as f64 * period)).clamp(0.0, 1.0);
-                self.ctx.j_cap * (2.0 - frac)
-            }
-            Some(Status::Running) => 2.0 * self.ctx.j_cap,
-        };
-        RunSummary {
-            cycles,
-            duration_s,
-            failure,
-            objective,
-            total,
-            per_cycle,
-            final_state: self.state6(),
-            last_cycle_start_state,
-        }
-    }
-
     /// (q, q̇) as one array (rad, rad/s).
     pub fn state6(&self) -> [f64; 6] {
         [
             self.q.x, self.q.y, self.q.z, self.qd.x, self.qd.y, self.qd.z,
         ]
-    }
-
-    /// All outputs at the current time.
-    pub fn outputs(&self) -> Outputs {
-        let model = &self.ctx.model;
-        let t = self.t;
-        let stance = model.stance(t).side;
-        let ts = model.time_sample(t, stance);
-        let tau_patient = ts.tau_d * self.ability + self.tau_ext_n;
-        let pose = model.pose(&self.device, &ts, &self.q, &self.qd);
-        let kin = &pose.kin;
-        let mut springs = vec![SpringState::default(); self.device.rods.len()];
-        let running = self.status == Status::Running;
-        let balance = model.balance_at(&self.device, &pose, self.f_ext_n, Some(&mut springs));
-        let qdd = match balance {
-            Ok((m, b)) if running => model
-                .solve_at(&pose, &m, &b, &tau_patient)
-                .unwrap_or_else(|_| Vector3::zeros()),
-            _ => Vector3::zeros(),
-        };
-        let device_moment_n = springs
-            .iter()
-            .zip(&self.device.rods)
-            .map(|(s, r)| (kin.r * r.attach_p).cross(&s.force_n))
-            .sum();
-        let hip_force_n = model.hip_force(&self.device, &pose, &qdd, self.f_ext_n, &springs);
-        let leg = model.stance_pose(t, stance, &ts.r_g, &kin.r);
-        let ground_reaction_n =
-            model.ground_reaction(t, stance, &self.q, &self.qd, &qdd, &hip_force_n);
-        let clean = |v: Vector3<f64>| v.map(|x| if x.is_finite() { x } else { 0.0 });
-        let springs = springs
-            .into_iter()
-            .map(|s| SpringState {
-                length_m: if s.length_m.is_finite() {
-                    s.length_m
-                } else {
-                    0.0
-                },
-                tension_n: if s.tension_n.is_finite() {
-                    s.tension_n
-                } else {
-                    0.0
-                },
-                force_n: clean(s.force_n),
-            })
-            .collect();
-        Outputs {
-            t,
-            stance,
-            q: self.q,
-            qd: self.qd,
-            qdd: clean(qdd),
-            q_d: ts.q_d,
-            qd_d: ts.qd_d,
-            error: self.q - ts.q_d,
-            objective: self.quad.objective,
-            tau_patient_n: tau_patient,
-            tau_needed_n: ts.tau_d,
-            device_moment_n: clean(device_moment_n),
-            springs,
-            hip_force_n: clean(hip_force_n),
-            ground_reaction_n: clean(ground_reaction_n),
-            stance_knee_rad: leg.knee_flexion,
-            stance_ankle_rad: leg.ankle,
-            stance_hip_rad: leg.hip,
-            reach_ratio: leg.reach_ratio,
-        }
     }
 }

@@ -1,0 +1,135 @@
+//! The device as the dynamics sees it: springs with their unstretched lengths fixed at the
+//! start, the point masses reduced to mass tensors, and the springs' forces and moment.
+
+use crate::model::device::Design;
+use crate::model::dynamics::Model;
+use crate::model::error::ModelError;
+use crate::model::kinematics::{PelvisKinematics, Side};
+use crate::model::mass::MassTensors;
+use nalgebra::Vector3;
+
+/// One spring of a built device: geometry in P, anchor in N, unstretched length.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct DeviceRod {
+    /// Spring attachment s_i in P (m).
+    pub attach_p: Vector3<f64>,
+    /// Anchor A_i in N (m).
+    pub anchor_n: Vector3<f64>,
+    /// Stiffness (N/m).
+    pub k: f64,
+    /// Unstretched length L0 = L* − δ (m); negative = pulley spring.
+    pub l0: f64,
+}
+
+/// A design made ready to simulate from a start time t0: unstretched lengths fixed in the
+/// reference pose at t0, the point masses reduced to mass tensors.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Device {
+    /// The springs (rods with k = 0 are kept, with zero force).
+    pub rods: Vec<DeviceRod>,
+    /// Body-weight support (N).
+    pub f_g_n: f64,
+    /// Pelvis + point masses (P frame).
+    pub fixed: MassTensors,
+    /// The start time the unstretched lengths refer to (s).
+    pub t0: f64,
+}
+
+/// Forces of one spring at an instant.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct SpringState {
+    /// Length L (m).
+    pub length_m: f64,
+    /// Tension T = k(L − L0) (N); negative = compression.
+    pub tension_n: f64,
+    /// Force on the pelvis (N, N frame).
+    pub force_n: Vector3<f64>,
+}
+
+impl Model {
+    /// Pelvis + point masses of a design, P frame.
+    pub fn fixed_tensors(&self, design: &Design) -> MassTensors {
+        let mut t = self.pelvis;
+        for r in &design.rods {
+            let u = Vector3::new(r.beta_rad.cos(), r.beta_rad.sin(), 0.0);
+            t += &MassTensors::point(r.m_kg, &(u * r.d_m_m));
+        }
+        t
+    }
+
+    /// Validate `design` and fix its unstretched lengths in the reference pose at `t0_s`.
+    pub fn build_device(&self, design: &Design, t0_s: f64) -> Result<Device, ModelError> {
+        design.validate(self.body_weight_n())?;
+        let g = self.gait.sample(t0_s);
+        let kin = PelvisKinematics::new(&g.q_d, &g.qd_d);
+        let rods = design
+            .rods
+            .iter()
+            .map(|r| {
+                let u = Vector3::new(r.beta_rad.cos(), r.beta_rad.sin(), 0.0);
+                let attach_p = u * r.d_s_m;
+                let anchor_n = Vector3::new(r.x_o_m, r.y_o_m, r.z_o_m);
+                let l_star = (anchor_n - (g.r_g + kin.r * attach_p)).norm();
+                DeviceRod {
+                    attach_p,
+                    anchor_n,
+                    k: r.k_n_per_m,
+                    l0: l_star - r.delta_m,
+                }
+            })
+            .collect();
+        Ok(Device {
+            rods,
+            f_g_n: design.f_g_n,
+            fixed: self.fixed_tensors(design),
+            t0: t0_s,
+        })
+    }
+
+    /// Springs' moment about the stance hip (P frame, N·m); errors on a collapsed spring.
+    /// Writes each spring's state into `out` when given.
+    pub fn spring_moment(
+        &self,
+        dev: &Device,
+        kin: &PelvisKinematics,
+        r_g: &Vector3<f64>,
+        stance: Side,
+        t_s: f64,
+        mut out: Option<&mut [SpringState]>,
+    ) -> Result<Vector3<f64>, ModelError> {
+        let rh = self.hip(stance);
+        let rt = kin.r.transpose();
+        let mut moment = Vector3::zeros();
+        for (i, rod) in dev.rods.iter().enumerate() {
+            if rod.k == 0.0 && out.is_none() {
+                continue;
+            }
+            let ell = rt * (rod.anchor_n - r_g) - rod.attach_p;
+            let len = ell.norm();
+            // NaN lengths count as collapsed too.
+            if rod.k != 0.0 && (len.is_nan() || len < self.options.spring_min_length_m) {
+                return Err(ModelError::SpringCollapsed {
+                    rod: i + 1,
+                    time_s: t_s,
+                    length_m: len,
+                    min_length_m: self.options.spring_min_length_m,
+                });
+            }
+            let tension = rod.k * (len - rod.l0);
+            let f = if rod.k == 0.0 {
+                Vector3::zeros()
+            } else {
+                ell * (tension / len)
+            };
+            moment += (rod.attach_p - rh).cross(&f);
+            if let Some(o) = out.as_deref_mut() {
+                o[i] = SpringState {
+                    length_m: len,
+                    tension_n: tension,
+                    force_n: kin.r * f,
+                };
+            }
+        }
+        Ok(moment)
+    }
+}
