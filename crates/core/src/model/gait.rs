@@ -1,9 +1,8 @@
 //! Gait reference: the prescribed motion of MODEL.md §3 as Fourier series in the gait phase.
 //!
-//! The coefficients are fitted by `tools/fit_gait.rs` from the mean curves of
-//! `shared/gait-data/` and committed in `data/gait_reference.json` (with provenance and the fit
-//! residual per signal); the library embeds that file, so nothing outside the crate is read at
-//! run time.
+//! The coefficients are fitted by `tools/fit_gait` from the mean curves in `data/raw/gait-data/`
+//! and committed in `data/gait_reference.json` (with provenance and the fit residual per
+//! signal); the library embeds that file, so nothing is read from disk at run time.
 
 use super::fourier::{FourierSeries, Harmonics, Pva};
 use crate::model::error::ModelError;
