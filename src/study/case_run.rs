@@ -6,6 +6,7 @@ use std::sync::atomic::AtomicBool;
 use bipop_cmaes::{CmaesConfig, RestartStrategy};
 use pelvic_core::optimize::job::{self, JobProgress, OptimizeJob, OptimizeResult};
 use pelvic_core::optimize::problem::ObjectiveSpec;
+use pelvic_core::quantity::ABILITY;
 use pelvic_core::sim::csv::trajectory_csv;
 
 use super::recording::{first_cycle, record_cycles, tracking_figure};
@@ -70,7 +71,8 @@ pub(super) fn run_case(
         &dir.join(format!("{name}.design.json")),
         &res.design.to_json(),
     )?;
-    let start_values = pelvic_fmu::variables::design_start_values(&res.design, pc.ability);
+    let mut start_values = res.design.structured_values();
+    start_values.insert(ABILITY.structured_name(), pc.ability);
     let path = dir.join(format!("{name}.fmu_start_values.json"));
     write_text(&path, &to_json(&path, &start_values)?)?;
     let path = dir.join(format!("{name}.result.json"));

@@ -10,7 +10,7 @@
 //! recorded runs the trajectory files and tracking figures are made from). The report document
 //! is built by [`crate::report::study_report`].
 //!
-//! What it may import: `pelvic_core`, `pelvic_fmu` (start values), [`crate::report`],
+//! What it may import: `pelvic_core`, [`crate::report`],
 //! [`crate::error`] and [`crate::files`]; never [`crate::cli`].
 
 use std::path::PathBuf;

@@ -115,7 +115,7 @@ pub struct Quantity {
     /// The optimizer's search box (Table 1) for design values; `None` for settings that are
     /// not searched.
     pub search: Option<Range>,
-    /// The FMU variable group (`device`, `subject`, `gait`, `objective`, `solver`).
+    /// The group of its structured name (`device`, `subject`, `gait`, `objective`, `solver`).
     pub group: &'static str,
     /// Whether a fitted device or a running experiment may change it (an FMU `tunable`
     /// parameter); the rest are fixed by construction.
@@ -135,8 +135,8 @@ impl Quantity {
         self.id.replace('_', "-")
     }
 
-    /// The FMU variable name of a quantity outside the rods: `{group}.{id}`.
-    pub fn fmi_name(&self) -> String {
+    /// The structured name of a quantity outside the rods: `{group}.{id}`.
+    pub fn structured_name(&self) -> String {
         format!("{}.{}", self.group, self.id)
     }
 
@@ -305,11 +305,11 @@ impl DesignValue {
         }
     }
 
-    /// The FMU variable name: `device.rod[3].x_o`, `device.f_g`.
-    pub fn fmi_name(self) -> String {
+    /// The structured name: `device.rod[3].x_o`, `device.f_g`.
+    pub fn structured_name(self) -> String {
         match self {
             DesignValue::Rod(r, v) => format!("device.rod[{}].{}", r + 1, v.quantity().id),
-            DesignValue::SupportForce => SUPPORT_FORCE.fmi_name(),
+            DesignValue::SupportForce => SUPPORT_FORCE.structured_name(),
         }
     }
 
@@ -480,7 +480,7 @@ mod tests {
     fn names_derive_from_one_identifier() {
         let v = DesignValue::Rod(2, RodValue::XO);
         assert_eq!(v.name(), "rod3.x_o");
-        assert_eq!(v.fmi_name(), "device.rod[3].x_o");
+        assert_eq!(v.structured_name(), "device.rod[3].x_o");
         assert_eq!(v.quantity().json_key(), "x_o_m");
         assert_eq!(DesignValue::parse("rod3.x_o", 6), Some(v));
         assert_eq!(DesignValue::parse("rod7.x_o", 6), None);
@@ -490,7 +490,7 @@ mod tests {
         assert_eq!(RodValue::K.quantity().json_key(), "k_n_per_m");
         assert_eq!(CaseValue::StrideTime.quantity().flag(), "stride-time");
         assert_eq!(
-            CaseValue::StrideTime.quantity().fmi_name(),
+            CaseValue::StrideTime.quantity().structured_name(),
             "gait.stride_time"
         );
     }

@@ -144,7 +144,7 @@ pub(crate) fn build() -> Vec<Variable> {
         let id = ParamId::Design(v.index(N_RODS));
         match v {
             DesignValue::Rod(rod, rv) => b.param(
-                v.fmi_name(),
+                v.structured_name(),
                 VarType::Real,
                 variability_of(q),
                 format!(
@@ -160,7 +160,7 @@ pub(crate) fn build() -> Vec<Variable> {
                 id,
             ),
             DesignValue::SupportForce => b.param(
-                v.fmi_name(),
+                v.structured_name(),
                 VarType::Real,
                 variability_of(q),
                 format!(
@@ -190,7 +190,7 @@ pub(crate) fn build() -> Vec<Variable> {
 
     // --- Subject, gait, objective and integrator: the case's settings. ---
     b.param(
-        ABILITY.fmi_name(),
+        ABILITY.structured_name(),
         VarType::Real,
         variability_of(&ABILITY),
         ABILITY.description.into(),

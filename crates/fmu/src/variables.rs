@@ -17,7 +17,7 @@ pub use fmi2_glue::variables::{
     Causality, EnumType, Family, Initial, SetValue, VarType, Variability,
 };
 use pelvic_core::model::device::{Design, DEFAULT_RODS};
-use pelvic_core::quantity::{CaseValue, DesignValue};
+use pelvic_core::quantity::{CaseValue, DesignValue, ABILITY};
 use std::sync::OnceLock;
 
 /// One row of this FMU's variable table.
@@ -93,7 +93,7 @@ pub fn by_vr(vr: u32) -> Option<&'static Variable> {
 /// The FMU parameter name of a design name of the model (`rod3.k` → `device.rod[3].k`); any
 /// other name is returned as it is.
 pub fn fmi_param_name(name: &str) -> String {
-    DesignValue::parse(name, N_RODS).map_or_else(|| name.to_string(), DesignValue::fmi_name)
+    DesignValue::parse(name, N_RODS).map_or_else(|| name.to_string(), DesignValue::structured_name)
 }
 
 /// FMU start values (variable name → value, SI units) that make an FMU run the case of
@@ -103,11 +103,8 @@ pub fn design_start_values(
     design: &Design,
     ability: f64,
 ) -> std::collections::BTreeMap<String, f64> {
-    let mut m: std::collections::BTreeMap<String, f64> = DesignValue::all(design.rods.len())
-        .zip(design.to_vec())
-        .map(|(v, x)| (v.fmi_name(), x))
-        .collect();
-    m.insert("subject.ability".into(), ability);
+    let mut m = design.structured_values();
+    m.insert(ABILITY.structured_name(), ability);
     m
 }
 
@@ -159,7 +156,7 @@ mod tests {
     #[test]
     fn tunable_flags_follow_the_device() {
         for rv in RodValue::ALL {
-            let v = by_name(&DesignValue::Rod(1, rv).fmi_name()).unwrap();
+            let v = by_name(&DesignValue::Rod(1, rv).structured_name()).unwrap();
             assert_eq!(v.variability == Variability::Tunable, rv.quantity().tunable);
         }
         assert_eq!(

@@ -302,6 +302,15 @@ impl Design {
         })
     }
 
+    /// Every design value by its structured name (`device.rod[3].x_o` → value, SI units): the
+    /// start values that give the design to a run described by structured names (the FMU).
+    pub fn structured_values(&self) -> std::collections::BTreeMap<String, f64> {
+        DesignValue::all(self.rods.len())
+            .zip(self.to_vec())
+            .map(|(v, x)| (v.structured_name(), x))
+            .collect()
+    }
+
     /// The design as pretty JSON.
     pub fn to_json(&self) -> String {
         serde_json::to_string_pretty(self).expect("a design always serializes")
