@@ -176,6 +176,7 @@ pub enum RodValue {
     DS,
 }
 
+/// A design value of Table 1: searched in its admissible range, in the `device` group.
 const fn design(
     id: &'static str,
     symbol: &'static str,
@@ -186,14 +187,9 @@ const fn design(
     description: &'static str,
 ) -> Quantity {
     Quantity {
-        id,
-        symbol,
-        unit,
-        admissible: Range::new(lower, upper),
         search: Some(Range::new(lower, upper)),
-        group: "device",
         tunable,
-        description,
+        ..setting(id, symbol, unit, lower, upper, "device", description)
     }
 }
 
