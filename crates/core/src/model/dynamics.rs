@@ -285,6 +285,7 @@ impl Model {
 
     /// The per-instant data of a device at (ts, q, q̇): built once, read by forward and
     /// inverse dynamics, the hip force and the outputs.
+    #[inline]
     pub fn pose<'a>(
         &self,
         dev: &Device,
@@ -304,6 +305,7 @@ impl Model {
     /// The balance τ^P = M α + b at `pose` (M, b), with an extra upward force at G
     /// `f_extra_n` (N); each spring's state is written into `springs` when given. Errors on a
     /// collapsed spring.
+    #[inline]
     pub fn balance_at(
         &self,
         dev: &Device,
@@ -317,6 +319,7 @@ impl Model {
     }
 
     /// q̈ (rad/s²) from the balance (M, b) at `pose` for a stance hip torque `tau_n` (N·m, N).
+    #[inline]
     pub fn solve_at(
         &self,
         pose: &Pose,
@@ -325,16 +328,16 @@ impl Model {
         tau_n: &Vector3<f64>,
     ) -> Result<Vector3<f64>, ModelError> {
         let kin = &pose.kin;
-        let singular = ModelError::Singular { time_s: pose.ts.t };
+        let singular = || ModelError::Singular { time_s: pose.ts.t };
         let rhs = kin.r.transpose() * tau_n - b;
-        let alpha = m.try_inverse().ok_or_else(|| singular.clone())? * rhs;
+        let alpha = m.try_inverse().ok_or_else(singular)? * rhs;
         let qdd = kin
             .e_p_solve(&(alpha - kin.edot_qd))
-            .ok_or_else(|| singular.clone())?;
+            .ok_or_else(singular)?;
         if qdd.iter().all(|v| v.is_finite()) {
             Ok(qdd)
         } else {
-            Err(singular)
+            Err(singular())
         }
     }
 
