@@ -4,6 +4,7 @@
 //! (the model's 8-byte magic, format version, hash of the instantiation token, payload
 //! length, payload checksum; little endian) followed by the postcard payload.
 
+use crate::error::Error;
 use crate::state::Mode;
 use crate::FmuModel;
 use serde::{Deserialize, Serialize};
@@ -51,47 +52,41 @@ pub fn serialize_state<M: FmuModel>(s: &FmuState<M::Snapshot>) -> Vec<u8> {
 }
 
 /// Read a state written by [`serialize_state`]; every header field is checked, and so is
-/// the snapshot ([`FmuModel::check_snapshot`]).
-pub fn deserialize_state<M: FmuModel>(bytes: &[u8]) -> Result<FmuState<M::Snapshot>, String> {
+/// the snapshot ([`FmuModel::check_snapshot`], its error wrapped in [`Error::Model`]).
+pub fn deserialize_state<M: FmuModel>(bytes: &[u8]) -> Result<FmuState<M::Snapshot>, Error> {
     if bytes.len() < HEADER_LEN {
-        return Err(format!(
-            "a serialized FMU state has at least {HEADER_LEN} bytes, got {}",
-            bytes.len()
-        ));
+        return Err(Error::StateTooShort {
+            len: bytes.len(),
+            header: HEADER_LEN,
+        });
     }
     let u32_at = |i: usize| u32::from_le_bytes(bytes[i..i + 4].try_into().expect("4 bytes"));
     let u64_at = |i: usize| u64::from_le_bytes(bytes[i..i + 8].try_into().expect("8 bytes"));
     if bytes[..8] != M::STATE_MAGIC {
-        return Err("not a serialized state of this FMU (bad magic number)".into());
+        return Err(Error::StateBadMagic);
     }
     let format = u32_at(8);
     if format != STATE_FORMAT {
-        return Err(format!(
-            "serialized state format {format} is not supported (this FMU writes format \
-             {STATE_FORMAT})"
-        ));
+        return Err(Error::StateFormat {
+            format,
+            supported: STATE_FORMAT,
+        });
     }
     if u64_at(12) != M::description().token_hash() {
-        return Err(
-            "the serialized state was written by a different FMU (instantiation \
-                    token mismatch)"
-                .into(),
-        );
+        return Err(Error::StateTokenMismatch);
     }
     let len = u64_at(20);
     if len != (bytes.len() - HEADER_LEN) as u64 {
-        return Err(format!(
-            "serialized state is {} bytes, its header says {}",
-            bytes.len(),
-            len + HEADER_LEN as u64
-        ));
+        return Err(Error::StateLength {
+            len: bytes.len(),
+            header_says: len + HEADER_LEN as u64,
+        });
     }
     let payload = &bytes[HEADER_LEN..];
     if fnv1a64(payload) != u64_at(28) {
-        return Err("serialized state is corrupt (checksum mismatch)".into());
+        return Err(Error::StateChecksum);
     }
-    let s: FmuState<M::Snapshot> = postcard::from_bytes(payload)
-        .map_err(|e| format!("serialized state does not decode: {e}"))?;
-    M::check_snapshot(&s.model)?;
+    let s: FmuState<M::Snapshot> = postcard::from_bytes(payload).map_err(Error::StateDecode)?;
+    M::check_snapshot(&s.model).map_err(Error::model)?;
     Ok(s)
 }

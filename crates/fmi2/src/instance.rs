@@ -3,6 +3,7 @@
 //! behaviour is the [`FmuModel`] it holds. The C ABI ([`crate::abi`]) only converts pointers
 //! and calls these methods through [`Instance::call`].
 
+use crate::error::Error;
 use crate::fmu_state::FmuState;
 use crate::logging::{Category, LogSettings, LogSink};
 use crate::state::{Func, Mode, Status};
@@ -138,35 +139,34 @@ impl<M: FmuModel> Instance<M> {
     /// The guard every exported function goes through: logs the call (logFmiCall), checks
     /// that `func` is allowed in the current mode ("illegal call sequence" otherwise), runs
     /// `body` under `catch_unwind`, and turns the outcome into a status. An error (`Err`) is
-    /// logged and moves the instance to the Error mode; a panic is logged and moves it to
-    /// Fatal (only `fmi2FreeInstance` is accepted afterwards).
+    /// logged as `"<function>: <error>"` and moves the instance to the Error mode; a panic is
+    /// logged and moves it to Fatal (only `fmi2FreeInstance` is accepted afterwards).
     pub fn call(
         &mut self,
         func: Func,
         args: impl FnOnce() -> String,
-        body: impl FnOnce(&mut Instance<M>) -> Result<Status, String>,
+        body: impl FnOnce(&mut Instance<M>) -> Result<Status, Error>,
     ) -> Status {
         let outcome = catch_unwind(AssertUnwindSafe(|| {
             self.debug(Category::FmiCall, || format!("{}({})", func.name(), args()));
             if !func.allowed_in(self.ctx.mode) {
-                return Err(format!(
-                    "illegal call sequence: not allowed in state {:?} (allowed in {:?})",
-                    self.ctx.mode,
-                    func.allowed_modes()
-                ));
+                return Err(Error::IllegalCall {
+                    func,
+                    mode: self.ctx.mode,
+                });
             }
             body(self)
         }));
         match outcome {
             Ok(Ok(status)) => status,
-            Ok(Err(text)) => {
+            Ok(Err(e)) => {
                 if self.ctx.mode != Mode::Fatal {
                     self.ctx.mode = Mode::Error;
                 }
                 self.report(
                     Status::Error,
                     Category::StatusError,
-                    &format!("{}: {text}", func.name()),
+                    &format!("{}: {e}", func.name()),
                 );
                 Status::Error
             }
@@ -193,7 +193,7 @@ impl<M: FmuModel> Instance<M> {
     // Logging, experiment, modes.
 
     /// `fmi2SetDebugLogging`.
-    pub fn set_debug_logging(&mut self, on: bool, categories: &[String]) -> Result<Status, String> {
+    pub fn set_debug_logging(&mut self, on: bool, categories: &[String]) -> Result<Status, Error> {
         let unknown = self.ctx.logging.set(on, categories);
         if unknown.is_empty() {
             return Ok(Status::Ok);
@@ -216,27 +216,33 @@ impl<M: FmuModel> Instance<M> {
         tolerance: Option<f64>,
         start_s: f64,
         stop_s: Option<f64>,
-    ) -> Result<Status, String> {
+    ) -> Result<Status, Error> {
         self.model
             .setup_experiment(&self.ctx, tolerance, start_s, stop_s)
+            .map_err(Error::model)
     }
 
     /// `fmi2EnterInitializationMode`.
-    pub fn enter_initialization_mode(&mut self) -> Result<Status, String> {
+    pub fn enter_initialization_mode(&mut self) -> Result<Status, Error> {
         self.ctx.mode = Mode::InitializationMode;
-        self.model.enter_initialization_mode(&self.ctx)
+        self.model
+            .enter_initialization_mode(&self.ctx)
+            .map_err(Error::model)
     }
 
     /// `fmi2ExitInitializationMode`.
-    pub fn exit_initialization_mode(&mut self) -> Result<Status, String> {
-        let status = self.model.exit_initialization_mode(&self.ctx)?;
+    pub fn exit_initialization_mode(&mut self) -> Result<Status, Error> {
+        let status = self
+            .model
+            .exit_initialization_mode(&self.ctx)
+            .map_err(Error::model)?;
         self.ctx.mode = Mode::StepComplete;
         Ok(status)
     }
 
     /// `fmi2Terminate`.
-    pub fn terminate(&mut self) -> Result<Status, String> {
-        let status = self.model.terminate(&self.ctx)?;
+    pub fn terminate(&mut self) -> Result<Status, Error> {
+        let status = self.model.terminate(&self.ctx).map_err(Error::model)?;
         self.ctx.mode = Mode::Terminated;
         Ok(status)
     }
@@ -244,10 +250,10 @@ impl<M: FmuModel> Instance<M> {
     /// `fmi2Reset`: "the same state as if fmi2Instantiate would have been called": every
     /// start value, the debug logging of `fmi2Instantiate`. The FMU states of the instance
     /// stay valid.
-    pub fn reset(&mut self) -> Result<Status, String> {
+    pub fn reset(&mut self) -> Result<Status, Error> {
         self.ctx.mode = Mode::Instantiated;
         self.ctx.logging = LogSettings::new(self.ctx.logging_on_at_instantiation);
-        self.model.reset(&self.ctx)
+        self.model.reset(&self.ctx).map_err(Error::model)
     }
 
     // ---------------------------------------------------------------------------------------
@@ -260,35 +266,28 @@ impl<M: FmuModel> Instance<M> {
         family: Family,
         vrs: &[u32],
         mut out: impl FnMut(usize, f64),
-    ) -> Result<Status, String> {
+    ) -> Result<Status, Error> {
         let vars = M::variables();
         for (i, &vr) in vrs.iter().enumerate() {
             let v = lookup(vars, vr, family)?;
-            out(i, self.model.get(&self.ctx, v)?);
+            out(i, self.model.get(&self.ctx, v).map_err(Error::model)?);
         }
         Ok(Status::Ok)
     }
 
-    fn check_settable(&self, v: &Variable<M::Access>) -> Result<(), String> {
+    fn check_settable(&self, v: &Variable<M::Access>) -> Result<(), Error> {
+        let (name, vr) = (|| v.name.clone(), v.value_reference);
         match v.causality {
             Causality::Parameter => {
                 if self.ctx.mode == Mode::StepComplete && v.variability == Variability::Fixed {
-                    Err(format!(
-                        "`{}` is a fixed parameter: it can only be set before \
-                         fmi2ExitInitializationMode (only tunable parameters change between \
-                         steps)",
-                        v.name
-                    ))
+                    Err(Error::FixedParameter { name: name(), vr })
                 } else {
                     Ok(())
                 }
             }
             Causality::Input => Ok(()),
-            Causality::Output => Err(format!("`{}` is an output and cannot be set", v.name)),
-            Causality::Independent => Err(format!(
-                "`{}` is the independent variable and cannot be set",
-                v.name
-            )),
+            Causality::Output => Err(Error::OutputNotSettable { name: name(), vr }),
+            Causality::Independent => Err(Error::IndependentNotSettable { name: name(), vr }),
         }
     }
 
@@ -300,7 +299,7 @@ impl<M: FmuModel> Instance<M> {
         family: Family,
         vrs: &[u32],
         vals: &[T],
-    ) -> Result<Status, String> {
+    ) -> Result<Status, Error> {
         let vars = M::variables();
         for (&vr, &val) in vrs.iter().zip(vals) {
             let v = lookup(vars, vr, family)?;
@@ -311,15 +310,15 @@ impl<M: FmuModel> Instance<M> {
             .iter()
             .zip(vals)
             .map(|(&vr, &val)| (&vars[vr as usize], normalize(family, val.as_f64())));
-        self.model.set(&self.ctx, values)
+        self.model.set(&self.ctx, values).map_err(Error::model)
     }
 
     // ---------------------------------------------------------------------------------------
     // Stepping and status.
 
     /// `fmi2DoStep(t, h)`; a `fmi2Discard` moves the instance to StepFailed.
-    pub fn do_step(&mut self, t: f64, h: f64) -> Result<Status, String> {
-        let status = self.model.do_step(&self.ctx, t, h)?;
+    pub fn do_step(&mut self, t: f64, h: f64) -> Result<Status, Error> {
+        let status = self.model.do_step(&self.ctx, t, h).map_err(Error::model)?;
         if status == Status::Discard {
             self.ctx.mode = Mode::StepFailed;
         }
@@ -348,8 +347,11 @@ impl<M: FmuModel> Instance<M> {
     }
 
     /// `fmi2SetFMUstate`: continue from `s` (its mode too).
-    pub fn restore_state(&mut self, s: &FmuState<M::Snapshot>) -> Result<Status, String> {
-        let status = self.model.restore(&self.ctx, s.mode, &s.model)?;
+    pub fn restore_state(&mut self, s: &FmuState<M::Snapshot>) -> Result<Status, Error> {
+        let status = self
+            .model
+            .restore(&self.ctx, s.mode, &s.model)
+            .map_err(Error::model)?;
         self.ctx.mode = s.mode;
         Ok(status)
     }

@@ -18,12 +18,14 @@
 //!   [`export_fmi2!`](crate::export_fmi2), which exports them from a cdylib: the only
 //!   `unsafe` code of an FMU built on this crate.
 //! * [`package`]: the `.fmu` archive; [`doc`]: its HTML documentation and variable tables.
+//! * [`error`]: [`Error`], every failure the glue detects, and the model's errors wrapped.
 #![deny(unsafe_code)]
 #![deny(missing_docs)]
 
 #[allow(unsafe_code)]
 pub mod abi;
 pub mod doc;
+pub mod error;
 pub mod fmu_state;
 pub mod instance;
 pub mod logging;
@@ -32,6 +34,7 @@ pub mod state;
 pub mod variables;
 pub mod xml;
 
+pub use error::Error;
 pub use fmu_state::FmuState;
 pub use instance::{Context, Instance};
 pub use logging::{Category, LogSink};
@@ -85,14 +88,27 @@ pub struct ModelInfo {
 /// A model that the glue turns into an FMI 2.0 Co-Simulation FMU.
 ///
 /// Every method runs inside the guard of [`Instance::call`]: the state machine has been
-/// checked, an `Err(text)` is logged and moves the instance to the Error mode, a panic to
-/// Fatal. The glue owns the mode; `ctx` gives the model the mode, the instance name and the
-/// logger.
+/// checked, an `Err(e)` is logged (its `Display`, after the function's name) and moves the
+/// instance to the Error mode, a panic to Fatal. The glue owns the mode; `ctx` gives the
+/// model the mode, the instance name and the logger.
+///
+/// # Errors
+///
+/// The fallible methods return the model's own [`FmuModel::Error`]; the glue wraps it once,
+/// on the error path, in [`Error::Model`] (boxed), so [`Instance`]'s methods all return the
+/// glue's [`Error`]. An associated type rather than the glue's enum in the model's
+/// signatures, because it is the simpler of the two for the next model: it writes its
+/// failures as one enum of its own and returns them with `?`, with no `From` impl into the
+/// glue's type and no `Error::model(..)` at each site, and its own tests match on its own
+/// variants; a model that cannot fail says `type Error = std::convert::Infallible`. Checks
+/// the glue does (types, causality, bounds, state headers) never reach the model.
 pub trait FmuModel: Sized + 'static {
     /// Where the model keeps the value of a variable (the table's dispatch key).
     type Access: Copy + std::fmt::Debug + PartialEq + 'static;
     /// The model's part of an FMU state (`fmi2GetFMUstate`), serialized with postcard.
     type Snapshot: Clone + std::fmt::Debug + PartialEq + Serialize + DeserializeOwned;
+    /// The model's failures (logged through their `Display`).
+    type Error: std::error::Error + Send + Sync + 'static;
 
     /// `modelIdentifier`: the binary's name inside the `.fmu`.
     const MODEL_IDENTIFIER: &'static str;
@@ -113,7 +129,7 @@ pub trait FmuModel: Sized + 'static {
     /// A new instance with every start value (`fmi2Instantiate` has checked its arguments).
     fn instantiate(ctx: &Context) -> Self;
     /// `fmi2Reset`: back to every start value.
-    fn reset(&mut self, ctx: &Context) -> Result<Status, String>;
+    fn reset(&mut self, ctx: &Context) -> Result<Status, Self::Error>;
     /// `fmi2SetupExperiment`.
     fn setup_experiment(
         &mut self,
@@ -121,26 +137,26 @@ pub trait FmuModel: Sized + 'static {
         tolerance: Option<f64>,
         start_s: f64,
         stop_s: Option<f64>,
-    ) -> Result<Status, String>;
+    ) -> Result<Status, Self::Error>;
     /// `fmi2EnterInitializationMode`.
-    fn enter_initialization_mode(&mut self, ctx: &Context) -> Result<Status, String>;
+    fn enter_initialization_mode(&mut self, ctx: &Context) -> Result<Status, Self::Error>;
     /// `fmi2ExitInitializationMode` (the glue then moves to StepComplete).
-    fn exit_initialization_mode(&mut self, ctx: &Context) -> Result<Status, String>;
+    fn exit_initialization_mode(&mut self, ctx: &Context) -> Result<Status, Self::Error>;
     /// `fmi2Terminate`.
-    fn terminate(&mut self, _ctx: &Context) -> Result<Status, String> {
+    fn terminate(&mut self, _ctx: &Context) -> Result<Status, Self::Error> {
         Ok(Status::Ok)
     }
     /// The value of `v` (integers and booleans as f64; the family was checked).
-    fn get(&mut self, ctx: &Context, v: &Variable<Self::Access>) -> Result<f64, String>;
+    fn get(&mut self, ctx: &Context, v: &Variable<Self::Access>) -> Result<f64, Self::Error>;
     /// Apply `values` (already checked: type, causality, variability in this mode, min/max;
     /// booleans as 0/1) atomically: on `Err` nothing may change.
     fn set<'a>(
         &mut self,
         ctx: &Context,
         values: impl Iterator<Item = (&'a Variable<Self::Access>, f64)>,
-    ) -> Result<Status, String>;
+    ) -> Result<Status, Self::Error>;
     /// `fmi2DoStep(t, h)`; `Ok(Status::Discard)` moves the instance to StepFailed.
-    fn do_step(&mut self, ctx: &Context, t: f64, h: f64) -> Result<Status, String>;
+    fn do_step(&mut self, ctx: &Context, t: f64, h: f64) -> Result<Status, Self::Error>;
     /// `fmi2LastSuccessfulTime`.
     fn last_successful_time(&self) -> f64;
     /// `fmi2Terminated`.
@@ -148,9 +164,14 @@ pub trait FmuModel: Sized + 'static {
     /// A copy of the model's state.
     fn snapshot(&self) -> Self::Snapshot;
     /// Continue from `s`; `mode` is the mode the instance returns to when this succeeds.
-    fn restore(&mut self, ctx: &Context, mode: Mode, s: &Self::Snapshot) -> Result<Status, String>;
+    fn restore(
+        &mut self,
+        ctx: &Context,
+        mode: Mode,
+        s: &Self::Snapshot,
+    ) -> Result<Status, Self::Error>;
     /// Check a deserialized snapshot (it did not come through `fmi2Set*`).
-    fn check_snapshot(_s: &Self::Snapshot) -> Result<(), String> {
+    fn check_snapshot(_s: &Self::Snapshot) -> Result<(), Self::Error> {
         Ok(())
     }
 }

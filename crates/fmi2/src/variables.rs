@@ -3,9 +3,14 @@
 //! value-reference dispatch ([`Family`], [`lookup`]) every `fmi2Get*`/`fmi2Set*` goes
 //! through.
 //!
+//! The checks fail with the glue's [`Error`] (variable name, value reference, value, bounds,
+//! unit).
+//!
 //! A model owns one ordered table (`&'static [Variable<A>]`, `A` its own "where the value
 //! lives" type); value references are the 0-based positions in it (one namespace for every
 //! type) and the ModelStructure index of a variable is its position + 1.
+
+use crate::error::Error;
 
 /// An item of an enumeration type: (name, value, description).
 pub type EnumItem = (&'static str, i32, &'static str);
@@ -192,43 +197,45 @@ impl<A> Variable<A> {
     }
 
     /// Check `v` against the variable's type and bounds; the error names the variable.
-    pub fn check_value(&self, v: f64) -> Result<(), String> {
+    pub fn check_value(&self, v: f64) -> Result<(), Error> {
+        let (name, vr) = (|| self.name.clone(), self.value_reference);
         if !v.is_finite() {
-            return Err(format!(
-                "`{}` cannot be set to {v}: not a finite number",
-                self.name
-            ));
+            return Err(Error::NotFinite {
+                name: name(),
+                vr,
+                value: v,
+            });
         }
         if let VarType::Enumeration(e) = self.ty {
             if !e.contains(v as i32) {
-                let items: Vec<String> = e
-                    .items()
-                    .iter()
-                    .map(|(n, k, _)| format!("{k} = {n}"))
-                    .collect();
-                return Err(format!(
-                    "`{}` = {v} is not an item of {} ({})",
-                    self.name,
-                    e.type_name(),
-                    items.join(", ")
-                ));
+                return Err(Error::NotAnEnumItem {
+                    name: name(),
+                    vr,
+                    value: v,
+                    enum_type: e,
+                });
             }
         }
-        let unit = self.unit.map(|u| format!(" {u}")).unwrap_or_default();
-        if let Some(lo) = self.min {
-            if v < lo {
-                return Err(format!(
-                    "`{}` = {v}{unit} is below its minimum {lo}{unit}",
-                    self.name
-                ));
+        if let Some(min) = self.min {
+            if v < min {
+                return Err(Error::BelowMinimum {
+                    name: name(),
+                    vr,
+                    value: v,
+                    min,
+                    unit: self.unit,
+                });
             }
         }
-        if let Some(hi) = self.max {
-            if v > hi {
-                return Err(format!(
-                    "`{}` = {v}{unit} is above its maximum {hi}{unit}",
-                    self.name
-                ));
+        if let Some(max) = self.max {
+            if v > max {
+                return Err(Error::AboveMaximum {
+                    name: name(),
+                    vr,
+                    value: v,
+                    max,
+                    unit: self.unit,
+                });
             }
         }
         Ok(())
@@ -314,20 +321,20 @@ impl SetValue for i32 {
 }
 
 /// The variable of `vars` with value reference `vr`, if it belongs to `family`.
-pub fn lookup<A>(vars: &[Variable<A>], vr: u32, family: Family) -> Result<&Variable<A>, String> {
-    let v = vars.get(vr as usize).ok_or_else(|| {
-        format!(
-            "unknown value reference {vr} (this FMU has 0..{})",
-            vars.len().saturating_sub(1)
-        )
-    })?;
+pub fn lookup<A>(vars: &[Variable<A>], vr: u32, family: Family) -> Result<&Variable<A>, Error> {
+    let v = vars
+        .get(vr as usize)
+        .ok_or_else(|| Error::UnknownValueReference {
+            vr,
+            count: vars.len(),
+        })?;
     if !family.accepts(v.ty) {
-        return Err(format!(
-            "value reference {vr} is `{}`, a {} variable, not {}",
-            v.name,
-            v.ty.xml_name(),
-            family.name()
-        ));
+        return Err(Error::WrongType {
+            vr,
+            name: v.name.clone(),
+            given: v.ty.xml_name(),
+            expected: family,
+        });
     }
     Ok(v)
 }
@@ -367,21 +374,29 @@ mod tests {
         assert!(v
             .check_value(2.5)
             .unwrap_err()
+            .to_string()
             .contains("above its maximum 2 m"));
         assert!(v
             .check_value(f64::NAN)
             .unwrap_err()
+            .to_string()
             .contains("not a finite"));
         let e = var(VarType::Enumeration(&SIDE));
         assert!(e.check_value(2.0).is_ok());
-        assert!(e.check_value(0.0).unwrap_err().contains("1 = a, 2 = b"));
+        assert!(e
+            .check_value(0.0)
+            .unwrap_err()
+            .to_string()
+            .contains("1 = a, 2 = b"));
         let table = [v, e];
         assert!(lookup(&table, 1, Family::Integer).is_ok());
         assert!(lookup(&table, 1, Family::Real)
             .unwrap_err()
+            .to_string()
             .contains("`x`, a Enumeration variable, not Real"));
         assert!(lookup(&table, 7, Family::Real)
             .unwrap_err()
+            .to_string()
             .contains("unknown value reference 7 (this FMU has 0..1)"));
     }
 

@@ -7,6 +7,7 @@ use fmi2_glue::{
     Instance, Mode, ModelInfo, Status, UnitDef, VarType, Variability, Variable,
 };
 use serde::{Deserialize, Serialize};
+use std::convert::Infallible;
 use std::sync::OnceLock;
 
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -57,6 +58,8 @@ static UNITS: [UnitDef; 1] = [UnitDef {
 impl FmuModel for Lag {
     type Access = Key;
     type Snapshot = Lag;
+    /// The lag cannot fail.
+    type Error = Infallible;
     const MODEL_IDENTIFIER: &'static str = "Lag";
     const STATE_MAGIC: [u8; 8] = *b"LAGSTATE";
 
@@ -113,7 +116,7 @@ impl FmuModel for Lag {
             ..Lag::default()
         }
     }
-    fn reset(&mut self, ctx: &Context) -> Result<Status, String> {
+    fn reset(&mut self, ctx: &Context) -> Result<Status, Infallible> {
         *self = Self::instantiate(ctx);
         Ok(Status::Ok)
     }
@@ -123,17 +126,17 @@ impl FmuModel for Lag {
         _: Option<f64>,
         start_s: f64,
         _: Option<f64>,
-    ) -> Result<Status, String> {
+    ) -> Result<Status, Infallible> {
         self.t = start_s;
         Ok(Status::Ok)
     }
-    fn enter_initialization_mode(&mut self, _: &Context) -> Result<Status, String> {
+    fn enter_initialization_mode(&mut self, _: &Context) -> Result<Status, Infallible> {
         Ok(Status::Ok)
     }
-    fn exit_initialization_mode(&mut self, _: &Context) -> Result<Status, String> {
+    fn exit_initialization_mode(&mut self, _: &Context) -> Result<Status, Infallible> {
         Ok(Status::Ok)
     }
-    fn get(&mut self, _: &Context, v: &Variable<Key>) -> Result<f64, String> {
+    fn get(&mut self, _: &Context, v: &Variable<Key>) -> Result<f64, Infallible> {
         Ok(match v.access {
             Key::Time => self.t,
             Key::Tau => self.tau,
@@ -145,7 +148,7 @@ impl FmuModel for Lag {
         &mut self,
         _: &Context,
         values: impl Iterator<Item = (&'a Variable<Key>, f64)>,
-    ) -> Result<Status, String> {
+    ) -> Result<Status, Infallible> {
         for (v, x) in values {
             match v.access {
                 Key::Tau => self.tau = x,
@@ -155,7 +158,7 @@ impl FmuModel for Lag {
         }
         Ok(Status::Ok)
     }
-    fn do_step(&mut self, _: &Context, _t: f64, h: f64) -> Result<Status, String> {
+    fn do_step(&mut self, _: &Context, _t: f64, h: f64) -> Result<Status, Infallible> {
         self.y += h * (self.u - self.y) / self.tau;
         self.t += h;
         Ok(if self.y.abs() > 10.0 {
@@ -173,7 +176,7 @@ impl FmuModel for Lag {
     fn snapshot(&self) -> Lag {
         self.clone()
     }
-    fn restore(&mut self, _: &Context, _: Mode, s: &Lag) -> Result<Status, String> {
+    fn restore(&mut self, _: &Context, _: Mode, s: &Lag) -> Result<Status, Infallible> {
         *self = s.clone();
         Ok(Status::Ok)
     }
@@ -202,10 +205,12 @@ fn dispatch_guard_and_states() {
     assert!(i
         .set_values(Family::Real, &[1], &[0.05])
         .unwrap_err()
+        .to_string()
         .contains("below its minimum"));
     assert!(i
         .set_values(Family::Real, &[3], &[1.0])
         .unwrap_err()
+        .to_string()
         .contains("is an output"));
     i.set_values(Family::Real, &[1, 2], &[0.5, 2.0]).unwrap();
     assert_eq!(
@@ -221,6 +226,7 @@ fn dispatch_guard_and_states() {
     assert!(i
         .set_values(Family::Real, &[1], &[2.0])
         .unwrap_err()
+        .to_string()
         .contains("fixed parameter"));
     i.do_step(0.0, 0.1).unwrap();
     let bytes = serialize_state::<Lag>(&i.capture_state());
@@ -237,5 +243,6 @@ fn dispatch_guard_and_states() {
     bad[0] ^= 1;
     assert!(deserialize_state::<Lag>(&bad)
         .unwrap_err()
+        .to_string()
         .contains("bad magic"));
 }

@@ -37,7 +37,7 @@ pub unsafe fn fmi2SetDebugLogging<M: FmuModel>(
             let mut names = Vec::with_capacity(cats.len());
             for (i, p) in cats.iter().enumerate() {
                 // SAFETY: each entry is a C string or null.
-                names.push(unsafe { text(*p) }.ok_or_else(|| format!("categories[{i}] is NULL"))?);
+                names.push(unsafe { text(*p) }.ok_or(Error::NullCategory { index: i })?);
             }
             inst.set_debug_logging(loggingOn != 0, &names)
         },

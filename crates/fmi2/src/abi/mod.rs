@@ -18,6 +18,7 @@
 //! needed.
 #![allow(non_snake_case)]
 
+use crate::error::Error;
 use crate::fmu_state::{deserialize_state, serialize_state, FmuState};
 use crate::instance::Instance;
 use crate::logging::{Category, LogSink};
@@ -161,7 +162,7 @@ fn with_instance<M: FmuModel>(
     c: Fmi2Component,
     func: Func,
     args: impl FnOnce() -> String,
-    body: impl FnOnce(&mut Instance<M>) -> Result<Status, String>,
+    body: impl FnOnce(&mut Instance<M>) -> Result<Status, Error>,
 ) -> Fmi2Status {
     let run = || {
         if c.is_null() {
@@ -184,12 +185,15 @@ fn with_instance<M: FmuModel>(
 ///
 /// # Safety
 /// When not null, `p` points to `n` initialized values valid for the call.
-unsafe fn slice<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T], String> {
+unsafe fn slice<'a, T>(p: *const T, n: usize, what: &'static str) -> Result<&'a [T], Error> {
     if n == 0 {
         return Ok(&[]);
     }
     if p.is_null() {
-        return Err(format!("{what} is NULL but nvr = {n}"));
+        return Err(Error::NullArray {
+            array: what,
+            len: n,
+        });
     }
     // SAFETY: non-null, and the caller guarantees n valid elements.
     Ok(unsafe { std::slice::from_raw_parts(p, n) })
@@ -199,12 +203,15 @@ unsafe fn slice<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T], Str
 ///
 /// # Safety
 /// When not null, `p` points to `n` writable values valid for the call, not aliased.
-unsafe fn slice_mut<'a, T>(p: *mut T, n: usize, what: &str) -> Result<&'a mut [T], String> {
+unsafe fn slice_mut<'a, T>(p: *mut T, n: usize, what: &'static str) -> Result<&'a mut [T], Error> {
     if n == 0 {
         return Ok(&mut []);
     }
     if p.is_null() {
-        return Err(format!("{what} is NULL but nvr = {n}"));
+        return Err(Error::NullArray {
+            array: what,
+            len: n,
+        });
     }
     // SAFETY: non-null, and the caller guarantees n writable, unaliased elements.
     Ok(unsafe { std::slice::from_raw_parts_mut(p, n) })
@@ -214,16 +221,15 @@ unsafe fn slice_mut<'a, T>(p: *mut T, n: usize, what: &str) -> Result<&'a mut [T
 fn own_state<'a, M: FmuModel>(
     inst: &Instance<M>,
     s: Fmi2FmuState,
-) -> Result<&'a mut StateBox<M::Snapshot>, String> {
+) -> Result<&'a mut StateBox<M::Snapshot>, Error> {
     if s.is_null() {
-        return Err("the FMU state is NULL".into());
+        return Err(Error::NullState);
     }
     if !inst.states.contains(&(s as usize)) {
-        return Err(format!(
-            "{s:p} is not an FMU state of this instance (created by fmi2GetFMUstate or \
-             fmi2DeSerializeFMUstate of instance `{}` and not freed)",
-            inst.name()
-        ));
+        return Err(Error::ForeignState {
+            address: s as usize,
+            instance: inst.name().to_string(),
+        });
     }
     // SAFETY: the address is in the instance's registry, so it is a live `StateBox` that this
     // instance allocated with Box::into_raw and has not freed; the FMI contract gives the
@@ -242,7 +248,7 @@ unsafe fn put_state<M: FmuModel>(
     inst: &mut Instance<M>,
     slot: *mut Fmi2FmuState,
     state: FmuState<M::Snapshot>,
-) -> Result<(), String> {
+) -> Result<(), Error> {
     // SAFETY: the caller guarantees a valid, writable slot.
     let current = unsafe { *slot };
     if current.is_null() {

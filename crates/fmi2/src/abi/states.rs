@@ -21,7 +21,9 @@ pub unsafe fn fmi2GetFMUstate<M: FmuModel>(
         || format!("FMUstate={FMUstate:p}"),
         |inst| {
             if FMUstate.is_null() {
-                return Err("the FMUstate argument is NULL".into());
+                return Err(Error::NullArgument {
+                    argument: "FMUstate",
+                });
             }
             let state = inst.capture_state();
             // SAFETY: non-null, and the host passes a writable slot.
@@ -96,7 +98,7 @@ pub unsafe fn fmi2SerializedFMUstateSize<M: FmuModel>(
         |inst| {
             let b = own_state(inst, FMUstate)?;
             if size.is_null() {
-                return Err("the size argument is NULL".into());
+                return Err(Error::NullArgument { argument: "size" });
             }
             let n = serialize_state::<M>(&b.state).len();
             // SAFETY: non-null, and the host passes a writable size_t.
@@ -124,10 +126,10 @@ pub unsafe fn fmi2SerializeFMUstate<M: FmuModel>(
             let b = own_state(inst, FMUstate)?;
             let bytes = serialize_state::<M>(&b.state);
             if size != bytes.len() {
-                return Err(format!(
-                "size = {size}, but the serialized state has {} bytes (fmi2SerializedFMUstateSize)",
-                bytes.len()
-            ));
+                return Err(Error::StateSizeMismatch {
+                    given: size,
+                    actual: bytes.len(),
+                });
             }
             // SAFETY: the host passes `size` writable bytes.
             let out = unsafe { slice_mut(serializedState.cast::<u8>(), size, "serializedState") }?;
@@ -155,7 +157,9 @@ pub unsafe fn fmi2DeSerializeFMUstate<M: FmuModel>(
         || format!("size={size}, FMUstate={FMUstate:p}"),
         |inst| {
             if FMUstate.is_null() {
-                return Err("the FMUstate argument is NULL".into());
+                return Err(Error::NullArgument {
+                    argument: "FMUstate",
+                });
             }
             // SAFETY: the host passes `size` readable bytes.
             let bytes = unsafe { slice(serializedState.cast::<u8>(), size, "serializedState") }?;

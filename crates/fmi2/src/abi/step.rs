@@ -24,7 +24,11 @@ pub unsafe fn fmi2GetDirectionalDerivative<M: FmuModel>(
         c,
         Func::GetDirectionalDerivative,
         || format!("nUnknown={nUnknown}, nKnown={nKnown}"),
-        |_| Err("not supported: providesDirectionalDerivative = false".into()),
+        |_| {
+            Err(Error::NotSupported {
+                capability: "providesDirectionalDerivative = false",
+            })
+        },
     )
 }
 
@@ -45,10 +49,9 @@ pub unsafe fn fmi2SetRealInputDerivatives<M: FmuModel>(
         Func::SetRealInputDerivatives,
         || vrs_text(vr, nvr),
         |_| {
-            Err(
-                "not supported: canInterpolateInputs = false (inputs are held over each step)"
-                    .into(),
-            )
+            Err(Error::NotSupported {
+                capability: "canInterpolateInputs = false (inputs are held over each step)",
+            })
         },
     )
 }
@@ -69,7 +72,11 @@ pub unsafe fn fmi2GetRealOutputDerivatives<M: FmuModel>(
         c,
         Func::GetRealOutputDerivatives,
         || vrs_text(vr, nvr),
-        |_| Err("not supported: maxOutputDerivativeOrder = 0".into()),
+        |_| {
+            Err(Error::NotSupported {
+                capability: "maxOutputDerivativeOrder = 0",
+            })
+        },
     )
 }
 
@@ -80,7 +87,7 @@ pub unsafe fn fmi2GetRealOutputDerivatives<M: FmuModel>(
 /// `c` comes from `fmi2Instantiate`.
 pub unsafe fn fmi2CancelStep<M: FmuModel>(c: Fmi2Component) -> Fmi2Status {
     with_instance::<M>(c, Func::CancelStep, String::new, |_| {
-        Err("fmi2DoStep never returns fmi2Pending, so there is no step to cancel".into())
+        Err(Error::NoStepToCancel)
     })
 }
 
@@ -123,7 +130,7 @@ fn kind_name(s: c_int) -> String {
 }
 
 /// A status kind this function cannot deliver: `fmi2Discard` with an explanation.
-fn no_status<M: FmuModel>(inst: &Instance<M>, func: Func, s: c_int) -> Result<Status, String> {
+fn no_status<M: FmuModel>(inst: &Instance<M>, func: Func, s: c_int) -> Result<Status, Error> {
     inst.report(
         Status::Discard,
         Category::StatusWarning,
@@ -146,7 +153,7 @@ macro_rules! status_fn {
         pub unsafe fn $name<M: FmuModel>(c: Fmi2Component, s: c_int, value: *mut $t) -> Fmi2Status {
             with_instance::<M>(c, $func, || kind_name(s), |$inst| {
                 if value.is_null() {
-                    return Err("the value argument is NULL".into());
+                    return Err(Error::NullArgument { argument: "value" });
                 }
                 let $s = s;
                 let got: Option<$t> = $get;

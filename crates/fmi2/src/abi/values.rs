@@ -83,12 +83,10 @@ setter!(
 
 /// The answer of `fmi2GetString`/`fmi2SetString`: fine for no value reference, an error
 /// naming the first one otherwise (the FMU has no String variables).
-fn no_string_variables(vrs: &[Fmi2ValueReference]) -> Result<Status, String> {
+fn no_string_variables(vrs: &[Fmi2ValueReference]) -> Result<Status, Error> {
     match vrs.first() {
         None => Ok(Status::Ok),
-        Some(v) => Err(format!(
-            "value reference {v}: this FMU has no String variables"
-        )),
+        Some(&vr) => Err(Error::NoStringVariables { vr }),
     }
 }
 
