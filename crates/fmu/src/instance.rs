@@ -3,10 +3,10 @@
 //! the logger). Stepping is in [`crate::step`], the FMU state in [`crate::snapshot`].
 
 use crate::description;
+use crate::error::{PelvisError, Stage};
 use crate::snapshot::{Experiment, RunInfo, Snapshot};
 use crate::variables::{
-    fmi_param_name, variables, Access, OutputId, ParamId, Params, Variable, N_DESIGN, N_INPUTS,
-    N_RODS,
+    variables, Access, OutputId, ParamId, Params, Variable, N_DESIGN, N_INPUTS, N_RODS,
 };
 use fmi2_glue::{Category, Context, Description, FmuModel, Mode, ModelInfo, Status};
 use nalgebra::Vector3;
@@ -17,32 +17,6 @@ use std::sync::{Arc, OnceLock};
 
 /// One FMU instance: the glue's instance around this model.
 pub type Instance = fmi2_glue::Instance<PelvisFmu>;
-
-/// A model error in the FMU's words.
-pub(crate) fn describe(e: &ModelError) -> String {
-    match e {
-        ModelError::KeepOut { rod, .. } => format!(
-            "{e} (parameters device.rod[{rod}].x_o and device.rod[{rod}].y_o; set \
-             both in one fmi2SetReal call when moving an anchor across the keep-out circle)"
-        ),
-        ModelError::OutOfBounds {
-            name,
-            value,
-            lower,
-            upper,
-            unit,
-        } => format!(
-            "`{}` = {value} {unit} is outside [{lower}, {upper}] {unit}{}",
-            fmi_param_name(name),
-            if name == "f_g" {
-                " (f_g is at most the subject's body weight M·g)"
-            } else {
-                ""
-            }
-        ),
-        other => other.to_string(),
-    }
-}
 
 /// The simulation context of a case: built by [`Case::context`], as the command line and the
 /// study build theirs.
@@ -100,19 +74,18 @@ impl PelvisFmu {
         self.sim.as_ref()
     }
 
-    pub(crate) fn context(&mut self, p: &Params) -> Result<Arc<SimContext>, String> {
+    pub(crate) fn context(&mut self, p: &Params) -> Result<Arc<SimContext>, PelvisError> {
         if let Some((k, c)) = &self.ctx {
             if *k == p.case {
                 return Ok(c.clone());
             }
         }
-        let ctx = build_context(&p.case)
-            .map_err(|e| format!("the model cannot be built: {}", describe(&e)))?;
+        let ctx = build_context(&p.case).map_err(PelvisError::while_building(Stage::Model))?;
         self.ctx = Some((p.case.clone(), ctx.clone()));
         Ok(ctx)
     }
 
-    fn ensure_sim(&mut self) -> Result<&mut Simulator, String> {
+    fn ensure_sim(&mut self) -> Result<&mut Simulator, PelvisError> {
         if self.sim.is_none() || self.sim_stale {
             let params = self.params.clone();
             let ctx = self.context(&params)?;
@@ -122,7 +95,7 @@ impl PelvisFmu {
                 params.ability,
                 self.experiment.start_s,
             )
-            .map_err(|e| format!("the device cannot be built: {}", describe(&e)))?;
+            .map_err(PelvisError::while_building(Stage::Device))?;
             self.sim = Some(sim);
             self.sim_stale = false;
             self.outputs = None;
@@ -130,18 +103,17 @@ impl PelvisFmu {
         Ok(self.sim.as_mut().expect("just built"))
     }
 
-    fn ensure_outputs(&mut self) -> Result<&Outputs, String> {
+    fn ensure_outputs(&mut self) -> Result<&Outputs, PelvisError> {
         if self.outputs.is_none() {
             let inputs = self.inputs;
             let sim = self.ensure_sim()?;
-            sim.set_inputs(Vector3::new(inputs[0], inputs[1], inputs[2]), inputs[3])
-                .map_err(|e| e.to_string())?;
+            sim.set_inputs(Vector3::new(inputs[0], inputs[1], inputs[2]), inputs[3])?;
             self.outputs = Some(sim.outputs());
         }
         Ok(self.outputs.as_ref().expect("just computed"))
     }
 
-    fn read(&mut self, v: &Variable) -> Result<f64, String> {
+    fn read(&mut self, v: &Variable) -> Result<f64, PelvisError> {
         Ok(match v.access {
             Access::Time => self.time_s,
             Access::Param(id) => self.params.get(id),
@@ -169,6 +141,7 @@ impl PelvisFmu {
 impl FmuModel for PelvisFmu {
     type Access = Access;
     type Snapshot = Snapshot;
+    type Error = PelvisError;
 
     const MODEL_IDENTIFIER: &'static str = crate::MODEL_IDENTIFIER;
     const STATE_MAGIC: [u8; 8] = *b"PELVFMU\0";
@@ -198,7 +171,7 @@ impl FmuModel for PelvisFmu {
     }
 
     /// Every start value; the model built for the last parameters is kept as a cache.
-    fn reset(&mut self, _ctx: &Context) -> Result<Status, String> {
+    fn reset(&mut self, _ctx: &Context) -> Result<Status, PelvisError> {
         let cache = self.ctx.take();
         *self = PelvisFmu {
             ctx: cache,
@@ -215,15 +188,16 @@ impl FmuModel for PelvisFmu {
         tolerance: Option<f64>,
         start_s: f64,
         stop_s: Option<f64>,
-    ) -> Result<Status, String> {
+    ) -> Result<Status, PelvisError> {
         if !start_s.is_finite() {
-            return Err(format!("start time {start_s} is not a finite number"));
+            return Err(PelvisError::StartTimeNotFinite { start_s });
         }
         if let Some(stop) = stop_s {
             if !stop.is_finite() || stop < start_s {
-                return Err(format!(
-                    "stop time {stop} s must be a finite number ≥ the start time {start_s} s"
-                ));
+                return Err(PelvisError::InvalidStopTime {
+                    start_s,
+                    stop_s: stop,
+                });
             }
         }
         if let Some(tol) = tolerance {
@@ -240,14 +214,14 @@ impl FmuModel for PelvisFmu {
         Ok(Status::Ok)
     }
 
-    fn enter_initialization_mode(&mut self, _ctx: &Context) -> Result<Status, String> {
+    fn enter_initialization_mode(&mut self, _ctx: &Context) -> Result<Status, PelvisError> {
         self.time_s = self.experiment.start_s;
         Ok(Status::Ok)
     }
 
     /// Builds the model and the simulator from the parameters (the keep-out and the
     /// body-weight bound of f_g are checked here).
-    fn exit_initialization_mode(&mut self, ctx: &Context) -> Result<Status, String> {
+    fn exit_initialization_mode(&mut self, ctx: &Context) -> Result<Status, PelvisError> {
         self.ensure_sim()?;
         self.run = RunInfo::new(self.time_s);
         ctx.debug(Category::Events, || {
@@ -262,7 +236,7 @@ impl FmuModel for PelvisFmu {
         Ok(Status::Ok)
     }
 
-    fn get(&mut self, _ctx: &Context, v: &Variable) -> Result<f64, String> {
+    fn get(&mut self, _ctx: &Context, v: &Variable) -> Result<f64, PelvisError> {
         self.read(v)
     }
 
@@ -272,7 +246,7 @@ impl FmuModel for PelvisFmu {
         &mut self,
         ctx: &Context,
         values: impl Iterator<Item = (&'a Variable, f64)>,
-    ) -> Result<Status, String> {
+    ) -> Result<Status, PelvisError> {
         let mut staged: Option<Params> = None;
         let mut inputs = self.inputs;
         let (mut design_changed, mut ability_changed) = (false, false);
@@ -299,15 +273,11 @@ impl FmuModel for PelvisFmu {
                     .as_mut()
                     .expect("a simulator exists after initialization");
                 if design_changed {
-                    sim.set_design(&params.design()).map_err(|e| {
-                        format!(
-                            "the new design is rejected, nothing changed: {}",
-                            describe(&e)
-                        )
-                    })?;
+                    sim.set_design(&params.design())
+                        .map_err(PelvisError::while_building(Stage::NewDesign))?;
                 }
                 if ability_changed {
-                    sim.set_ability(params.ability).map_err(|e| e.to_string())?;
+                    sim.set_ability(params.ability)?;
                 }
                 let t = self.time_s;
                 ctx.debug(Category::Events, || {
@@ -323,7 +293,7 @@ impl FmuModel for PelvisFmu {
         Ok(Status::Ok)
     }
 
-    fn do_step(&mut self, ctx: &Context, t: f64, h: f64) -> Result<Status, String> {
+    fn do_step(&mut self, ctx: &Context, t: f64, h: f64) -> Result<Status, PelvisError> {
         self.step(ctx, t, h)
     }
 
@@ -340,11 +310,11 @@ impl FmuModel for PelvisFmu {
         self.capture()
     }
 
-    fn restore(&mut self, _ctx: &Context, mode: Mode, s: &Snapshot) -> Result<Status, String> {
+    fn restore(&mut self, _ctx: &Context, mode: Mode, s: &Snapshot) -> Result<Status, PelvisError> {
         self.restore_from(mode, s)
     }
 
-    fn check_snapshot(s: &Snapshot) -> Result<(), String> {
+    fn check_snapshot(s: &Snapshot) -> Result<(), PelvisError> {
         s.check()
     }
 }
@@ -434,7 +404,11 @@ mod tests {
         let e = i
             .set_values(Family::Real, &[vr("subject.mass")], &[80.0])
             .unwrap_err();
-        assert!(e.contains("fixed parameter"), "{e}");
+        assert!(e.to_string().contains("fixed parameter"), "{e}");
+        assert!(
+            matches!(&e, fmi2_glue::Error::FixedParameter { name, .. } if name == "subject.mass"),
+            "{e:?}"
+        );
         i.set_values(Family::Real, &[vr("device.f_g")], &[600.0])
             .unwrap();
         assert_eq!(i.model().simulator().unwrap().design().f_g_n, 600.0);
@@ -446,7 +420,7 @@ mod tests {
                 &[0.1, 0.1],
             )
             .unwrap_err();
-        assert!(e.contains("keep-out"), "{e}");
+        assert!(e.to_string().contains("keep-out"), "{e}");
         assert_eq!(get(&mut i, "device.rod[1].x_o"), 0.35);
     }
 
@@ -461,9 +435,21 @@ mod tests {
         .unwrap();
         i.enter_initialization_mode().unwrap();
         let e = i.exit_initialization_mode().unwrap_err();
+        let text = e.to_string();
         assert!(
-            e.contains("rod 4") && e.contains("device.rod[4].x_o"),
+            text.contains("rod 4") && text.contains("device.rod[4].x_o"),
             "{e}"
+        );
+        assert!(
+            matches!(
+                e.model_error::<PelvisError>(),
+                Some(PelvisError::KeepOut {
+                    stage: Stage::Device,
+                    rod: 4,
+                    ..
+                })
+            ),
+            "{e:?}"
         );
     }
 
@@ -493,6 +479,9 @@ mod tests {
         assert_eq!(run(&mut j), a);
         let mut bad = bytes.clone();
         *bad.last_mut().unwrap() ^= 1;
-        assert!(deserialize_state(&bad).unwrap_err().contains("checksum"));
+        assert!(deserialize_state(&bad)
+            .unwrap_err()
+            .to_string()
+            .contains("checksum"));
     }
 }

@@ -10,12 +10,14 @@
 //! * [`instance`]: [`PelvisFmu`], the model behind an instance (get/set, [`fmi2_glue::FmuModel`]);
 //!   [`step`]: `fmi2DoStep`; [`snapshot`]: the FMU state.
 //! * [`package`]: the `.fmu` archive and its HTML documentation.
+//! * [`error`]: [`PelvisError`], the model's failures (the core's `ModelError` carried whole).
 //! * [`exports`]: the 34 `fmi2*` C functions of the cdylib (`fmi2_glue::export_fmi2!`), the
 //!   only module allowed `unsafe_code`.
 #![deny(unsafe_code)]
 #![deny(missing_docs)]
 
 pub mod description;
+pub mod error;
 #[allow(unsafe_code)]
 pub mod exports;
 pub mod instance;
@@ -28,6 +30,7 @@ pub mod table;
 pub mod variables;
 
 pub use description::{guid, model_description_xml};
+pub use error::{PelvisError, Stage};
 pub use instance::PelvisFmu;
 
 /// The FMU's model identifier (binary name, `modelIdentifier` attribute).

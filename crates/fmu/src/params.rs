@@ -2,6 +2,7 @@
 //! ([`Params`]: the design with the preset logic, the ability, and the one [`Case`] that
 //! fixes the model and the integrator).
 
+use crate::error::PelvisError;
 use crate::variables::{variables, Access, N_DESIGN};
 use pelvic_core::case::Case;
 use pelvic_core::model::device::{Design, PRESETS};
@@ -104,16 +105,17 @@ impl Params {
 
     /// Check every value against the table (type, min, max) and the vector lengths: for
     /// parameters that did not come through `fmi2Set*` (a deserialized FMU state).
-    pub fn validate(&self) -> Result<(), String> {
+    pub fn validate(&self) -> Result<(), PelvisError> {
         if self.design.len() != N_DESIGN || self.design_set.len() != N_DESIGN {
-            return Err(format!(
-                "the design has {} values, expected {N_DESIGN}",
-                self.design.len()
-            ));
+            return Err(PelvisError::StateDesignLength {
+                got: self.design.len(),
+                expected: N_DESIGN,
+            });
         }
         for v in variables() {
             if let Access::Param(id) = v.access {
-                v.check_value(self.get(id))?;
+                v.check_value(self.get(id))
+                    .map_err(PelvisError::StateParameter)?;
             }
         }
         Ok(())

@@ -2,7 +2,8 @@
 //! keeps that), how it is captured and restored, and its serialized form (the glue's framing
 //! with this model's magic number and checks).
 
-use crate::instance::{describe, PelvisFmu};
+use crate::error::{PelvisError, Stage};
+use crate::instance::PelvisFmu;
 use crate::variables::{Params, N_INPUTS};
 use fmi2_glue::{Mode, Status};
 use pelvic_core::sim::{SimSnapshot, Simulator};
@@ -71,10 +72,10 @@ impl Snapshot {
 
     /// Check a snapshot that did not come through `fmi2Set*` (a deserialized state): every
     /// parameter against the table, finite inputs and time.
-    pub fn check(&self) -> Result<(), String> {
+    pub fn check(&self) -> Result<(), PelvisError> {
         self.params.validate()?;
         if self.inputs.iter().any(|v| !v.is_finite()) || !self.time_s.is_finite() {
-            return Err("serialized state holds a non-finite input or time".into());
+            return Err(PelvisError::StateNotFinite);
         }
         Ok(())
     }
@@ -89,8 +90,8 @@ pub fn serialize_state(s: &FmuState) -> Vec<u8> {
 }
 
 /// Read a state written by [`serialize_state`]; every header field is checked, and so is the
-/// snapshot ([`Snapshot::check`]).
-pub fn deserialize_state(bytes: &[u8]) -> Result<FmuState, String> {
+/// snapshot ([`Snapshot::check`], its error in [`fmi2_glue::Error::Model`]).
+pub fn deserialize_state(bytes: &[u8]) -> Result<FmuState, fmi2_glue::Error> {
     fmi2_glue::fmu_state::deserialize_state::<PelvisFmu>(bytes)
 }
 
@@ -113,7 +114,7 @@ impl PelvisFmu {
 
     /// `fmi2SetFMUstate`: continue from `s`, entering `mode`. The simulator is rebuilt from
     /// the state's parameters and restored from its snapshot, bit for bit.
-    pub(crate) fn restore_from(&mut self, mode: Mode, s: &Snapshot) -> Result<Status, String> {
+    pub(crate) fn restore_from(&mut self, mode: Mode, s: &Snapshot) -> Result<Status, PelvisError> {
         s.params.validate()?;
         let sim = match &s.sim {
             Some(snap) => {
@@ -124,8 +125,8 @@ impl PelvisFmu {
                     s.params.ability,
                     s.experiment.start_s,
                 )
-                .map_err(|e| format!("the state's device cannot be built: {}", describe(&e)))?;
-                sim.restore(snap).map_err(|e| e.to_string())?;
+                .map_err(PelvisError::while_building(Stage::StateDevice))?;
+                sim.restore(snap)?;
                 Some(sim)
             }
             None => None,
@@ -136,9 +137,7 @@ impl PelvisFmu {
                 Mode::Instantiated | Mode::InitializationMode | Mode::Error
             )
         {
-            return Err(format!(
-                "the FMU state (mode {mode:?}) has no simulator snapshot"
-            ));
+            return Err(PelvisError::StateWithoutSimulator { mode });
         }
         self.params = s.params.clone();
         self.inputs = s.inputs;

@@ -2,6 +2,7 @@
 //! held, the divergence as `fmi2Discard`, the stance-switch events and the once-per-run
 //! out-of-reach warning.
 
+use crate::error::PelvisError;
 use crate::instance::PelvisFmu;
 use fmi2_glue::instance::time_tolerance;
 use fmi2_glue::{Category, Context, Status};
@@ -13,33 +14,24 @@ impl PelvisFmu {
     /// time within [`time_tolerance`]) to `t + h` with the inputs held. A divergence or a
     /// collapsed spring ends the step with `fmi2Discard` (the glue moves to StepFailed;
     /// `fmi2LastSuccessfulTime` = the last good time, `fmi2Terminated` = true).
-    pub(crate) fn step(&mut self, ctx: &Context, t: f64, h: f64) -> Result<Status, String> {
+    pub(crate) fn step(&mut self, ctx: &Context, t: f64, h: f64) -> Result<Status, PelvisError> {
         if !t.is_finite() || !h.is_finite() {
-            return Err(format!(
-                "communication point {t} s and step size {h} s must be finite numbers"
-            ));
+            return Err(PelvisError::StepNotFinite { t_s: t, h_s: h });
         }
         if h <= 0.0 {
-            return Err(format!(
-                "the communication step size must be > 0 s, got {h} s"
-            ));
+            return Err(PelvisError::StepNotPositive { h_s: h });
         }
         let now = self.time_s;
         if (t - now).abs() > time_tolerance(now) {
-            return Err(format!(
-                "currentCommunicationPoint = {t} s does not match the FMU's time {now} s \
-                 (difference {:e} s, tolerance {:e} s)",
-                t - now,
-                time_tolerance(now)
-            ));
+            return Err(PelvisError::TimeMismatch { t_s: t, now_s: now });
         }
         let target = t + h;
         if let Some(stop) = self.experiment.stop_s {
             if target > stop + time_tolerance(stop) {
-                return Err(format!(
-                    "the step to t = {target} s goes past the stop time {stop} s set by \
-                     fmi2SetupExperiment"
-                ));
+                return Err(PelvisError::PastStopTime {
+                    target_s: target,
+                    stop_s: stop,
+                });
             }
         }
         let inputs = self.inputs;
@@ -48,8 +40,7 @@ impl PelvisFmu {
             .sim
             .as_mut()
             .expect("a simulator exists after initialization");
-        sim.set_inputs(Vector3::new(inputs[0], inputs[1], inputs[2]), inputs[3])
-            .map_err(|e| e.to_string())?;
+        sim.set_inputs(Vector3::new(inputs[0], inputs[1], inputs[2]), inputs[3])?;
         let before = sim.time();
         let result = sim.advance_to(target);
         self.outputs = None;
@@ -81,7 +72,7 @@ impl PelvisFmu {
                     );
                     Ok(Status::Discard)
                 }
-                SimStatus::Running => Err(e.to_string()),
+                SimStatus::Running => Err(PelvisError::Simulator(e)),
             },
         }
     }

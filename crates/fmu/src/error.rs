@@ -1,0 +1,223 @@
+//! [`PelvisError`]: the failures of the pelvis FMU's model ([`crate::PelvisFmu`]'s
+//! [`FmuModel::Error`](fmi2_glue::FmuModel::Error)); the glue logs their `Display` after the
+//! function's name. A [`ModelError`] of the core is carried whole; the ones a host can fix
+//! by a parameter are told in the FMU's words (the FMI names of the variables to change).
+
+use crate::variables::fmi_param_name;
+use fmi2_glue::Mode;
+use pelvic_core::model::ModelError;
+use std::fmt;
+
+/// What was being built when the core refused the parameters.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Stage {
+    /// The case's model (subject, gait, integrator): [`pelvic_core::case::Case::context`].
+    Model,
+    /// The simulator of the design and ability (`fmi2ExitInitializationMode`).
+    Device,
+    /// A new design set after initialization (nothing changed).
+    NewDesign,
+    /// The simulator of a state set by `fmi2SetFMUstate`.
+    StateDevice,
+}
+
+impl fmt::Display for Stage {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(match self {
+            Stage::Model => "the model cannot be built: ",
+            Stage::Device => "the device cannot be built: ",
+            Stage::NewDesign => "the new design is rejected, nothing changed: ",
+            Stage::StateDevice => "the state's device cannot be built: ",
+        })
+    }
+}
+
+/// A failure of the pelvis FMU's model.
+#[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
+pub enum PelvisError {
+    /// `fmi2SetupExperiment` with a NaN or infinite start time.
+    #[error("start time {start_s} is not a finite number")]
+    StartTimeNotFinite {
+        /// The start time given (s).
+        start_s: f64,
+    },
+    /// `fmi2SetupExperiment` with a stop time that is not finite or before the start.
+    #[error("stop time {stop_s} s must be a finite number ≥ the start time {start_s} s")]
+    InvalidStopTime {
+        /// The start time given (s).
+        start_s: f64,
+        /// The stop time given (s).
+        stop_s: f64,
+    },
+    /// `fmi2DoStep` with a NaN or infinite communication point or step size.
+    #[error("communication point {t_s} s and step size {h_s} s must be finite numbers")]
+    StepNotFinite {
+        /// `currentCommunicationPoint` (s).
+        t_s: f64,
+        /// `communicationStepSize` (s).
+        h_s: f64,
+    },
+    /// `fmi2DoStep` with a step size ≤ 0.
+    #[error("the communication step size must be > 0 s, got {h_s} s")]
+    StepNotPositive {
+        /// `communicationStepSize` (s).
+        h_s: f64,
+    },
+    /// `fmi2DoStep` from another time than the FMU's.
+    #[error(
+        "currentCommunicationPoint = {t_s} s does not match the FMU's time {now_s} s \
+         (difference {:e} s, tolerance {:e} s)",
+        .t_s - .now_s,
+        fmi2_glue::instance::time_tolerance(*.now_s)
+    )]
+    TimeMismatch {
+        /// `currentCommunicationPoint` (s).
+        t_s: f64,
+        /// The FMU's time (s).
+        now_s: f64,
+    },
+    /// `fmi2DoStep` past the stop time of `fmi2SetupExperiment`.
+    #[error(
+        "the step to t = {target_s} s goes past the stop time {stop_s} s set by \
+         fmi2SetupExperiment"
+    )]
+    PastStopTime {
+        /// The end of the step (s).
+        target_s: f64,
+        /// The stop time (s).
+        stop_s: f64,
+    },
+    /// A rod's anchor inside the keep-out circle: both anchor parameters are named.
+    #[error(
+        "{stage}{source} (parameters device.rod[{rod}].x_o and device.rod[{rod}].y_o; set \
+         both in one fmi2SetReal call when moving an anchor across the keep-out circle)"
+    )]
+    KeepOut {
+        /// What was being built.
+        stage: Stage,
+        /// Rod number, 1-based.
+        rod: usize,
+        /// The core's [`ModelError::KeepOut`] (radius and keep-out radius).
+        source: ModelError,
+    },
+    /// `device.f_g` above its upper bound, the subject's body weight M·g (the table's
+    /// minimum refuses values below the lower bound first).
+    #[error(
+        "{stage}`{variable}` = {value} {unit} is outside [{lower}, {upper}] {unit} (f_g is at \
+         most the subject's body weight M·g)"
+    )]
+    FgAboveBodyWeight {
+        /// What was being built.
+        stage: Stage,
+        /// The FMI variable (`device.f_g`).
+        variable: String,
+        /// The value (N).
+        value: f64,
+        /// Lower bound (N).
+        lower: f64,
+        /// Upper bound: the body weight M·g (N).
+        upper: f64,
+        /// Its unit.
+        unit: &'static str,
+    },
+    /// Another design value outside the bounds the core gives it.
+    #[error("{stage}`{variable}` = {value} {unit} is outside [{lower}, {upper}] {unit}")]
+    OutOfBounds {
+        /// What was being built.
+        stage: Stage,
+        /// The FMI variable, e.g. `device.rod[3].k`.
+        variable: String,
+        /// The value.
+        value: f64,
+        /// Lower bound.
+        lower: f64,
+        /// Upper bound.
+        upper: f64,
+        /// Its unit.
+        unit: &'static str,
+    },
+    /// Any other refusal of the core while building `stage`.
+    #[error("{stage}{source}")]
+    NotBuilt {
+        /// What was being built.
+        stage: Stage,
+        /// The core's error.
+        source: ModelError,
+    },
+    /// The simulator refused inputs, the ability or a snapshot, or failed in a step without
+    /// ending the run (a run that ends is `fmi2Discard`, not an error); also
+    /// [`ModelError::Ended`] when the simulator has already ended.
+    #[error(transparent)]
+    Simulator(#[from] ModelError),
+    /// A deserialized state whose design vectors have the wrong length.
+    #[error("the design has {got} values, expected {expected}")]
+    StateDesignLength {
+        /// Values in the state.
+        got: usize,
+        /// Values of the FMU's design.
+        expected: usize,
+    },
+    /// A deserialized state with a parameter the table refuses (type, min, max).
+    #[error(transparent)]
+    StateParameter(fmi2_glue::Error),
+    /// A deserialized state with a NaN or infinite input or time.
+    #[error("serialized state holds a non-finite input or time")]
+    StateNotFinite,
+    /// A state of an initialized mode without the simulator's snapshot.
+    #[error("the FMU state (mode {mode:?}) has no simulator snapshot")]
+    StateWithoutSimulator {
+        /// The state's mode.
+        mode: Mode,
+    },
+}
+
+impl PelvisError {
+    /// The core refused to build `stage`: in the FMU's words where a parameter is to blame.
+    pub fn building(stage: Stage, e: ModelError) -> Self {
+        match e {
+            ModelError::KeepOut { rod, .. } => PelvisError::KeepOut {
+                stage,
+                rod,
+                source: e,
+            },
+            ModelError::OutOfBounds {
+                name,
+                value,
+                lower,
+                upper,
+                unit,
+            } => {
+                let variable = fmi_param_name(&name);
+                if name == "f_g" {
+                    PelvisError::FgAboveBodyWeight {
+                        stage,
+                        variable,
+                        value,
+                        lower,
+                        upper,
+                        unit,
+                    }
+                } else {
+                    PelvisError::OutOfBounds {
+                        stage,
+                        variable,
+                        value,
+                        lower,
+                        upper,
+                        unit,
+                    }
+                }
+            }
+            other => PelvisError::NotBuilt {
+                stage,
+                source: other,
+            },
+        }
+    }
+
+    /// A closure for `map_err`: [`PelvisError::building`] of `stage`.
+    pub(crate) fn while_building(stage: Stage) -> impl FnOnce(ModelError) -> Self {
+        move |e| PelvisError::building(stage, e)
+    }
+}
