@@ -212,6 +212,20 @@ fn dispatch_guard_and_states() {
         .unwrap_err()
         .to_string()
         .contains("is an output"));
+    assert!(matches!(
+        i.set_values(Family::Real, &[1], &[0.05]).unwrap_err(),
+        fmi2_glue::Error::BelowMinimum { vr: 1, value, min, unit: Some("s"), .. }
+            if value == 0.05 && min == 0.1
+    ));
+    assert!(matches!(
+        i.get_values(Family::Boolean, &[1], |_, _| {}).unwrap_err(),
+        fmi2_glue::Error::WrongType {
+            vr: 1,
+            given: "Real",
+            expected: Family::Boolean,
+            ..
+        }
+    ));
     i.set_values(Family::Real, &[1, 2], &[0.5, 2.0]).unwrap();
     assert_eq!(
         i.call(Func::DoStep, String::new, |i| i.do_step(0.0, 0.1)),

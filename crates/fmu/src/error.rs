@@ -146,8 +146,8 @@ pub enum PelvisError {
         source: ModelError,
     },
     /// The simulator refused inputs, the ability or a snapshot, or failed in a step without
-    /// ending the run (a run that ends is `fmi2Discard`, not an error); also
-    /// [`ModelError::Ended`] when the simulator has already ended.
+    /// ending the run (a run that diverges or collapses is `fmi2Discard`, not an error); the
+    /// core's error is carried whole, its text unchanged.
     #[error(transparent)]
     Simulator(#[from] ModelError),
     /// A deserialized state whose design vectors have the wrong length.
