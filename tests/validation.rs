@@ -16,7 +16,7 @@ fn out_of_bound_values_are_named() {
     d.rods[2].k_n_per_m = 151.0;
     let e = d.validate(bw()).unwrap_err();
     assert!(
-        matches!(&e, ModelError::OutOfBounds { name, .. } if name == "rod3.k"),
+        matches!(&e, ModelError::OutOfBounds { quantity, .. } if quantity.name() == "rod3.k"),
         "{e}"
     );
     assert!(
@@ -27,13 +27,13 @@ fn out_of_bound_values_are_named() {
     let mut d = Design::table2();
     d.f_g_n = 700.0;
     assert!(
-        matches!(d.validate(bw()).unwrap_err(), ModelError::OutOfBounds { name, .. } if name == "f_g")
+        matches!(d.validate(bw()).unwrap_err(), ModelError::OutOfBounds { quantity, .. } if quantity.name() == "f_g")
     );
 
     let mut d = Design::table2();
     d.rods[5].d_s_m = 0.1;
     assert!(
-        matches!(d.validate(bw()).unwrap_err(), ModelError::OutOfBounds { name, .. } if name == "rod6.d_s")
+        matches!(d.validate(bw()).unwrap_err(), ModelError::OutOfBounds { quantity, .. } if quantity.name() == "rod6.d_s")
     );
 }
 

@@ -7,7 +7,7 @@
 
 use clap::{Arg, ArgAction, ArgMatches, Args, Command, FromArgMatches};
 use pelvic_core::case::Case;
-use pelvic_core::quantity::{CaseValue, Unit};
+use pelvic_core::quantity::{CaseValue, Named, Unit};
 
 /// Older spellings of two options, kept so that existing scripts still run.
 const ALIASES: [(CaseValue, &str); 2] = [
@@ -56,7 +56,8 @@ fn flag(name: &str) -> String {
 impl Args for CaseArgs {
     fn augment_args(mut cmd: Command) -> Command {
         let defaults = Case::default();
-        for (name, q, j) in Case::entries() {
+        for (q, j) in Case::entries() {
+            let name = Named::Case(q, j).name();
             let def = q.quantity();
             let default = defaults.get(q, j);
             let (unit, default) = if in_degrees(q) {
@@ -107,7 +108,8 @@ impl FromArgMatches for CaseArgs {
     }
 
     fn update_from_arg_matches(&mut self, m: &ArgMatches) -> Result<(), clap::Error> {
-        for (name, q, j) in Case::entries() {
+        for (q, j) in Case::entries() {
+            let name = Named::Case(q, j).name();
             if let Some(&v) = m.get_one::<f64>(&name) {
                 if is_whole(q) && v.fract() != 0.0 {
                     return Err(clap::Error::raw(

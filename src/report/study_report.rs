@@ -2,6 +2,7 @@
 //! tables and figures.
 
 use pelvic_core::optimize::job::OptimizeResult;
+use pelvic_core::quantity::RodValue;
 
 use super::document::Doc;
 use crate::study::{PaperCase, StudyResult, SUPPORT_TOLERANCE};
@@ -117,31 +118,19 @@ pub fn study_report(r: &StudyResult, bw_n: f64) -> Doc {
                 100.0 * res.design.f_g_n / bw_n
             ),
         );
-        let rows = [
-            "β (rad)", "x_o (m)", "y_o (m)", "z_o (m)", "k (N/m)", "δ (m)", "m (kg)", "d_m (m)",
-            "d_s (m)",
-        ]
-        .iter()
-        .enumerate()
-        .map(|(p, label)| {
-            let mut row = vec![label.to_string()];
-            row.extend(res.design.rods.iter().map(|rod| {
-                let v = [
-                    rod.beta_rad,
-                    rod.x_o_m,
-                    rod.y_o_m,
-                    rod.z_o_m,
-                    rod.k_n_per_m,
-                    rod.delta_m,
-                    rod.m_kg,
-                    rod.d_m_m,
-                    rod.d_s_m,
-                ][p];
-                format!("{v:.3}")
-            }));
-            row
-        })
-        .collect();
+        let rows = RodValue::ALL
+            .iter()
+            .map(|&v| {
+                let mut row = vec![v.quantity().label()];
+                row.extend(
+                    res.design
+                        .rods
+                        .iter()
+                        .map(|rod| format!("{:.3}", rod.get(v))),
+                );
+                row
+            })
+            .collect();
         let mut h = vec!["".to_string()];
         h.extend((1..=res.design.rods.len()).map(|i| format!("i={i}")));
         let hr: Vec<&str> = h.iter().map(String::as_str).collect();

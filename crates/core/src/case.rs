@@ -9,7 +9,7 @@ use crate::model::gait::{
     GaitReference, DEFAULT_BELT_SPEED_M_S, DEFAULT_HARMONICS, DEFAULT_STRIDE_TIME_S,
 };
 use crate::model::subject::{Subject, DEFAULT_MASS_KG, REFERENCE_HEIGHT_M};
-use crate::quantity::{self, CaseValue, ANGLE_IDS};
+use crate::quantity::{self, CaseValue, Named, ANGLE_IDS};
 use crate::sim::{SimConfig, SimContext, Tunnel};
 use serde::{Deserialize, Serialize};
 use std::sync::Arc;
@@ -63,18 +63,15 @@ impl Default for Case {
 }
 
 impl Case {
-    /// Every numeric setting: its full name, its definition and, for the tunnel's per-angle
-    /// values, the angle (0, 1, 2 for ψ, θ, φ; else 0). The per-angle values are named
-    /// `width_psi`, `exponent_theta`, ….
-    pub fn entries() -> Vec<(String, CaseValue, usize)> {
+    /// Every numeric setting with its place: the angle (0, 1, 2 for ψ, θ, φ) of the tunnel's
+    /// per-angle values, else 0. `Named::Case(q, j)` names it (`stride_time`, `width_psi`).
+    pub fn entries() -> Vec<(CaseValue, usize)> {
         let mut v = Vec::with_capacity(14);
         for q in CaseValue::ALL {
             if matches!(q, CaseValue::TunnelWidth | CaseValue::TunnelExponent) {
-                for (j, angle) in ANGLE_IDS.iter().enumerate() {
-                    v.push((format!("{}_{angle}", q.quantity().id), q, j));
-                }
+                v.extend((0..ANGLE_IDS.len()).map(|j| (q, j)));
             } else {
-                v.push((q.quantity().id.to_string(), q, 0));
+                v.push((q, 0));
             }
         }
         v
@@ -113,23 +110,11 @@ impl Case {
         }
     }
 
-    /// Every numeric setting with its definition and full name: `(name, definition, value)`.
-    pub fn values(&self) -> Vec<(String, CaseValue, f64)> {
-        Self::entries()
-            .into_iter()
-            .map(|(name, q, j)| {
-                let x = self.get(q, j);
-                (name, q, x)
-            })
-            .collect()
-    }
-
     /// Check every setting against its admissible range (the error names the setting, its
     /// value, unit and range).
     pub fn validate(&self) -> Result<(), ModelError> {
-        for (name, q, x) in self.values() {
-            let def = q.quantity();
-            quantity::check(name, def, def.admissible, x)?;
+        for (q, j) in Self::entries() {
+            quantity::check_admissible(Named::Case(q, j), self.get(q, j))?;
         }
         Ok(())
     }
@@ -173,10 +158,11 @@ mod tests {
     #[test]
     fn every_setting_reads_back_what_was_set() {
         let mut c = Case::default();
-        for (k, (_, q, j)) in Case::entries().into_iter().enumerate() {
+        let settings = Case::entries();
+        for (k, &(q, j)) in settings.iter().enumerate() {
             c.set(q, j, (k + 2) as f64);
         }
-        for (k, (_, q, j)) in Case::entries().into_iter().enumerate() {
+        for (k, &(q, j)) in settings.iter().enumerate() {
             assert_eq!(c.get(q, j), (k + 2) as f64);
         }
         assert_eq!(Case::entries().len(), 14);

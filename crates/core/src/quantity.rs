@@ -442,30 +442,79 @@ pub const ABILITY: Quantity = Quantity {
     description: "pelvic ability a: the patient produces a·τ_d of the healthy stance-hip torque τ_d (0 = none, 1 = healthy)",
 };
 
-/// Whether `v` is a finite value in the admissible range of `q`, as a typed error naming the
-/// quantity otherwise (`name` is the quantity's full name, e.g. `rod3.k`).
-pub fn check(
-    name: impl Into<String>,
-    q: &Quantity,
-    range: Range,
-    v: f64,
-) -> Result<(), crate::model::ModelError> {
+/// Which quantity a value error is about, with its place (the rod, the angle): errors carry
+/// this, and every name of the quantity (pin, structured name) derives from it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Named {
+    /// A design value.
+    Design(DesignValue),
+    /// A case setting (angle `.1` for the tunnel's, else 0).
+    Case(CaseValue, usize),
+    /// The pelvic ability.
+    Ability,
+}
+
+impl Named {
+    /// The definition.
+    pub fn quantity(self) -> &'static Quantity {
+        match self {
+            Named::Design(v) => v.quantity(),
+            Named::Case(q, _) => q.quantity(),
+            Named::Ability => &ABILITY,
+        }
+    }
+
+    /// The name of pins, job files and messages: `rod3.k`, `f_g`, `stride_time`, `width_psi`.
+    pub fn name(self) -> String {
+        match self {
+            Named::Design(v) => v.name(),
+            Named::Case(q @ (CaseValue::TunnelWidth | CaseValue::TunnelExponent), j) => {
+                format!("{}_{}", q.quantity().id, ANGLE_IDS[j])
+            }
+            Named::Case(q, _) => q.quantity().id.to_string(),
+            Named::Ability => ABILITY.id.to_string(),
+        }
+    }
+
+    /// The structured name: `device.rod[3].k`, `gait.stride_time`, `objective.width_psi`.
+    pub fn structured_name(self) -> String {
+        match self {
+            Named::Design(v) => v.structured_name(),
+            other => format!("{}.{}", other.quantity().group, other.name()),
+        }
+    }
+}
+
+impl fmt::Display for Named {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&self.name())
+    }
+}
+
+/// Whether `v` is a finite value in `range` (the quantity's unit), as a typed error naming the
+/// quantity otherwise.
+pub fn check(what: Named, range: Range, v: f64) -> Result<(), crate::model::ModelError> {
+    use crate::model::ModelError;
     if !v.is_finite() {
-        return Err(crate::model::ModelError::NotFinite {
-            name: name.into(),
+        return Err(ModelError::NotFinite {
+            name: what.name(),
             value: v,
         });
     }
     if !range.contains(v) {
-        return Err(crate::model::ModelError::OutOfBounds {
-            name: name.into(),
+        return Err(ModelError::OutOfBounds {
+            quantity: what,
             value: v,
             lower: range.lower,
             upper: range.upper,
-            unit: q.unit.symbol(),
         });
     }
     Ok(())
+}
+
+/// [`check`] against the quantity's admissible range.
+pub fn check_admissible(what: Named, v: f64) -> Result<(), crate::model::ModelError> {
+    check(what, what.quantity().admissible, v)
 }
 
 #[cfg(test)]

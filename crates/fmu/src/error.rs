@@ -3,9 +3,9 @@
 //! function's name. A [`ModelError`] of the core is carried whole; the ones a host can fix
 //! by a parameter are told in the FMU's words (the FMI names of the variables to change).
 
-use crate::variables::fmi_param_name;
 use fmi2_glue::Mode;
 use pelvic_core::model::ModelError;
+use pelvic_core::quantity::{DesignValue, Named};
 use std::fmt;
 
 /// What was being built when the core refused the parameters.
@@ -182,14 +182,14 @@ impl PelvisError {
                 source: e,
             },
             ModelError::OutOfBounds {
-                name,
+                quantity,
                 value,
                 lower,
                 upper,
-                unit,
             } => {
-                let variable = fmi_param_name(&name);
-                if name == "f_g" {
+                let variable = quantity.structured_name();
+                let unit = quantity.quantity().unit.symbol();
+                if quantity == Named::Design(DesignValue::SupportForce) {
                     PelvisError::FgAboveBodyWeight {
                         stage,
                         variable,

@@ -7,9 +7,8 @@ use crate::variables::{
     Access, Causality, Initial, VarType, Variability, Variable, ANGLE_NAMES, AXES, GRAVITY_M_S2,
     MAX_SUBJECT_MASS_KG, N_RODS, PRESET, SIDE,
 };
-use pelvic_core::case::Case;
 use pelvic_core::model::gait::{GaitCoefficients, EMBEDDED_COEFFICIENTS};
-use pelvic_core::quantity::{CaseValue, DesignValue, Quantity, RodValue, Unit, ABILITY};
+use pelvic_core::quantity::{CaseValue, DesignValue, Named, Quantity, RodValue, Unit, ABILITY};
 use std::sync::OnceLock;
 
 /// The display unit of an SI unit (degrees for angles).
@@ -202,12 +201,7 @@ pub(crate) fn build() -> Vec<Variable> {
         None,
         ParamId::Ability,
     );
-    let names: Vec<(String, CaseValue, usize)> = Case::entries();
     let setting = |b: &mut Builder, q: CaseValue, j: usize| {
-        let (name, _, _) = names
-            .iter()
-            .find(|(_, nq, nj)| *nq == q && *nj == j)
-            .expect("every setting is an entry of the case");
         let def = q.quantity();
         let whole = matches!(q, CaseValue::Harmonics | CaseValue::TunnelExponent);
         let angle = match q {
@@ -217,7 +211,7 @@ pub(crate) fn build() -> Vec<Variable> {
             _ => String::new(),
         };
         b.param(
-            format!("{}.{name}", def.group),
+            Named::Case(q, j).structured_name(),
             if whole {
                 VarType::Integer
             } else {

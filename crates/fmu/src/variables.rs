@@ -17,7 +17,7 @@ pub use fmi2_glue::variables::{
     Causality, EnumType, Family, Initial, SetValue, VarType, Variability,
 };
 use pelvic_core::model::device::{Design, DEFAULT_RODS};
-use pelvic_core::quantity::{CaseValue, DesignValue, ABILITY};
+use pelvic_core::quantity::{CaseValue, ABILITY};
 use std::sync::OnceLock;
 
 /// One row of this FMU's variable table.
@@ -90,12 +90,6 @@ pub fn by_vr(vr: u32) -> Option<&'static Variable> {
     variables().get(vr as usize)
 }
 
-/// The FMU parameter name of a design name of the model (`rod3.k` → `device.rod[3].k`); any
-/// other name is returned as it is.
-pub fn fmi_param_name(name: &str) -> String {
-    DesignValue::parse(name, N_RODS).map_or_else(|| name.to_string(), DesignValue::structured_name)
-}
-
 /// FMU start values (variable name → value, SI units) that make an FMU run the case of
 /// `design` at pelvic ability `ability`: every design parameter, `device.f_g` and
 /// `subject.ability`. With fmpy: `simulate_fmu(fmu, start_values=json.load(open(file)))`.
@@ -117,6 +111,7 @@ pub fn by_name(name: &str) -> Option<&'static Variable> {
 mod tests {
     use super::*;
     use pelvic_core::model::gait::DEFAULT_HARMONICS;
+    use pelvic_core::quantity::DesignValue;
     use pelvic_core::quantity::RodValue;
 
     #[test]

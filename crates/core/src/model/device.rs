@@ -3,7 +3,7 @@
 //! support f_g. The design vector has 9 values per rod and f_g last (9n + 1 = 55 for n = 6).
 
 use crate::model::error::ModelError;
-use crate::quantity::{self, DesignValue, RodValue, SUPPORT_FORCE};
+use crate::quantity::{self, DesignValue, Named, RodValue, SUPPORT_FORCE};
 use serde::de::{self, MapAccess, Visitor};
 use serde::ser::SerializeMap;
 use serde::{Deserialize, Deserializer, Serialize, Serializer};
@@ -230,7 +230,7 @@ impl Design {
             });
         }
         for (v, x) in DesignValue::all(n).zip(self.to_vec()) {
-            quantity::check(v.name(), v.quantity(), v.admissible(body_weight_n), x)?;
+            quantity::check(Named::Design(v), v.admissible(body_weight_n), x)?;
         }
         for (i, r) in self.rods.iter().enumerate() {
             let radius_m = r.x_o_m.hypot(r.y_o_m);

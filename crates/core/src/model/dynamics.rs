@@ -331,9 +331,7 @@ impl Model {
         let singular = || ModelError::Singular { time_s: pose.ts.t };
         let rhs = kin.r.transpose() * tau_n - b;
         let alpha = m.try_inverse().ok_or_else(singular)? * rhs;
-        let qdd = kin
-            .e_p_solve(&(alpha - kin.edot_qd))
-            .ok_or_else(singular)?;
+        let qdd = kin.e_p_solve(&(alpha - kin.edot_qd)).ok_or_else(singular)?;
         if qdd.iter().all(|v| v.is_finite()) {
             Ok(qdd)
         } else {

@@ -1,24 +1,23 @@
 //! The one error type of the model and the simulator: every variant names what went wrong,
 //! with the value, its unit and where it happened.
 
+use crate::quantity::Named;
 use thiserror::Error;
 
 /// Errors of the physics, the design and the simulation.
 #[derive(Clone, Debug, Error, PartialEq)]
 pub enum ModelError {
-    /// A design value is outside its bound (MODEL.md §4, Table 1).
-    #[error("design parameter `{name}` = {value} {unit} is outside its bounds [{lower}, {upper}] {unit}")]
+    /// A value is outside its range (MODEL.md §4, Table 1, or the case's admissible ranges).
+    #[error("`{quantity}` = {value} {unit} is outside its bounds [{lower}, {upper}] {unit}", unit = quantity.quantity().unit.symbol())]
     OutOfBounds {
-        /// Parameter name, e.g. `rod3.k`.
-        name: String,
-        /// The offending value (parameter unit).
+        /// The quantity, with its place (rod, angle): every name of it derives from this.
+        quantity: Named,
+        /// The offending value (unit of the quantity).
         value: f64,
-        /// Lower bound (parameter unit).
+        /// Lower bound (unit of the quantity).
         lower: f64,
-        /// Upper bound (parameter unit).
+        /// Upper bound (unit of the quantity).
         upper: f64,
-        /// Unit of the parameter.
-        unit: &'static str,
     },
     /// A value is NaN or infinite.
     #[error("parameter `{name}` is not a finite number ({value})")]

@@ -3,7 +3,7 @@
 //! Every field is public and may be overridden after [`Subject::from_mass_height`].
 
 use crate::model::error::ModelError;
-use crate::quantity::{self, CaseValue};
+use crate::quantity::{self, CaseValue, Named};
 use serde::{Deserialize, Serialize};
 
 /// Height at which the fixed lengths of MODEL.md §2 are given (m); the default subject's.
@@ -57,8 +57,7 @@ impl Subject {
     /// Winter 2009 proportions for body mass `mass_kg` and height `height_m`.
     pub fn from_mass_height(mass_kg: f64, height_m: f64) -> Result<Self, ModelError> {
         for (q, v) in [(CaseValue::Mass, mass_kg), (CaseValue::Height, height_m)] {
-            let def = q.quantity();
-            quantity::check(def.id, def, def.admissible, v)?;
+            quantity::check_admissible(Named::Case(q, 0), v)?;
         }
         let m = mass_kg;
         let sh = height_m / REFERENCE_HEIGHT_M;

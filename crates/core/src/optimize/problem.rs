@@ -4,7 +4,7 @@
 
 use crate::model::device::{Design, KEEP_OUT_RADIUS_M};
 use crate::model::error::ModelError;
-use crate::quantity::{self, DesignValue, RodValue};
+use crate::quantity::{self, DesignValue, Named, RodValue};
 use crate::sim::{RunSummary, SimContext, Simulator};
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
@@ -111,7 +111,7 @@ impl DesignProblem {
                     DesignValue::SupportForce
                 ),
             })?;
-            quantity::check(q.name(), q.quantity(), q.search(bw), v)?;
+            quantity::check(Named::Design(q), q.search(bw), v)?;
             let i = q.index(rods);
             base[i] = v;
             pinned[i] = true;

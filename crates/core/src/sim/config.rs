@@ -1,7 +1,7 @@
 //! Integrator and objective settings of a run.
 
 use crate::model::error::ModelError;
-use crate::quantity::{self, CaseValue, ANGLE_IDS};
+use crate::quantity::{self, CaseValue, Named};
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 
@@ -59,25 +59,15 @@ impl Default for SimConfig {
 impl SimConfig {
     /// Check the settings against the admissible ranges of their [`CaseValue`]s.
     pub fn validate(&self) -> Result<(), ModelError> {
-        let check = |name: &str, q: CaseValue, v: f64| {
-            let def = q.quantity();
-            quantity::check(name, def, def.admissible, v)
-        };
-        check("max_step", CaseValue::MaxStep, self.max_step_s)?;
-        check(
-            "divergence_limit",
-            CaseValue::DivergenceLimit,
-            self.divergence_limit_rad,
-        )?;
-        for (j, angle) in ANGLE_IDS.iter().enumerate() {
+        let check =
+            |q: CaseValue, j: usize, v: f64| quantity::check_admissible(Named::Case(q, j), v);
+        check(CaseValue::MaxStep, 0, self.max_step_s)?;
+        check(CaseValue::DivergenceLimit, 0, self.divergence_limit_rad)?;
+        for j in 0..3 {
+            check(CaseValue::TunnelWidth, j, self.tunnel.width_rad[j])?;
             check(
-                &format!("width_{angle}"),
-                CaseValue::TunnelWidth,
-                self.tunnel.width_rad[j],
-            )?;
-            check(
-                &format!("exponent_{angle}"),
                 CaseValue::TunnelExponent,
+                j,
                 f64::from(self.tunnel.exponent[j]),
             )?;
         }
