@@ -1,6 +1,6 @@
 //! A simulation case: subject, gait, physics options, integrator and objective settings, as one
 //! serde object with one [`Default`], so the command line, job files, the optimizer, the study
-//! and the FMU build models alike. Radians inside; the bounds of every setting are those of
+//! and co-simulation hosts build models alike. Radians inside; the bounds of every setting are those of
 //! its [`CaseValue`] definition.
 
 use crate::model::dynamics::{Model, Options};

@@ -1,9 +1,10 @@
 //! pelvic-core: the physics of a pelvis pushed by a passive assist device, and what is computed
-//! from it. No FMI, no command line, no files but the embedded gait reference.
+//! from it. No co-simulation interface, no command line, no files but the embedded gait
+//! reference.
 //!
 //! * [`model`]: the physics (MODEL.md): subject, gait reference, kinematics, device, dynamics.
 //! * [`sim`]: the one [`sim::Simulator`] that steps the pelvis through time, used by the
-//!   command line, the optimizer and the FMU alike.
+//!   command line, the optimizer and co-simulation hosts alike.
 //! * [`case`]: the one [`case::Case`] (subject, gait, integrator, tunnel, limits).
 //! * [`optimize`]: the design problem on top of the generic CMA-ES, and the optimizer job.
 //! * [`analysis`]: stability (Floquet) and fabrication views of a design.

@@ -9,7 +9,7 @@
 //! |---|---|---|
 //! | JSON key (designs, cases, jobs) | `{id}_{unit key}` | `x_o_m`, `k_n_per_m`, `f_g_N`, `stride_time_s` |
 //! | pin / error message | `rod{i}.{id}`, or `{id}` | `rod3.x_o`, `f_g` |
-//! | FMU variable | `{group}.{id}`, rods `device.rod[{i}].{id}` | `device.rod[3].x_o`, `gait.stride_time` |
+//! | structured name (co-simulation variables, start values) | `{group}.{id}`, rods `device.rod[{i}].{id}` | `device.rod[3].x_o`, `gait.stride_time` |
 //! | command-line flag | `--{id}` with `_` → `-` | `--stride-time` |
 //! | report row | `{symbol} ({unit})` | `x_o (m)` |
 //!
@@ -19,7 +19,7 @@
 use std::f64::consts::PI;
 use std::fmt;
 
-/// An SI unit, with the spelling used in JSON keys and the one used in FMI `unit` attributes.
+/// An SI unit, with the spelling used in JSON keys and its symbol.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Unit {
     /// radian
@@ -43,7 +43,7 @@ pub enum Unit {
 }
 
 impl Unit {
-    /// The symbol people read and FMI `unit` attributes use (`N/m`, `m/s2`; "" for [`Unit::One`]).
+    /// The symbol people read and unit attributes use (`N/m`, `m/s2`; "" for [`Unit::One`]).
     pub const fn symbol(self) -> &'static str {
         match self {
             Unit::Rad => "rad",
@@ -117,7 +117,7 @@ pub struct Quantity {
     pub search: Option<Range>,
     /// The group of its structured name (`device`, `subject`, `gait`, `objective`, `solver`).
     pub group: &'static str,
-    /// Whether a fitted device or a running experiment may change it (an FMU `tunable`
+    /// Whether a fitted device or a running experiment may change it (a `tunable`
     /// parameter); the rest are fixed by construction.
     pub tunable: bool,
     /// What it is.

@@ -5,6 +5,9 @@
 //! Usage: `cargo run --bin fit_gait -- [GAIT_DATA_DIR] [OUT_DIR]`
 //! (defaults `data/raw/gait-data` and `data`). The output is deterministic.
 
+#![deny(unsafe_code)]
+#![deny(missing_docs)]
+
 use pelvic_core::model::fourier::FourierSeries;
 use pelvic_core::model::gait::{GaitCoefficients, Residual, StoredSignal};
 use std::collections::BTreeMap;

@@ -303,7 +303,7 @@ impl Design {
     }
 
     /// Every design value by its structured name (`device.rod[3].x_o` → value, SI units): the
-    /// start values that give the design to a run described by structured names (the FMU).
+    /// start values that give the design to a run described by structured names (a co-simulation host).
     pub fn structured_values(&self) -> std::collections::BTreeMap<String, f64> {
         DesignValue::all(self.rods.len())
             .zip(self.to_vec())
@@ -318,7 +318,7 @@ impl Design {
 }
 
 // JSON: the keys are the quantities' JSON keys (`quantity::Quantity::json_key`), so the design
-// file format, the pins, the FMU variables and the error messages cannot drift apart.
+// file format, the pins, the structured names and the error messages cannot drift apart.
 
 impl Serialize for Rod {
     fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {

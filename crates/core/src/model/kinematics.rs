@@ -152,7 +152,7 @@ impl Side {
         }
     }
     /// The number people and files use: 1 for right, 2 for left (the CSV `stance` column, the
-    /// FMU's `stance.side`).
+    /// `stance.side` output).
     pub fn number(self) -> i32 {
         match self {
             Side::Right => 1,

@@ -1,7 +1,7 @@
-//! Pure physics of the pelvis + passive device (no FMI): see `docs/MODEL.md`.
+//! Pure physics of the pelvis + passive device: see `docs/MODEL.md`.
 //!
 //! Free functions over a read-only [`dynamics::Model`] and explicit data, so the same code
-//! serves the command line, the optimizer (many designs in parallel) and the FMU.
+//! serves the command line, the optimizer (many designs in parallel) and co-simulation hosts.
 pub mod error;
 pub mod fourier;
 pub mod gait;

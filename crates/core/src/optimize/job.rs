@@ -106,7 +106,7 @@ pub struct JobProgress {
 pub struct OptimizeResult {
     /// The job as run.
     pub job: OptimizeJob,
-    /// Best design found (loadable by `simulate --design` and by the FMU).
+    /// Best design found (loadable by `simulate --design` and as start values).
     pub design: Design,
     /// Its objective as optimized.
     pub objective: f64,

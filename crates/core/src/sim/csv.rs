@@ -1,5 +1,5 @@
 //! Trajectory CSV: one row per output instant, SI units (seconds, radians, N, N·m, m). The
-//! columns are `time` and every [`Output`], named as the FMU's output variables.
+//! columns are `time` and every [`Output`], named as the co-simulation outputs.
 
 use crate::sim::{Output, Outputs};
 use std::fmt::Write;

@@ -1,5 +1,5 @@
 //! Time integration and stance switching: the one [`Simulator`] used by the command line, the
-//! optimizer and the FMU.
+//! optimizer and co-simulation hosts.
 //!
 //! * Fixed-step classical RK4 (order 4) on (q, q̇) plus the objective's quadratures. Every
 //!   interval between breakpoints (stance switches at multiples of T/2, and the caller's target

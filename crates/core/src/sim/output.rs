@@ -1,6 +1,6 @@
 //! The outputs of a run: every output at one instant ([`Outputs`], computed once per instant
 //! by [`Simulator::outputs`] from one [`crate::model::dynamics::Pose`]), and each output defined
-//! once ([`Output`]: its name, the CSV column and the FMU variable, its unit, what it is and how
+//! once ([`Output`]: its name, the CSV column and the co-simulation variable, its unit, what it is and how
 //! it is read).
 
 use crate::model::dynamics::SpringState;
@@ -175,7 +175,7 @@ pub enum Output {
 }
 
 impl Output {
-    /// Every output of a device with `rods` rods, in the order of the CSV columns and the FMU's
+    /// Every output of a device with `rods` rods, in the order of the CSV columns and the co-simulation
     /// output variables.
     pub fn all(rods: usize) -> Vec<Output> {
         let mut v = Vec::with_capacity(50 + 2 * rods);
@@ -205,7 +205,7 @@ impl Output {
         v
     }
 
-    /// The name: the CSV column and the FMU variable (`pelvis.psi`, `device.rod[2].tension`).
+    /// The name: the CSV column and the co-simulation variable (`pelvis.psi`, `device.rod[2].tension`).
     pub fn name(self) -> String {
         let a = |j: usize| ANGLE_IDS[j];
         match self {
@@ -231,7 +231,7 @@ impl Output {
         }
     }
 
-    /// SI unit (FMI spelling: `N.m` for torques).
+    /// SI unit (`N.m` for torques).
     pub fn unit(self) -> Option<&'static str> {
         let u = match self {
             Output::Angle(_)

@@ -11,7 +11,7 @@ use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 use std::sync::Arc;
 
-/// Snapshot of a simulator's mutable state (for FMU get/set/serialize state).
+/// Snapshot of a simulator's mutable state (for a host that saves and restores states).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct SimSnapshot {
     t: f64,
@@ -172,7 +172,7 @@ impl Simulator {
         Ok(())
     }
 
-    /// Change the design during a run (a tunable FMU parameter): the device is rebuilt with
+    /// Change the design during a run (a tunable parameter of a host): the device is rebuilt with
     /// unstretched lengths for the original start time t0, the state is kept. On error nothing
     /// changes.
     pub fn set_design(&mut self, design: &Design) -> Result<(), ModelError> {
