@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="PelvicAssist"
-  guid="{ec2a0ac5-bbee-89e6-ae3a-8229a5a35188}"
+  guid="{b4510a7c-f16e-88c7-a7ea-1fa3cb7ccdc8}"
   description="Pelvis and passive pelvic assist device during treadmill walking: Newton–Euler dynamics of the pelvis (ψ, θ, φ) with six spring–mass rods and body-weight support, prescribed single-support gait (Fukuchi 2018, OpenSim gait2354), fixed-step RK4 landing on every stance switch"
   version="0.2.0"
   license="MIT"
@@ -77,35 +77,35 @@
     </ScalarVariable>
     <!-- index 3 -->
     <ScalarVariable name="device.rod[1].x_o" valueReference="2" description="rod 1 x_o (m): spring anchor X in the treadmill frame (+ right); √(x_o² + y_o²) ≥ 0.166 m" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="m" min="-1.5" max="1.5" start="0.35"/>
+      <Real unit="m" min="-5.0" max="5.0" start="0.35"/>
     </ScalarVariable>
     <!-- index 4 -->
     <ScalarVariable name="device.rod[1].y_o" valueReference="3" description="rod 1 y_o (m): spring anchor Y in the treadmill frame (+ forward); √(x_o² + y_o²) ≥ 0.166 m" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="m" min="-1.5" max="1.5" start="-0.94"/>
+      <Real unit="m" min="-5.0" max="5.0" start="-0.94"/>
     </ScalarVariable>
     <!-- index 5 -->
     <ScalarVariable name="device.rod[1].z_o" valueReference="4" description="rod 1 z_o (m): spring anchor Z in the treadmill frame (+ up, 0 = mean pelvis COM height)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="m" min="-0.8" max="1.5" start="0.05"/>
+      <Real unit="m" min="-3.0" max="3.0" start="0.05"/>
     </ScalarVariable>
     <!-- index 6 -->
     <ScalarVariable name="device.rod[1].k" valueReference="5" description="rod 1 k (N/m): spring stiffness" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" min="0.0" max="150.0" nominal="100.0" start="110.96"/>
+      <Real unit="N/m" min="0.0" max="10000.0" nominal="100.0" start="110.96"/>
     </ScalarVariable>
     <!-- index 7 -->
     <ScalarVariable name="device.rod[1].delta" valueReference="6" description="rod 1 delta (m): initial stretch δ: unstretched length L0 = L* − δ, L* the length at the start in the reference pose" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="m" min="-0.35" max="0.35" start="-0.32"/>
+      <Real unit="m" min="-2.0" max="2.0" start="-0.32"/>
     </ScalarVariable>
     <!-- index 8 -->
     <ScalarVariable name="device.rod[1].m" valueReference="7" description="rod 1 m (kg): point mass on the rod" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" min="0.0" max="1.5" start="1.5"/>
+      <Real unit="kg" min="0.0" max="20.0" start="1.5"/>
     </ScalarVariable>
     <!-- index 9 -->
     <ScalarVariable name="device.rod[1].d_m" valueReference="8" description="rod 1 d_m (m): distance of the point mass from the pelvis COM along the rod" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="m" min="0.166" max="1.0" start="1.0"/>
+      <Real unit="m" min="0.0" max="2.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 10 -->
     <ScalarVariable name="device.rod[1].d_s" valueReference="9" description="rod 1 d_s (m): distance of the spring attachment from the pelvis COM along the rod" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.166" max="1.0" start="0.98"/>
+      <Real unit="m" min="0.0" max="2.0" start="0.98"/>
     </ScalarVariable>
     <!-- index 11 -->
     <ScalarVariable name="device.rod[2].beta" valueReference="10" description="rod 2 beta (rad): rod direction in the pelvis transverse plane, u = (cos β, sin β, 0) in P" causality="parameter" variability="fixed" initial="exact">
@@ -113,35 +113,35 @@
     </ScalarVariable>
     <!-- index 12 -->
     <ScalarVariable name="device.rod[2].x_o" valueReference="11" description="rod 2 x_o (m): spring anchor X in the treadmill frame (+ right); √(x_o² + y_o²) ≥ 0.166 m" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="m" min="-1.5" max="1.5" start="0.51"/>
+      <Real unit="m" min="-5.0" max="5.0" start="0.51"/>
     </ScalarVariable>
     <!-- index 13 -->
     <ScalarVariable name="device.rod[2].y_o" valueReference="12" description="rod 2 y_o (m): spring anchor Y in the treadmill frame (+ forward); √(x_o² + y_o²) ≥ 0.166 m" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="m" min="-1.5" max="1.5" start="-0.63"/>
+      <Real unit="m" min="-5.0" max="5.0" start="-0.63"/>
     </ScalarVariable>
     <!-- index 14 -->
     <ScalarVariable name="device.rod[2].z_o" valueReference="13" description="rod 2 z_o (m): spring anchor Z in the treadmill frame (+ up, 0 = mean pelvis COM height)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="m" min="-0.8" max="1.5" start="0.05"/>
+      <Real unit="m" min="-3.0" max="3.0" start="0.05"/>
     </ScalarVariable>
     <!-- index 15 -->
     <ScalarVariable name="device.rod[2].k" valueReference="14" description="rod 2 k (N/m): spring stiffness" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" min="0.0" max="150.0" nominal="100.0" start="120.63"/>
+      <Real unit="N/m" min="0.0" max="10000.0" nominal="100.0" start="120.63"/>
     </ScalarVariable>
     <!-- index 16 -->
     <ScalarVariable name="device.rod[2].delta" valueReference="15" description="rod 2 delta (m): initial stretch δ: unstretched length L0 = L* − δ, L* the length at the start in the reference pose" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="m" min="-0.35" max="0.35" start="0.35"/>
+      <Real unit="m" min="-2.0" max="2.0" start="0.35"/>
     </ScalarVariable>
     <!-- index 17 -->
     <ScalarVariable name="device.rod[2].m" valueReference="16" description="rod 2 m (kg): point mass on the rod" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" min="0.0" max="1.5" start="1.5"/>
+      <Real unit="kg" min="0.0" max="20.0" start="1.5"/>
     </ScalarVariable>
     <!-- index 18 -->
     <ScalarVariable name="device.rod[2].d_m" valueReference="17" description="rod 2 d_m (m): distance of the point mass from the pelvis COM along the rod" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="m" min="0.166" max="1.0" start="1.0"/>
+      <Real unit="m" min="0.0" max="2.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 19 -->
     <ScalarVariable name="device.rod[2].d_s" valueReference="18" description="rod 2 d_s (m): distance of the spring attachment from the pelvis COM along the rod" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.166" max="1.0" start="0.8"/>
+      <Real unit="m" min="0.0" max="2.0" start="0.8"/>
     </ScalarVariable>
     <!-- index 20 -->
     <ScalarVariable name="device.rod[3].beta" valueReference="19" description="rod 3 beta (rad): rod direction in the pelvis transverse plane, u = (cos β, sin β, 0) in P" causality="parameter" variability="fixed" initial="exact">
@@ -149,35 +149,35 @@
     </ScalarVariable>
     <!-- index 21 -->
     <ScalarVariable name="device.rod[3].x_o" valueReference="20" description="rod 3 x_o (m): spring anchor X in the treadmill frame (+ right); √(x_o² + y_o²) ≥ 0.166 m" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="m" min="-1.5" max="1.5" start="-0.68"/>
+      <Real unit="m" min="-5.0" max="5.0" start="-0.68"/>
     </ScalarVariable>
     <!-- index 22 -->
     <ScalarVariable name="device.rod[3].y_o" valueReference="21" description="rod 3 y_o (m): spring anchor Y in the treadmill frame (+ forward); √(x_o² + y_o²) ≥ 0.166 m" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="m" min="-1.5" max="1.5" start="0.67"/>
+      <Real unit="m" min="-5.0" max="5.0" start="0.67"/>
     </ScalarVariable>
     <!-- index 23 -->
     <ScalarVariable name="device.rod[3].z_o" valueReference="22" description="rod 3 z_o (m): spring anchor Z in the treadmill frame (+ up, 0 = mean pelvis COM height)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="m" min="-0.8" max="1.5" start="0.38"/>
+      <Real unit="m" min="-3.0" max="3.0" start="0.38"/>
     </ScalarVariable>
     <!-- index 24 -->
     <ScalarVariable name="device.rod[3].k" valueReference="23" description="rod 3 k (N/m): spring stiffness" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" min="0.0" max="150.0" nominal="100.0" start="110.46"/>
+      <Real unit="N/m" min="0.0" max="10000.0" nominal="100.0" start="110.46"/>
     </ScalarVariable>
     <!-- index 25 -->
     <ScalarVariable name="device.rod[3].delta" valueReference="24" description="rod 3 delta (m): initial stretch δ: unstretched length L0 = L* − δ, L* the length at the start in the reference pose" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="m" min="-0.35" max="0.35" start="0.35"/>
+      <Real unit="m" min="-2.0" max="2.0" start="0.35"/>
     </ScalarVariable>
     <!-- index 26 -->
     <ScalarVariable name="device.rod[3].m" valueReference="25" description="rod 3 m (kg): point mass on the rod" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" min="0.0" max="1.5" start="0.01"/>
+      <Real unit="kg" min="0.0" max="20.0" start="0.01"/>
     </ScalarVariable>
     <!-- index 27 -->
     <ScalarVariable name="device.rod[3].d_m" valueReference="26" description="rod 3 d_m (m): distance of the point mass from the pelvis COM along the rod" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="m" min="0.166" max="1.0" start="0.35"/>
+      <Real unit="m" min="0.0" max="2.0" start="0.35"/>
     </ScalarVariable>
     <!-- index 28 -->
     <ScalarVariable name="device.rod[3].d_s" valueReference="27" description="rod 3 d_s (m): distance of the spring attachment from the pelvis COM along the rod" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.166" max="1.0" start="0.91"/>
+      <Real unit="m" min="0.0" max="2.0" start="0.91"/>
     </ScalarVariable>
     <!-- index 29 -->
     <ScalarVariable name="device.rod[4].beta" valueReference="28" description="rod 4 beta (rad): rod direction in the pelvis transverse plane, u = (cos β, sin β, 0) in P" causality="parameter" variability="fixed" initial="exact">
@@ -185,35 +185,35 @@
     </ScalarVariable>
     <!-- index 30 -->
     <ScalarVariable name="device.rod[4].x_o" valueReference="29" description="rod 4 x_o (m): spring anchor X in the treadmill frame (+ right); √(x_o² + y_o²) ≥ 0.166 m" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="m" min="-1.5" max="1.5" start="-0.14"/>
+      <Real unit="m" min="-5.0" max="5.0" start="-0.14"/>
     </ScalarVariable>
     <!-- index 31 -->
     <ScalarVariable name="device.rod[4].y_o" valueReference="30" description="rod 4 y_o (m): spring anchor Y in the treadmill frame (+ forward); √(x_o² + y_o²) ≥ 0.166 m" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="m" min="-1.5" max="1.5" start="-0.38"/>
+      <Real unit="m" min="-5.0" max="5.0" start="-0.38"/>
     </ScalarVariable>
     <!-- index 32 -->
     <ScalarVariable name="device.rod[4].z_o" valueReference="31" description="rod 4 z_o (m): spring anchor Z in the treadmill frame (+ up, 0 = mean pelvis COM height)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="m" min="-0.8" max="1.5" start="-0.01"/>
+      <Real unit="m" min="-3.0" max="3.0" start="-0.01"/>
     </ScalarVariable>
     <!-- index 33 -->
     <ScalarVariable name="device.rod[4].k" valueReference="32" description="rod 4 k (N/m): spring stiffness" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" min="0.0" max="150.0" nominal="100.0" start="143.44"/>
+      <Real unit="N/m" min="0.0" max="10000.0" nominal="100.0" start="143.44"/>
     </ScalarVariable>
     <!-- index 34 -->
     <ScalarVariable name="device.rod[4].delta" valueReference="33" description="rod 4 delta (m): initial stretch δ: unstretched length L0 = L* − δ, L* the length at the start in the reference pose" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="m" min="-0.35" max="0.35" start="0.35"/>
+      <Real unit="m" min="-2.0" max="2.0" start="0.35"/>
     </ScalarVariable>
     <!-- index 35 -->
     <ScalarVariable name="device.rod[4].m" valueReference="34" description="rod 4 m (kg): point mass on the rod" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" min="0.0" max="1.5" start="1.5"/>
+      <Real unit="kg" min="0.0" max="20.0" start="1.5"/>
     </ScalarVariable>
     <!-- index 36 -->
     <ScalarVariable name="device.rod[4].d_m" valueReference="35" description="rod 4 d_m (m): distance of the point mass from the pelvis COM along the rod" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="m" min="0.166" max="1.0" start="1.0"/>
+      <Real unit="m" min="0.0" max="2.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 37 -->
     <ScalarVariable name="device.rod[4].d_s" valueReference="36" description="rod 4 d_s (m): distance of the spring attachment from the pelvis COM along the rod" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.166" max="1.0" start="0.36"/>
+      <Real unit="m" min="0.0" max="2.0" start="0.36"/>
     </ScalarVariable>
     <!-- index 38 -->
     <ScalarVariable name="device.rod[5].beta" valueReference="37" description="rod 5 beta (rad): rod direction in the pelvis transverse plane, u = (cos β, sin β, 0) in P" causality="parameter" variability="fixed" initial="exact">
@@ -221,35 +221,35 @@
     </ScalarVariable>
     <!-- index 39 -->
     <ScalarVariable name="device.rod[5].x_o" valueReference="38" description="rod 5 x_o (m): spring anchor X in the treadmill frame (+ right); √(x_o² + y_o²) ≥ 0.166 m" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="m" min="-1.5" max="1.5" start="1.36"/>
+      <Real unit="m" min="-5.0" max="5.0" start="1.36"/>
     </ScalarVariable>
     <!-- index 40 -->
     <ScalarVariable name="device.rod[5].y_o" valueReference="39" description="rod 5 y_o (m): spring anchor Y in the treadmill frame (+ forward); √(x_o² + y_o²) ≥ 0.166 m" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="m" min="-1.5" max="1.5" start="0.62"/>
+      <Real unit="m" min="-5.0" max="5.0" start="0.62"/>
     </ScalarVariable>
     <!-- index 41 -->
     <ScalarVariable name="device.rod[5].z_o" valueReference="40" description="rod 5 z_o (m): spring anchor Z in the treadmill frame (+ up, 0 = mean pelvis COM height)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="m" min="-0.8" max="1.5" start="0.25"/>
+      <Real unit="m" min="-3.0" max="3.0" start="0.25"/>
     </ScalarVariable>
     <!-- index 42 -->
     <ScalarVariable name="device.rod[5].k" valueReference="41" description="rod 5 k (N/m): spring stiffness" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" min="0.0" max="150.0" nominal="100.0" start="122.9"/>
+      <Real unit="N/m" min="0.0" max="10000.0" nominal="100.0" start="122.9"/>
     </ScalarVariable>
     <!-- index 43 -->
     <ScalarVariable name="device.rod[5].delta" valueReference="42" description="rod 5 delta (m): initial stretch δ: unstretched length L0 = L* − δ, L* the length at the start in the reference pose" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="m" min="-0.35" max="0.35" start="0.16"/>
+      <Real unit="m" min="-2.0" max="2.0" start="0.16"/>
     </ScalarVariable>
     <!-- index 44 -->
     <ScalarVariable name="device.rod[5].m" valueReference="43" description="rod 5 m (kg): point mass on the rod" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" min="0.0" max="1.5" start="1.22"/>
+      <Real unit="kg" min="0.0" max="20.0" start="1.22"/>
     </ScalarVariable>
     <!-- index 45 -->
     <ScalarVariable name="device.rod[5].d_m" valueReference="44" description="rod 5 d_m (m): distance of the point mass from the pelvis COM along the rod" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="m" min="0.166" max="1.0" start="1.0"/>
+      <Real unit="m" min="0.0" max="2.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 46 -->
     <ScalarVariable name="device.rod[5].d_s" valueReference="45" description="rod 5 d_s (m): distance of the spring attachment from the pelvis COM along the rod" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.166" max="1.0" start="1.0"/>
+      <Real unit="m" min="0.0" max="2.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 47 -->
     <ScalarVariable name="device.rod[6].beta" valueReference="46" description="rod 6 beta (rad): rod direction in the pelvis transverse plane, u = (cos β, sin β, 0) in P" causality="parameter" variability="fixed" initial="exact">
@@ -257,35 +257,35 @@
     </ScalarVariable>
     <!-- index 48 -->
     <ScalarVariable name="device.rod[6].x_o" valueReference="47" description="rod 6 x_o (m): spring anchor X in the treadmill frame (+ right); √(x_o² + y_o²) ≥ 0.166 m" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="m" min="-1.5" max="1.5" start="-1.04"/>
+      <Real unit="m" min="-5.0" max="5.0" start="-1.04"/>
     </ScalarVariable>
     <!-- index 49 -->
     <ScalarVariable name="device.rod[6].y_o" valueReference="48" description="rod 6 y_o (m): spring anchor Y in the treadmill frame (+ forward); √(x_o² + y_o²) ≥ 0.166 m" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="m" min="-1.5" max="1.5" start="-0.27"/>
+      <Real unit="m" min="-5.0" max="5.0" start="-0.27"/>
     </ScalarVariable>
     <!-- index 50 -->
     <ScalarVariable name="device.rod[6].z_o" valueReference="49" description="rod 6 z_o (m): spring anchor Z in the treadmill frame (+ up, 0 = mean pelvis COM height)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="m" min="-0.8" max="1.5" start="0.06"/>
+      <Real unit="m" min="-3.0" max="3.0" start="0.06"/>
     </ScalarVariable>
     <!-- index 51 -->
     <ScalarVariable name="device.rod[6].k" valueReference="50" description="rod 6 k (N/m): spring stiffness" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" min="0.0" max="150.0" nominal="100.0" start="150.0"/>
+      <Real unit="N/m" min="0.0" max="10000.0" nominal="100.0" start="150.0"/>
     </ScalarVariable>
     <!-- index 52 -->
     <ScalarVariable name="device.rod[6].delta" valueReference="51" description="rod 6 delta (m): initial stretch δ: unstretched length L0 = L* − δ, L* the length at the start in the reference pose" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="m" min="-0.35" max="0.35" start="-0.1"/>
+      <Real unit="m" min="-2.0" max="2.0" start="-0.1"/>
     </ScalarVariable>
     <!-- index 53 -->
     <ScalarVariable name="device.rod[6].m" valueReference="52" description="rod 6 m (kg): point mass on the rod" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" min="0.0" max="1.5" start="1.16"/>
+      <Real unit="kg" min="0.0" max="20.0" start="1.16"/>
     </ScalarVariable>
     <!-- index 54 -->
     <ScalarVariable name="device.rod[6].d_m" valueReference="53" description="rod 6 d_m (m): distance of the point mass from the pelvis COM along the rod" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="m" min="0.166" max="1.0" start="1.0"/>
+      <Real unit="m" min="0.0" max="2.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 55 -->
     <ScalarVariable name="device.rod[6].d_s" valueReference="54" description="rod 6 d_s (m): distance of the spring attachment from the pelvis COM along the rod" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.166" max="1.0" start="0.97"/>
+      <Real unit="m" min="0.0" max="2.0" start="0.97"/>
     </ScalarVariable>
     <!-- index 56 -->
     <ScalarVariable name="device.f_g" valueReference="55" description="body-weight support, a vertical upward force at the pelvis COM (N); at most the subject&apos;s body weight M·g, checked at initialization (686.7 N for 70 kg)" causality="parameter" variability="tunable" initial="exact">

@@ -43,12 +43,6 @@ pub enum Error {
     /// A figure could not be drawn or written.
     #[error(transparent)]
     Figure(#[from] FigureError),
-    /// `--cycles 0`: a simulation needs at least one gait cycle.
-    #[error("--cycles must be at least 1")]
-    NoCycles,
-    /// `--budget` is not a positive finite scale.
-    #[error("--budget must be > 0 (got {0})")]
-    Budget(f64),
     /// A `--pin` without `=`.
     #[error("--pin `{0}`: expected NAME=VALUE")]
     PinSyntax(String),

@@ -241,8 +241,10 @@ fn start_values_and_parameters() {
     assert_eq!(inst.real("device.rod[1].k"), 0.0);
     assert_eq!(inst.real("device.f_g"), 0.0);
     // Bounds are checked when set.
-    assert_eq!(inst.set_real_by("device.rod[1].k", 151.0), ERROR);
-    assert!(inst.logged("above its maximum 150"));
+    // (Table 1's 150 N/m bounds the optimizer's search; a run admits up to 10 kN/m.)
+    assert_eq!(inst.set_real_by("device.rod[1].k", 200.0), OK);
+    assert_eq!(inst.set_real_by("device.rod[1].k", 1e5), ERROR);
+    assert!(inst.logged("above its maximum 10000"));
 }
 
 #[test]

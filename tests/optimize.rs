@@ -2,7 +2,6 @@
 
 use bipop_cmaes::CmaesConfig;
 use pelvic_assist::study::{self, StudyOptions};
-use pelvic_assist::Error;
 use pelvic_core::model::Design;
 use pelvic_core::optimize::job::{self, OptimizeJob};
 use pelvic_core::optimize::problem::{DesignProblem, ObjectiveSpec};
@@ -297,16 +296,32 @@ fn a_small_study_writes_every_file_and_improves_on_the_start() {
 }
 
 #[test]
-fn a_study_with_no_budget_is_a_typed_error_naming_the_flag() {
+fn a_study_with_no_budget_is_refused_naming_the_setting_before_any_file() {
     let dir = std::env::temp_dir().join(format!("pelvic-study-nobudget-{}", std::process::id()));
-    let opts = StudyOptions {
-        out_dir: dir.clone(),
-        budget: 0.0,
-        ..StudyOptions::default()
-    };
-    let stop = AtomicBool::new(false);
-    let e = study::run(&opts, &mut |_| {}, &mut |_, _| {}, &stop).unwrap_err();
-    assert!(matches!(e, Error::Budget(b) if b == 0.0), "{e:?}");
-    assert_eq!(e.to_string(), "--budget must be > 0 (got 0)");
-    let _ = std::fs::remove_dir_all(dir);
+    let _ = std::fs::remove_dir_all(&dir);
+    for (opts, name) in [
+        (
+            StudyOptions {
+                out_dir: dir.clone(),
+                budget: 0.0,
+                ..StudyOptions::default()
+            },
+            "`budget` = 0",
+        ),
+        (
+            StudyOptions {
+                out_dir: dir.clone(),
+                periodic: true,
+                periodic_cycles: 0,
+                ..StudyOptions::default()
+            },
+            "`cycles` = 0",
+        ),
+    ] {
+        let stop = AtomicBool::new(false);
+        let e = study::run(&opts, &mut |_| {}, &mut |_, _| {}, &stop).unwrap_err();
+        assert!(e.to_string().contains(name), "{e}");
+        assert!(e.to_string().contains("outside its bounds"), "{e}");
+        assert!(!dir.exists(), "validation comes before any file");
+    }
 }

@@ -12,8 +12,13 @@ fn bw() -> f64 {
 
 #[test]
 fn out_of_bound_values_are_named() {
+    // Table 1's 150 N/m bounds the optimizer's search, not what may be simulated.
     let mut d = Design::table2();
-    d.rods[2].k_n_per_m = 151.0;
+    d.rods[2].k_n_per_m = 200.0;
+    d.validate(bw()).unwrap();
+    assert_eq!(Design::bounds(6, bw()).1[9 * 2 + 4], 150.0);
+    let mut d = Design::table2();
+    d.rods[2].k_n_per_m = 1e5;
     let e = d.validate(bw()).unwrap_err();
     assert!(
         matches!(&e, ModelError::OutOfBounds { quantity, .. } if quantity.name() == "rod3.k"),
@@ -31,7 +36,7 @@ fn out_of_bound_values_are_named() {
     );
 
     let mut d = Design::table2();
-    d.rods[5].d_s_m = 0.1;
+    d.rods[5].d_s_m = -0.1;
     assert!(
         matches!(d.validate(bw()).unwrap_err(), ModelError::OutOfBounds { quantity, .. } if quantity.name() == "rod6.d_s")
     );

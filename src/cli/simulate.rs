@@ -5,10 +5,11 @@ use std::time::Instant;
 
 use pelvic_core::case::Case;
 use pelvic_core::model::Design;
+use pelvic_core::quantity::{self, Named, RunValue};
 use pelvic_core::sim::csv::trajectory_csv;
 use pelvic_core::sim::{Simulator, Status};
 
-use crate::error::{Error, Result};
+use crate::error::Result;
 use crate::files::write_text;
 
 /// Simulate `design` (preset or file) at pelvic `ability` (0..=1) for `cycles` cycles, with
@@ -22,12 +23,10 @@ pub(super) fn simulate(
     out: Option<&str>,
     case: &Case,
 ) -> Result<()> {
+    quantity::check_count(Named::Run(RunValue::Cycles), cycles as u64)?;
     let mut design = Design::load(design)?;
     if let Some(f) = support_n {
         design.f_g_n = f;
-    }
-    if cycles == 0 {
-        return Err(Error::NoCycles);
     }
     let ctx = case.context(true)?;
     // Timed run: the simulation alone, as the optimizer runs it.

@@ -13,6 +13,7 @@
 //! What it may import: `pelvic_core`, [`crate::report`],
 //! [`crate::error`] and [`crate::files`]; never [`crate::cli`].
 
+use pelvic_core::quantity::{self, Named, RunValue};
 use std::path::PathBuf;
 use std::sync::atomic::AtomicBool;
 use std::sync::Arc;
@@ -61,6 +62,25 @@ pub struct StudyOptions {
     pub monte_carlo_samples: usize,
     /// Subject, gait and integrator (SI units, see [`Case`]).
     pub case: Case,
+}
+
+impl StudyOptions {
+    /// Check every setting against its admissible range, before any work or file: the case,
+    /// the budget scale, the periodic and stability cycles, the Monte Carlo samples.
+    pub fn validate(&self) -> Result<()> {
+        self.case.validate()?;
+        quantity::check_admissible(Named::Run(RunValue::Budget), self.budget)?;
+        quantity::check_count(Named::Run(RunValue::Cycles), self.periodic_cycles as u64)?;
+        quantity::check_count(
+            Named::Run(RunValue::StabilityCycles),
+            self.stability_cycles as u64,
+        )?;
+        quantity::check_count(
+            Named::Run(RunValue::MonteCarloSamples),
+            self.monte_carlo_samples as u64,
+        )?;
+        Ok(())
+    }
 }
 
 impl Default for StudyOptions {
@@ -153,12 +173,10 @@ pub fn run(
     stop: &AtomicBool,
 ) -> Result<StudyResult> {
     let t0 = Instant::now();
+    opts.validate()?;
+    let ctx = opts.case.context(true)?;
     let dir = &opts.out_dir;
     std::fs::create_dir_all(dir).map_err(Error::io(dir))?;
-    if !(opts.budget > 0.0 && opts.budget.is_finite()) {
-        return Err(Error::Budget(opts.budget));
-    }
-    let ctx = opts.case.context(true)?;
     let setup = Setup {
         opts,
         period_s: ctx.model.period(),

@@ -176,33 +176,47 @@ pub enum RodValue {
     DS,
 }
 
-/// A design value of Table 1: searched in its admissible range, in the `device` group.
+/// A design value: the optimizer searches `search` (Table 1), a run accepts `admissible` (a
+/// physically meaningful device, wider: a stiffer spring than Table 1's simulates fine), in
+/// the `device` group.
+#[allow(clippy::too_many_arguments)]
 const fn design(
     id: &'static str,
     symbol: &'static str,
     unit: Unit,
-    lower: f64,
-    upper: f64,
+    search: (f64, f64),
+    admissible: (f64, f64),
     tunable: bool,
     description: &'static str,
 ) -> Quantity {
     Quantity {
-        search: Some(Range::new(lower, upper)),
+        search: Some(Range::new(search.0, search.1)),
         tunable,
-        ..setting(id, symbol, unit, lower, upper, "device", description)
+        ..setting(
+            id,
+            symbol,
+            unit,
+            admissible.0,
+            admissible.1,
+            "device",
+            description,
+        )
     }
 }
 
+// Admissible ranges: anchors within a 5 m room around the treadmill (±3 m vertically), springs up
+// to 10 kN/m (with the pelvis' ≈ 0.1 kg·m² on a 1 m lever, ω ≈ 316 rad/s: the default 7.2 ms RK4
+// step still resolves it, h·ω < 2.8), pretension up to ±2 m, masses up to 20 kg, rods up to 2 m.
 const ROD_QUANTITIES: [Quantity; 9] = [
-    design("beta", "β", Unit::Rad, -PI, PI, false, "rod direction in the pelvis transverse plane, u = (cos β, sin β, 0) in P"),
-    design("x_o", "x_o", Unit::M, -1.5, 1.5, true, "spring anchor X in the treadmill frame (+ right); √(x_o² + y_o²) ≥ 0.166 m"),
-    design("y_o", "y_o", Unit::M, -1.5, 1.5, true, "spring anchor Y in the treadmill frame (+ forward); √(x_o² + y_o²) ≥ 0.166 m"),
-    design("z_o", "z_o", Unit::M, -0.8, 1.5, true, "spring anchor Z in the treadmill frame (+ up, 0 = mean pelvis COM height)"),
-    design("k", "k", Unit::NPerM, 0.0, 150.0, false, "spring stiffness"),
-    design("delta", "δ", Unit::M, -0.35, 0.35, true, "initial stretch δ: unstretched length L0 = L* − δ, L* the length at the start in the reference pose"),
-    design("m", "m", Unit::Kg, 0.0, 1.5, false, "point mass on the rod"),
-    design("d_m", "d_m", Unit::M, 0.166, 1.0, true, "distance of the point mass from the pelvis COM along the rod"),
-    design("d_s", "d_s", Unit::M, 0.166, 1.0, false, "distance of the spring attachment from the pelvis COM along the rod"),
+    design("beta", "β", Unit::Rad, (-PI, PI), (-PI, PI), false, "rod direction in the pelvis transverse plane, u = (cos β, sin β, 0) in P"),
+    design("x_o", "x_o", Unit::M, (-1.5, 1.5), (-5.0, 5.0), true, "spring anchor X in the treadmill frame (+ right); √(x_o² + y_o²) ≥ 0.166 m"),
+    design("y_o", "y_o", Unit::M, (-1.5, 1.5), (-5.0, 5.0), true, "spring anchor Y in the treadmill frame (+ forward); √(x_o² + y_o²) ≥ 0.166 m"),
+    design("z_o", "z_o", Unit::M, (-0.8, 1.5), (-3.0, 3.0), true, "spring anchor Z in the treadmill frame (+ up, 0 = mean pelvis COM height)"),
+    design("k", "k", Unit::NPerM, (0.0, 150.0), (0.0, 10_000.0), false, "spring stiffness"),
+    design("delta", "δ", Unit::M, (-0.35, 0.35), (-2.0, 2.0), true, "initial stretch δ: unstretched length L0 = L* − δ, L* the length at the start in the reference pose"),
+    design("m", "m", Unit::Kg, (0.0, 1.5), (0.0, 20.0), false, "point mass on the rod"),
+    design("d_m", "d_m", Unit::M, (0.166, 1.0), (0.0, 2.0), true, "distance of the point mass from the pelvis COM along the rod"),
+    design("d_s", "d_s", Unit::M, (0.166, 1.0), (0.0, 2.0), false, "distance of the spring attachment from the pelvis COM along the rod"),
 ];
 
 impl RodValue {
@@ -426,6 +440,43 @@ impl CaseValue {
     }
 }
 
+/// How long a run is and how much work it may do: not the model's, the run's own settings,
+/// bounded so that no request can ask for unbounded time or memory.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum RunValue {
+    /// Gait cycles simulated (a simulation, or an evaluation of the objective).
+    Cycles,
+    /// Evaluations of the objective, over all restarts of the optimizer.
+    Evaluations,
+    /// Population size λ of the optimizer's first run.
+    Population,
+    /// Initial step size of the optimizer, a fraction of each box width.
+    InitialSigma,
+    /// Gait cycles of the stability check of an optimum.
+    StabilityCycles,
+    /// Scale of the study's evaluation budget (1 = 100 000 per case).
+    Budget,
+    /// Monte Carlo samples of the study's sensitivity analysis.
+    MonteCarloSamples,
+}
+
+const RUN_QUANTITIES: [Quantity; 7] = [
+    setting("cycles", "cycles", Unit::One, 1.0, 1000.0, "run", "gait cycles simulated (1000 cycles ≈ 24 min of walking: a recorded run of that length holds about 200 000 rows)"),
+    setting("evaluations", "evaluations", Unit::One, 1.0, 1e8, "run", "evaluations of the objective over all restarts (1e8 ≈ 8 h of one-cycle runs on one core)"),
+    setting("population", "λ", Unit::One, 2.0, 10_000.0, "run", "population size of the optimizer's first run (default 4 + ⌊3 ln n⌋)"),
+    setting("initial_sigma", "σ0", Unit::One, 1e-12, 1.0, "run", "initial step size of the optimizer, a fraction of each box width"),
+    setting("stability_cycles", "stability cycles", Unit::One, 1.0, 1000.0, "run", "gait cycles of the stability check of an optimum"),
+    setting("budget", "budget", Unit::One, 1e-4, 100.0, "run", "scale of the study's evaluation budget (1 = 100 000 evaluations per case)"),
+    setting("monte_carlo", "samples", Unit::One, 0.0, 100_000.0, "run", "Monte Carlo samples of the study's sensitivity analysis"),
+];
+
+impl RunValue {
+    /// Its definition.
+    pub const fn quantity(self) -> &'static Quantity {
+        &RUN_QUANTITIES[self as usize]
+    }
+}
+
 /// The pelvis angles in the order of q = (ψ, θ, φ): identifiers used in every name
 /// (`psi`, `theta`, `phi`).
 pub const ANGLE_IDS: [&str; 3] = ["psi", "theta", "phi"];
@@ -452,6 +503,8 @@ pub enum Named {
     Case(CaseValue, usize),
     /// The pelvic ability.
     Ability,
+    /// A setting of the run.
+    Run(RunValue),
 }
 
 impl Named {
@@ -461,6 +514,7 @@ impl Named {
             Named::Design(v) => v.quantity(),
             Named::Case(q, _) => q.quantity(),
             Named::Ability => &ABILITY,
+            Named::Run(r) => r.quantity(),
         }
     }
 
@@ -473,6 +527,7 @@ impl Named {
             }
             Named::Case(q, _) => q.quantity().id.to_string(),
             Named::Ability => ABILITY.id.to_string(),
+            Named::Run(r) => r.quantity().id.to_string(),
         }
     }
 
@@ -512,6 +567,12 @@ pub fn check(what: Named, range: Range, v: f64) -> Result<(), crate::model::Mode
     Ok(())
 }
 
+/// [`check_admissible`] of a count (cycles, evaluations, samples): whether `n` lies in the
+/// quantity's admissible range.
+pub fn check_count(what: Named, n: u64) -> Result<(), crate::model::ModelError> {
+    check_admissible(what, n as f64)
+}
+
 /// [`check`] against the quantity's admissible range.
 pub fn check_admissible(what: Named, v: f64) -> Result<(), crate::model::ModelError> {
     check(what, what.quantity().admissible, v)
@@ -538,6 +599,21 @@ mod tests {
             CaseValue::StrideTime.quantity().structured_name(),
             "gait.stride_time"
         );
+    }
+
+    #[test]
+    fn the_search_box_is_table_1_inside_a_wider_admissible_range() {
+        for v in RodValue::ALL {
+            let q = v.quantity();
+            let s = q.search.unwrap();
+            assert!(
+                q.admissible.lower <= s.lower && s.upper <= q.admissible.upper,
+                "{}",
+                q.id
+            );
+        }
+        assert_eq!(RodValue::K.quantity().search.unwrap().upper, 150.0);
+        assert!(RodValue::K.quantity().admissible.contains(200.0));
     }
 
     #[test]

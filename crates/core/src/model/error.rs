@@ -4,11 +4,19 @@
 use crate::quantity::Named;
 use thiserror::Error;
 
+/// " m", " N/m", or nothing for a quantity without a unit: how a value's unit follows it.
+fn unit_suffix(q: &Named) -> String {
+    match q.quantity().unit.symbol() {
+        "" => String::new(),
+        u => format!(" {u}"),
+    }
+}
+
 /// Errors of the physics, the design and the simulation.
 #[derive(Clone, Debug, Error, PartialEq)]
 pub enum ModelError {
     /// A value is outside its range (MODEL.md §4, Table 1, or the case's admissible ranges).
-    #[error("`{quantity}` = {value} {unit} is outside its bounds [{lower}, {upper}] {unit}", unit = quantity.quantity().unit.symbol())]
+    #[error("`{quantity}` = {value}{unit} is outside its bounds [{lower}, {upper}]{unit}", unit = unit_suffix(quantity))]
     OutOfBounds {
         /// The quantity, with its place (rod, angle): every name of it derives from this.
         quantity: Named,

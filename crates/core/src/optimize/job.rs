@@ -7,6 +7,7 @@ use crate::case::Case;
 use crate::model::device::DesignFileError;
 use crate::model::{Design, ModelError};
 use crate::optimize::problem::{DesignProblem, ObjectiveSpec};
+use crate::quantity::{self, Named, RunValue};
 use crate::sim::{CycleStats, Simulator};
 use bipop_cmaes::{Cmaes, CmaesConfig, CmaesError, RestartStrategy};
 use rayon::prelude::*;
@@ -80,6 +81,27 @@ fn cmaes_over_job_default<'de, D: serde::Deserializer<'de>>(d: D) -> Result<Cmae
         b.extend(given);
     }
     serde_json::from_value(base).map_err(D::Error::custom)
+}
+
+impl OptimizeJob {
+    /// Check every setting of the job against its admissible range, before any work: the case,
+    /// the ability, the objective's cycles, the evaluation budget, the population, the
+    /// initial step size and the stability cycles (pins are checked by the design problem).
+    pub fn validate(&self) -> Result<(), ModelError> {
+        self.case.validate()?;
+        quantity::check_admissible(Named::Ability, self.ability)?;
+        quantity::check_count(Named::Run(RunValue::Cycles), self.objective.cycles as u64)?;
+        quantity::check_count(Named::Run(RunValue::Evaluations), self.cmaes.max_evals)?;
+        if let Some(n) = self.cmaes.population_size {
+            quantity::check_count(Named::Run(RunValue::Population), n as u64)?;
+        }
+        quantity::check_admissible(Named::Run(RunValue::InitialSigma), self.cmaes.initial_sigma)?;
+        quantity::check_count(
+            Named::Run(RunValue::StabilityCycles),
+            self.stability_cycles as u64,
+        )?;
+        Ok(())
+    }
 }
 
 /// What the progress callback sees after each generation.
@@ -166,6 +188,7 @@ pub fn run(
     stop: &AtomicBool,
 ) -> Result<OptimizeResult, JobError> {
     let t_start = Instant::now();
+    job.validate()?;
     let ctx = job.case.context(true)?;
     let start = Design::load(&job.start)?;
     let problem = DesignProblem::new(ctx.clone(), job.ability, job.objective, &start, &job.pins)?;

@@ -4,7 +4,7 @@
 
 use crate::model::device::{Design, KEEP_OUT_RADIUS_M};
 use crate::model::error::ModelError;
-use crate::quantity::{self, DesignValue, Named, RodValue};
+use crate::quantity::{self, DesignValue, Named, RodValue, RunValue};
 use crate::sim::{RunSummary, SimContext, Simulator};
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
@@ -77,20 +77,8 @@ impl DesignProblem {
         start: &Design,
         pins: &BTreeMap<String, f64>,
     ) -> Result<Self, ModelError> {
-        if !(ability.is_finite() && (0.0..=1.0).contains(&ability)) {
-            return Err(ModelError::InvalidParameter {
-                name: "ability".into(),
-                value: ability,
-                reason: "must lie in [0, 1]".into(),
-            });
-        }
-        if spec.cycles == 0 || spec.cycles > 1000 {
-            return Err(ModelError::InvalidParameter {
-                name: "cycles".into(),
-                value: spec.cycles as f64,
-                reason: "must be 1..=1000".into(),
-            });
-        }
+        quantity::check_admissible(Named::Ability, ability)?;
+        quantity::check_count(Named::Run(RunValue::Cycles), spec.cycles as u64)?;
         let rods = start.rods.len();
         let bw = ctx.model.body_weight_n();
         let (lower, upper) = Design::bounds(rods, bw);
@@ -111,6 +99,7 @@ impl DesignProblem {
                     DesignValue::SupportForce
                 ),
             })?;
+            // A pinned value is part of the optimized design: inside the search box (Table 1).
             quantity::check(Named::Design(q), q.search(bw), v)?;
             let i = q.index(rods);
             base[i] = v;

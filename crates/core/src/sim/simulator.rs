@@ -5,6 +5,7 @@ use crate::model::dynamics::{Device, Model, TimeSample};
 use crate::model::error::ModelError;
 use crate::model::kinematics::Side;
 use crate::model::Design;
+use crate::quantity::{self, Named};
 use crate::sim::context::SimContext;
 use crate::sim::run::{Quadrature, Status};
 use nalgebra::Vector3;
@@ -56,13 +57,7 @@ impl Simulator {
         ability: f64,
         t0_s: f64,
     ) -> Result<Self, ModelError> {
-        if !(ability.is_finite() && (0.0..=1.0).contains(&ability)) {
-            return Err(ModelError::InvalidParameter {
-                name: "ability".into(),
-                value: ability,
-                reason: "pelvic ability must lie in [0, 1]".into(),
-            });
-        }
+        quantity::check_admissible(Named::Ability, ability)?;
         if !t0_s.is_finite() {
             return Err(ModelError::NotFinite {
                 name: "t0_s".into(),
@@ -141,13 +136,7 @@ impl Simulator {
 
     /// Set the pelvic ability a ∈ [0, 1].
     pub fn set_ability(&mut self, a: f64) -> Result<(), ModelError> {
-        if !(a.is_finite() && (0.0..=1.0).contains(&a)) {
-            return Err(ModelError::InvalidParameter {
-                name: "ability".into(),
-                value: a,
-                reason: "pelvic ability must lie in [0, 1]".into(),
-            });
-        }
+        quantity::check_admissible(Named::Ability, a)?;
         self.ability = a;
         Ok(())
     }
