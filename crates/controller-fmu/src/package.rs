@@ -1,0 +1,85 @@
+//! Packaging of this FMU: the `.fmu` archive (the glue's layout, no resources) and its HTML
+//! documentation with the generated variable table.
+
+use crate::variables::variables;
+use crate::{HipController, MODEL_IDENTIFIER};
+use fmi2_glue::{doc, FmuModel};
+use std::io;
+use std::path::Path;
+
+/// The cargo package whose cdylib is the FMU's shared library (this one).
+pub const CDYLIB_PACKAGE: &str = "hip-controller-fmu";
+/// The library target name of [`CDYLIB_PACKAGE`].
+pub const CDYLIB_LIB_NAME: &str = "hip_controller_fmu";
+
+/// The user documentation of `documentation/index.html` (the variable table is generated).
+pub const DOC_MD: &str = "# HipController.fmu
+
+A patient's stance-hip controller for `PelvicAssist.fmu`: the torque on the pelvis (N·m, N \
+frame) is the patient's share `a·τ_d` of the healthy stance-hip torque plus PD feedback of the \
+pelvis angles ψ, θ, φ (rad) on the z, y, x axes. Stateless: the outputs are the law applied to \
+the current inputs (direct feedthrough), `fmi2DoStep` only advances the time. The SSP system \
+`PelvicAssistHipControl.ssp` couples it to the pelvis FMU; see `docs/FMU.md` of pelvic-assist.
+
+## Variables
+
+<!-- BEGIN VARIABLES (generated: cargo run --bin fmu_build -- --write-golden) -->
+<!-- END VARIABLES -->
+";
+
+/// File name of the binary inside the FMU (`HipController.so` on Linux).
+pub fn binary_name() -> String {
+    fmi2_glue::package::binary_name(MODEL_IDENTIFIER)
+}
+
+/// The file name of the shared library cargo builds for [`CDYLIB_PACKAGE`].
+pub fn cdylib_name() -> String {
+    fmi2_glue::package::cdylib_file_name(CDYLIB_LIB_NAME)
+}
+
+/// The GUID (derived from the model description).
+pub fn guid() -> &'static str {
+    HipController::description().guid()
+}
+
+/// The complete `modelDescription.xml` text.
+pub fn model_description_xml() -> String {
+    HipController::description().xml().to_string()
+}
+
+/// `documentation/index.html`.
+pub fn documentation_html() -> String {
+    doc::documentation_html(DOC_MD, MODEL_IDENTIFIER, variables())
+}
+
+/// Write the FMU archive to `out_path` from the shared library at `so_path`.
+pub fn build_fmu(out_path: &Path, so_path: &Path) -> io::Result<()> {
+    let xml = model_description_xml();
+    let html = documentation_html();
+    fmi2_glue::package::write_fmu(
+        out_path,
+        so_path,
+        fmi2_glue::package::Contents {
+            model_identifier: MODEL_IDENTIFIER,
+            model_description: &xml,
+            documentation_html: &html,
+            resources: vec![],
+        },
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn description_and_documentation_name_every_variable() {
+        let xml = model_description_xml();
+        let html = documentation_html();
+        for v in variables() {
+            assert!(xml.contains(&format!("name=\"{}\"", v.name)), "{}", v.name);
+            assert!(html.contains(&*doc::escape(&v.name)), "{}", v.name);
+        }
+        assert!(xml.contains(guid()));
+    }
+}
