@@ -1,13 +1,17 @@
-//! Builds the FMU: `cargo run --release --bin fmu_build`.
+//! Builds the FMUs and the SSP system: `cargo run --release --bin fmu_build`.
 //!
-//! Runs `cargo build --release -p pelvic-fmu --lib` (honouring `CARGO_TARGET_DIR`)
-//! and packages that cdylib as `<target dir>/fmu/PelvicAssist.fmu`.
+//! Runs `cargo build --release -p pelvic-fmu -p hip-controller-fmu --lib` (honouring
+//! `CARGO_TARGET_DIR`) and packages those cdylibs as `<target dir>/fmu/PelvicAssist.fmu` and
+//! `<target dir>/fmu/HipController.fmu`, then both into `<target dir>/fmu/PelvicAssistHipControl.ssp`
+//! (by running the controller crate's `hip-controller-package`: linking that crate here too
+//! would give this binary every `fmi2*` symbol twice).
 //!
 //! Options:
 //! * `--write-golden`: rewrite `modelDescription/modelDescription.xml` and the generated
 //!   variable table of `docs/FMU.md` from the variable table, then stop (no build).
-//! * `--out PATH`: write the FMU there instead.
-//! * `--so PATH`: package this shared library instead of building one.
+//! * `--out PATH`: write PelvicAssist.fmu there instead.
+//! * `--so PATH`: package this shared library as PelvicAssist.fmu instead of building one
+//!   (only that FMU is written then: the controller and the SSP need their own build).
 
 #![deny(missing_docs)]
 
@@ -62,19 +66,47 @@ fn write_golden() -> Result<(), String> {
     Ok(())
 }
 
-fn build_cdylib() -> Result<PathBuf, String> {
+/// The controller FMU's package (its cdylib and its packaging binary).
+const CONTROLLER_PACKAGE: &str = "hip-controller-fmu";
+/// The controller's library target name.
+const CONTROLLER_LIB: &str = "hip_controller_fmu";
+/// The binary that packages the controller FMU and the SSP system.
+const CONTROLLER_PACKAGER: &str = "hip-controller-package";
+
+/// Build the release cdylibs of both FMUs (and the controller's packaging binary); the
+/// pelvis FMU's and the controller's library paths.
+fn build_cdylibs() -> Result<(PathBuf, PathBuf), String> {
     let cargo = std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
+    let controller = CONTROLLER_PACKAGE;
     let status = Command::new(cargo)
-        .args(["build", "--release", "-p", CDYLIB_PACKAGE, "--lib"])
+        .args([
+            "build",
+            "--release",
+            "-p",
+            CDYLIB_PACKAGE,
+            "-p",
+            controller,
+            "--lib",
+            "--bin",
+            CONTROLLER_PACKAGER,
+        ])
         .current_dir(manifest_dir())
         .status()
         .map_err(|e| format!("cannot run cargo: {e}"))?;
     if !status.success() {
         return Err(format!(
-            "cargo build --release -p {CDYLIB_PACKAGE} --lib failed ({status})"
+            "cargo build --release -p {CDYLIB_PACKAGE} -p {controller} --lib failed ({status})"
         ));
     }
-    Ok(target_dir().join("release").join(cdylib_name()))
+    let release = target_dir().join("release");
+    Ok((
+        release.join(cdylib_name()),
+        release.join(format!(
+            "{}{CONTROLLER_LIB}{}",
+            std::env::consts::DLL_PREFIX,
+            std::env::consts::DLL_SUFFIX
+        )),
+    ))
 }
 
 fn run(args: &[String]) -> Result<(), String> {
@@ -93,13 +125,34 @@ fn run(args: &[String]) -> Result<(), String> {
             other => return Err(format!("unknown argument `{other}`\n{USAGE}")),
         }
     }
-    let so = match so {
-        Some(p) => p,
-        None => build_cdylib()?,
-    };
-    let out = out.unwrap_or_else(|| target_dir().join("fmu").join("PelvicAssist.fmu"));
-    build_fmu(&out, Path::new(&so)).map_err(|e| e.to_string())?;
+    let dir = target_dir().join("fmu");
+    let out = out.unwrap_or_else(|| dir.join("PelvicAssist.fmu"));
+    if let Some(so) = so {
+        build_fmu(&out, &so).map_err(|e| e.to_string())?;
+        println!("wrote {} (guid {})", out.display(), guid());
+        return Ok(());
+    }
+    let (so, controller_so) = build_cdylibs()?;
+    build_fmu(&out, &so).map_err(|e| e.to_string())?;
     println!("wrote {} (guid {})", out.display(), guid());
+    let packager = target_dir().join("release").join(format!(
+        "{CONTROLLER_PACKAGER}{}",
+        std::env::consts::EXE_SUFFIX
+    ));
+    let status = Command::new(&packager)
+        .arg("--so")
+        .arg(&controller_so)
+        .arg("--out")
+        .arg(dir.join("HipController.fmu"))
+        .arg("--pelvis-fmu")
+        .arg(&out)
+        .arg("--ssp")
+        .arg(dir.join("PelvicAssistHipControl.ssp"))
+        .status()
+        .map_err(|e| format!("cannot run {}: {e}", packager.display()))?;
+    if !status.success() {
+        return Err(format!("{} failed ({status})", packager.display()));
+    }
     Ok(())
 }
 

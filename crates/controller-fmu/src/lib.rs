@@ -17,7 +17,10 @@
 //!
 //! * [`variables`]: the ordered variable table and where each value lives.
 //! * [`model`]: [`HipController`], the model behind an instance ([`fmi2_glue::FmuModel`]).
-//! * [`package`]: the `.fmu` archive and its HTML documentation.
+//! * [`package`]: the `.fmu` archive and its HTML documentation; [`ssp`]: the SSP system
+//!   `PelvicAssistHipControl.ssp` of both FMUs. The binary `hip-controller-package` writes
+//!   both (`fmu_build` runs it): a crate that linked this library and `pelvic-fmu` together
+//!   would hold two definitions of every `fmi2*` symbol.
 //! * [`exports`]: the 34 `fmi2*` C functions of the cdylib (`fmi2_glue::export_fmi2!`), the
 //!   only module allowed `unsafe_code`.
 #![deny(unsafe_code)]
@@ -27,6 +30,7 @@
 pub mod exports;
 pub mod model;
 pub mod package;
+pub mod ssp;
 pub mod variables;
 
 pub use model::HipController;

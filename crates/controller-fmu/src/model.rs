@@ -89,6 +89,9 @@ impl HipController {
     }
 }
 
+/// The enumeration types (TypeDefinitions).
+static ENUM_TYPES: [&fmi2_glue::EnumType; 1] = [&variables::AXIS];
+
 /// The metadata of modelDescription.xml.
 pub fn info() -> ModelInfo {
     ModelInfo {
@@ -103,7 +106,7 @@ pub fn info() -> ModelInfo {
         can_handle_variable_communication_step_size: true,
         can_be_instantiated_only_once_per_process: false,
         units: &UNITS,
-        enum_types: &[],
+        enum_types: &ENUM_TYPES,
         log_category_description: Category::generic_description,
         default_experiment: DefaultExperiment {
             start_s: 0.0,

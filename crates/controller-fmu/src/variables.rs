@@ -5,7 +5,7 @@
 //! `reference.psi_dot`, `hip.torque_needed_x`, …), so every connection of the SSP system
 //! joins two equal names except the torque: `hip.torque_x` → `input.hip_torque_x`.
 
-use fmi2_glue::{Causality, Initial, UnitDef, VarType, Variability};
+use fmi2_glue::{Causality, EnumType, Initial, UnitDef, VarType, Variability};
 use std::sync::OnceLock;
 
 /// A row of this FMU's table.
@@ -70,6 +70,23 @@ pub enum Access {
     /// `hip.torque_<axis>` (N frame axis 0, 1, 2).
     Torque(usize),
 }
+
+/// The N-frame axis each angle is fed back on (documentation in TypeDefinitions). No
+/// variable has this type: it is declared because the glue writes `<TypeDefinitions>` even
+/// for a model without enumerations, and an empty one fails the FMI 2.0 schema (fmpy's
+/// validator: "Missing child element(s). Expected is ( SimpleType )").
+pub static AXIS: EnumType = EnumType {
+    name: "HipController.Axis",
+    items: &[
+        ("x", 1, "N frame x axis: phi (tilt) is fed back on it"),
+        (
+            "y",
+            2,
+            "N frame y axis: theta (obliquity) is fed back on it",
+        ),
+        ("z", 3, "N frame z axis: psi (rotation) is fed back on it"),
+    ],
+};
 
 const DEG: f64 = 180.0 / std::f64::consts::PI;
 
