@@ -2,7 +2,9 @@
 
 The FMU is $PELVIC_FMU or target/fmu/PelvicAssist.fmu (build it with
 `cargo run --release --bin fmu_build`); the command line is $PELVIC_CLI or
-target/release/pelvic-assist (`cargo build --release`).
+target/release/pelvic-assist (`cargo build --release`). fmu_build also writes the controller
+FMU ($PELVIC_CONTROLLER_FMU or target/fmu/HipController.fmu) and the SSP system of both
+($PELVIC_SSP or target/fmu/PelvicAssistHipControl.ssp).
 """
 
 import os
@@ -28,6 +30,23 @@ def fmu_path() -> str:
     if not p.is_file():
         raise FileNotFoundError(f"{p} not found: build it with `cargo run --release --bin fmu_build` (or set PELVIC_FMU)")
     return str(p)
+
+
+def _built(env: str, name: str) -> str:
+    p = Path(os.environ.get(env) or _target_dir() / "fmu" / name)
+    if not p.is_file():
+        raise FileNotFoundError(f"{p} not found: build it with `cargo run --release --bin fmu_build` (or set {env})")
+    return str(p)
+
+
+@pytest.fixture(scope="session")
+def controller_fmu_path() -> str:
+    return _built("PELVIC_CONTROLLER_FMU", "HipController.fmu")
+
+
+@pytest.fixture(scope="session")
+def ssp_path() -> str:
+    return _built("PELVIC_SSP", "PelvicAssistHipControl.ssp")
 
 
 @pytest.fixture(scope="session")
