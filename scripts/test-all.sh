@@ -42,4 +42,6 @@ VENV=${VENV:-$PWD/.venv}
 step "Python tests"
 export PELVIC_FMU="$TARGET_DIR/fmu/PelvicAssist.fmu"
 export PELVIC_CLI="$TARGET_DIR/release/pelvic-assist"
+export PELVIC_CONTROLLER_FMU="$TARGET_DIR/fmu/HipController.fmu"
+export PELVIC_SSP="$TARGET_DIR/fmu/PelvicAssistHipControl.ssp"
 "$VENV/bin/python" -m pytest -q python_tests

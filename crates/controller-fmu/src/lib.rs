@@ -121,7 +121,7 @@ mod tests {
         // x ← φ, y ← θ, z ← ψ.
         assert_eq!(t[0], 2.0 + 100.0 * -0.3 + 200.0 * -2.5);
         assert_eq!(t[1], 3.0 + 10.0 * -0.2 + 20.0 * -1.5);
-        assert_eq!(t[2], 4.0 + 1.0 * -0.1 + 2.0 * 0.5 * -1.0);
+        assert_eq!(t[2], 4.0 + 1.0 * -0.1 + 2.0 * (0.5 - 1.0));
         let zero = Gains { ability: 0.0, ..g };
         let on_ref = Measured {
             q: m.q_ref,
