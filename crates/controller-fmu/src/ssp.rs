@@ -21,7 +21,8 @@ pub const CONTROLLER: &str = "controller";
 /// The parameter set inside the archive.
 pub const SSV_PATH: &str = "resources/PelvicAssistHipControl.ssv";
 /// The system's default stop time (s): 20 gait cycles of T = 1.44 s.
-pub const STOP_TIME_S: f64 = 20.0 * 1.44;
+/// (written as 28.8, not as the product 20 · 1.44 = 28.799999999999997).
+pub const STOP_TIME_S: f64 = 28.8;
 
 const NS: &str = "xmlns:ssc=\"http://ssp-standard.org/SSP1/SystemStructureCommon\" \
                   xmlns:ssd=\"http://ssp-standard.org/SSP1/SystemStructureDescription\" \
