@@ -169,27 +169,31 @@ fn write_body<M: FmuModel>(w: &mut Writer<Vec<u8>>, info: &ModelInfo) -> io::Res
             Ok(())
         })?;
 
-    w.create_element("TypeDefinitions")
-        .write_inner_content(|w| {
-            for e in info.enum_types {
-                w.create_element("SimpleType")
-                    .with_attribute(("name", e.type_name()))
-                    .write_inner_content(|w| {
-                        w.create_element("Enumeration").write_inner_content(|w| {
-                            for (name, value, description) in e.items() {
-                                w.create_element("Item")
-                                    .with_attribute(("name", *name))
-                                    .with_attribute(("value", value.to_string().as_str()))
-                                    .with_attribute(("description", *description))
-                                    .write_empty()?;
-                            }
+    // FMI 2.0: TypeDefinitions holds one or more SimpleType; a model without enumerations
+    // writes none.
+    if !info.enum_types.is_empty() {
+        w.create_element("TypeDefinitions")
+            .write_inner_content(|w| {
+                for e in info.enum_types {
+                    w.create_element("SimpleType")
+                        .with_attribute(("name", e.type_name()))
+                        .write_inner_content(|w| {
+                            w.create_element("Enumeration").write_inner_content(|w| {
+                                for (name, value, description) in e.items() {
+                                    w.create_element("Item")
+                                        .with_attribute(("name", *name))
+                                        .with_attribute(("value", value.to_string().as_str()))
+                                        .with_attribute(("description", *description))
+                                        .write_empty()?;
+                                }
+                                Ok(())
+                            })?;
                             Ok(())
                         })?;
-                        Ok(())
-                    })?;
-            }
-            Ok(())
-        })?;
+                }
+                Ok(())
+            })?;
+    }
 
     w.create_element("LogCategories").write_inner_content(|w| {
         for c in Category::ALL {

@@ -197,6 +197,9 @@ fn xml_is_escaped_and_structured() {
     assert!(xml.contains(r#"<Real unit="s" min="0.1" start="1.0"/>"#));
     assert!(xml.contains(r#"<Unknown index="4" dependencies=""/>"#));
     assert!(xml.ends_with("</fmiModelDescription>\n"));
+    // FMI 2.0's schema wants at least one SimpleType in a TypeDefinitions element: a model
+    // without enumerations writes none.
+    assert!(!xml.contains("TypeDefinitions"));
 }
 
 #[test]
