@@ -6,6 +6,7 @@
 use std::num::ParseFloatError;
 use std::path::PathBuf;
 
+use pelvic_core::json::JsonError;
 use pelvic_core::model::device::DesignFileError;
 use pelvic_core::model::error::ModelError;
 use pelvic_core::optimize::job::JobError;
@@ -30,6 +31,14 @@ pub enum Error {
         path: PathBuf,
         /// The JSON error.
         source: serde_json::Error,
+    },
+    /// A JSON input refused by the strict reader (not an object, a key twice, unknown keys).
+    #[error("{}: {source}", path.display())]
+    StrictJson {
+        /// The file read.
+        path: PathBuf,
+        /// What is wrong, with the path of the offending key.
+        source: JsonError,
     },
     /// The model rejected the case, the design or the ability.
     #[error(transparent)]
@@ -81,7 +90,13 @@ impl Error {
         move |source| Error::Io { path, source }
     }
 
-    /// A JSON error on `path`.
+    /// A `map_err` for a strict-JSON error on `path`.
+    pub fn strict_json(path: impl Into<PathBuf>) -> impl FnOnce(JsonError) -> Error {
+        let path = path.into();
+        move |source| Error::StrictJson { path, source }
+    }
+
+    /// A `map_err` for a JSON error on `path`.
     pub fn json(path: impl Into<PathBuf>) -> impl FnOnce(serde_json::Error) -> Error {
         let path = path.into();
         move |source| Error::Json { path, source }

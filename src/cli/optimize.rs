@@ -6,6 +6,7 @@ use std::path::PathBuf;
 
 use bipop_cmaes::RestartStrategy;
 use clap::Args;
+use pelvic_core::json;
 use pelvic_core::optimize::job::{self, OptimizeJob};
 use pelvic_core::optimize::problem::ObjectiveSpec;
 
@@ -72,7 +73,7 @@ fn parse_pin(p: &str) -> Result<(String, f64)> {
 fn job_of(a: &OptimizeArgs, case: &CaseArgs) -> Result<OptimizeJob> {
     let mut job = match &a.job {
         Some(path) => {
-            serde_json::from_str::<OptimizeJob>(&read_text(path)?).map_err(Error::json(path))?
+            OptimizeJob::from_json(&read_text(path)?).map_err(Error::strict_json(path))?
         }
         None => OptimizeJob {
             case: case.case(),
@@ -84,7 +85,7 @@ fn job_of(a: &OptimizeArgs, case: &CaseArgs) -> Result<OptimizeJob> {
     }
     if let Some(path) = &a.pins_file {
         let pins: BTreeMap<String, f64> =
-            serde_json::from_str(&read_text(path)?).map_err(Error::json(path))?;
+            json::from_str_strict(&read_text(path)?).map_err(Error::strict_json(path))?;
         job.pins.extend(pins);
     }
     for p in &a.pins {
@@ -110,12 +111,9 @@ fn job_of(a: &OptimizeArgs, case: &CaseArgs) -> Result<OptimizeJob> {
         job.objective.periodic = true;
     }
     if let Some(r) = &a.restart {
-        job.cmaes.restart = match r.as_str() {
-            "none" => RestartStrategy::None,
-            "ipop" => RestartStrategy::Ipop,
-            "bipop" => RestartStrategy::Bipop,
-            other => return Err(Error::Restart(other.to_string())),
-        };
+        job.cmaes.restart = r
+            .parse::<RestartStrategy>()
+            .map_err(|_| Error::Restart(r.clone()))?;
     }
     Ok(job)
 }

@@ -4,17 +4,55 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::CmaesError;
 
-/// Restart strategy applied when a run meets one of its termination criteria.
+/// Restart strategy applied when a run meets one of its termination criteria. Spelled
+/// `none`, `ipop`, `bipop` (serde and [`std::str::FromStr`] alike; the capitalized `None`,
+/// `Ipop`, `Bipop` of older files are read too).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "lowercase")]
 pub enum RestartStrategy {
     /// A single run: the optimization ends with the first run.
+    #[serde(alias = "None")]
     None,
     /// IPOP-CMA-ES (Auger & Hansen 2005): each restart doubles the population size.
+    #[serde(alias = "Ipop")]
     Ipop,
     /// BIPOP-CMA-ES (Hansen 2009): interleaves IPOP runs with runs of small, random
     /// population and smaller, random initial step size, with equal budgets.
     #[default]
+    #[serde(alias = "Bipop")]
     Bipop,
+}
+
+impl RestartStrategy {
+    /// Every strategy, in the order of their spellings.
+    pub const ALL: [RestartStrategy; 3] = [
+        RestartStrategy::None,
+        RestartStrategy::Ipop,
+        RestartStrategy::Bipop,
+    ];
+
+    /// The spelling of files and command lines: `none`, `ipop`, `bipop`.
+    pub const fn name(self) -> &'static str {
+        match self {
+            RestartStrategy::None => "none",
+            RestartStrategy::Ipop => "ipop",
+            RestartStrategy::Bipop => "bipop",
+        }
+    }
+}
+
+impl std::str::FromStr for RestartStrategy {
+    type Err = CmaesError;
+
+    /// `none`, `ipop` or `bipop`, in any case.
+    fn from_str(s: &str) -> Result<Self, CmaesError> {
+        Self::ALL
+            .into_iter()
+            .find(|r| r.name().eq_ignore_ascii_case(s))
+            .ok_or_else(|| CmaesError::UnknownRestart {
+                given: s.to_string(),
+            })
+    }
 }
 
 /// Settings of the optimizer. Every field has a default (`#[serde(default)]`), so a

@@ -72,6 +72,12 @@ pub enum CmaesError {
         /// Value given.
         value: f64,
     },
+    /// A restart strategy that is none of `none`, `ipop`, `bipop`.
+    #[error("unknown restart strategy `{given}` (none, ipop or bipop)")]
+    UnknownRestart {
+        /// What was given.
+        given: String,
+    },
     /// [`Cmaes::tell`](crate::Cmaes::tell) was called without a generation pending from
     /// [`Cmaes::ask`](crate::Cmaes::ask).
     #[error("tell called without a pending generation from ask")]

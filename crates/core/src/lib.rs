@@ -13,6 +13,7 @@
 
 pub mod analysis;
 pub mod case;
+pub mod json;
 pub mod model;
 pub mod optimize;
 pub mod quantity;

@@ -2,6 +2,7 @@
 //! mass and a linear spring to an anchor fixed in the treadmill frame, plus the body-weight
 //! support f_g. The design vector has 9 values per rod and f_g last (9n + 1 = 55 for n = 6).
 
+use crate::json;
 use crate::model::error::ModelError;
 use crate::quantity::{self, DesignValue, Named, RodValue, SUPPORT_FORCE};
 use serde::de::{self, MapAccess, Visitor};
@@ -11,6 +12,10 @@ use std::f64::consts::PI;
 
 /// Number of rods of the paper's device.
 pub const DEFAULT_RODS: usize = 6;
+
+/// The most rods a device may have: a computational bound (each rod costs a spring force per
+/// right-hand side), twice the paper's six.
+pub const MAX_RODS: usize = 12;
 
 pub use crate::quantity::KEEP_OUT_RADIUS_M;
 
@@ -25,21 +30,31 @@ pub enum DesignFileError {
         /// The I/O error.
         source: std::io::Error,
     },
-    /// The file is not JSON.
-    #[error("{path}: not JSON: {source}")]
+    /// The file is not a strict JSON object (not JSON, not an object, a key given twice).
+    #[error("{path}: {source}")]
     NotJson {
         /// The file.
         path: String,
-        /// The parse error.
-        source: serde_json::Error,
+        /// What is wrong.
+        source: json::JsonError,
+    },
+    /// A design object beside a nested `design` (which one would be meant?).
+    #[error("{path}: a design object and a `design` key in one file (`{key}` beside `design`): give one or the other")]
+    MixedForms {
+        /// The file.
+        path: String,
+        /// The top-level design key found beside `design`.
+        key: String,
     },
     /// The JSON is not a design.
-    #[error("{path}: not a design: {source}")]
+    #[error("{path}: not a design: at `{key}`: {message}")]
     NotADesign {
         /// The file.
         path: String,
+        /// The path of the offending key.
+        key: String,
         /// What is wrong with it.
-        source: serde_json::Error,
+        message: String,
     },
 }
 
@@ -223,10 +238,11 @@ impl Design {
     /// keep-out. The error names the first offending value.
     pub fn validate(&self, body_weight_n: f64) -> Result<(), ModelError> {
         let n = self.rods.len();
-        if n == 0 {
-            return Err(ModelError::WrongLength {
-                expected: Self::len_for(DEFAULT_RODS),
-                got: 1,
+        if !(1..=MAX_RODS).contains(&n) {
+            return Err(ModelError::RodCount {
+                got: n,
+                min: 1,
+                max: MAX_RODS,
             });
         }
         for (v, x) in DesignValue::all(n).zip(self.to_vec()) {
@@ -291,14 +307,30 @@ impl Design {
             source,
         })?;
         let value: serde_json::Value =
-            serde_json::from_str(&text).map_err(|source| DesignFileError::NotJson {
+            json::from_str_strict(&text).map_err(|source| DesignFileError::NotJson {
                 path: spec.to_string(),
                 source,
             })?;
-        let inner = value.get("design").cloned().unwrap_or(value);
-        serde_json::from_value(inner).map_err(|source| DesignFileError::NotADesign {
+        let inner = match value.get(DESIGN_KEY) {
+            Some(inner) => {
+                // One form or the other: a design object, or a file holding one under `design`.
+                if let Some(key) = [RODS_KEY.to_string(), SUPPORT_FORCE.json_key()]
+                    .into_iter()
+                    .find(|k| value.get(k).is_some())
+                {
+                    return Err(DesignFileError::MixedForms {
+                        path: spec.to_string(),
+                        key,
+                    });
+                }
+                inner.clone()
+            }
+            None => value,
+        };
+        serde_path_to_error::deserialize(inner).map_err(|e| DesignFileError::NotADesign {
             path: spec.to_string(),
-            source,
+            key: e.path().to_string(),
+            message: e.inner().to_string(),
         })
     }
 
@@ -386,6 +418,9 @@ impl Serialize for Design {
 /// The key of the rod list in a design object.
 const RODS_KEY: &str = "rods";
 
+/// The key under which a result file holds its design.
+const DESIGN_KEY: &str = "design";
+
 impl<'de> Deserialize<'de> for Design {
     fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
         struct DesignVisitor;
@@ -466,6 +501,54 @@ mod tests {
             }
         }
         assert_eq!(n, 10, "the ten designs of docs/study");
+    }
+
+    #[test]
+    fn supported_rod_counts_are_1_to_12() {
+        let bw = 686.7;
+        let with = |n: usize| Design {
+            rods: vec![Rod::inactive(); n],
+            f_g_n: 0.0,
+        };
+        for n in [1, 5, 7, 12] {
+            with(n).validate(bw).unwrap();
+        }
+        for n in [0, 13, 1000] {
+            let e = with(n).validate(bw).unwrap_err();
+            assert_eq!(
+                e,
+                ModelError::RodCount {
+                    got: n,
+                    min: 1,
+                    max: MAX_RODS
+                }
+            );
+            assert!(e.to_string().contains("the paper's has 6"), "{e}");
+        }
+    }
+
+    #[test]
+    fn a_design_file_in_both_forms_is_refused() {
+        let path = std::env::temp_dir().join(format!("pelvic-mixed-{}.json", std::process::id()));
+        let d = Design::table2().to_json();
+        let text = format!(r#"{{"design": {d}, "f_g_N": 10.0}}"#);
+        std::fs::write(&path, text).unwrap();
+        let e = Design::load(path.to_str().unwrap())
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("`f_g_N` beside `design`"), "{e}");
+        let text = format!(r#"{{"design": {d}, "objective": 3.0}}"#);
+        std::fs::write(&path, text).unwrap();
+        assert_eq!(
+            Design::load(path.to_str().unwrap()).unwrap(),
+            Design::table2()
+        );
+        std::fs::write(&path, d.replacen("\"x_o_m\"", "\"y_o_m\"", 1)).unwrap();
+        let e = Design::load(path.to_str().unwrap())
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("given twice"), "{e}");
+        let _ = std::fs::remove_file(path);
     }
 
     #[test]

@@ -46,12 +46,24 @@ pub enum ModelError {
         keep_out_m: f64,
     },
     /// A design vector of the wrong length.
-    #[error("a design vector has {expected} values (9 per rod + f_g), got {got}")]
+    #[error(
+        "a design vector has 9 values per rod + f_g ({expected} for the paper's 6 rods), got {got}"
+    )]
     WrongLength {
         /// Expected number of values.
         expected: usize,
         /// Number given.
         got: usize,
+    },
+    /// A device with a number of rods the model does not support.
+    #[error("a device has {min} to {max} rods (the paper's has 6); this design has {got}")]
+    RodCount {
+        /// Rods of the design.
+        got: usize,
+        /// Fewest supported.
+        min: usize,
+        /// Most supported.
+        max: usize,
     },
     /// Any other invalid setting (subject, gait, integrator, objective).
     #[error("invalid parameter `{name}` = {value}: {reason}")]

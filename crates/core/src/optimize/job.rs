@@ -4,6 +4,7 @@
 use crate::analysis::fabrication::{self, SpringSpec};
 use crate::analysis::stability::{self, Stability};
 use crate::case::Case;
+use crate::json;
 use crate::model::device::DesignFileError;
 use crate::model::{Design, ModelError};
 use crate::optimize::problem::{DesignProblem, ObjectiveSpec};
@@ -78,12 +79,25 @@ fn cmaes_over_job_default<'de, D: serde::Deserializer<'de>>(d: D) -> Result<Cmae
     };
     let mut base = serde_json::to_value(OptimizeJob::default().cmaes).map_err(D::Error::custom)?;
     if let Some(b) = base.as_object_mut() {
+        if let Some(k) = given.keys().find(|k| !b.contains_key(*k)) {
+            let keys: Vec<&str> = b.keys().map(String::as_str).collect();
+            return Err(D::Error::custom(format!(
+                "unknown optimizer setting `{k}` (the settings are {})",
+                keys.join(", ")
+            )));
+        }
         b.extend(given);
     }
     serde_json::from_value(base).map_err(D::Error::custom)
 }
 
 impl OptimizeJob {
+    /// A job file: a strict JSON object (unknown keys, keys given twice and other types are
+    /// refused with the path of the offending key); every field optional.
+    pub fn from_json(text: &str) -> Result<OptimizeJob, json::JsonError> {
+        json::from_str_strict(text)
+    }
+
     /// Check every setting of the job against its admissible range, before any work: the case,
     /// the ability, the objective's cycles, the evaluation budget, the population, the
     /// initial step size and the stability cycles (pins are checked by the design problem).
@@ -304,5 +318,17 @@ mod tests {
             OptimizeJob::default()
         );
         assert!(serde_json::from_str::<OptimizeJob>(r#"{"cmaes": 3}"#).is_err());
+        let e = OptimizeJob::from_json(r#"{"cmaes": {"sede": 4}}"#).unwrap_err();
+        assert!(e.to_string().contains("`sede`"), "{e}");
+        let e = OptimizeJob::from_json(r#"{"ability": 0.3, "ability": 0.6}"#).unwrap_err();
+        assert!(e.to_string().contains("`ability` given twice"), "{e}");
+        let e = OptimizeJob::from_json("[]").unwrap_err();
+        assert!(e.to_string().contains("an array"), "{e}");
+        let e = OptimizeJob::from_json(r#"{"case": {"mass": 70}}"#).unwrap_err();
+        assert!(e.to_string().contains("case"), "{e}");
+        let job = OptimizeJob::from_json(r#"{"cmaes": {"restart": "Ipop"}}"#).unwrap();
+        assert_eq!(job.cmaes.restart, RestartStrategy::Ipop);
+        let job = OptimizeJob::from_json(r#"{"cmaes": {"restart": "ipop"}}"#).unwrap();
+        assert_eq!(job.cmaes.restart, RestartStrategy::Ipop);
     }
 }
