@@ -66,6 +66,12 @@ pub enum Error {
     /// An unknown `--restart` strategy.
     #[error("--restart `{0}`: expected none, ipop or bipop")]
     Restart(String),
+    /// Ctrl-C: the run stopped early; what it wrote is complete (the command line exits 130).
+    #[error("interrupted: {what}")]
+    Interrupted {
+        /// What was kept and what was not run.
+        what: String,
+    },
     /// The study found no ability-0 case to analyse the sensitivity of.
     #[error("no ability-0 case")]
     NoAbilityZeroCase,

@@ -6,8 +6,8 @@
 //! * [`cli`]: the command line (`src/main.rs` only calls [`cli::main`]); may import everything.
 //! * [`study`]: the paper's study; imports [`report`], [`error`], [`files`], `pelvic_core`
 //!   (never the FMU: the start values it writes are the design's structured names).
-//! * [`report`]: figures and report documents; imports `pelvic_core` and [`study`]'s result
-//!   types (for the study's report), never [`cli`].
+//! * [`report`]: figures and report documents; imports `pelvic_core`, [`files`] and
+//!   [`study`]'s result types (for the study's report), never [`cli`].
 //! * [`files`]: reading and writing files with errors that name them; imports [`error`].
 //! * [`error`]: the application's [`Error`]; imports the error types of [`report::plot`] and
 //!   `pelvic_core`.

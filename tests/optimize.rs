@@ -291,7 +291,8 @@ fn a_small_study_writes_every_file_and_improves_on_the_start() {
     }
     let md = std::fs::read_to_string(dir.join("report.md")).unwrap();
     assert!(md.contains("ability60_support30") && md.contains("Floquet"));
-    assert_eq!(res.sensitivity.len(), 9);
+    assert_eq!(res.sensitivity.as_ref().map(Vec::len), Some(9));
+    assert!(res.interrupted.is_none());
     let _ = std::fs::remove_dir_all(dir);
 }
 

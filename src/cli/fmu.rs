@@ -16,6 +16,6 @@ pub(super) fn package_fmu(out: &Path) -> Result<()> {
         std::fs::create_dir_all(parent).map_err(Error::io(parent))?;
     }
     pelvic_fmu::package::build_fmu(out, &so).map_err(Error::io(out))?;
-    println!("wrote {} (from {})", out.display(), so.display());
+    say!("wrote {} (from {})", out.display(), so.display());
     Ok(())
 }

@@ -12,6 +12,32 @@ use crate::study::StudyOptions;
 use case_args::CaseArgs;
 use optimize::OptimizeArgs;
 
+/// `println!` that ends the program quietly with status 141 (as a shell reports a process
+/// ended by SIGPIPE) when stdout is closed (`pelvic-assist simulate | head -1`), instead of
+/// panicking. Every file a subcommand writes is written whole or not at all, so nothing is
+/// left half-written.
+macro_rules! say {
+    ($($t:tt)*) => {
+        $crate::cli::say_line(format_args!($($t)*))
+    };
+}
+
+/// Exit status of a run ended by a closed stdout (128 + SIGPIPE).
+const EXIT_PIPE: u8 = 141;
+/// Exit status of a run interrupted by Ctrl-C (128 + SIGINT).
+const EXIT_INTERRUPTED: u8 = 130;
+
+/// One line to stdout; see [`say!`].
+pub(crate) fn say_line(args: std::fmt::Arguments) {
+    use std::io::Write;
+    let mut out = std::io::stdout().lock();
+    if let Err(e) = writeln!(out, "{args}").and_then(|()| out.flush()) {
+        if e.kind() == std::io::ErrorKind::BrokenPipe {
+            std::process::exit(i32::from(EXIT_PIPE));
+        }
+    }
+}
+
 mod case_args;
 mod fmu;
 mod optimize;
@@ -141,6 +167,10 @@ pub fn main() -> ExitCode {
     };
     match res {
         Ok(()) => ExitCode::SUCCESS,
+        Err(e @ crate::Error::Interrupted { .. }) => {
+            eprintln!("{e}");
+            ExitCode::from(EXIT_INTERRUPTED)
+        }
         Err(e) => {
             eprintln!("error: {e}");
             ExitCode::FAILURE

@@ -13,7 +13,7 @@ use pelvic_core::optimize::problem::ObjectiveSpec;
 use super::case_args::CaseArgs;
 use super::progress::{progress_bar, show, stop_flag};
 use crate::error::{Error, Result};
-use crate::files::{read_text, to_json, write_text};
+use crate::files::{check_output_folder, read_text, to_json, write_text};
 
 /// Options of `optimize` (each overrides the job file's field).
 #[derive(Args, Clone, Debug)]
@@ -121,17 +121,19 @@ fn job_of(a: &OptimizeArgs, case: &CaseArgs) -> Result<OptimizeJob> {
 /// Run the job of `a`, print its summary and write its result JSON.
 pub(super) fn optimize(a: OptimizeArgs, case: &CaseArgs) -> Result<()> {
     let job = job_of(&a, case)?;
+    job.validate()?;
+    check_output_folder(&a.out)?;
     let stop = stop_flag();
     let pb = progress_bar(a.quiet, job.cmaes.max_evals, &job.name);
     let res = job::run(&job, &mut |p| show(&pb, p), &stop)?;
     pb.finish_and_clear();
     let r = &res.one_cycle.rms_deg;
-    println!(
+    say!(
         "objective {:.4e} (start {:.3e}); one-cycle RMS ψ {:.2}°, θ {:.2}°, φ {:.2}°; support {:.1} % BW; {} evaluations in {:.1} s{}",
         res.objective, res.start_objective, r[0], r[1], r[2], 100.0 * res.support_fraction_bw, res.evaluations, res.wall_time_s,
         if res.interrupted { " (interrupted: best so far)" } else { "" }
     );
-    println!(
+    say!(
         "stability over {} cycles: {} completed, Floquet radius {:.3} ({})",
         res.stability.cycles,
         res.stability.cycles_completed,
@@ -143,6 +145,11 @@ pub(super) fn optimize(a: OptimizeArgs, case: &CaseArgs) -> Result<()> {
         }
     );
     write_text(&a.out, &to_json(&a.out, &res)?)?;
-    println!("wrote {}", a.out.display());
+    say!("wrote {}", a.out.display());
+    if res.interrupted {
+        return Err(Error::Interrupted {
+            what: format!("the best design found so far is in {}", a.out.display()),
+        });
+    }
     Ok(())
 }

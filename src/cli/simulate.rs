@@ -10,7 +10,7 @@ use pelvic_core::sim::csv::trajectory_csv;
 use pelvic_core::sim::{Simulator, Status};
 
 use crate::error::Result;
-use crate::files::write_text;
+use crate::files::{check_output_folder, write_text};
 
 /// Simulate `design` (preset or file) at pelvic `ability` (0..=1) for `cycles` cycles, with
 /// the support force `support_n` (N) if given; print the errors and write the trajectory to
@@ -24,6 +24,9 @@ pub(super) fn simulate(
     case: &Case,
 ) -> Result<()> {
     quantity::check_count(Named::Run(RunValue::Cycles), cycles as u64)?;
+    if let Some(path) = out {
+        check_output_folder(Path::new(path))?;
+    }
     let mut design = Design::load(design)?;
     if let Some(f) = support_n {
         design.f_g_n = f;
@@ -34,36 +37,37 @@ pub(super) fn simulate(
     let t = Instant::now();
     let summary = sim.run_cycles(cycles, None);
     let wall = t.elapsed();
-    println!(
+    say!(
         "design: {} rods, f_g = {:.1} N ({:.1} % BW), ability {:.0} %",
         design.rods.len(),
         design.f_g_n,
         100.0 * design.f_g_n / ctx.model.body_weight_n(),
         100.0 * ability
     );
-    println!(
+    say!(
         "objective (per cycle, MODEL.md §6): {:.6e}",
         summary.objective
     );
     let t3 = |v: [f64; 3]| format!("psi {:.3}°, theta {:.3}°, phi {:.3}°", v[0], v[1], v[2]);
-    println!("RMS error: {}", t3(summary.total.rms_deg));
-    println!("max error: {}", t3(summary.total.max_deg));
+    say!("RMS error: {}", t3(summary.total.rms_deg));
+    say!("max error: {}", t3(summary.total.max_deg));
     if summary.per_cycle.len() > 1 {
         for (i, c) in summary.per_cycle.iter().enumerate() {
-            println!("  cycle {:>2}: RMS {}", i + 1, t3(c.rms_deg));
+            say!("  cycle {:>2}: RMS {}", i + 1, t3(c.rms_deg));
         }
     }
     match &summary.failure {
-        None => println!(
+        None => say!(
             "finished {} cycle(s) ({:.3} s simulated)",
-            cycles, summary.duration_s
+            cycles,
+            summary.duration_s
         ),
         Some(Status::Diverged { time_s, message } | Status::Collapsed { time_s, message }) => {
-            println!("STOPPED at t = {time_s:.4} s: {message}")
+            say!("STOPPED at t = {time_s:.4} s: {message}")
         }
         Some(Status::Running) => {}
     }
-    println!(
+    say!(
         "simulation wall time: {:.3} ms ({} RK4 steps)",
         wall.as_secs_f64() * 1e3,
         sim.steps()
@@ -74,13 +78,13 @@ pub(super) fn simulate(
         sim.run_cycles(cycles, Some(&mut rows));
         let unreachable = rows.iter().filter(|o| o.reach_ratio > 1.0).count();
         if unreachable > 0 {
-            println!(
+            say!(
                 "warning: the stance leg cannot reach the ankle in {:.1} % of the samples (knee reported straight; see reach_ratio)",
                 100.0 * unreachable as f64 / rows.len() as f64
             );
         }
         write_text(Path::new(path), &trajectory_csv(&rows))?;
-        println!("wrote {path} ({} rows)", rows.len());
+        say!("wrote {path} ({} rows)", rows.len());
     }
     Ok(())
 }

@@ -5,7 +5,7 @@ use std::cell::RefCell;
 use indicatif::ProgressBar;
 
 use super::progress::{progress_bar, show, stop_flag};
-use crate::error::Result;
+use crate::error::{Error, Result};
 use crate::study::{self, StudyOptions};
 
 /// Run the study of `opts`, logging its lines and, unless `quiet`, one progress bar per case.
@@ -19,7 +19,7 @@ pub(super) fn run_study(opts: &StudyOptions, quiet: bool) -> Result<()> {
             if let Some((_, pb)) = current.borrow_mut().take() {
                 pb.finish_and_clear();
             }
-            println!("{line}");
+            say!("{line}");
         },
         &mut |name, p| {
             let mut cur = current.borrow_mut();
@@ -31,8 +31,26 @@ pub(super) fn run_study(opts: &StudyOptions, quiet: bool) -> Result<()> {
             }
         },
         &stop,
-    )?;
-    println!(
+    )
+    .inspect_err(|_| {
+        if opts.out_dir.is_dir() {
+            eprintln!(
+                "note: every file already in {} is complete (each is written whole or not at \
+                 all; report.md comes last)",
+                opts.out_dir.display()
+            );
+        }
+    })?;
+    if let Some(not_run) = res.interrupted {
+        return Err(Error::Interrupted {
+            what: format!(
+                "the report of what ran is {}; not run: {}",
+                opts.out_dir.join("report.md").display(),
+                not_run.join(", ")
+            ),
+        });
+    }
+    say!(
         "study finished in {:.1} s: {}",
         res.wall_time_s,
         opts.out_dir.join("report.md").display()

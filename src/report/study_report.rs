@@ -24,6 +24,12 @@ pub fn study_report(r: &StudyResult, bw_n: f64) -> Doc {
         o.case.mass_kg, o.case.height_m, o.case.belt_speed_m_s, o.case.stride_time_s, o.case.harmonics, o.case.max_step_s * 1e3,
         r.cases.first().map(|c| c.1.job.cmaes.max_evals).unwrap_or(0), o.budget, o.seed, r.wall_time_s, rayon::current_num_threads()
     ));
+    if let Some(not_run) = &r.interrupted {
+        d.p(&format!(
+            "**Interrupted (Ctrl-C).** The cases below ran (one stopped early keeps the best design found when it was stopped: `interrupted` in its result file); not run: {}.",
+            if not_run.is_empty() { "nothing".to_string() } else { not_run.join(", ") }
+        ));
+    }
     d.p("Errors are actual − desired pelvis angles over one gait cycle from the reference start (the paper's objective), in degrees as ψ rotation / θ obliquity / φ tilt. 'Stable' means Newton's method found a periodic gait (fixed point of the cycle map) and all six Floquet multipliers lie inside the unit circle.");
     let summary = |set: &[(PaperCase, OptimizeResult)]| -> Vec<Vec<String>> {
         set.iter()
@@ -97,16 +103,17 @@ pub fn study_report(r: &StudyResult, bw_n: f64) -> Doc {
         );
         d.table(&header, summary(&r.periodic_cases));
     }
-    let t2 = &r.table2;
-    d.h(2, "The paper's Table 2 design in this model (ability 0 %)");
-    d.p(&format!(
-        "Objective {:.3e}; RMS {} °, max {} °; {} of {} cycles before divergence; Floquet radius {:.3}; the stance leg cannot reach the ankle during {:.0} % of the cycle (knee reported straight). Our subject and gait data differ from the paper's, so its optimum is not optimal here.",
-        t2.one_cycle.objective, f3(t2.one_cycle.rms_deg), f3(t2.one_cycle.max_deg), t2.stability.cycles_completed, t2.stability.cycles, t2.stability.spectral_radius, 100.0 * t2.unreachable_fraction
-    ));
-    d.img(
-        "Table 2 design: tilt, obliquity, rotation over the cycle",
-        "table2_paper_tracking.png",
-    );
+    if let Some(t2) = &r.table2 {
+        d.h(2, "The paper's Table 2 design in this model (ability 0 %)");
+        d.p(&format!(
+            "Objective {:.3e}; RMS {} °, max {} °; {} of {} cycles before divergence; Floquet radius {:.3}; the stance leg cannot reach the ankle during {:.0} % of the cycle (knee reported straight). Our subject and gait data differ from the paper's, so its optimum is not optimal here.",
+            t2.one_cycle.objective, f3(t2.one_cycle.rms_deg), f3(t2.one_cycle.max_deg), t2.stability.cycles_completed, t2.stability.cycles, t2.stability.spectral_radius, 100.0 * t2.unreachable_fraction
+        ));
+        d.img(
+            "Table 2 design: tilt, obliquity, rotation over the cycle",
+            "table2_paper_tracking.png",
+        );
+    }
     d.h(2, "Designs (Table 2 style)");
     for (c, res) in r.cases.iter().chain(r.periodic_cases.iter()) {
         d.h(
@@ -182,40 +189,41 @@ pub fn study_report(r: &StudyResult, bw_n: f64) -> Doc {
             springs,
         );
     }
-    d.h(
-        2,
-        "Sensitivity of the ability-0 % optimum (the paper's Table 3 tolerances)",
-    );
-    d.p(&format!("Nominal RMS {} °. Rod 1's values perturbed one at a time by ± the tolerance (values kept inside their bounds, anchors outside the keep-out):", f3(r.monte_carlo.nominal_rms_deg)));
-    d.table(
-        &[
-            "parameter",
-            "tolerance",
-            "RMS +tol ψ/θ/φ (°)",
-            "RMS −tol ψ/θ/φ (°)",
-            "diverged",
-        ],
-        r.sensitivity
-            .iter()
-            .map(|s| {
-                vec![
-                    s.parameter.clone(),
-                    format!("{:.0} %", 100.0 * s.tolerance),
-                    f3(s.plus_rms_deg),
-                    f3(s.minus_rms_deg),
-                    format!("{:?}", s.diverged),
-                ]
-            })
-            .collect(),
-    );
-    let mc = &r.monte_carlo;
-    d.p(&format!(
-        "Monte Carlo: {} samples, every value uniform within ± its Table 3 tolerance (support ±{:.0} %): RMS 5th percentile {} °, median {} °, 95th percentile {} °, worst {} °; {} diverged.",
-        mc.samples, 100.0 * SUPPORT_TOLERANCE, f3(mc.rms_percentiles_deg[0]), f3(mc.rms_percentiles_deg[1]), f3(mc.rms_percentiles_deg[2]), f3(mc.rms_max_deg), mc.diverged
-    ));
-    d.img(
-        "Monte Carlo distribution of the RMS error",
-        "sensitivity_monte_carlo.png",
-    );
+    if let (Some(sensitivity), Some(mc)) = (&r.sensitivity, &r.monte_carlo) {
+        d.h(
+            2,
+            "Sensitivity of the ability-0 % optimum (the paper's Table 3 tolerances)",
+        );
+        d.p(&format!("Nominal RMS {} °. Rod 1's values perturbed one at a time by ± the tolerance (values kept inside their bounds, anchors outside the keep-out):", f3(mc.nominal_rms_deg)));
+        d.table(
+            &[
+                "parameter",
+                "tolerance",
+                "RMS +tol ψ/θ/φ (°)",
+                "RMS −tol ψ/θ/φ (°)",
+                "diverged",
+            ],
+            sensitivity
+                .iter()
+                .map(|s| {
+                    vec![
+                        s.parameter.clone(),
+                        format!("{:.0} %", 100.0 * s.tolerance),
+                        f3(s.plus_rms_deg),
+                        f3(s.minus_rms_deg),
+                        format!("{:?}", s.diverged),
+                    ]
+                })
+                .collect(),
+        );
+        d.p(&format!(
+            "Monte Carlo: {} samples, every value uniform within ± its Table 3 tolerance (support ±{:.0} %): RMS 5th percentile {} °, median {} °, 95th percentile {} °, worst {} °; {} diverged.",
+            mc.samples, 100.0 * SUPPORT_TOLERANCE, f3(mc.rms_percentiles_deg[0]), f3(mc.rms_percentiles_deg[1]), f3(mc.rms_percentiles_deg[2]), f3(mc.rms_max_deg), mc.diverged
+        ));
+        d.img(
+            "Monte Carlo distribution of the RMS error",
+            "sensitivity_monte_carlo.png",
+        );
+    }
     d
 }

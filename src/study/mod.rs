@@ -15,7 +15,7 @@
 
 use pelvic_core::quantity::{self, Named, RunValue};
 use std::path::PathBuf;
-use std::sync::atomic::AtomicBool;
+use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::Arc;
 use std::time::Instant;
 
@@ -129,6 +129,43 @@ pub fn paper_cases() -> Vec<PaperCase> {
     ]
 }
 
+/// The analyses after the cases: the paper's Table 2 design in this model, and the
+/// sensitivity (one at a time, Monte Carlo) of the ability-0 optimum.
+fn analyses(
+    setup: &Setup,
+    cases: &[(PaperCase, OptimizeResult)],
+    log: &mut dyn FnMut(&str),
+) -> Result<(OptimizeResultLite, Vec<SensitivityRow>, MonteCarlo)> {
+    let opts = setup.opts;
+    let dir = &opts.out_dir;
+    log("the paper's Table 2 design at ability 0");
+    let table2 = table2::check(
+        &setup.ctx,
+        opts.stability_cycles,
+        setup.period_s,
+        &setup.band,
+        dir,
+    )?;
+    // Sensitivity of the 0 % optimum (the paper's Table 3 analysis).
+    log("sensitivity of the ability-0 optimum");
+    let (pc0, r0) = cases
+        .iter()
+        .find(|(c, _)| c.ability == 0.0)
+        .ok_or(Error::NoAbilityZeroCase)?;
+    let d0 = r0.design.clone();
+    let sensitivity = sensitivity::one_at_a_time(&setup.ctx, &d0, pc0.ability, setup.bw_n);
+    let monte_carlo = monte_carlo::run(
+        &setup.ctx,
+        &d0,
+        pc0.ability,
+        setup.bw_n,
+        opts.monte_carlo_samples,
+        opts.seed,
+        dir,
+    )?;
+    Ok((table2, sensitivity, monte_carlo))
+}
+
 /// Everything the study found.
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct StudyResult {
@@ -139,12 +176,14 @@ pub struct StudyResult {
     /// The periodic-objective optima (same order), when asked.
     pub periodic_cases: Vec<(PaperCase, OptimizeResult)>,
     /// The paper's Table 2 design in our model at ability 0: one cycle's statistics, stability
-    /// and springs.
-    pub table2: OptimizeResultLite,
-    /// Sensitivity of the 0 % optimum to rod 1's tolerances.
-    pub sensitivity: Vec<SensitivityRow>,
-    /// Monte Carlo over every design value.
-    pub monte_carlo: MonteCarlo,
+    /// and springs (`None` when the study was interrupted before it).
+    pub table2: Option<OptimizeResultLite>,
+    /// Sensitivity of the 0 % optimum to rod 1's tolerances (`None` when interrupted before).
+    pub sensitivity: Option<Vec<SensitivityRow>>,
+    /// Monte Carlo over every design value (`None` when interrupted before).
+    pub monte_carlo: Option<MonteCarlo>,
+    /// What Ctrl-C left undone: the parts not run, in order (`None`: the study ran whole).
+    pub interrupted: Option<Vec<String>>,
     /// Total wall time (s).
     pub wall_time_s: f64,
 }
@@ -196,8 +235,19 @@ pub fn run(
             },
         )))
         .collect();
+    // Ctrl-C stops at once: the case being optimized keeps its best design (the job stops
+    // after its generation), no later part starts, and the report says what was not run.
+    let mut not_run = Vec::new();
     for variant in variants {
         for (k, pc) in paper_cases().into_iter().enumerate() {
+            if stop.load(Ordering::Relaxed) {
+                not_run.push(if variant.0 {
+                    format!("{}_periodic", pc.name)
+                } else {
+                    pc.name.clone()
+                });
+                continue;
+            }
             let res = case_run::run_case(&setup, k, &pc, variant, log, progress, stop)?;
             if variant.0 {
                 periodic_cases.push((pc, res));
@@ -206,33 +256,21 @@ pub fn run(
             }
         }
     }
-    // The paper's own Table 2 design through our model.
-    log("the paper's Table 2 design at ability 0");
-    let table2 = table2::check(
-        &setup.ctx,
-        opts.stability_cycles,
-        setup.period_s,
-        &setup.band,
-        dir,
-    )?;
-
-    // Sensitivity of the 0 % optimum (the paper's Table 3 analysis).
-    log("sensitivity of the ability-0 optimum");
-    let (pc0, r0) = cases
-        .iter()
-        .find(|(c, _)| c.ability == 0.0)
-        .ok_or(Error::NoAbilityZeroCase)?;
-    let d0 = r0.design.clone();
-    let sensitivity = sensitivity::one_at_a_time(&setup.ctx, &d0, pc0.ability, setup.bw_n);
-    let monte_carlo = monte_carlo::run(
-        &setup.ctx,
-        &d0,
-        pc0.ability,
-        setup.bw_n,
-        opts.monte_carlo_samples,
-        opts.seed,
-        dir,
-    )?;
+    let stopped = stop.load(Ordering::Relaxed);
+    let (table2, sensitivity, monte_carlo) = if stopped {
+        not_run.extend(
+            [
+                "the paper's Table 2 design",
+                "the sensitivity analysis",
+                "the Monte Carlo",
+            ]
+            .map(String::from),
+        );
+        (None, None, None)
+    } else {
+        let (t, s, m) = analyses(&setup, &cases, log)?;
+        (Some(t), Some(s), Some(m))
+    };
 
     let result = StudyResult {
         options: opts.clone(),
@@ -241,6 +279,7 @@ pub fn run(
         table2,
         sensitivity,
         monte_carlo,
+        interrupted: stopped.then_some(not_run),
         wall_time_s: t0.elapsed().as_secs_f64(),
     };
     let path = dir.join("study.json");

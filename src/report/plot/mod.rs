@@ -70,7 +70,7 @@ pub enum FigureError {
         /// The I/O error.
         source: std::io::Error,
     },
-    /// The SVG could not be written.
+    /// The SVG or the PNG could not be written.
     #[error("cannot write {}: {source}", path.display())]
     Write {
         /// The file.
@@ -78,7 +78,7 @@ pub enum FigureError {
         /// The I/O error.
         source: std::io::Error,
     },
-    /// The PNG could not be encoded or written.
+    /// The PNG could not be encoded.
     #[error("cannot write {}: {source}", path.display())]
     Png {
         /// The file.

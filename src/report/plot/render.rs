@@ -2,8 +2,8 @@
 //! figure to `<stem>.svg` (plotters' SVG backend) and `<stem>.png` (the bitmap backend with
 //! [`CleanText`], encoded by `png`).
 
+use crate::files::write_atomic;
 use std::fs;
-use std::io::BufWriter;
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::path::{Path, PathBuf};
 
@@ -69,21 +69,25 @@ fn render_rgb<F: Figure>(fig: &F) -> Result<Vec<u8>, FigureError> {
     Ok(rgb)
 }
 
+/// Encode `rgb` as a PNG in memory and write it whole or not at all.
 fn write_png(path: &Path, (w, h): (u32, u32), rgb: &[u8]) -> Result<(), FigureError> {
-    let file = fs::File::create(path).map_err(|source| FigureError::Create {
-        path: path.to_path_buf(),
-        source,
-    })?;
-    let mut enc = png::Encoder::new(BufWriter::new(file), w, h);
-    enc.set_color(png::ColorType::Rgb);
-    enc.set_depth(png::BitDepth::Eight);
     let err = |source: png::EncodingError| FigureError::Png {
         path: path.to_path_buf(),
         source,
     };
-    let mut writer = enc.write_header().map_err(err)?;
-    writer.write_image_data(rgb).map_err(err)?;
-    writer.finish().map_err(err)
+    let mut bytes = Vec::new();
+    {
+        let mut enc = png::Encoder::new(&mut bytes, w, h);
+        enc.set_color(png::ColorType::Rgb);
+        enc.set_depth(png::BitDepth::Eight);
+        let mut writer = enc.write_header().map_err(err)?;
+        writer.write_image_data(rgb).map_err(err)?;
+        writer.finish().map_err(err)?;
+    }
+    write_atomic(path, &bytes).map_err(|source| FigureError::Write {
+        path: path.to_path_buf(),
+        source,
+    })
 }
 
 /// Render `fig` and write `<stem>.svg` and `<stem>.png` (creating the parent folder).
@@ -102,7 +106,7 @@ pub(super) fn write_figure<F: Figure>(stem: &Path, fig: &F) -> Result<(), Figure
         })?;
     }
     let svg_path = with_suffix(stem, "svg");
-    fs::write(&svg_path, svg).map_err(|source| FigureError::Write {
+    write_atomic(&svg_path, svg.as_bytes()).map_err(|source| FigureError::Write {
         path: svg_path.clone(),
         source,
     })?;

@@ -1,0 +1,289 @@
+//! The command line refuses absurd input before any work, names the value, its unit and its
+//! range, ends quietly on a closed stdout, and stops at once on Ctrl-C with status 130.
+
+use std::io::Read;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output, Stdio};
+use std::time::{Duration, Instant};
+
+fn cli() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_pelvic-assist"))
+}
+
+fn run(args: &[&str]) -> Output {
+    cli().args(args).output().expect("run the command line")
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+fn temp(name: &str) -> PathBuf {
+    std::env::temp_dir().join(format!("pelvic-limits-{}-{name}", std::process::id()))
+}
+
+/// A refusal: exit status 1, no panic, one line naming `what` and `range`.
+fn refused(o: &Output, what: &str, range: &str) {
+    let e = stderr(o);
+    assert_eq!(o.status.code(), Some(1), "{e}");
+    assert!(!e.contains("panicked"), "{e}");
+    assert!(
+        e.contains(what) && e.contains(range),
+        "expected {what} and {range}: {e}"
+    );
+}
+
+#[test]
+fn absurd_case_settings_are_refused_before_any_work() {
+    let t = Instant::now();
+    refused(
+        &run(&["simulate", "--step", "1e-9"]),
+        "`max_step` = 0.000000001 s",
+        "[0.000001, 0.1] s",
+    );
+    refused(
+        &run(&["simulate", "--step", "1"]),
+        "`max_step` = 1 s",
+        "[0.000001, 0.1] s",
+    );
+    refused(
+        &run(&["simulate", "--stride-time", "1e6"]),
+        "`stride_time` = 1000000 s",
+        "[0.4, 4] s",
+    );
+    refused(
+        &run(&["simulate", "--speed", "100"]),
+        "`belt_speed` = 100 m/s",
+        "[0, 3] m/s",
+    );
+    refused(
+        &run(&["simulate", "--cycles", "0"]),
+        "`cycles` = 0",
+        "[1, 1000]",
+    );
+    refused(
+        &run(&["simulate", "--mass=-3"]),
+        "`mass` = -3 kg",
+        "[10, 300] kg",
+    );
+    // Refused before any work: all of these together take far less than one real run would.
+    eprintln!("six refusals in {:?}", t.elapsed());
+}
+
+#[test]
+fn absurd_job_files_are_refused_naming_the_key() {
+    let job = temp("job.json");
+    let cases: [(&str, &str, &str); 8] = [
+        (
+            r#"{"cmaes": {"population_size": 1000000000}}"#,
+            "`population` = 1000000000",
+            "[2, 10000]",
+        ),
+        (
+            r#"{"cmaes": {"population_size": 4611686018427387904}}"#,
+            "`population`",
+            "[2, 10000]",
+        ),
+        (
+            r#"{"stability_cycles": 1000000000}"#,
+            "`stability_cycles` = 1000000000",
+            "[1, 1000]",
+        ),
+        (
+            r#"{"stability_cycles": 0}"#,
+            "`stability_cycles` = 0",
+            "[1, 1000]",
+        ),
+        (
+            r#"{"cmaes": {"initial_sigma": 1e308}}"#,
+            "`initial_sigma`",
+            "[0.000000000001, 1]",
+        ),
+        (
+            r#"{"case": {"max_step_s": 10}}"#,
+            "`max_step` = 10 s",
+            "[0.000001, 0.1] s",
+        ),
+        ("[]", "expected a JSON object", "an array"),
+        (
+            r#"{"ability": 0.3, "ability": 0.6}"#,
+            "`ability` given twice",
+            "job.json",
+        ),
+    ];
+    for (text, what, range) in cases {
+        std::fs::write(&job, text).unwrap();
+        let out = temp("never.json");
+        let o = run(&[
+            "optimize",
+            "--quiet",
+            "--job",
+            job.to_str().unwrap(),
+            "--out",
+            out.to_str().unwrap(),
+        ]);
+        refused(&o, what, range);
+        assert!(!out.exists(), "nothing written for {text}");
+    }
+    // Both spellings of a restart strategy are one.
+    std::fs::write(
+        &job,
+        r#"{"cmaes": {"restart": "Ipop", "max_evals": 40}, "stability_cycles": 1}"#,
+    )
+    .unwrap();
+    let out = temp("ipop.json");
+    let o = run(&[
+        "optimize",
+        "--quiet",
+        "--job",
+        job.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+        "--restart",
+        "IPOP",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let r: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
+    assert_eq!(r["job"]["cmaes"]["restart"], "ipop");
+    let _ = std::fs::remove_file(job);
+    let _ = std::fs::remove_file(out);
+}
+
+#[test]
+fn a_study_with_bad_settings_writes_nothing() {
+    let dir = temp("study");
+    let o = run(&[
+        "study",
+        "--quiet",
+        "--periodic",
+        "--periodic-cycles",
+        "0",
+        "--out",
+        dir.to_str().unwrap(),
+    ]);
+    refused(&o, "`cycles` = 0", "[1, 1000]");
+    assert!(!dir.exists(), "validation comes before any file");
+    let o = run(&[
+        "study",
+        "--quiet",
+        "--budget",
+        "1e9",
+        "--out",
+        dir.to_str().unwrap(),
+    ]);
+    refused(&o, "`budget` = 1000000000", "[0.0001, 100]");
+    assert!(!dir.exists());
+}
+
+#[test]
+fn a_closed_stdout_ends_the_program_quietly() {
+    let mut child = cli()
+        .args(["simulate", "--cycles", "3"])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    drop(child.stdout.take()); // the reader is gone before the first line
+    let status = child.wait().unwrap();
+    let mut e = String::new();
+    child.stderr.take().unwrap().read_to_string(&mut e).unwrap();
+    assert!(!e.contains("panicked"), "{e}");
+    assert_eq!(status.code(), Some(141), "{e}");
+}
+
+/// Send SIGINT to `pid` (as Ctrl-C does) with the system's `kill`.
+fn interrupt(pid: u32) {
+    let st = Command::new("kill")
+        .args(["-INT", &pid.to_string()])
+        .status()
+        .unwrap();
+    assert!(st.success());
+}
+
+/// Wait for `child` at most `limit`; its exit code.
+fn wait_at_most(child: &mut std::process::Child, limit: Duration) -> Option<i32> {
+    let t = Instant::now();
+    loop {
+        if let Some(s) = child.try_wait().unwrap() {
+            return s.code();
+        }
+        if t.elapsed() > limit {
+            let _ = child.kill();
+            panic!("still running {limit:?} after Ctrl-C");
+        }
+        std::thread::sleep(Duration::from_millis(20));
+    }
+}
+
+#[test]
+fn ctrl_c_stops_optimize_with_status_130_keeping_the_best_design() {
+    let out = temp("interrupted.json");
+    let mut child = cli()
+        .args([
+            "optimize",
+            "--quiet",
+            "--evals",
+            "100000000",
+            "--ability",
+            "0.6",
+        ])
+        .args(["--out", out.to_str().unwrap()])
+        .stderr(Stdio::piped())
+        .stdout(Stdio::null())
+        .spawn()
+        .unwrap();
+    std::thread::sleep(Duration::from_millis(1500));
+    interrupt(child.id());
+    assert_eq!(wait_at_most(&mut child, Duration::from_secs(60)), Some(130));
+    let r: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
+    assert_eq!(r["interrupted"], true);
+    assert!(r["evaluations"].as_u64().unwrap() < 100_000_000);
+    let _ = std::fs::remove_file(out);
+}
+
+#[test]
+fn ctrl_c_stops_the_study_at_once_and_its_report_says_so() {
+    let dir = temp("study-interrupted");
+    let mut child = cli()
+        .args([
+            "study",
+            "--quiet",
+            "--monte-carlo",
+            "5",
+            "--out",
+            dir.to_str().unwrap(),
+        ])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    // Wait for the first case to start, then press Ctrl-C.
+    let mut stdout = child.stdout.take().unwrap();
+    let mut seen = Vec::new();
+    let mut buf = [0u8; 256];
+    while !String::from_utf8_lossy(&seen).contains("case ") {
+        let n = stdout.read(&mut buf).unwrap();
+        assert!(n > 0, "the study ended before its first case");
+        seen.extend_from_slice(&buf[..n]);
+    }
+    std::thread::sleep(Duration::from_millis(500));
+    interrupt(child.id());
+    let reader = std::thread::spawn(move || {
+        let mut rest = Vec::new();
+        let _ = stdout.read_to_end(&mut rest);
+    });
+    assert_eq!(
+        wait_at_most(&mut child, Duration::from_secs(120)),
+        Some(130)
+    );
+    reader.join().unwrap();
+    let report = std::fs::read_to_string(dir.join("report.md")).unwrap();
+    assert!(report.contains("Interrupted (Ctrl-C)"), "{report}");
+    assert!(report.contains("the Monte Carlo"), "names what was not run");
+    // The first case ran (stopped early), the last did not.
+    assert!(Path::new(&dir.join("ability30_free.design.json")).exists());
+    assert!(!Path::new(&dir.join("ability0_free.design.json")).exists());
+    let _ = std::fs::remove_dir_all(dir);
+}
