@@ -66,6 +66,27 @@ fn absurd_case_settings_are_refused_before_any_work() {
         "`mass` = -3 kg",
         "[10, 300] kg",
     );
+    // Work bounds: 1000 cycles at 1 µs steps is 1.44e9 RK4 steps; recorded, 1.44e8 rows.
+    refused(
+        &run(&["simulate", "--max-step", "1e-6", "--cycles", "1000"]),
+        "1.440e9 integrator steps",
+        "1e9 allowed",
+    );
+    let csv = temp("huge.csv");
+    refused(
+        &run(&[
+            "simulate",
+            "--max-step",
+            "1e-5",
+            "--cycles",
+            "1000",
+            "--out",
+            csv.to_str().unwrap(),
+        ]),
+        "1.440e8 rows",
+        "2e6 allowed",
+    );
+    assert!(!csv.exists());
     // Refused before any work: all of these together take far less than one real run would.
     eprintln!("six refusals in {:?}", t.elapsed());
 }
@@ -73,7 +94,7 @@ fn absurd_case_settings_are_refused_before_any_work() {
 #[test]
 fn absurd_job_files_are_refused_naming_the_key() {
     let job = temp("job.json");
-    let cases: [(&str, &str, &str); 8] = [
+    let cases: [(&str, &str, &str); 9] = [
         (
             r#"{"cmaes": {"population_size": 1000000000}}"#,
             "`population` = 1000000000",
@@ -103,6 +124,11 @@ fn absurd_job_files_are_refused_naming_the_key() {
             r#"{"case": {"max_step_s": 10}}"#,
             "`max_step` = 10 s",
             "[0.000001, 0.1] s",
+        ),
+        (
+            r#"{"cmaes": {"max_evals": 100000000}, "objective": {"cycles": 1000}}"#,
+            "integrator steps",
+            "1e11 allowed",
         ),
         ("[]", "expected a JSON object", "an array"),
         (

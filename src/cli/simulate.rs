@@ -4,7 +4,7 @@ use std::path::Path;
 use std::time::Instant;
 
 use pelvic_core::case::Case;
-use pelvic_core::model::Design;
+use pelvic_core::model::{Design, ModelError};
 use pelvic_core::quantity::{self, Named, RunValue};
 use pelvic_core::sim::csv::trajectory_csv;
 use pelvic_core::sim::{Simulator, Status};
@@ -24,8 +24,20 @@ pub(super) fn simulate(
     case: &Case,
 ) -> Result<()> {
     quantity::check_count(Named::Run(RunValue::Cycles), cycles as u64)?;
+    case.validate()?;
+    case.check_work("the simulation", 1, cycles as u64, quantity::MAX_RUN_STEPS)?;
     if let Some(path) = out {
         check_output_folder(Path::new(path))?;
+        let rows = cycles as f64 * case.steps_per_cycle() + 1.0;
+        if rows > quantity::MAX_RECORDED_ROWS {
+            return Err(ModelError::TooMuchWork {
+                what: "the trajectory CSV",
+                amount: rows,
+                unit: "rows",
+                limit: quantity::MAX_RECORDED_ROWS,
+            }
+            .into());
+        }
     }
     let mut design = Design::load(design)?;
     if let Some(f) = support_n {

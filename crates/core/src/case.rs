@@ -119,6 +119,32 @@ impl Case {
         Ok(())
     }
 
+    /// RK4 steps of one gait cycle at this case's stride time and largest step.
+    pub fn steps_per_cycle(&self) -> f64 {
+        2.0 * ((0.5 * self.stride_time_s / self.max_step_s) * (1.0 - 1e-12)).ceil()
+    }
+
+    /// Refuse, before any work, `runs` runs of `cycles` cycles each when they would take more
+    /// than `limit` integrator steps (`what` names the request in the error).
+    pub fn check_work(
+        &self,
+        what: &'static str,
+        runs: u64,
+        cycles: u64,
+        limit: f64,
+    ) -> Result<(), ModelError> {
+        let steps = runs as f64 * cycles as f64 * self.steps_per_cycle();
+        if steps > limit {
+            return Err(ModelError::TooMuchWork {
+                what,
+                amount: steps,
+                unit: "integrator steps",
+                limit,
+            });
+        }
+        Ok(())
+    }
+
     /// The model of this case.
     pub fn model(&self) -> Result<Model, ModelError> {
         self.validate()?;

@@ -477,6 +477,13 @@ impl RunValue {
     }
 }
 
+/// The most integrator steps one simulation may take (≈ 20 min of CPU at 1 µs a step).
+pub const MAX_RUN_STEPS: f64 = 1e9;
+/// The most integrator steps one optimization may take (≈ a day of CPU on one core).
+pub const MAX_JOB_STEPS: f64 = 1e11;
+/// The most rows a recorded trajectory may hold (≈ 1 GB of outputs).
+pub const MAX_RECORDED_ROWS: f64 = 2e6;
+
 /// The pelvis angles in the order of q = (ψ, θ, φ): identifiers used in every name
 /// (`psi`, `theta`, `phi`).
 pub const ANGLE_IDS: [&str; 3] = ["psi", "theta", "phi"];

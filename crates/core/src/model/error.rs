@@ -65,6 +65,18 @@ pub enum ModelError {
         /// Most supported.
         max: usize,
     },
+    /// A request for more integrator work (or more recorded rows) than a run may do.
+    #[error("{what} would take {amount:.3e} {unit}, more than the {limit:.0e} allowed (use fewer cycles or evaluations, or a larger max_step)")]
+    TooMuchWork {
+        /// What was asked for.
+        what: &'static str,
+        /// How much (integrator steps or rows).
+        amount: f64,
+        /// `steps` or `rows`.
+        unit: &'static str,
+        /// The bound.
+        limit: f64,
+    },
     /// Any other invalid setting (subject, gait, integrator, objective).
     #[error("invalid parameter `{name}` = {value}: {reason}")]
     InvalidParameter {

@@ -114,6 +114,12 @@ impl OptimizeJob {
             Named::Run(RunValue::StabilityCycles),
             self.stability_cycles as u64,
         )?;
+        self.case.check_work(
+            "the optimization",
+            self.cmaes.max_evals,
+            self.objective.cycles as u64,
+            quantity::MAX_JOB_STEPS,
+        )?;
         Ok(())
     }
 }
