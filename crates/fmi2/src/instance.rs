@@ -9,6 +9,7 @@ use crate::logging::{Category, LogSettings, LogSink};
 use crate::state::{Func, Mode, Status};
 use crate::variables::{lookup, Causality, Family, SetValue, Variability, Variable};
 use crate::FmuModel;
+use std::cell::Cell;
 use std::collections::HashSet;
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
@@ -17,6 +18,13 @@ use std::panic::{catch_unwind, AssertUnwindSafe};
 pub fn time_tolerance(t: f64) -> f64 {
     1e-9 * t.abs().max(1.0)
 }
+
+/// At most this many messages reach the host's logger during one FMI call of one instance
+/// (through [`Context::report`] and [`Context::debug`]); the rest are counted and replaced by
+/// one final "N more messages suppressed" message. The guard's own message explaining an
+/// `fmi2Error`/`fmi2Fatal` always comes through, after it. A model cannot flood the host,
+/// however many events one call meets.
+pub const MAX_MESSAGES_PER_CALL: u32 = 100;
 
 /// What the glue keeps of an instance besides the model: its name, logger, debug-logging
 /// switches and mode. Models read it (mode, logging) and log through it.
@@ -27,6 +35,11 @@ pub struct Context {
     /// `loggingOn` of `fmi2Instantiate` (restored by `fmi2Reset`).
     logging_on_at_instantiation: bool,
     mode: Mode,
+    /// Messages passed on during the current call.
+    sent_this_call: Cell<u32>,
+    /// Messages withheld during the current call (beyond [`MAX_MESSAGES_PER_CALL`]), and the
+    /// category of the last one.
+    suppressed_this_call: Cell<(u64, Category)>,
 }
 
 impl Context {
@@ -38,19 +51,63 @@ impl Context {
     pub fn mode(&self) -> Mode {
         self.mode
     }
-    /// Pass a message on unconditionally (it explains a non-OK status).
+    /// Pass a message on unconditionally (it explains a non-OK status), within the
+    /// [`MAX_MESSAGES_PER_CALL`] cap.
     pub fn report(&self, status: Status, category: Category, text: &str) {
-        (self.sink)(status, category, text);
+        if self.admit(category) {
+            (self.sink)(status, category, text);
+        }
     }
     /// Whether debug messages of `category` are passed on.
     pub fn debug_enabled(&self, category: Category) -> bool {
         self.logging.debug(category)
     }
-    /// Pass a debug message on when its category is enabled.
+    /// Pass a debug message on when its category is enabled, within the
+    /// [`MAX_MESSAGES_PER_CALL`] cap (a withheld message is never formatted).
     pub fn debug(&self, category: Category, text: impl FnOnce() -> String) {
-        if self.logging.debug(category) {
+        if self.logging.debug(category) && self.admit(category) {
             (self.sink)(Status::Ok, category, &text());
         }
+    }
+    /// Messages withheld so far during the current call.
+    pub fn suppressed_this_call(&self) -> u64 {
+        self.suppressed_this_call.get().0
+    }
+
+    /// Count a message against the cap: whether it may be passed on.
+    fn admit(&self, category: Category) -> bool {
+        let sent = self.sent_this_call.get();
+        if sent < MAX_MESSAGES_PER_CALL {
+            self.sent_this_call.set(sent + 1);
+            true
+        } else {
+            let (n, _) = self.suppressed_this_call.get();
+            self.suppressed_this_call.set((n + 1, category));
+            false
+        }
+    }
+
+    /// A new call starts: the cap counts from zero.
+    fn begin_call(&self) {
+        self.sent_this_call.set(0);
+        self.suppressed_this_call.set((0, Category::Events));
+    }
+
+    /// The call ends: say how many messages were withheld, if any.
+    fn end_call(&self, func: Func) {
+        let (n, category) = self.suppressed_this_call.get();
+        if n > 0 {
+            (self.sink)(
+                Status::Ok,
+                category,
+                &format!(
+                    "{}: {n} more messages suppressed (at most {MAX_MESSAGES_PER_CALL} \
+                     messages per call)",
+                    func.name()
+                ),
+            );
+        }
+        self.begin_call();
     }
 }
 
@@ -100,6 +157,8 @@ impl<M: FmuModel> Instance<M> {
             logging: LogSettings::new(logging_on),
             logging_on_at_instantiation: logging_on,
             mode: Mode::Instantiated,
+            sent_this_call: Cell::new(0),
+            suppressed_this_call: Cell::new((0, Category::Events)),
         };
         let model = M::instantiate(&ctx);
         Instance {
@@ -140,13 +199,16 @@ impl<M: FmuModel> Instance<M> {
     /// that `func` is allowed in the current mode ("illegal call sequence" otherwise), runs
     /// `body` under `catch_unwind`, and turns the outcome into a status. An error (`Err`) is
     /// logged as `"<function>: <error>"` and moves the instance to the Error mode; a panic is
-    /// logged and moves it to Fatal (only `fmi2FreeInstance` is accepted afterwards).
+    /// logged and moves it to Fatal (only `fmi2FreeInstance` is accepted afterwards). At most
+    /// [`MAX_MESSAGES_PER_CALL`] messages of the call reach the logger, then one saying how
+    /// many were suppressed, then the error's own message.
     pub fn call(
         &mut self,
         func: Func,
         args: impl FnOnce() -> String,
         body: impl FnOnce(&mut Instance<M>) -> Result<Status, Error>,
     ) -> Status {
+        self.ctx.begin_call();
         let outcome = catch_unwind(AssertUnwindSafe(|| {
             self.debug(Category::FmiCall, || format!("{}({})", func.name(), args()));
             if !func.allowed_in(self.ctx.mode) {
@@ -157,13 +219,15 @@ impl<M: FmuModel> Instance<M> {
             }
             body(self)
         }));
+        // The sink only formats and calls the host; guard it all the same.
+        let _ = catch_unwind(AssertUnwindSafe(|| self.ctx.end_call(func)));
         match outcome {
             Ok(Ok(status)) => status,
             Ok(Err(e)) => {
                 if self.ctx.mode != Mode::Fatal {
                     self.ctx.mode = Mode::Error;
                 }
-                self.report(
+                (self.ctx.sink)(
                     Status::Error,
                     Category::StatusError,
                     &format!("{}: {e}", func.name()),
@@ -175,7 +239,7 @@ impl<M: FmuModel> Instance<M> {
                 let text = panic_text(payload.as_ref());
                 // The sink only formats and calls the host; guard it all the same.
                 let _ = catch_unwind(AssertUnwindSafe(|| {
-                    self.report(
+                    (self.ctx.sink)(
                         Status::Fatal,
                         Category::StatusError,
                         &format!(

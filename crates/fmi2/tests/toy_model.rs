@@ -260,3 +260,64 @@ fn dispatch_guard_and_states() {
         .to_string()
         .contains("bad magic"));
 }
+
+/// Any model gets the glue's cap: a call that logs 10 000 messages passes on
+/// `MAX_MESSAGES_PER_CALL`, then one "N more messages suppressed", then the error's own
+/// message; the next call logs again. Withheld messages are never formatted.
+#[test]
+fn messages_per_call_are_capped() {
+    use fmi2_glue::instance::MAX_MESSAGES_PER_CALL;
+    use std::cell::{Cell, RefCell};
+    use std::rc::Rc;
+    let log: Rc<RefCell<Vec<(Status, String)>>> = Rc::default();
+    let l = log.clone();
+    let mut i: Instance<Lag> = Instance::new(
+        "chatty",
+        Box::new(move |s, _, t| l.borrow_mut().push((s, t.to_string()))),
+        true,
+    );
+    let formatted = Rc::new(Cell::new(0u32));
+    let f = formatted.clone();
+    let status = i.call(Func::SetupExperiment, String::new, |i| {
+        for k in 0..10_000 {
+            i.debug(Category::Events, || {
+                f.set(f.get() + 1);
+                format!("event {k}")
+            });
+        }
+        i.report(Status::Warning, Category::StatusWarning, "a warning");
+        Err(fmi2_glue::Error::NoStepToCancel)
+    });
+    assert_eq!(status, Status::Error);
+    let cap = MAX_MESSAGES_PER_CALL as usize;
+    {
+        let log = log.borrow();
+        // The call line, cap − 1 events, the summary, the error.
+        assert_eq!(log.len(), cap + 2, "{:?}", &log[log.len() - 3..]);
+        assert_eq!(formatted.get() as usize, cap - 1);
+        assert_eq!(
+            log[cap].1,
+            format!(
+                "fmi2SetupExperiment: {} more messages suppressed (at most {cap} messages per \
+                 call)",
+                10_000 - (cap - 1) + 1
+            )
+        );
+        assert_eq!(log[cap + 1].0, Status::Error);
+        assert!(
+            log[cap + 1].1.contains("no step to cancel"),
+            "{:?}",
+            log[cap + 1]
+        );
+    }
+    log.borrow_mut().clear();
+    assert_eq!(
+        i.call(Func::Reset, String::new, |i| {
+            i.debug(Category::Events, || "after".into());
+            i.reset()
+        }),
+        Status::Ok
+    );
+    assert_eq!(log.borrow().len(), 2, "{:?}", log.borrow());
+    assert_eq!(i.context().suppressed_this_call(), 0);
+}
