@@ -676,7 +676,7 @@ fn fmu_state_get_set_serialize() {
     assert_eq!(c.deserialize(&bytes[..bytes.len() - 1], &mut sc), ERROR);
     let c = Inst::new("c");
     let mut wrong = bytes.clone();
-    wrong[12] ^= 1;
+    wrong[16] ^= 1; // the token hash (after magic, format and state version)
     assert_eq!(c.deserialize(&wrong, &mut sc), ERROR);
     assert!(c.logged("different FMU"));
     // A state taken in Instantiated restores parameters and mode.

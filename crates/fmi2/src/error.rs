@@ -196,14 +196,29 @@ pub enum Error {
     /// Bytes that do not start with this model's magic number.
     #[error("not a serialized state of this FMU (bad magic number)")]
     StateBadMagic,
-    /// A serialized state of a format this glue does not read.
+    /// A serialized state of a framing format this glue does not read.
     #[error(
-        "serialized state format {format} is not supported (this FMU writes format {supported})"
+        "serialized state format {format} is {} than this FMU's format {supported}, which is \
+         the only one it reads",
+        Age(*.format, *.supported)
     )]
     StateFormat {
         /// The format in the header.
         format: u32,
         /// The format this glue writes and reads.
+        supported: u32,
+    },
+    /// A serialized state whose model snapshot has another version than this model's
+    /// ([`FmuModel::STATE_VERSION`](crate::FmuModel::STATE_VERSION)).
+    #[error(
+        "serialized state version {version} is {} than this FMU's state version {supported}, \
+         which is the only one it reads (the model's state changed between them)",
+        Age(*.version, *.supported)
+    )]
+    StateVersion {
+        /// The version in the header.
+        version: u32,
+        /// The version this model writes and reads.
         supported: u32,
     },
     /// A serialized state of another FMU (other instantiation token).
@@ -241,6 +256,15 @@ impl Error {
             Error::Model(e) => e.downcast_ref::<E>(),
             _ => None,
         }
+    }
+}
+
+/// "older" or "newer": a version compared with the supported one.
+struct Age(u32, u32);
+
+impl fmt::Display for Age {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(if self.0 < self.1 { "older" } else { "newer" })
     }
 }
 

@@ -1,8 +1,11 @@
 //! FMU states (`fmi2FMUstate`) and their serialized form (`fmi2SerializeFMUstate`).
 //!
 //! A state is the instance's mode and the model's snapshot. Serialized, it is a header
-//! (the model's 8-byte magic, format version, hash of the instantiation token, payload
-//! length, payload checksum; little endian) followed by the postcard payload.
+//! (the model's 8-byte magic, the glue's framing format [`STATE_FORMAT`], the model's
+//! snapshot version [`FmuModel::STATE_VERSION`], hash of the instantiation token, payload
+//! length, payload checksum; little endian) followed by the postcard payload. A state of
+//! another framing format or snapshot version is refused with both versions named: postcard
+//! is not self-describing, so an older layout would otherwise decode into wrong fields.
 
 use crate::error::Error;
 use crate::state::Mode;
@@ -25,8 +28,11 @@ impl<S> FmuState<S> {
     }
 }
 
-const STATE_FORMAT: u32 = 1;
-const HEADER_LEN: usize = 8 + 4 + 8 + 8 + 8;
+/// The framing format of a serialized state this glue writes and reads: 1 had no snapshot
+/// version; 2 adds it after the format.
+pub const STATE_FORMAT: u32 = 2;
+/// Bytes of the header: magic, format, snapshot version, token hash, length, checksum.
+pub const HEADER_LEN: usize = 8 + 4 + 4 + 8 + 8 + 8;
 
 /// FNV-1a, 64 bits (the payload checksum).
 fn fnv1a64(bytes: &[u8]) -> u64 {
@@ -44,6 +50,7 @@ pub fn serialize_state<M: FmuModel>(s: &FmuState<M::Snapshot>) -> Vec<u8> {
     let mut out = Vec::with_capacity(HEADER_LEN + payload.len());
     out.extend_from_slice(&M::STATE_MAGIC);
     out.extend_from_slice(&STATE_FORMAT.to_le_bytes());
+    out.extend_from_slice(&M::STATE_VERSION.to_le_bytes());
     out.extend_from_slice(&M::description().token_hash().to_le_bytes());
     out.extend_from_slice(&(payload.len() as u64).to_le_bytes());
     out.extend_from_slice(&fnv1a64(&payload).to_le_bytes());
@@ -72,10 +79,17 @@ pub fn deserialize_state<M: FmuModel>(bytes: &[u8]) -> Result<FmuState<M::Snapsh
             supported: STATE_FORMAT,
         });
     }
-    if u64_at(12) != M::description().token_hash() {
+    let version = u32_at(12);
+    if version != M::STATE_VERSION {
+        return Err(Error::StateVersion {
+            version,
+            supported: M::STATE_VERSION,
+        });
+    }
+    if u64_at(16) != M::description().token_hash() {
         return Err(Error::StateTokenMismatch);
     }
-    let len = u64_at(20);
+    let len = u64_at(24);
     if len != (bytes.len() - HEADER_LEN) as u64 {
         return Err(Error::StateLength {
             len: bytes.len(),
@@ -83,7 +97,7 @@ pub fn deserialize_state<M: FmuModel>(bytes: &[u8]) -> Result<FmuState<M::Snapsh
         });
     }
     let payload = &bytes[HEADER_LEN..];
-    if fnv1a64(payload) != u64_at(28) {
+    if fnv1a64(payload) != u64_at(32) {
         return Err(Error::StateChecksum);
     }
     let s: FmuState<M::Snapshot> = postcard::from_bytes(payload).map_err(Error::StateDecode)?;

@@ -114,6 +114,10 @@ pub trait FmuModel: Sized + 'static {
     const MODEL_IDENTIFIER: &'static str;
     /// The first 8 bytes of a serialized FMU state of this model.
     const STATE_MAGIC: [u8; 8];
+    /// The version of [`FmuModel::Snapshot`]'s serialized layout, written in every serialized
+    /// state's header: increase it whenever the snapshot's fields change (a state of another
+    /// version is refused with both versions named).
+    const STATE_VERSION: u32;
 
     /// The ordered variable table (value reference = position).
     fn variables() -> &'static [Variable<Self::Access>];

@@ -62,6 +62,7 @@ impl FmuModel for Lag {
     type Error = Infallible;
     const MODEL_IDENTIFIER: &'static str = "Lag";
     const STATE_MAGIC: [u8; 8] = *b"LAGSTATE";
+    const STATE_VERSION: u32 = 1;
 
     fn variables() -> &'static [Variable<Key>] {
         static T: OnceLock<Vec<Variable<Key>>> = OnceLock::new();

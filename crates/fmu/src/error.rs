@@ -50,6 +50,40 @@ pub enum PelvisError {
         /// The stop time given (s).
         stop_s: f64,
     },
+    /// A time outside the admissible range [−[`TIME_LIMIT_S`](crate::step::TIME_LIMIT_S),
+    /// +[`TIME_LIMIT_S`](crate::step::TIME_LIMIT_S)] s (a start, stop or step-end time, or
+    /// a time in a deserialized state).
+    #[error(
+        "{what} = {value_s} s is outside the admissible range [{}, {}] s (beyond it the f64 \
+         time grid is coarser than the integrator's 1e-9 s landing tolerance)",
+        -crate::step::TIME_LIMIT_S,
+        crate::step::TIME_LIMIT_S
+    )]
+    TimeOutOfRange {
+        /// Which time, e.g. `startTime`.
+        what: &'static str,
+        /// The time given (s).
+        value_s: f64,
+    },
+    /// `fmi2DoStep` with a step that needs more RK4 steps than
+    /// [`MAX_STEPS_PER_DO_STEP`](crate::step::MAX_STEPS_PER_DO_STEP); refused before any
+    /// work.
+    #[error(
+        "communicationStepSize = {h_s} s needs about {steps:.3e} RK4 steps of solver.max_step \
+         = {max_step_s} s, more than the {} allowed per fmi2DoStep: the allowed step sizes \
+         are (0, {h_max_s:.6e}] s (split the step or increase solver.max_step)",
+        crate::step::MAX_STEPS_PER_DO_STEP
+    )]
+    StepTooLong {
+        /// `communicationStepSize` (s).
+        h_s: f64,
+        /// `solver.max_step` (s).
+        max_step_s: f64,
+        /// The RK4 steps it would take (an upper estimate).
+        steps: f64,
+        /// The longest step allowed with this max_step (s).
+        h_max_s: f64,
+    },
     /// `fmi2DoStep` with a NaN or infinite communication point or step size.
     #[error("communication point {t_s} s and step size {h_s} s must be finite numbers")]
     StepNotFinite {
@@ -161,9 +195,21 @@ pub enum PelvisError {
     /// A deserialized state with a parameter the table refuses (type, min, max).
     #[error(transparent)]
     StateParameter(fmi2_glue::Error),
-    /// A deserialized state with a NaN or infinite input or time.
-    #[error("serialized state holds a non-finite input or time")]
-    StateNotFinite,
+    /// A deserialized state with a NaN or infinite value.
+    #[error("serialized state holds a non-finite {what}")]
+    StateNotFinite {
+        /// Which value, e.g. `pelvis angle q[1] (rad)`.
+        what: String,
+    },
+    /// A deserialized state with a value outside its bounds, or inconsistent with the rest.
+    #[error("serialized state is refused: {what}")]
+    StateInvalid {
+        /// What is wrong, with the value, its unit and the allowed range.
+        what: String,
+    },
+    /// A deserialized state with an input the table refuses (min, max).
+    #[error(transparent)]
+    StateInput(fmi2_glue::Error),
     /// A state of an initialized mode without the simulator's snapshot.
     #[error("the FMU state (mode {mode:?}) has no simulator snapshot")]
     StateWithoutSimulator {

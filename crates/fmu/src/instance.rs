@@ -5,6 +5,7 @@
 use crate::description;
 use crate::error::{PelvisError, Stage};
 use crate::snapshot::{Experiment, RunInfo, Snapshot};
+use crate::step::check_time;
 use crate::variables::{
     variables, Access, OutputId, ParamId, Params, Variable, N_DESIGN, N_INPUTS, N_RODS,
 };
@@ -145,6 +146,9 @@ impl FmuModel for PelvisFmu {
 
     const MODEL_IDENTIFIER: &'static str = crate::MODEL_IDENTIFIER;
     const STATE_MAGIC: [u8; 8] = *b"PELVFMU\0";
+    /// 1: the snapshot of [`crate::snapshot::Snapshot`] (parameters, inputs, experiment,
+    /// time, simulator, run). Dampers or gait parameters that change it increase this.
+    const STATE_VERSION: u32 = crate::snapshot::STATE_VERSION;
 
     fn variables() -> &'static [Variable] {
         variables()
@@ -192,6 +196,7 @@ impl FmuModel for PelvisFmu {
         if !start_s.is_finite() {
             return Err(PelvisError::StartTimeNotFinite { start_s });
         }
+        check_time("startTime", start_s)?;
         if let Some(stop) = stop_s {
             if !stop.is_finite() || stop < start_s {
                 return Err(PelvisError::InvalidStopTime {
@@ -199,6 +204,7 @@ impl FmuModel for PelvisFmu {
                     stop_s: stop,
                 });
             }
+            check_time("stopTime", stop)?;
         }
         if let Some(tol) = tolerance {
             ctx.debug(Category::FmiCall, || {
@@ -483,5 +489,59 @@ mod tests {
             .unwrap_err()
             .to_string()
             .contains("checksum"));
+    }
+
+    /// A step that needs 1e9 RK4 steps is refused before any work: no step taken, the time
+    /// unchanged (the C-ABI test, tests/fmu_limits.rs, shows the old hang).
+    #[test]
+    fn too_long_a_step_does_no_work() {
+        let (mut i, _) = instance();
+        i.set_values(Family::Real, &[vr("solver.max_step")], &[1e-6])
+            .unwrap();
+        i.setup_experiment(None, 0.0, None).unwrap();
+        i.enter_initialization_mode().unwrap();
+        i.exit_initialization_mode().unwrap();
+        let e = i.do_step(0.0, 1000.0).unwrap_err();
+        assert!(
+            matches!(
+                e.model_error::<PelvisError>(),
+                Some(PelvisError::StepTooLong { h_s, .. }) if *h_s == 1000.0
+            ),
+            "{e:?}"
+        );
+        assert_eq!(i.model().simulator().unwrap().steps(), 0);
+        assert_eq!(i.model().time(), 0.0);
+        // Just within the budget: it is taken, and the estimate bounds the steps.
+        let (steps, h_max) = crate::step::step_budget(1.0, 1e-6, 0.72);
+        assert!(steps > crate::step::MAX_STEPS_PER_DO_STEP as f64 && h_max < 1.0);
+        let (mut j, _) = instance();
+        j.set_values(Family::Real, &[vr("solver.max_step")], &[1e-4])
+            .unwrap();
+        j.setup_experiment(None, 0.0, None).unwrap();
+        j.enter_initialization_mode().unwrap();
+        j.exit_initialization_mode().unwrap();
+        let (est, _) = crate::step::step_budget(3.0, 1e-4, 0.72);
+        assert_eq!(j.do_step(0.0, 3.0).unwrap(), Status::Ok);
+        let taken = j.model().simulator().unwrap().steps() as f64;
+        assert!(
+            taken <= est && taken >= 3.0 / 1e-4,
+            "{taken} steps, estimate {est}"
+        );
+    }
+
+    #[test]
+    fn times_beyond_the_range_are_refused() {
+        let (mut i, _) = instance();
+        for t in [5e16, -1e17, 1e6 + 1.0] {
+            let e = i.setup_experiment(None, t, None).unwrap_err();
+            assert!(
+                matches!(
+                    e.model_error::<PelvisError>(),
+                    Some(PelvisError::TimeOutOfRange { what: "startTime", value_s }) if *value_s == t
+                ),
+                "{e:?}"
+            );
+        }
+        i.setup_experiment(None, -1e6, Some(1e6)).unwrap();
     }
 }

@@ -4,9 +4,11 @@
 
 use crate::error::{PelvisError, Stage};
 use crate::instance::PelvisFmu;
-use crate::variables::{Params, N_INPUTS};
+use crate::step::check_time;
+use crate::variables::{variables, Access, Params, N_INPUTS};
+use fmi2_glue::instance::time_tolerance;
 use fmi2_glue::{Mode, Status};
-use pelvic_core::sim::{SimSnapshot, Simulator};
+use pelvic_core::sim::{Output, SimSnapshot, Simulator};
 use serde::{Deserialize, Serialize};
 
 /// `fmi2SetupExperiment` values.
@@ -70,16 +72,131 @@ impl Snapshot {
         self.time_s
     }
 
-    /// Check a snapshot that did not come through `fmi2Set*` (a deserialized state): every
-    /// parameter against the table, finite inputs and time.
+    /// Check a snapshot that did not come through `fmi2Set*` (a deserialized state) as
+    /// strictly as set values: every parameter and input against the table (finite, min,
+    /// max); every time finite and within ±[`TIME_LIMIT_S`](crate::step::TIME_LIMIT_S) s; the simulator's angles finite
+    /// and within ±π rad, its rates, quadratures, inputs and ability finite (the ability in
+    /// [0, 1]); its time that of the state (so the next `fmi2DoStep` steps from there).
     pub fn check(&self) -> Result<(), PelvisError> {
         self.params.validate()?;
-        if self.inputs.iter().any(|v| !v.is_finite()) || !self.time_s.is_finite() {
-            return Err(PelvisError::StateNotFinite);
+        for v in variables() {
+            if let Access::Input(k) = v.access {
+                v.check_value(self.inputs[k])
+                    .map_err(PelvisError::StateInput)?;
+            }
+        }
+        let times = [
+            ("time", Some(self.time_s)),
+            ("startTime", Some(self.experiment.start_s)),
+            ("stopTime", self.experiment.stop_s),
+            (
+                "fmi2LastSuccessfulTime",
+                Some(self.run.last_successful_time_s),
+            ),
+        ];
+        for (what, t) in times {
+            let Some(t) = t else { continue };
+            finite(what, t)?;
+            check_time(what, t)?;
+        }
+        if let Some(stop) = self.experiment.stop_s {
+            if stop < self.experiment.start_s || self.time_s > stop + time_tolerance(stop) {
+                return Err(PelvisError::StateInvalid {
+                    what: format!(
+                        "time {} s and stopTime {stop} s: the stop time must be ≥ startTime {} \
+                         s and ≥ the time",
+                        self.time_s, self.experiment.start_s
+                    ),
+                });
+            }
+        }
+        if let Some(sim) = &self.sim {
+            check_sim(sim, self.time_s)?;
         }
         Ok(())
     }
 }
+
+/// A finite number, else [`PelvisError::StateNotFinite`] naming it.
+fn finite(what: &str, x: f64) -> Result<(), PelvisError> {
+    if x.is_finite() {
+        Ok(())
+    } else {
+        Err(PelvisError::StateNotFinite {
+            what: format!("{what} ({x})"),
+        })
+    }
+}
+
+/// The simulator's part of a deserialized state. Its fields are private to the core, so they
+/// are read by name from its serde form (where a NaN or infinity becomes `null`).
+fn check_sim(sim: &SimSnapshot, time_s: f64) -> Result<(), PelvisError> {
+    let v = serde_json::to_value(sim).map_err(|e| PelvisError::StateInvalid {
+        what: format!("the simulator's state cannot be read ({e})"),
+    })?;
+    let num = |key: &str, i: Option<usize>, what: &str| -> Result<f64, PelvisError> {
+        let x = match i {
+            Some(i) => &v[key][i],
+            None => &v[key],
+        };
+        x.as_f64().ok_or_else(|| PelvisError::StateNotFinite {
+            what: what.to_string(),
+        })
+    };
+    let t = num("t", None, "simulator time t (s)")?;
+    check_time("the simulator's time", t)?;
+    if (t - time_s).abs() > time_tolerance(time_s) {
+        return Err(PelvisError::StateInvalid {
+            what: format!(
+                "the simulator's time {t} s differs from the state's time {time_s} s (tolerance \
+                 {:e} s)",
+                time_tolerance(time_s)
+            ),
+        });
+    }
+    let t0 = num("t0", None, "simulator start time t0 (s)")?;
+    check_time("the simulator's start time", t0)?;
+    for j in 0..3 {
+        let name = Output::Angle(j).name();
+        let q = num("q", Some(j), &format!("pelvis angle {name} (rad)"))?;
+        if q.abs() > std::f64::consts::PI {
+            return Err(PelvisError::StateInvalid {
+                what: format!("pelvis angle {name} = {q} rad is outside [-π, π] rad"),
+            });
+        }
+        let rate = Output::Rate(j).name();
+        num("qd", Some(j), &format!("pelvis rate {rate} (rad/s)"))?;
+        num("tau_ext_n", Some(j), &format!("external torque {j} (N·m)"))?;
+    }
+    num("f_ext_n", None, "external force (N)")?;
+    let a = num("ability", None, "ability (1)")?;
+    if !(0.0..=1.0).contains(&a) {
+        return Err(PelvisError::StateInvalid {
+            what: format!("the simulator's ability {a} is outside [0, 1]"),
+        });
+    }
+    // The quadratures and whatever else: no number may be non-finite (null).
+    fn no_null(v: &serde_json::Value, path: &str) -> Result<(), PelvisError> {
+        match v {
+            serde_json::Value::Null => Err(PelvisError::StateNotFinite {
+                what: format!("simulator value {path}"),
+            }),
+            serde_json::Value::Array(a) => a
+                .iter()
+                .enumerate()
+                .try_for_each(|(i, x)| no_null(x, &format!("{path}[{i}]"))),
+            serde_json::Value::Object(o) => o
+                .iter()
+                .try_for_each(|(k, x)| no_null(x, &format!("{path}.{k}"))),
+            _ => Ok(()),
+        }
+    }
+    no_null(&v, "sim")
+}
+
+/// The version of [`Snapshot`]'s serialized layout
+/// ([`FmuModel::STATE_VERSION`](fmi2_glue::FmuModel::STATE_VERSION)).
+pub const STATE_VERSION: u32 = 1;
 
 /// An FMU state of this FMU: the mode and the [`Snapshot`].
 pub type FmuState = fmi2_glue::FmuState<Snapshot>;

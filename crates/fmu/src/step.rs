@@ -9,6 +9,43 @@ use fmi2_glue::{Category, Context, Status};
 use nalgebra::Vector3;
 use pelvic_core::sim::Status as SimStatus;
 
+/// The admissible range of every time of the FMU is [−`TIME_LIMIT_S`, +`TIME_LIMIT_S`] s
+/// (start, stop, the end of every step, the time of a deserialized state). The simulator
+/// lands on stance switches and on requested times with an absolute tolerance of 1e-9 s;
+/// at |t| = 1e6 s one f64 ulp is 2⁻³³ s ≈ 1.2e-10 s, below it, while at 1e7 s it is
+/// 1.9e-9 s, above it (and at ≈ 1e16 s one ulp exceeds 1 s, so t + k·h stops moving and
+/// the time loop never ends). 1e6 s (11.6 days of walking) is far beyond any gait session.
+pub const TIME_LIMIT_S: f64 = 1e6;
+
+/// The most RK4 steps one `fmi2DoStep` may take: a longer step is refused with `fmi2Error`
+/// before any work, so no call blocks the importer for long. Measured through the C ABI
+/// (release build, the FMU's on-the-fly time samples): 1e6 steps took 1.9 s, so 2e5 steps
+/// are ≈ 0.4 s. It still allows 0.2 s steps at the smallest `solver.max_step` (1e-6 s) and
+/// ≈ 1400 s at the default (7.2 ms). A step of h seconds takes at most
+/// h / max_step + h / (T/2) + 2 steps (each interval between stance switches is cut into
+/// equal steps ≤ max_step).
+pub const MAX_STEPS_PER_DO_STEP: u64 = 200_000;
+
+/// A time within [−[`TIME_LIMIT_S`], +[`TIME_LIMIT_S`]] s, else
+/// [`PelvisError::TimeOutOfRange`] naming it.
+pub(crate) fn check_time(what: &'static str, value_s: f64) -> Result<(), PelvisError> {
+    if value_s.abs() <= TIME_LIMIT_S {
+        Ok(())
+    } else {
+        Err(PelvisError::TimeOutOfRange { what, value_s })
+    }
+}
+
+/// The RK4 steps a step of `h_s` takes at most (with max step `max_step_s` and half
+/// period `half_s`), and the longest step that stays within [`MAX_STEPS_PER_DO_STEP`].
+pub(crate) fn step_budget(h_s: f64, max_step_s: f64, half_s: f64) -> (f64, f64) {
+    let per_s = 1.0 / max_step_s + 1.0 / half_s;
+    (
+        h_s * per_s + 2.0,
+        (MAX_STEPS_PER_DO_STEP as f64 - 2.0) / per_s,
+    )
+}
+
 impl PelvisFmu {
     /// `fmi2DoStep(t, h)`: from the communication point `t` (which must match the FMU's
     /// time within [`time_tolerance`]) to `t + h` with the inputs held. A divergence or a
@@ -26,6 +63,10 @@ impl PelvisFmu {
             return Err(PelvisError::TimeMismatch { t_s: t, now_s: now });
         }
         let target = t + h;
+        check_time(
+            "the step's end currentCommunicationPoint + communicationStepSize",
+            target,
+        )?;
         if let Some(stop) = self.experiment.stop_s {
             if target > stop + time_tolerance(stop) {
                 return Err(PelvisError::PastStopTime {
@@ -40,6 +81,16 @@ impl PelvisFmu {
             .sim
             .as_mut()
             .expect("a simulator exists after initialization");
+        let max_step_s = self.params.case.max_step_s;
+        let (steps, h_max_s) = step_budget(h, max_step_s, 0.5 * sim.model().period());
+        if steps > MAX_STEPS_PER_DO_STEP as f64 {
+            return Err(PelvisError::StepTooLong {
+                h_s: h,
+                max_step_s,
+                steps,
+                h_max_s,
+            });
+        }
         sim.set_inputs(Vector3::new(inputs[0], inputs[1], inputs[2]), inputs[3])?;
         let before = sim.time();
         let result = sim.advance_to(target);
