@@ -642,3 +642,92 @@ pub fn rss_bytes() -> u64 {
     let page = unsafe { libc::sysconf(libc::_SC_PAGESIZE) } as u64;
     pages * page
 }
+
+/// Run `body` in a child process (this test binary again, only the test `test_name`, with
+/// `$PELVIC_FMU_CHILD` = `test_name` and `$PELVIC_FMU` = the FMU already built) and fail if it
+/// has not ended after `limit`. The watchdog only catches a hang: the child's own assertions
+/// decide everything else (its exit status and output are reported when it fails). In the
+/// child, `body` runs directly.
+pub fn with_watchdog(test_name: &str, limit: std::time::Duration, body: impl FnOnce()) {
+    if std::env::var("PELVIC_FMU_CHILD").as_deref() == Ok(test_name) {
+        body();
+        return;
+    }
+    let path = fmu().path.clone();
+    let mut child = std::process::Command::new(std::env::current_exe().expect("test binary"))
+        .args([test_name, "--exact", "--nocapture", "--test-threads=1"])
+        .env("PELVIC_FMU_CHILD", test_name)
+        .env("PELVIC_FMU", &path)
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .expect("spawn the child test");
+    let start = std::time::Instant::now();
+    let status = loop {
+        if let Some(status) = child.try_wait().expect("wait for the child") {
+            break status;
+        }
+        if start.elapsed() > limit {
+            let _ = child.kill();
+            let _ = child.wait();
+            panic!("{test_name}: the FMU call hung (the child did not end within {limit:?})");
+        }
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    };
+    let read = |r: Option<&mut dyn std::io::Read>| {
+        let mut s = String::new();
+        if let Some(r) = r {
+            let _ = r.read_to_string(&mut s);
+        }
+        s
+    };
+    let out = read(child.stdout.as_mut().map(|r| r as &mut dyn std::io::Read));
+    let err = read(child.stderr.as_mut().map(|r| r as &mut dyn std::io::Read));
+    assert!(
+        status.success() && out.contains("1 passed"),
+        "{test_name}: the child failed ({status}):\n{out}\n{err}"
+    );
+}
+
+/// An instance with debug logging on (`loggingOn` of `fmi2Instantiate`).
+pub fn logging_instance(name: &str) -> Inst {
+    let (c, log) = instantiate(Some(name), CO_SIMULATION, Some(&fmu().guid), true);
+    assert!(
+        !c.is_null(),
+        "instantiate failed: {:?}",
+        log.lock().unwrap()
+    );
+    Inst { c, log }
+}
+
+/// The bytes of a serialized state with its payload checksum (FNV-1a 64 of the bytes after
+/// the 40-byte header, at bytes 32..40) recomputed, as a forger would.
+pub fn rechecksum(mut bytes: Vec<u8>) -> Vec<u8> {
+    const HEADER: usize = 40;
+    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+    for b in &bytes[HEADER..] {
+        h ^= u64::from(*b);
+        h = h.wrapping_mul(0x0000_0100_0000_01b3);
+    }
+    bytes[32..40].copy_from_slice(&h.to_le_bytes());
+    bytes
+}
+
+/// Replace every occurrence of the f64 `from` (little endian, as postcard writes it) in the
+/// payload of a serialized state by `to`; returns the new bytes and the number replaced.
+pub fn replace_f64(bytes: &[u8], from: f64, to: f64) -> (Vec<u8>, usize) {
+    let (f, t) = (from.to_le_bytes(), to.to_le_bytes());
+    let mut out = bytes.to_vec();
+    let mut n = 0;
+    let mut i = 40;
+    while i + 8 <= out.len() {
+        if out[i..i + 8] == f {
+            out[i..i + 8].copy_from_slice(&t);
+            n += 1;
+            i += 8;
+        } else {
+            i += 1;
+        }
+    }
+    (out, n)
+}
