@@ -5,8 +5,8 @@
 
 mod fmu_support;
 
+use fmi2_glue::{Func, Mode};
 use fmu_support::*;
-use pelvic_fmu::fmi2_glue::{Func, Mode};
 use std::time::Duration;
 
 /// Far longer than any of these children needs (< 1 s), far shorter than the old hangs.

@@ -125,6 +125,7 @@ impl FmuModel for HipController {
 
     const MODEL_IDENTIFIER: &'static str = crate::MODEL_IDENTIFIER;
     const STATE_MAGIC: [u8; 8] = *b"HIPCTRL\0";
+    const STATE_VERSION: u32 = 1;
 
     fn variables() -> &'static [Variable] {
         variables::variables()

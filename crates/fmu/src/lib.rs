@@ -31,8 +31,6 @@ pub mod variables;
 
 pub use description::{guid, model_description_xml};
 pub use error::{PelvisError, Stage};
-/// The glue this FMU is built on (its state machine, errors and framing, for tests and hosts).
-pub use fmi2_glue;
 pub use instance::PelvisFmu;
 
 /// The FMU's model identifier (binary name, `modelIdentifier` attribute).

@@ -8,7 +8,8 @@ use crate::step::check_time;
 use crate::variables::{variables, Access, Params, N_INPUTS};
 use fmi2_glue::instance::time_tolerance;
 use fmi2_glue::{Mode, Status};
-use pelvic_core::sim::{Output, SimSnapshot, Simulator};
+use pelvic_core::model::ModelError;
+use pelvic_core::sim::{SimSnapshot, Simulator};
 use serde::{Deserialize, Serialize};
 
 /// `fmi2SetupExperiment` values.
@@ -128,22 +129,18 @@ fn finite(what: &str, x: f64) -> Result<(), PelvisError> {
     }
 }
 
-/// The simulator's part of a deserialized state. Its fields are private to the core, so they
-/// are read by name from its serde form (where a NaN or infinity becomes `null`).
+/// The simulator's part of a deserialized state: the core's own check of its values, then its
+/// times against the FMU's admissible range and the state's time.
 fn check_sim(sim: &SimSnapshot, time_s: f64) -> Result<(), PelvisError> {
-    let v = serde_json::to_value(sim).map_err(|e| PelvisError::StateInvalid {
-        what: format!("the simulator's state cannot be read ({e})"),
+    sim.validate().map_err(|e| match e {
+        ModelError::NotFinite { name, value } => PelvisError::StateNotFinite {
+            what: format!("{name} = {value}"),
+        },
+        other => PelvisError::StateInvalid {
+            what: other.to_string(),
+        },
     })?;
-    let num = |key: &str, i: Option<usize>, what: &str| -> Result<f64, PelvisError> {
-        let x = match i {
-            Some(i) => &v[key][i],
-            None => &v[key],
-        };
-        x.as_f64().ok_or_else(|| PelvisError::StateNotFinite {
-            what: what.to_string(),
-        })
-    };
-    let t = num("t", None, "simulator time t (s)")?;
+    let t = sim.time_s();
     check_time("the simulator's time", t)?;
     if (t - time_s).abs() > time_tolerance(time_s) {
         return Err(PelvisError::StateInvalid {
@@ -154,44 +151,7 @@ fn check_sim(sim: &SimSnapshot, time_s: f64) -> Result<(), PelvisError> {
             ),
         });
     }
-    let t0 = num("t0", None, "simulator start time t0 (s)")?;
-    check_time("the simulator's start time", t0)?;
-    for j in 0..3 {
-        let name = Output::Angle(j).name();
-        let q = num("q", Some(j), &format!("pelvis angle {name} (rad)"))?;
-        if q.abs() > std::f64::consts::PI {
-            return Err(PelvisError::StateInvalid {
-                what: format!("pelvis angle {name} = {q} rad is outside [-π, π] rad"),
-            });
-        }
-        let rate = Output::Rate(j).name();
-        num("qd", Some(j), &format!("pelvis rate {rate} (rad/s)"))?;
-        num("tau_ext_n", Some(j), &format!("external torque {j} (N·m)"))?;
-    }
-    num("f_ext_n", None, "external force (N)")?;
-    let a = num("ability", None, "ability (1)")?;
-    if !(0.0..=1.0).contains(&a) {
-        return Err(PelvisError::StateInvalid {
-            what: format!("the simulator's ability {a} is outside [0, 1]"),
-        });
-    }
-    // The quadratures and whatever else: no number may be non-finite (null).
-    fn no_null(v: &serde_json::Value, path: &str) -> Result<(), PelvisError> {
-        match v {
-            serde_json::Value::Null => Err(PelvisError::StateNotFinite {
-                what: format!("simulator value {path}"),
-            }),
-            serde_json::Value::Array(a) => a
-                .iter()
-                .enumerate()
-                .try_for_each(|(i, x)| no_null(x, &format!("{path}[{i}]"))),
-            serde_json::Value::Object(o) => o
-                .iter()
-                .try_for_each(|(k, x)| no_null(x, &format!("{path}.{k}"))),
-            _ => Ok(()),
-        }
-    }
-    no_null(&v, "sim")
+    check_time("the simulator's start time", sim.start_s())
 }
 
 /// The version of [`Snapshot`]'s serialized layout

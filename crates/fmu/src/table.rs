@@ -7,9 +7,7 @@ use crate::variables::{
     Access, Causality, Initial, VarType, Variability, Variable, ANGLE_NAMES, AXES, GRAVITY_M_S2,
     MAX_SUBJECT_MASS_KG, N_RODS, PRESET, SIDE,
 };
-use pelvic_core::model::gait::{GaitCoefficients, EMBEDDED_COEFFICIENTS};
 use pelvic_core::quantity::{CaseValue, DesignValue, Named, Quantity, RodValue, Unit, ABILITY};
-use std::sync::OnceLock;
 
 /// The display unit of an SI unit (degrees for angles).
 fn display_unit_for(unit: &str) -> Option<&'static str> {
@@ -28,20 +26,6 @@ fn variability_of(q: &Quantity) -> Variability {
     } else {
         Variability::Fixed
     }
-}
-
-/// Largest harmonic count stored in the embedded gait coefficients.
-pub fn max_harmonics() -> usize {
-    static MAX: OnceLock<usize> = OnceLock::new();
-    *MAX.get_or_init(|| {
-        let c: GaitCoefficients = serde_json::from_str(EMBEDDED_COEFFICIENTS)
-            .expect("the embedded gait coefficients parse");
-        c.signals
-            .values()
-            .map(|s| s.series.harmonics())
-            .min()
-            .unwrap_or(0)
-    })
 }
 
 struct Builder {

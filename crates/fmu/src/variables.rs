@@ -12,7 +12,6 @@
 
 pub use crate::outputs::OutputId;
 pub use crate::params::{preset_design, ParamId, Params};
-pub use crate::table::max_harmonics;
 pub use fmi2_glue::variables::{
     Causality, EnumType, Family, Initial, SetValue, VarType, Variability,
 };
@@ -110,7 +109,6 @@ pub fn by_name(name: &str) -> Option<&'static Variable> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use pelvic_core::model::gait::DEFAULT_HARMONICS;
     use pelvic_core::quantity::DesignValue;
     use pelvic_core::quantity::RodValue;
 
@@ -145,7 +143,6 @@ mod tests {
         for u in crate::description::unit_definitions() {
             assert!(vars.iter().any(|v| v.unit == Some(u.name)));
         }
-        assert!(max_harmonics() >= DEFAULT_HARMONICS);
     }
 
     #[test]

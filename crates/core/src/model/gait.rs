@@ -260,3 +260,24 @@ impl GaitReference {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::quantity::CaseValue;
+
+    #[test]
+    fn the_harmonics_bound_is_what_the_embedded_file_stores() {
+        let c: GaitCoefficients = serde_json::from_str(EMBEDDED_COEFFICIENTS).unwrap();
+        let stored = c
+            .signals
+            .values()
+            .map(|s| s.series.harmonics())
+            .min()
+            .unwrap();
+        let bound = CaseValue::Harmonics.quantity().admissible.upper;
+        assert_eq!(stored as f64, bound);
+        assert!(GaitReference::embedded(stored, 1.44, 0.6).is_ok());
+        assert!(GaitReference::embedded(stored + 1, 1.44, 0.6).is_err());
+    }
+}

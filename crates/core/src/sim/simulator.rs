@@ -7,6 +7,7 @@ use crate::model::kinematics::Side;
 use crate::model::Design;
 use crate::quantity::{self, Named};
 use crate::sim::context::SimContext;
+use crate::sim::output::Output;
 use crate::sim::run::{Quadrature, Status};
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
@@ -25,6 +26,66 @@ pub struct SimSnapshot {
     f_ext_n: f64,
     ability: f64,
     t0: f64,
+}
+
+impl SimSnapshot {
+    /// Time of the snapshot (s).
+    pub fn time_s(&self) -> f64 {
+        self.t
+    }
+
+    /// Start time t0 of the run it was taken from (s).
+    pub fn start_s(&self) -> f64 {
+        self.t0
+    }
+
+    /// Check a snapshot that came from outside (a deserialized FMU state) as strictly as set
+    /// values: every number finite, each pelvis angle within ±π rad, the ability in [0, 1].
+    /// The error names the value (`pelvis.theta`, rad) and, when out of range, the range.
+    pub fn validate(&self) -> Result<(), ModelError> {
+        let finite = |name: String, v: f64| {
+            if v.is_finite() {
+                Ok(())
+            } else {
+                Err(ModelError::NotFinite { name, value: v })
+            }
+        };
+        finite("time t (s)".into(), self.t)?;
+        finite("start time t0 (s)".into(), self.t0)?;
+        for j in 0..3 {
+            let angle = Output::Angle(j).name();
+            finite(format!("pelvis angle {angle} (rad)"), self.q[j])?;
+            if self.q[j].abs() > std::f64::consts::PI {
+                return Err(ModelError::InvalidParameter {
+                    name: angle,
+                    value: self.q[j],
+                    reason: "a pelvis angle lies in [-π, π] rad".into(),
+                });
+            }
+            finite(
+                format!("pelvis rate {} (rad/s)", Output::Rate(j).name()),
+                self.qd[j],
+            )?;
+            finite(format!("external hip torque {j} (N·m)"), self.tau_ext_n[j])?;
+            finite(
+                format!("objective squared error {j} (rad²·s)"),
+                self.quad.sq_err[j],
+            )?;
+            finite(
+                format!("objective largest error {j} (rad)"),
+                self.quad.max_err[j],
+            )?;
+        }
+        finite("external support force (N)".into(), self.f_ext_n)?;
+        finite("running objective".into(), self.quad.objective)?;
+        quantity::check_admissible(Named::Ability, self.ability)?;
+        match &self.status {
+            Status::Running => Ok(()),
+            Status::Diverged { time_s, .. } | Status::Collapsed { time_s, .. } => {
+                finite("time of the end of the run (s)".into(), *time_s)
+            }
+        }
+    }
 }
 
 /// The pelvis simulator.
