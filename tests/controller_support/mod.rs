@@ -4,7 +4,7 @@
 //! the logger are the pelvis FMU tests' (`fmu_support`), which this parametrises by path.
 #![allow(dead_code, non_snake_case)]
 
-use crate::fmu_support::{logger, Callbacks, Comp, Log, State, Vr, CO_SIMULATION};
+use crate::fmu_support::{logger, target_dir, Callbacks, Comp, Log, State, Vr, CO_SIMULATION};
 use libloading::Library;
 use std::collections::HashMap;
 use std::ffi::{c_char, c_int, c_void, CString};
@@ -65,22 +65,6 @@ impl Fmu {
             .unwrap_or_else(|| panic!("no variable {name}"))]
         .1
     }
-}
-
-fn target_dir() -> PathBuf {
-    if let Some(d) = std::env::var_os("CARGO_TARGET_DIR").filter(|d| !d.is_empty()) {
-        let d = PathBuf::from(d);
-        return if d.is_absolute() {
-            d
-        } else {
-            PathBuf::from(env!("CARGO_MANIFEST_DIR")).join(d)
-        };
-    }
-    let exe = std::env::current_exe().expect("current exe");
-    exe.ancestors()
-        .nth(3)
-        .map(Path::to_path_buf)
-        .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("target"))
 }
 
 fn build() -> PathBuf {

@@ -209,7 +209,9 @@ impl Fmu {
     }
 }
 
-fn target_dir() -> PathBuf {
+/// The cargo target folder of this test binary (`$CARGO_TARGET_DIR`, else the one it was
+/// built in).
+pub fn target_dir() -> PathBuf {
     if let Some(d) = std::env::var_os("CARGO_TARGET_DIR").filter(|d| !d.is_empty()) {
         let d = PathBuf::from(d);
         return if d.is_absolute() {
