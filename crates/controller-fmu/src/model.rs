@@ -4,7 +4,7 @@
 //! `fmi2DoStep` only advances the time.
 
 use crate::error::ControllerError;
-use crate::variables::{self, Access, InputId, ParamId, Variable, N_INPUTS, UNITS};
+use crate::variables::{self, Access, InputId, ParamId, Variable, N_INPUTS};
 use crate::{hip_torque, Gains, Measured};
 use fmi2_glue::instance::time_tolerance;
 use fmi2_glue::{
@@ -106,7 +106,7 @@ pub fn info() -> ModelInfo {
         generation_tool: format!("pelvic-assist {}", env!("CARGO_PKG_VERSION")),
         can_handle_variable_communication_step_size: true,
         can_be_instantiated_only_once_per_process: false,
-        units: &UNITS,
+        units: &fmi2_glue::units::SI,
         enum_types: &ENUM_TYPES,
         log_category_description: Category::generic_description,
         default_experiment: DefaultExperiment {

@@ -5,7 +5,7 @@
 //! `reference.psi_dot`, `hip.torque_needed_x`, …), so every connection of the SSP system
 //! joins two equal names except the torque: `hip.torque_x` → `input.hip_torque_x`.
 
-use fmi2_glue::{Causality, Initial, UnitDef, VarType, Variability};
+use fmi2_glue::{Causality, Initial, VarType, Variability};
 use std::sync::OnceLock;
 
 /// A row of this FMU's table.
@@ -71,42 +71,6 @@ pub enum Access {
     Torque(usize),
 }
 
-const DEG: f64 = 180.0 / std::f64::consts::PI;
-
-/// Every unit the table uses (exponents of kg, m, s, rad).
-pub static UNITS: [UnitDef; 6] = [
-    UnitDef {
-        name: "s",
-        base: &[("s", 1)],
-        display: &[],
-    },
-    UnitDef {
-        name: "rad",
-        base: &[("rad", 1)],
-        display: &[("deg", DEG)],
-    },
-    UnitDef {
-        name: "rad/s",
-        base: &[("s", -1), ("rad", 1)],
-        display: &[("deg/s", DEG)],
-    },
-    UnitDef {
-        name: "N.m",
-        base: &[("kg", 1), ("m", 2), ("s", -2)],
-        display: &[],
-    },
-    UnitDef {
-        name: "N.m/rad",
-        base: &[("kg", 1), ("m", 2), ("s", -2), ("rad", -1)],
-        display: &[],
-    },
-    UnitDef {
-        name: "N.m.s/rad",
-        base: &[("kg", 1), ("m", 2), ("s", -1), ("rad", -1)],
-        display: &[],
-    },
-];
-
 fn row(
     name: String,
     causality: Causality,
@@ -115,11 +79,7 @@ fn row(
     description: String,
     access: Access,
 ) -> Variable {
-    let display_unit = match unit {
-        Some("rad") => Some("deg"),
-        Some("rad/s") => Some("deg/s"),
-        _ => None,
-    };
+    let display_unit = unit.and_then(fmi2_glue::units::display_unit);
     Variable {
         name,
         value_reference: 0,

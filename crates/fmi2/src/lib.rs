@@ -31,6 +31,7 @@ pub mod instance;
 pub mod logging;
 pub mod package;
 pub mod state;
+pub mod units;
 pub mod variables;
 pub mod xml;
 

@@ -8,69 +8,12 @@ use fmi2_glue::{Category, DefaultExperiment, EnumType, FmuModel, ModelInfo, Unit
 use pelvic_core::model::gait::DEFAULT_STRIDE_TIME_S;
 use pelvic_core::sim::SimConfig;
 
-const DEG: f64 = 180.0 / std::f64::consts::PI;
-
-/// Every unit the table may use, with its SI decomposition (exponents of kg, m, s, rad, in
-/// that order) and display units.
-pub static UNITS: [UnitDef; 10] = [
-    UnitDef {
-        name: "s",
-        base: &[("s", 1)],
-        display: &[],
-    },
-    UnitDef {
-        name: "m",
-        base: &[("m", 1)],
-        display: &[],
-    },
-    UnitDef {
-        name: "kg",
-        base: &[("kg", 1)],
-        display: &[],
-    },
-    UnitDef {
-        name: "m/s",
-        base: &[("m", 1), ("s", -1)],
-        display: &[],
-    },
-    UnitDef {
-        name: "N",
-        base: &[("kg", 1), ("m", 1), ("s", -2)],
-        display: &[],
-    },
-    UnitDef {
-        name: "N/m",
-        base: &[("kg", 1), ("s", -2)],
-        display: &[],
-    },
-    UnitDef {
-        name: "N.m",
-        base: &[("kg", 1), ("m", 2), ("s", -2)],
-        display: &[],
-    },
-    UnitDef {
-        name: "rad",
-        base: &[("rad", 1)],
-        display: &[("deg", DEG)],
-    },
-    UnitDef {
-        name: "rad/s",
-        base: &[("s", -1), ("rad", 1)],
-        display: &[("deg/s", DEG)],
-    },
-    UnitDef {
-        name: "rad/s2",
-        base: &[("s", -2), ("rad", 1)],
-        display: &[("deg/s2", DEG)],
-    },
-];
-
 /// The enumeration types, in TypeDefinitions order.
 static ENUM_TYPES: [&EnumType; 2] = [&PRESET, &SIDE];
 
 /// The units the table uses, with their SI decomposition and display units.
 pub fn unit_definitions() -> Vec<UnitDef> {
-    fmi2_glue::variables::used_units(&UNITS, <PelvisFmu as FmuModel>::variables())
+    fmi2_glue::variables::used_units(&fmi2_glue::units::SI, <PelvisFmu as FmuModel>::variables())
 }
 
 /// This FMU's description of each log category.
@@ -102,7 +45,7 @@ pub fn info() -> ModelInfo {
         generation_tool: format!("pelvic-assist {}", env!("CARGO_PKG_VERSION")),
         can_handle_variable_communication_step_size: true,
         can_be_instantiated_only_once_per_process: false,
-        units: &UNITS,
+        units: &fmi2_glue::units::SI,
         enum_types: &ENUM_TYPES,
         log_category_description,
         default_experiment: DefaultExperiment {

@@ -7,17 +7,8 @@ use crate::variables::{
     Access, Causality, Initial, VarType, Variability, Variable, ANGLE_NAMES, AXES, GRAVITY_M_S2,
     MAX_SUBJECT_MASS_KG, N_RODS, PRESET, SIDE,
 };
+use fmi2_glue::units::display_unit;
 use pelvic_core::quantity::{CaseValue, DesignValue, Named, Quantity, RodValue, Unit, ABILITY};
-
-/// The display unit of an SI unit (degrees for angles).
-fn display_unit_for(unit: &str) -> Option<&'static str> {
-    match unit {
-        "rad" => Some("deg"),
-        "rad/s" => Some("deg/s"),
-        "rad/s2" => Some("deg/s2"),
-        _ => None,
-    }
-}
 
 /// `tunable` for values a fitted device or a running experiment may change, else `fixed`.
 fn variability_of(q: &Quantity) -> Variability {
@@ -60,7 +51,7 @@ impl Builder {
             initial: Some(Initial::Exact),
             description,
             unit,
-            display_unit: unit.and_then(display_unit_for),
+            display_unit: unit.and_then(display_unit),
             start: Some(start),
             min: bounds.0,
             max: bounds.1,
@@ -90,7 +81,7 @@ impl Builder {
             initial: Some(Initial::Calculated),
             description,
             unit,
-            display_unit: unit.and_then(display_unit_for),
+            display_unit: unit.and_then(display_unit),
             start: None,
             min: None,
             max: None,
