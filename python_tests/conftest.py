@@ -1,7 +1,7 @@
 """Fixtures of the PelvicAssist.fmu tests.
 
 The FMU is $PELVIC_FMU or target/fmu/PelvicAssist.fmu (build it with
-`cargo run --release --bin fmu_build`); the command line is $PELVIC_CLI or
+`cargo run --release -p fmu_build`); the command line is $PELVIC_CLI or
 target/release/pelvic-assist (`cargo build --release`). fmu_build also writes the controller
 FMU ($PELVIC_CONTROLLER_FMU or target/fmu/HipController.fmu) and the SSP system of both
 ($PELVIC_SSP or target/fmu/PelvicAssistHipControl.ssp).
@@ -28,14 +28,14 @@ def _target_dir() -> Path:
 def fmu_path() -> str:
     p = Path(os.environ.get("PELVIC_FMU") or _target_dir() / "fmu" / "PelvicAssist.fmu")
     if not p.is_file():
-        raise FileNotFoundError(f"{p} not found: build it with `cargo run --release --bin fmu_build` (or set PELVIC_FMU)")
+        raise FileNotFoundError(f"{p} not found: build it with `cargo run --release -p fmu_build` (or set PELVIC_FMU)")
     return str(p)
 
 
 def _built(env: str, name: str) -> str:
     p = Path(os.environ.get(env) or _target_dir() / "fmu" / name)
     if not p.is_file():
-        raise FileNotFoundError(f"{p} not found: build it with `cargo run --release --bin fmu_build` (or set {env})")
+        raise FileNotFoundError(f"{p} not found: build it with `cargo run --release -p fmu_build` (or set {env})")
     return str(p)
 
 

@@ -82,7 +82,7 @@ pub enum Error {
     #[error("the executable has no directory")]
     ExeDir,
     /// The FMU's cdylib is not beside this executable.
-    #[error("{} not found: build it with `cargo build --release` (or run `cargo run --release --bin fmu_build`)", .0.display())]
+    #[error("{} not found: build it with `cargo build --release` (or run `cargo run --release -p fmu_build`)", .0.display())]
     NoCdylib(PathBuf),
 }
 

@@ -1,12 +1,12 @@
 //! The committed `modelDescription/modelDescription.xml` and the variable table of
 //! `docs/FMU.md` are what the library generates (regenerate both with
-//! `cargo run --bin fmu_build -- --write-golden`).
+//! `cargo run -p fmu_build -- --write-golden`).
 
 use pelvic_fmu::package::{with_current_variables, FMU_MD};
 use pelvic_fmu::{guid, model_description_xml};
 use std::path::Path;
 
-const REGENERATE: &str = "regenerate with `cargo run --bin fmu_build -- --write-golden`";
+const REGENERATE: &str = "regenerate with `cargo run -p fmu_build -- --write-golden`";
 
 #[test]
 fn golden_model_description_is_current() {

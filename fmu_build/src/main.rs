@@ -1,4 +1,4 @@
-//! Builds the FMUs and the SSP system: `cargo run --release --bin fmu_build`.
+//! Builds the FMUs and the SSP system: `cargo run --release -p fmu_build`.
 //!
 //! Runs `cargo build --release -p pelvic-fmu -p hip-controller-fmu --lib` (honouring
 //! `CARGO_TARGET_DIR`) and packages those cdylibs as `<target dir>/fmu/PelvicAssist.fmu` and

@@ -86,7 +86,7 @@ enum Command {
         case: CaseArgs,
     },
     /// Package the FMU from the cdylib built beside this executable (`cargo build --release`
-    /// builds both); `cargo run --release --bin fmu_build` also builds it first.
+    /// builds both); `cargo run --release -p fmu_build` also builds it first.
     Fmu {
         /// Where to write the FMU.
         #[arg(long, default_value = "target/fmu/PelvicAssist.fmu")]

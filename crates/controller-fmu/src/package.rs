@@ -23,7 +23,7 @@ the current inputs (direct feedthrough), `fmi2DoStep` only advances the time. Th
 
 ## Variables
 
-<!-- BEGIN VARIABLES (generated: cargo run --bin fmu_build -- --write-golden) -->
+<!-- BEGIN VARIABLES (generated: cargo run -p fmu_build -- --write-golden) -->
 <!-- END VARIABLES -->
 ";
 

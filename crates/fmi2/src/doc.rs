@@ -6,7 +6,7 @@ use std::borrow::Cow;
 
 /// Marker line before the generated variable table of a Markdown documentation.
 pub const BEGIN_VARIABLES: &str =
-    "<!-- BEGIN VARIABLES (generated: cargo run --bin fmu_build -- --write-golden) -->";
+    "<!-- BEGIN VARIABLES (generated: cargo run -p fmu_build -- --write-golden) -->";
 /// See [`BEGIN_VARIABLES`].
 pub const END_VARIABLES: &str = "<!-- END VARIABLES -->";
 

@@ -2,7 +2,7 @@
 //! `data/raw/gait-data/` (a copy of the project's shared gait data, with its provenance) and writes `data/gait_reference.json` (coefficients, provenance, fit
 //! residuals) and `data/normal_band.csv` (healthy ±1 SD band for plots, model sign convention).
 //!
-//! Usage: `cargo run --bin fit_gait -- [GAIT_DATA_DIR] [OUT_DIR]`
+//! Usage: `cargo run -p fit_gait -- [GAIT_DATA_DIR] [OUT_DIR]`
 //! (defaults `data/raw/gait-data` and `data`). The output is deterministic.
 
 #![deny(unsafe_code)]
