@@ -6,7 +6,6 @@
 use crate::error::ControllerError;
 use crate::variables::{self, Access, InputId, ParamId, Variable, N_INPUTS};
 use crate::{hip_torque, Gains, Measured};
-use fmi2_glue::instance::time_tolerance;
 use fmi2_glue::{
     Category, Context, DefaultExperiment, Description, FmuModel, Mode, ModelInfo, Status,
 };
@@ -164,17 +163,6 @@ impl FmuModel for HipController {
         start_s: f64,
         stop_s: Option<f64>,
     ) -> Result<Status, ControllerError> {
-        if !start_s.is_finite() {
-            return Err(ControllerError::StartTimeNotFinite { start_s });
-        }
-        if let Some(stop) = stop_s {
-            if !stop.is_finite() || stop < start_s {
-                return Err(ControllerError::InvalidStopTime {
-                    stop_s: stop,
-                    start_s,
-                });
-            }
-        }
         self.start_s = start_s;
         self.stop_s = stop_s;
         self.time_s = start_s;
@@ -222,34 +210,19 @@ impl FmuModel for HipController {
         Ok(Status::Ok)
     }
 
-    /// From the communication point `t` (the FMU's time within [`time_tolerance`]) to
+    /// From the communication point `t` (checked by the glue) to
     /// `t + h`; the outputs stay the law applied to the inputs.
     fn do_step(&mut self, _ctx: &Context, t: f64, h: f64) -> Result<Status, ControllerError> {
-        if !t.is_finite() || !h.is_finite() {
-            return Err(ControllerError::StepNotFinite { t_s: t, h_s: h });
-        }
-        if h <= 0.0 {
-            return Err(ControllerError::StepNotPositive { h_s: h });
-        }
-        let now = self.time_s;
-        if (t - now).abs() > time_tolerance(now) {
-            return Err(ControllerError::TimeMismatch {
-                t_s: t,
-                now_s: now,
-                tolerance_s: time_tolerance(now),
-            });
-        }
-        let target = t + h;
-        if let Some(stop) = self.stop_s {
-            if target > stop + time_tolerance(stop) {
-                return Err(ControllerError::PastStopTime {
-                    target_s: target,
-                    stop_s: stop,
-                });
-            }
-        }
-        self.time_s = target;
+        self.time_s = t + h;
         Ok(Status::Ok)
+    }
+
+    fn time(&self) -> f64 {
+        self.time_s
+    }
+
+    fn stop_time(&self) -> Option<f64> {
+        self.stop_s
     }
 
     fn last_successful_time(&self) -> f64 {

@@ -158,6 +158,58 @@ pub enum Error {
         /// The capability flag and why, e.g. `providesDirectionalDerivative = false`.
         capability: &'static str,
     },
+    /// `fmi2SetupExperiment` with a NaN or infinite start time.
+    #[error("start time {start_s} is not a finite number")]
+    StartTimeNotFinite {
+        /// The start time given (s).
+        start_s: f64,
+    },
+    /// `fmi2SetupExperiment` with a stop time that is not finite or before the start.
+    #[error("stop time {stop_s} s must be a finite number ≥ the start time {start_s} s")]
+    InvalidStopTime {
+        /// The start time given (s).
+        start_s: f64,
+        /// The stop time given (s).
+        stop_s: f64,
+    },
+    /// `fmi2DoStep` with a NaN or infinite communication point or step size.
+    #[error("communication point {t_s} s and step size {h_s} s must be finite numbers")]
+    StepNotFinite {
+        /// `currentCommunicationPoint` (s).
+        t_s: f64,
+        /// `communicationStepSize` (s).
+        h_s: f64,
+    },
+    /// `fmi2DoStep` with a step size ≤ 0.
+    #[error("the communication step size must be > 0 s, got {h_s} s")]
+    StepNotPositive {
+        /// `communicationStepSize` (s).
+        h_s: f64,
+    },
+    /// `fmi2DoStep` from another time than the FMU's.
+    #[error(
+        "currentCommunicationPoint = {t_s} s does not match the FMU's time {now_s} s \
+         (difference {:e} s, tolerance {:e} s)",
+        .t_s - .now_s,
+        crate::instance::time_tolerance(*.now_s)
+    )]
+    TimeMismatch {
+        /// `currentCommunicationPoint` (s).
+        t_s: f64,
+        /// The FMU's time (s).
+        now_s: f64,
+    },
+    /// `fmi2DoStep` past the stop time of `fmi2SetupExperiment`.
+    #[error(
+        "the step to t = {target_s} s goes past the stop time {stop_s} s set by \
+         fmi2SetupExperiment"
+    )]
+    PastStopTime {
+        /// The end of the step (s).
+        target_s: f64,
+        /// The stop time (s).
+        stop_s: f64,
+    },
     /// `fmi2CancelStep`: there never is a step in progress.
     #[error("fmi2DoStep never returns fmi2Pending, so there is no step to cancel")]
     NoStepToCancel,

@@ -281,6 +281,17 @@ impl<M: FmuModel> Instance<M> {
         start_s: f64,
         stop_s: Option<f64>,
     ) -> Result<Status, Error> {
+        if !start_s.is_finite() {
+            return Err(Error::StartTimeNotFinite { start_s });
+        }
+        if let Some(stop) = stop_s {
+            if !stop.is_finite() || stop < start_s {
+                return Err(Error::InvalidStopTime {
+                    start_s,
+                    stop_s: stop,
+                });
+            }
+        }
         self.model
             .setup_experiment(&self.ctx, tolerance, start_s, stop_s)
             .map_err(Error::model)
@@ -382,6 +393,25 @@ impl<M: FmuModel> Instance<M> {
 
     /// `fmi2DoStep(t, h)`; a `fmi2Discard` moves the instance to StepFailed.
     pub fn do_step(&mut self, t: f64, h: f64) -> Result<Status, Error> {
+        if !t.is_finite() || !h.is_finite() {
+            return Err(Error::StepNotFinite { t_s: t, h_s: h });
+        }
+        if h <= 0.0 {
+            return Err(Error::StepNotPositive { h_s: h });
+        }
+        let now = self.model.time();
+        if (t - now).abs() > time_tolerance(now) {
+            return Err(Error::TimeMismatch { t_s: t, now_s: now });
+        }
+        if let Some(stop) = self.model.stop_time() {
+            let target = t + h;
+            if target > stop + time_tolerance(stop) {
+                return Err(Error::PastStopTime {
+                    target_s: target,
+                    stop_s: stop,
+                });
+            }
+        }
         let status = self.model.do_step(&self.ctx, t, h).map_err(Error::model)?;
         if status == Status::Discard {
             self.ctx.mode = Mode::StepFailed;

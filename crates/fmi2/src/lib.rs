@@ -135,7 +135,8 @@ pub trait FmuModel: Sized + 'static {
     fn instantiate(ctx: &Context) -> Self;
     /// `fmi2Reset`: back to every start value.
     fn reset(&mut self, ctx: &Context) -> Result<Status, Self::Error>;
-    /// `fmi2SetupExperiment`.
+    /// `fmi2SetupExperiment`, its arguments already checked by the glue (a finite start, a
+    /// finite stop ≥ the start).
     fn setup_experiment(
         &mut self,
         ctx: &Context,
@@ -161,7 +162,15 @@ pub trait FmuModel: Sized + 'static {
         values: impl Iterator<Item = (&'a Variable<Self::Access>, f64)>,
     ) -> Result<Status, Self::Error>;
     /// `fmi2DoStep(t, h)`; `Ok(Status::Discard)` moves the instance to StepFailed.
+    /// `fmi2DoStep(t, h)`, its arguments already checked by the glue: `t` and `h` finite,
+    /// `h` > 0, `t` the model's [`time`](FmuModel::time) within
+    /// [`time_tolerance`](instance::time_tolerance), `t + h` not past the
+    /// [`stop_time`](FmuModel::stop_time).
     fn do_step(&mut self, ctx: &Context, t: f64, h: f64) -> Result<Status, Self::Error>;
+    /// The communication time (s): where the next `fmi2DoStep` must start.
+    fn time(&self) -> f64;
+    /// The stop time set by `fmi2SetupExperiment` (s), if any.
+    fn stop_time(&self) -> Option<f64>;
     /// `fmi2LastSuccessfulTime`.
     fn last_successful_time(&self) -> f64;
     /// `fmi2Terminated`.

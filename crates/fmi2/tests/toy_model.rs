@@ -171,6 +171,12 @@ impl FmuModel for Lag {
     fn last_successful_time(&self) -> f64 {
         self.t
     }
+    fn time(&self) -> f64 {
+        self.t
+    }
+    fn stop_time(&self) -> Option<f64> {
+        None
+    }
     fn terminated(&self) -> bool {
         false
     }

@@ -193,17 +193,8 @@ impl FmuModel for PelvisFmu {
         start_s: f64,
         stop_s: Option<f64>,
     ) -> Result<Status, PelvisError> {
-        if !start_s.is_finite() {
-            return Err(PelvisError::StartTimeNotFinite { start_s });
-        }
         check_time("startTime", start_s)?;
         if let Some(stop) = stop_s {
-            if !stop.is_finite() || stop < start_s {
-                return Err(PelvisError::InvalidStopTime {
-                    start_s,
-                    stop_s: stop,
-                });
-            }
             check_time("stopTime", stop)?;
         }
         if let Some(tol) = tolerance {
@@ -305,6 +296,14 @@ impl FmuModel for PelvisFmu {
 
     fn last_successful_time(&self) -> f64 {
         self.run.last_successful_time_s
+    }
+
+    fn time(&self) -> f64 {
+        self.time_s
+    }
+
+    fn stop_time(&self) -> Option<f64> {
+        self.experiment.stop_s
     }
 
     /// True once the run has ended (divergence).

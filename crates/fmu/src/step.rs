@@ -52,29 +52,11 @@ impl PelvisFmu {
     /// collapsed spring ends the step with `fmi2Discard` (the glue moves to StepFailed;
     /// `fmi2LastSuccessfulTime` = the last good time, `fmi2Terminated` = true).
     pub(crate) fn step(&mut self, ctx: &Context, t: f64, h: f64) -> Result<Status, PelvisError> {
-        if !t.is_finite() || !h.is_finite() {
-            return Err(PelvisError::StepNotFinite { t_s: t, h_s: h });
-        }
-        if h <= 0.0 {
-            return Err(PelvisError::StepNotPositive { h_s: h });
-        }
-        let now = self.time_s;
-        if (t - now).abs() > time_tolerance(now) {
-            return Err(PelvisError::TimeMismatch { t_s: t, now_s: now });
-        }
         let target = t + h;
         check_time(
             "the step's end currentCommunicationPoint + communicationStepSize",
             target,
         )?;
-        if let Some(stop) = self.experiment.stop_s {
-            if target > stop + time_tolerance(stop) {
-                return Err(PelvisError::PastStopTime {
-                    target_s: target,
-                    stop_s: stop,
-                });
-            }
-        }
         let inputs = self.inputs;
         let logging_events = ctx.debug_enabled(Category::Events);
         let sim = self
