@@ -49,6 +49,12 @@ pub enum Error {
     /// The optimization job failed.
     #[error(transparent)]
     Job(#[from] JobError),
+    /// A sweep's spec, subjects or engine failed.
+    #[error(transparent)]
+    Sweep(#[from] crate::sweep::SweepError),
+    /// A thread pool could not be built.
+    #[error("cannot start the worker threads: {0}")]
+    ThreadPool(String),
     /// A figure could not be drawn or written.
     #[error(transparent)]
     Figure(#[from] FigureError),

@@ -6,6 +6,8 @@
 //! * [`cli`]: the command line (`src/main.rs` only calls [`cli::main`]); may import everything.
 //! * [`study`]: the paper's study; imports [`report`], [`error`], [`files`], `pelvic_core`
 //!   (never the FMU: the start values it writes are the design's structured names).
+//! * [`sweep`]: grids of optimizations on rayon or Dask, resumable; imports [`report`],
+//!   [`study`] (the paper's cases), [`error`], [`files`], `pelvic_core`.
 //! * [`report`]: figures and report documents; imports `pelvic_core`, [`files`] and
 //!   [`study`]'s result types (for the study's report), never [`cli`].
 //! * [`files`]: reading and writing files with errors that name them; imports [`error`].
@@ -23,5 +25,6 @@ pub mod error;
 pub mod files;
 pub mod report;
 pub mod study;
+pub mod sweep;
 
 pub use error::{Error, Result};

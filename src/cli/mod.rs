@@ -1,4 +1,4 @@
-//! The command line: `simulate`, `optimize`, `study` and `fmu`, each in its own file; this file
+//! The command line: `simulate`, `optimize`, `sweep`, `study` and `fmu`, each in its own file; this file
 //! parses the arguments and dispatches. `src/main.rs` only calls [`main`].
 //!
 //! What it may import: everything (it is the application's top).
@@ -44,6 +44,7 @@ mod optimize;
 mod progress;
 mod simulate;
 mod study;
+mod sweep;
 
 #[derive(Parser)]
 #[command(
@@ -91,6 +92,12 @@ enum Command {
         /// Where to write the FMU.
         #[arg(long, default_value = "target/fmu/PelvicAssist.fmu")]
         out: PathBuf,
+    },
+    /// A grid of optimizations (abilities × subjects × seeds) from a spec file, on this machine
+    /// or a Dask cluster; a rerun resumes. Writes summary.csv, report.md/html and figures.
+    Sweep {
+        #[command(flatten)]
+        args: sweep::SweepArgs,
     },
     /// The paper's study (the main job): every case, figures, report.md/html in --out.
     Study {
@@ -142,6 +149,7 @@ pub fn main() -> ExitCode {
         ),
         Command::Optimize { args, case } => optimize::optimize(args, &case),
         Command::Fmu { out } => fmu::package_fmu(&out),
+        Command::Sweep { args } => sweep::sweep(args),
         Command::Study {
             out,
             budget,

@@ -5,12 +5,14 @@
 //!   same on any machine (no system fonts, no Python);
 //! * [`document`]: a generic document (headings, paragraphs, tables, images) rendered to
 //!   Markdown and HTML;
-//! * [`study_report`]: the study's report, built from its result.
+//! * [`study_report`]: the study's report, built from its result;
+//! * [`sweep_report`]: a sweep's report, built from its plan and results.
 //!
-//! What it may import: `pelvic_core`, the plotting crates and, for [`study_report`] only,
-//! [`crate::study`]'s result types; never [`crate::cli`]. [`plot`] and [`document`] import
+//! What it may import: `pelvic_core`, the plotting crates and, for [`study_report`] and
+//! [`sweep_report`] only, [`crate::study`]'s and [`crate::sweep`]'s result types; never [`crate::cli`]. [`plot`] and [`document`] import
 //! nothing of this crate.
 
 pub mod document;
 pub mod plot;
 pub mod study_report;
+pub mod sweep_report;

@@ -112,6 +112,7 @@ pub(super) enum Key {
     Solid(RGBColor),
     Dashed(RGBColor),
     Fill(RGBColor, f64),
+    Marker(RGBColor),
 }
 
 /// Draw a centred row of legend entries with their centre line at `y`.
@@ -154,6 +155,9 @@ pub(super) fn draw_legend<DB: DrawingBackend>(
                     [(x, y - 8), (x + sample, y + 8)],
                     c.mix(*a).filled(),
                 ))
+                .map_err(de)?,
+            Key::Marker(c) => area
+                .draw(&TriangleMarker::new((x + sample / 2, y), 9, c.filled()))
                 .map_err(de)?,
         }
         area.draw_text(text, &style, (x + sample + gap, y))

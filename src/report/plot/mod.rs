@@ -19,10 +19,12 @@
 //! * `style`: sizes and colours;
 //! * `render`: the `Figure` trait and the writing of `<stem>.svg` and `<stem>.png`;
 //! * `axes`: data runs and extents, axis ranges, tick labels, the title/legend header;
-//! * `tracking`, `convergence`, `histogram`: the three figures.
+//! * `tracking`, `convergence`, `histogram`: the study's three figures;
+//! * `ability`: a sweep's curves against the pelvic ability.
 
 use std::path::PathBuf;
 
+mod ability;
 mod axes;
 mod band;
 mod convergence;
@@ -32,6 +34,7 @@ mod style;
 mod text;
 mod tracking;
 
+pub use ability::{plot_vs_ability, AbilityPanel};
 pub use band::Band;
 pub use convergence::plot_convergence;
 pub use histogram::plot_histogram;

@@ -1,0 +1,82 @@
+//! A sweep's folder: `jobs/<hash>.json` (each job's canonical JSON: its bytes hash to its
+//! name), `results/<hash>.json` (its `optimize` result, written whole or not at all),
+//! `pending.txt` (the hashes an engine is asked to run).
+//!
+//! A job is done when its result file exists, parses, was not interrupted and holds the very
+//! same job; anything else (missing, half a file from another tool, a stale job) is run again.
+
+use std::path::{Path, PathBuf};
+
+use pelvic_core::optimize::job::OptimizeResult;
+
+use super::spec::PlannedJob;
+use crate::error::{Error, Result};
+use crate::files::{to_json, write_text};
+
+/// The folder of job files.
+pub fn jobs_dir(dir: &Path) -> PathBuf {
+    dir.join("jobs")
+}
+
+/// The folder of result files.
+pub fn results_dir(dir: &Path) -> PathBuf {
+    dir.join("results")
+}
+
+/// The result file of job `hash`.
+pub fn result_path(dir: &Path, hash: &str) -> PathBuf {
+    results_dir(dir).join(format!("{hash}.json"))
+}
+
+/// Create the folders and write every job file that is missing or differs.
+pub fn write_jobs(dir: &Path, jobs: &[PlannedJob]) -> Result<()> {
+    for d in [jobs_dir(dir), results_dir(dir)] {
+        std::fs::create_dir_all(&d).map_err(Error::io(&d))?;
+    }
+    for j in jobs {
+        let path = jobs_dir(dir).join(format!("{}.json", j.hash));
+        if std::fs::read_to_string(&path).ok().as_deref() != Some(j.canonical.as_str()) {
+            write_text(&path, &j.canonical)?;
+        }
+    }
+    Ok(())
+}
+
+/// What the results folder holds for a job.
+#[derive(Debug)]
+pub enum Stored {
+    /// A complete result of this very job.
+    Done(Box<OptimizeResult>),
+    /// No result file.
+    Missing,
+    /// A file that is not a complete result of this job (why).
+    Unusable(String),
+}
+
+/// The stored result of `job`, if it is a complete result of it.
+pub fn stored(dir: &Path, job: &PlannedJob) -> Stored {
+    let path = result_path(dir, &job.hash);
+    let Ok(text) = std::fs::read_to_string(&path) else {
+        return Stored::Missing;
+    };
+    match serde_json::from_str::<OptimizeResult>(&text) {
+        Err(e) => Stored::Unusable(format!("does not parse ({e})")),
+        Ok(r) if r.interrupted => Stored::Unusable("an interrupted run".into()),
+        Ok(r) if r.job != job.job => Stored::Unusable("the result of another job".into()),
+        Ok(r) => Stored::Done(Box::new(r)),
+    }
+}
+
+/// Write the result of `job` whole or not at all.
+pub fn write_result(dir: &Path, job: &PlannedJob, result: &OptimizeResult) -> Result<()> {
+    let path = result_path(dir, &job.hash);
+    write_text(&path, &to_json(&path, result)?)
+}
+
+/// Write the hashes an engine is to run, one per line.
+pub fn write_pending(dir: &Path, todo: &[&PlannedJob]) -> Result<PathBuf> {
+    let path = dir.join("pending.txt");
+    let text: String = todo.iter().map(|j| format!("{}\n", j.hash)).collect();
+    write_text(&path, &text)?;
+    Ok(path)
+}

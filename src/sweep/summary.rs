@@ -1,0 +1,193 @@
+//! What a finished sweep found: one row per job (`summary.csv`), and per ability the mean ± SD
+//! across subjects of each subject's best seed (lowest objective): support, RMS errors and the
+//! Floquet radius ρ.
+
+use std::fmt::Write as _;
+
+use pelvic_core::optimize::job::OptimizeResult;
+use pelvic_core::quantity::{ABILITY, ANGLE_IDS, SUPPORT_FORCE};
+
+use super::spec::{Plan, PlannedJob};
+
+/// Mean and sample standard deviation (n − 1; 0 for fewer than two values) of `n` values.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct MeanSd {
+    /// Mean (0 when `n` = 0).
+    pub mean: f64,
+    /// Sample standard deviation.
+    pub sd: f64,
+    /// Values.
+    pub n: usize,
+}
+
+impl MeanSd {
+    /// Of the finite values of `v`.
+    pub fn of(v: impl IntoIterator<Item = f64>) -> MeanSd {
+        let v: Vec<f64> = v.into_iter().filter(|x| x.is_finite()).collect();
+        let n = v.len();
+        if n == 0 {
+            return MeanSd {
+                mean: 0.0,
+                sd: 0.0,
+                n,
+            };
+        }
+        let mean = v.iter().sum::<f64>() / n as f64;
+        let sd = if n > 1 {
+            (v.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / (n - 1) as f64).sqrt()
+        } else {
+            0.0
+        };
+        MeanSd { mean, sd, n }
+    }
+}
+
+/// The Floquet radius of a result, `None` when no periodic orbit was found.
+pub fn rho(r: &OptimizeResult) -> Option<f64> {
+    (r.stability.periodic_orbit_found && r.stability.spectral_radius >= 0.0)
+        .then_some(r.stability.spectral_radius)
+}
+
+/// A job with its result.
+pub type Done<'a> = (&'a PlannedJob, &'a OptimizeResult);
+
+/// Per subject (plan order) and ability (plan order): the best seed's result, if any ran.
+pub fn best_seeds<'a>(plan: &Plan, done: &[Done<'a>]) -> Vec<Vec<Option<Done<'a>>>> {
+    plan.subjects
+        .iter()
+        .map(|s| {
+            plan.abilities
+                .iter()
+                .map(|&a| {
+                    done.iter()
+                        .filter(|(j, _)| j.subject == s.label && j.ability == a)
+                        .min_by(|x, y| x.1.objective.total_cmp(&y.1.objective))
+                        .copied()
+                })
+                .collect()
+        })
+        .collect()
+}
+
+/// One ability's statistics across subjects (each at its best seed).
+#[derive(Clone, Debug)]
+pub struct AbilityStats {
+    /// Pelvic ability.
+    pub ability: f64,
+    /// Support f_g as a fraction of body weight.
+    pub support_bw: MeanSd,
+    /// One-cycle RMS errors ψ, θ, φ (degrees).
+    pub rms_deg: [MeanSd; 3],
+    /// Floquet radius ρ, over the subjects whose optimum has a periodic orbit.
+    pub rho: MeanSd,
+    /// Subjects whose optimum is a stable periodic gait.
+    pub stable: usize,
+    /// Largest spread (max − min) of the support across seeds of one subject (fraction of BW).
+    pub seed_spread_bw: f64,
+}
+
+/// The statistics of every ability, in plan order.
+pub fn ability_stats(plan: &Plan, done: &[Done]) -> Vec<AbilityStats> {
+    let best = best_seeds(plan, done);
+    plan.abilities
+        .iter()
+        .enumerate()
+        .map(|(k, &a)| {
+            let at: Vec<&OptimizeResult> =
+                best.iter().filter_map(|row| row[k].map(|d| d.1)).collect();
+            let seed_spread_bw = plan
+                .subjects
+                .iter()
+                .map(|s| {
+                    let v: Vec<f64> = done
+                        .iter()
+                        .filter(|(j, _)| j.subject == s.label && j.ability == a)
+                        .map(|(_, r)| r.support_fraction_bw)
+                        .collect();
+                    let hi = v.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+                    let lo = v.iter().copied().fold(f64::INFINITY, f64::min);
+                    if v.is_empty() {
+                        0.0
+                    } else {
+                        hi - lo
+                    }
+                })
+                .fold(0.0, f64::max);
+            AbilityStats {
+                ability: a,
+                support_bw: MeanSd::of(at.iter().map(|r| r.support_fraction_bw)),
+                rms_deg: [0, 1, 2].map(|i| MeanSd::of(at.iter().map(|r| r.one_cycle.rms_deg[i]))),
+                rho: MeanSd::of(at.iter().filter_map(|r| rho(r))),
+                stable: at.iter().filter(|r| r.stability.stable).count(),
+                seed_spread_bw,
+            }
+        })
+        .collect()
+}
+
+/// `summary.csv`: one row per job with a result, in plan order. Column names derive from the
+/// quantities (`ability`, `f_g_N`) and the result's fields; ρ is empty without a periodic orbit.
+pub fn summary_csv(plan: &Plan, done: &[Done]) -> String {
+    let best = best_seeds(plan, done);
+    let is_best = |j: &PlannedJob| best.iter().flatten().flatten().any(|b| b.0.hash == j.hash);
+    let mut s = String::new();
+    let _ = write!(
+        s,
+        "job,hash,subject,{},seed,best_seed,{},support_fraction_bw,objective",
+        ABILITY.json_key(),
+        SUPPORT_FORCE.json_key()
+    );
+    for a in ANGLE_IDS {
+        let _ = write!(s, ",rms_{a}_deg");
+    }
+    s.push_str(
+        ",cycles_completed,stability_cycles,spectral_radius,stable,evaluations,wall_time_s\n",
+    );
+    for j in &plan.jobs {
+        let Some((_, r)) = done.iter().find(|(d, _)| d.hash == j.hash) else {
+            continue;
+        };
+        let _ = write!(
+            s,
+            "{},{},{},{},{},{},{},{},{:e}",
+            j.job.name,
+            j.hash,
+            j.subject,
+            j.ability,
+            j.seed,
+            is_best(j),
+            r.design.f_g_n,
+            r.support_fraction_bw,
+            r.objective
+        );
+        for v in r.one_cycle.rms_deg {
+            let _ = write!(s, ",{v}");
+        }
+        let _ = writeln!(
+            s,
+            ",{},{},{},{},{},{}",
+            r.stability.cycles_completed,
+            r.stability.cycles,
+            rho(r).map(|x| x.to_string()).unwrap_or_default(),
+            r.stability.stable,
+            r.evaluations,
+            r.wall_time_s
+        );
+    }
+    s
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn mean_and_sample_sd() {
+        let m = MeanSd::of([2.0, 4.0, 4.0, 4.0, 5.0, 5.0, 7.0, 9.0]);
+        assert_eq!(m.mean, 5.0);
+        // Σ(x − 5)² = 32, n − 1 = 7.
+        assert!((m.sd - (32.0f64 / 7.0).sqrt()).abs() < 1e-15);
+        assert_eq!(MeanSd::of([3.0, f64::NAN]).sd, 0.0);
+        assert_eq!(MeanSd::of([]).n, 0);
+    }
+}
