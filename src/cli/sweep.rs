@@ -46,14 +46,25 @@ pub(super) struct SweepArgs {
     quiet: bool,
 }
 
-/// The progress bar over jobs.
+/// The progress bar over jobs; its lines go to stdout when the bar is hidden (`--quiet`, or
+/// stdout not a terminal).
 struct Bar(ProgressBar);
+
+impl Bar {
+    fn line(&self, text: &str) {
+        if self.0.is_hidden() {
+            say!("{text}");
+        } else {
+            self.0.println(text);
+        }
+    }
+}
 
 impl SweepProgress for Bar {
     fn start(&self, total: usize, done: usize) {
         self.0.set_length(total as u64);
         self.0.set_position(done as u64);
-        self.0.println(format!(
+        self.line(&format!(
             "{total} jobs: {done} already done, {} to run",
             total - done
         ));
@@ -64,11 +75,11 @@ impl SweepProgress for Bar {
                 self.0.inc(1);
                 self.0.set_message(format!("last: {name}"));
             }
-            Some(e) => self.0.println(format!("job {name} failed: {e}")),
+            Some(e) => self.line(&format!("job {name} failed: {e}")),
         }
     }
     fn log(&self, line: &str) {
-        self.0.println(line);
+        self.line(line);
     }
 }
 

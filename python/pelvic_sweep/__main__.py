@@ -1,0 +1,5 @@
+"""`python -m pelvic_sweep --help`."""
+
+from .driver import main
+
+raise SystemExit(main())
