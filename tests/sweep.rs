@@ -331,3 +331,13 @@ fn the_command_line_refuses_a_bad_spec_before_any_file() {
     assert!(err.starts_with("error: ") && err.contains("sedes"), "{err}");
     assert!(!dir.join("out").exists(), "no folder for a refused spec");
 }
+
+#[test]
+fn the_committed_sweeps_expand_to_their_grids() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("sweeps");
+    let quick = sweep::plan(&root.join("quick.json")).unwrap();
+    assert_eq!(quick.jobs.len(), 3 * 8);
+    let cohort = sweep::plan(&root.join("cohort.json")).unwrap();
+    assert_eq!(cohort.jobs.len(), 11 * 8 * 3);
+    assert!(cohort.jobs.iter().all(|j| j.job.cmaes.max_evals == 100_000));
+}
