@@ -73,6 +73,15 @@ fn a_spec_is_read_strictly_and_every_error_names_its_key() {
     let e =
         refused(r#"{"abilities": [0.3], "subjects": [{"label": "p1"}], "cmaes": {"popsize": 3}}"#);
     assert!(e.contains("popsize"), "{e}");
+    // An absurd grid is refused before any job is built.
+    let seeds: Vec<u64> = (0..20_000).collect();
+    let e = refused(&format!(
+        r#"{{"abilities": [0.1, 0.2], "subjects": ["fukuchi"], "seeds": {seeds:?}}}"#
+    ));
+    assert!(
+        e.contains("320000 jobs") && e.contains("at most 100000"),
+        "{e}"
+    );
     let e = refused(r#"{"abilities": [0.3], "subjects": [{"label": "p1"}], "budget": 0}"#);
     assert!(e.contains("max_evals") || e.contains("evaluations"), "{e}");
 }

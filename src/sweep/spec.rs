@@ -30,6 +30,9 @@ use super::fukuchi;
 use super::hash::{canonical_json, sha256_hex};
 use crate::error::Result;
 
+/// Most jobs one sweep may hold (refused before any is built).
+pub const MAX_JOBS: usize = 100_000;
+
 /// The subject entry that expands to the 8 Fukuchi subjects.
 pub const FUKUCHI: &str = "fukuchi";
 
@@ -129,15 +132,15 @@ impl SweepSpec {
     }
 }
 
-/// Refuse an empty list or a value given twice.
-fn distinct<T: PartialEq + std::fmt::Debug>(what: &str, v: &[T]) -> Result<()> {
+/// Refuse an empty list or a value given twice (sorted, so long lists stay cheap).
+fn distinct<T: PartialOrd + std::fmt::Debug>(what: &str, v: &[T]) -> Result<()> {
     if v.is_empty() {
         return Err(SweepError::Spec(format!("`{what}` is empty")).into());
     }
-    for (i, x) in v.iter().enumerate() {
-        if v[..i].contains(x) {
-            return Err(SweepError::Spec(format!("`{what}`: {x:?} given twice")).into());
-        }
+    let mut sorted: Vec<&T> = v.iter().collect();
+    sorted.sort_by(|a, b| a.partial_cmp(b).unwrap_or(std::cmp::Ordering::Equal));
+    if let Some(w) = sorted.windows(2).find(|w| w[0] == w[1]) {
+        return Err(SweepError::Spec(format!("`{what}`: {:?} given twice", w[0])).into());
     }
     Ok(())
 }
@@ -279,6 +282,7 @@ pub fn expand(spec: &SweepSpec, dir: &Path) -> Result<Plan> {
     if spec.subjects.is_empty() {
         return Err(SweepError::Spec("`subjects` is empty".into()).into());
     }
+    let fukuchi_count = fukuchi::subjects()?.len();
     if let Some(c) = &spec.cmaes {
         for key in ["seed", "max_evals"] {
             if c.contains_key(key) {
@@ -290,8 +294,30 @@ pub fn expand(spec: &SweepSpec, dir: &Path) -> Result<Plan> {
             }
         }
     }
+    let subject_count: usize = spec
+        .subjects
+        .iter()
+        .map(|s| {
+            if s.as_str() == Some(FUKUCHI) {
+                fukuchi_count
+            } else {
+                1
+            }
+        })
+        .sum();
+    let count = subject_count
+        .saturating_mul(spec.abilities.len())
+        .saturating_mul(spec.seeds.len());
+    if count > MAX_JOBS {
+        return Err(SweepError::Spec(format!(
+            "{count} jobs ({subject_count} subjects × {} abilities × {} seeds): at most {MAX_JOBS} per sweep",
+            spec.abilities.len(),
+            spec.seeds.len()
+        ))
+        .into());
+    }
     let subjects = subjects(spec, dir)?;
-    let mut jobs = Vec::new();
+    let mut jobs = Vec::with_capacity(count);
     let mut hashes = BTreeSet::new();
     for s in &subjects {
         let case = serde_json::to_value(&s.case).map_err(crate::Error::json(dir))?;

@@ -125,8 +125,18 @@ pub fn ability_stats(plan: &Plan, done: &[Done]) -> Vec<AbilityStats> {
         .collect()
 }
 
+/// A CSV cell of `v`: empty when it is not finite (never `NaN` in a file).
+fn cell(v: f64) -> String {
+    if v.is_finite() {
+        v.to_string()
+    } else {
+        String::new()
+    }
+}
+
 /// `summary.csv`: one row per job with a result, in plan order. Column names derive from the
-/// quantities (`ability`, `f_g_N`) and the result's fields; ρ is empty without a periodic orbit.
+/// quantities (`ability`, `f_g_N`) and the result's fields; ρ is empty without a periodic orbit,
+/// and so is any value that is not finite.
 pub fn summary_csv(plan: &Plan, done: &[Done]) -> String {
     let best = best_seeds(plan, done);
     let is_best = |j: &PlannedJob| best.iter().flatten().flatten().any(|b| b.0.hash == j.hash);
@@ -149,29 +159,33 @@ pub fn summary_csv(plan: &Plan, done: &[Done]) -> String {
         };
         let _ = write!(
             s,
-            "{},{},{},{},{},{},{},{},{:e}",
+            "{},{},{},{},{},{},{},{},{}",
             j.job.name,
             j.hash,
             j.subject,
             j.ability,
             j.seed,
             is_best(j),
-            r.design.f_g_n,
-            r.support_fraction_bw,
-            r.objective
+            cell(r.design.f_g_n),
+            cell(r.support_fraction_bw),
+            if r.objective.is_finite() {
+                format!("{:e}", r.objective)
+            } else {
+                String::new()
+            }
         );
         for v in r.one_cycle.rms_deg {
-            let _ = write!(s, ",{v}");
+            let _ = write!(s, ",{}", cell(v));
         }
         let _ = writeln!(
             s,
             ",{},{},{},{},{},{}",
             r.stability.cycles_completed,
             r.stability.cycles,
-            rho(r).map(|x| x.to_string()).unwrap_or_default(),
+            rho(r).map(cell).unwrap_or_default(),
             r.stability.stable,
             r.evaluations,
-            r.wall_time_s
+            cell(r.wall_time_s)
         );
     }
     s
