@@ -1,7 +1,7 @@
 """`pelvic-assist sweep --engine dask` on a loopback Dask cluster of 2 workers (started and
 stopped here): the results are bit-identical to the local engine's, a worker killed mid-sweep
 loses no job and leaves no child running, an interrupted sweep resumed runs only the missing
-jobs, and nothing listens or connects off the loopback.
+jobs, a cancelled task kills its child, and nothing listens or connects off the loopback.
 
 Every result is compared without its `wall_time_s` (the one field that differs between runs of
 the same job); `threads` is compared too (1: both engines run a job on one thread).
@@ -18,7 +18,12 @@ from pathlib import Path
 import dask
 import psutil
 import pytest
-from distributed import LocalCluster
+from distributed import Client, LocalCluster
+
+# The driver's own modules, from the repository (imported before any cluster: a scheduler in
+# this process adds the package it is sent to this process's path).
+sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "python"))
+from pelvic_sweep import driver, task  # noqa: E402
 
 SPEC = {
     "name": "tiny",
@@ -189,3 +194,17 @@ def test_an_interrupted_sweep_resumed_runs_only_the_missing_jobs(cli_path, refer
     assert proc.returncode == 0, stderr
     assert f"{JOBS} jobs ({k} already done, {JOBS - k} run)" in stdout, stdout
     assert results(out) == reference
+
+
+def test_a_cancelled_task_kills_its_child(cli_path, cluster, tmp_path):
+    """The driver's task on a worker: cancelling it (as Ctrl-C does) kills its running child
+    at once, though its job would run for tens of seconds."""
+    job = json.dumps({"name": "long", "ability": 0.3, "cmaes": {"max_evals": 1_000_000}})
+    with Client(cluster) as client:
+        driver.ship_task_module(client)
+        fut = client.submit(task.run_job, job, cli_path, key="pelvic-long", retries=0)
+        child = wait_until(lambda: (ours(cli_path, "optimize") or [None])[0], 60.0)
+        assert child is not None, "the job never started"
+        fut.cancel()
+        gone = lambda: not child.is_running() or child.status() == psutil.STATUS_ZOMBIE
+        assert wait_until(gone, 3.0, 0.02), "the cancelled task's child still runs"

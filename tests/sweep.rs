@@ -339,6 +339,22 @@ fn the_command_line_refuses_a_bad_spec_before_any_file() {
     assert_eq!(out.status.code(), Some(1), "{err}");
     assert!(err.starts_with("error: ") && err.contains("sedes"), "{err}");
     assert!(!dir.join("out").exists(), "no folder for a refused spec");
+    std::fs::write(&spec_path, TINY).unwrap();
+    let out = Command::new(env!("CARGO_BIN_EXE_pelvic-assist"))
+        .args([
+            "sweep",
+            spec_path.to_str().unwrap(),
+            "--address",
+            "tcp://127.0.0.1:1",
+            "--out",
+        ])
+        .arg(dir.join("out"))
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(1), "{err}");
+    assert!(err.contains("--engine dask"), "{err}");
+    assert!(!dir.join("out").exists());
 }
 
 #[test]

@@ -86,14 +86,14 @@ def _interrupt_on_stdin_eof():
 
 
 def ship_task_module(client: Client):
-    """Upload this package's task module to the scheduler and every worker, present and future
+    """Upload this package (but its __main__) to the scheduler and every worker, present and future
     (Dask's upload_file plugin), so that they need neither the repository nor a shared file
     system: only `distributed` and the pelvic-assist executable."""
     here = Path(__file__).resolve().parent
     with tempfile.TemporaryDirectory(prefix="pelvic-sweep-driver-") as tmp:
         z = Path(tmp) / "pelvic_sweep.zip"
         with zipfile.ZipFile(z, "w") as f:
-            for name in ("__init__.py", "task.py"):
+            for name in ("__init__.py", "task.py", "driver.py"):
                 f.write(here / name, f"pelvic_sweep/{name}")
         client.upload_file(str(z))
 

@@ -8,7 +8,7 @@ use indicatif::{ProgressBar, ProgressStyle};
 
 use super::progress::stop_flag;
 use crate::error::{Error, Result};
-use crate::sweep::{self, DaskOptions, Engine, SweepProgress};
+use crate::sweep::{self, DaskOptions, Engine, SweepError, SweepProgress};
 
 /// Which engine runs the jobs.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
@@ -89,6 +89,9 @@ pub(super) fn sweep(a: SweepArgs) -> Result<()> {
         .workers
         .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
     let engine = match a.engine {
+        EngineArg::Local if a.address.is_some() => {
+            return Err(SweepError::AddressWithoutDask.into())
+        }
         EngineArg::Local => Engine::Local { workers },
         EngineArg::Dask => Engine::Dask(DaskOptions {
             python: a.python.clone().unwrap_or_else(|| {

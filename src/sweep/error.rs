@@ -46,6 +46,9 @@ pub enum SweepError {
         /// What the strict job reader refused, with the path of the key.
         source: JsonError,
     },
+    /// A scheduler address for the local engine.
+    #[error("--address names a Dask scheduler: add --engine dask")]
+    AddressWithoutDask,
     /// The distributed engine's driver could not be started.
     #[error("cannot start the sweep driver `{python} -m pelvic_sweep`: {source} (set up the driver's venv as the README says, and pass --python)")]
     DriverSpawn {
