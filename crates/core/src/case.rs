@@ -6,7 +6,7 @@
 use crate::model::dynamics::{Model, Options};
 use crate::model::error::ModelError;
 use crate::model::gait::{
-    GaitReference, DEFAULT_BELT_SPEED_M_S, DEFAULT_HARMONICS, DEFAULT_STRIDE_TIME_S,
+    GaitCoefficients, GaitReference, DEFAULT_BELT_SPEED_M_S, DEFAULT_HARMONICS, DEFAULT_STRIDE_TIME_S,
 };
 use crate::model::subject::{Subject, DEFAULT_MASS_KG, REFERENCE_HEIGHT_M};
 use crate::quantity::{self, CaseValue, Named, ANGLE_IDS};
@@ -40,6 +40,11 @@ pub struct Case {
     pub tunnel_width_rad: [f64; 3],
     /// Tunnel exponents; default (6, 6, 6).
     pub tunnel_exponent: [i32; 3],
+    /// The gait reference, in the shape of `data/gait_reference.json` (a measured trial's fit,
+    /// `crate::trial`); absent or null: the embedded Fukuchi mean. It makes a job file
+    /// self-contained (a worker needs no trial file).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub reference: Option<GaitCoefficients>,
 }
 
 impl Default for Case {
@@ -58,6 +63,7 @@ impl Default for Case {
             divergence_limit_rad: c.divergence_limit_rad,
             tunnel_width_rad: c.tunnel.width_rad,
             tunnel_exponent: c.tunnel.exponent,
+            reference: None,
         }
     }
 }
@@ -149,8 +155,17 @@ impl Case {
     pub fn model(&self) -> Result<Model, ModelError> {
         self.validate()?;
         let subject = Subject::from_mass_height(self.mass_kg, self.height_m)?;
-        let gait =
-            GaitReference::embedded(self.harmonics, self.stride_time_s, self.belt_speed_m_s)?;
+        let gait = match &self.reference {
+            None => {
+                GaitReference::embedded(self.harmonics, self.stride_time_s, self.belt_speed_m_s)?
+            }
+            Some(c) => GaitReference::from_coefficients(
+                c,
+                self.harmonics,
+                self.stride_time_s,
+                self.belt_speed_m_s,
+            )?,
+        };
         let options = Options {
             gravity_m_s2: self.gravity_m_s2,
             upper_body_inertia: self.upper_body_inertia,
@@ -209,5 +224,25 @@ mod tests {
         };
         let e = c.validate().unwrap_err().to_string();
         assert!(e.contains("width_theta"), "{e}");
+    }
+
+    #[test]
+    fn a_case_without_reference_reads_and_writes_as_before_and_one_with_it_uses_it() {
+        let json = serde_json::to_string(&Case::default()).unwrap();
+        assert!(!json.contains("reference"));
+        let c: Case = serde_json::from_str(r#"{"reference": null}"#).unwrap();
+        assert_eq!(c, Case::default());
+        let mut coeffs: GaitCoefficients =
+            serde_json::from_str(crate::model::gait::EMBEDDED_COEFFICIENTS).unwrap();
+        coeffs.signals.get_mut("psi_d_rad").unwrap().series.a0 = 0.05;
+        let c = Case {
+            reference: Some(coeffs),
+            ..Case::default()
+        };
+        let back: Case = serde_json::from_str(&serde_json::to_string(&c).unwrap()).unwrap();
+        assert_eq!(back, c);
+        let s = c.model().unwrap().gait.sample(0.3);
+        let d = Case::default().model().unwrap().gait.sample(0.3);
+        assert!((s.q_d.x - d.q_d.x - 0.05).abs() < 1e-12);
     }
 }

@@ -8,6 +8,7 @@
 //! * [`case`]: the one [`case::Case`] (subject, gait, integrator, tunnel, limits).
 //! * [`optimize`]: the design problem on top of the generic CMA-ES, and the optimizer job.
 //! * [`analysis`]: stability (Floquet) and fabrication views of a design.
+//! * [`trial`]: a gait reference from a measured OpenSim trial (kinematics, ground reactions).
 #![deny(unsafe_code)]
 #![deny(missing_docs)]
 
@@ -18,3 +19,4 @@ pub mod model;
 pub mod optimize;
 pub mod quantity;
 pub mod sim;
+pub mod trial;

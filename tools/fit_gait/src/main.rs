@@ -8,16 +8,12 @@
 #![deny(unsafe_code)]
 #![deny(missing_docs)]
 
-use pelvic_core::model::fourier::FourierSeries;
-use pelvic_core::model::gait::{GaitCoefficients, Residual, StoredSignal};
+use pelvic_core::model::gait::{GaitCoefficients, StoredSignal};
+use pelvic_core::model::gait_fit::{even_half, fit_signal, mean, odd_half, STORED_HARMONICS};
 use std::collections::BTreeMap;
 use std::error::Error;
 use std::fs;
 use std::path::Path;
-
-/// Harmonics stored: below 50, so that on the 100 equispaced rows the columns stay orthogonal
-/// and a truncated series is exactly the least-squares fit with fewer harmonics.
-const STORED_HARMONICS: usize = 24;
 
 /// Peak-to-peak COM excursions at slow walking (m), MODEL.md §3: vertical, mediolateral, fore-aft.
 const COM_P2P_VERT_M: f64 = 0.025;
@@ -56,21 +52,9 @@ impl Table {
     }
 }
 
-fn mean(v: &[f64]) -> f64 {
-    v.iter().sum::<f64>() / v.len() as f64
-}
-
 /// Rows 0..=99 of a 101-row curve (row 100 repeats row 0).
 fn cycle(v: &[f64]) -> Vec<f64> {
     v[..100].to_vec()
-}
-
-fn odd_half(v: &[f64]) -> Vec<f64> {
-    (0..100).map(|i| 0.5 * (v[i] - v[(i + 50) % 100])).collect()
-}
-
-fn even_half(v: &[f64]) -> Vec<f64> {
-    (0..100).map(|i| 0.5 * (v[i] + v[(i + 50) % 100])).collect()
 }
 
 fn scale_p2p(v: &[f64], p2p: f64) -> (Vec<f64>, f64) {
@@ -83,34 +67,10 @@ fn scale_p2p(v: &[f64], p2p: f64) -> (Vec<f64>, f64) {
     (v.iter().map(|x| x * f).collect(), f)
 }
 
-/// Fit rows 0–99 (`samples`, 100 values) and report residuals over rows 0–100: against
-/// `rows` (101 values) when the signal is a data column as released, else against the
-/// processed samples with row 100 = row 0.
+/// Fit rows 0–99 (`samples`, 100 values) and report residuals over rows 0–100 (see
+/// [`fit_signal`]).
 fn signal(unit: &str, description: String, samples: &[f64], rows: Option<&[f64]>) -> StoredSignal {
-    let s: Vec<f64> = (0..100).map(|i| i as f64 / 100.0).collect();
-    let series =
-        FourierSeries::fit(&s, samples, STORED_HARMONICS).expect("100 samples fit 24 harmonics");
-    let residuals = [4usize, 6, 8, 10, 12, 16, 24]
-        .iter()
-        .map(|&n| {
-            let tr = series.truncated(n);
-            // Rows 0..=100 (phase 1 = row 100).
-            let errs: Vec<f64> = (0..=100)
-                .map(|i| tr.value(i as f64 / 100.0) - rows.map_or(samples[i % 100], |r| r[i]))
-                .collect();
-            Residual {
-                harmonics: n,
-                rms: (errs.iter().map(|e| e * e).sum::<f64>() / errs.len() as f64).sqrt(),
-                max: errs.iter().fold(0.0, |m: f64, e| m.max(e.abs())),
-            }
-        })
-        .collect();
-    StoredSignal {
-        unit: unit.into(),
-        description,
-        series,
-        residuals,
-    }
+    fit_signal(unit, description, samples, rows).expect("100 samples fit 24 harmonics")
 }
 
 fn main() -> Result<(), Box<dyn Error>> {
@@ -198,6 +158,7 @@ fn main() -> Result<(), Box<dyn Error>> {
             "Series convention: y(s) = a0 + sum_k a_k cos(2 pi k s) + b_k sin(2 pi k s), s = t/T, s = 0 at right heel strike. Residuals are over rows 0-100 in the signal's unit.".into(),
         ],
         signals,
+        source: None,
     };
     fs::create_dir_all(out)?;
     fs::write(

@@ -52,8 +52,45 @@ pub struct StoredSignal {
 pub struct GaitCoefficients {
     /// Where the data came from, how it was processed, by which tool.
     pub provenance: Vec<String>,
-    /// Fitted signals by name (see [`SIGNAL_NAMES`]).
+    /// Fitted signals by name (see [`SIGNAL_NAMES`]; a trial fitted without symmetrisation
+    /// adds the left leg's [`LEFT_LEG_SIGNAL_NAMES`]).
     pub signals: BTreeMap<String, StoredSignal>,
+    /// The measured trial it was fitted from (absent for the embedded Fukuchi mean).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub source: Option<TrialSource>,
+}
+
+/// Facts of the measured trial a reference was fitted from, for the report and the summary.
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct TrialSource {
+    /// The kinematics file as given.
+    pub file: String,
+    /// Where the gait events came from (the ground-reaction file and its threshold, or the
+    /// heel strikes given).
+    pub events: String,
+    /// The strides used: right heel strike to the next (s).
+    pub strides_s: Vec<[f64; 2]>,
+    /// Mean stride time of the trial (s).
+    pub stride_time_s: f64,
+    /// Walking speed estimated from the trial (m/s): the stance ankle's backward speed relative
+    /// to the pelvis in mid-stance.
+    pub speed_m_s: f64,
+    /// Whether the angles, COM and legs were symmetrised (MODEL.md §3) or used as measured.
+    pub symmetric: bool,
+    /// How the pelvis COM was used ("measured": pelvis translation + COM offset, drift
+    /// removed, not rescaled).
+    pub com: String,
+    /// RMS of (series at `residual_harmonics` − the trial's own mean stride) per signal, in
+    /// the signal's unit, over the 100 phases.
+    pub residual_rms: BTreeMap<String, f64>,
+    /// The harmonic count of `residual_rms`.
+    pub residual_harmonics: usize,
+    /// The trial's pelvis angles ψ, θ, φ (rad) over the stride at phases i/100: the mean over
+    /// the strides used.
+    pub angles_mean_rad: [Vec<f64>; 3],
+    /// Their standard deviation over the strides (rad; 0 with one stride).
+    pub angles_sd_rad: [Vec<f64>; 3],
 }
 
 /// Names of the signals the model needs, in the order of [`GaitReference`]'s fields.
@@ -67,6 +104,14 @@ pub const SIGNAL_NAMES: [&str; 9] = [
     "hip_flexion_rad",
     "hip_adduction_rad",
     "knee_flexion_rad",
+];
+
+/// The left leg's own signals of a trial fitted without symmetrisation (hip flexion, hip
+/// adduction, knee flexion, rad, in the right stride's time base).
+pub const LEFT_LEG_SIGNAL_NAMES: [&str; 3] = [
+    "left_hip_flexion_rad",
+    "left_hip_adduction_rad",
+    "left_knee_flexion_rad",
 ];
 
 /// Leg angles relative to the pelvis (rad, rad/s, rad/s²): hip flexion f, hip adduction γ,
@@ -115,8 +160,11 @@ pub struct GaitReference {
     /// Desired pelvis angles ψ, θ, φ (rad).
     pub angles: [FourierSeries; 3],
     /// Right-leg hip flexion, hip adduction, knee flexion (rad); the left leg is the same curve
-    /// half a cycle later.
+    /// half a cycle later unless `leg_left` gives its own.
     pub leg: [FourierSeries; 3],
+    /// The left leg's own curves (rad, at the right stride's phase), for a measured trial used
+    /// without symmetrisation.
+    pub leg_left: Option<[FourierSeries; 3]>,
 }
 
 impl GaitReference {
@@ -200,6 +248,15 @@ impl GaitReference {
                 get(SIGNAL_NAMES[7])?,
                 get(SIGNAL_NAMES[8])?,
             ],
+            leg_left: if coeffs.signals.contains_key(LEFT_LEG_SIGNAL_NAMES[0]) {
+                Some([
+                    get(LEFT_LEG_SIGNAL_NAMES[0])?,
+                    get(LEFT_LEG_SIGNAL_NAMES[1])?,
+                    get(LEFT_LEG_SIGNAL_NAMES[2])?,
+                ])
+            } else {
+                None
+            },
         })
     }
 
@@ -209,6 +266,7 @@ impl GaitReference {
             .iter()
             .chain(self.angles.iter())
             .chain(self.leg.iter())
+            .chain(self.leg_left.iter().flatten())
             .map(|s| s.harmonics())
             .max()
             .unwrap_or(0)
@@ -243,10 +301,10 @@ impl GaitReference {
         };
         let (r_g, v_g, a_g) = v3(&self.com, &h);
         let (q_d, qd_d, qdd_d) = v3(&self.angles, &h);
-        let leg = |h: &Harmonics| LegAngles {
-            flexion: self.leg[0].eval_with(h, period),
-            adduction: self.leg[1].eval_with(h, period),
-            knee: self.leg[2].eval_with(h, period),
+        let leg = |l: &[FourierSeries; 3], h: &Harmonics| LegAngles {
+            flexion: l[0].eval_with(h, period),
+            adduction: l[1].eval_with(h, period),
+            knee: l[2].eval_with(h, period),
         };
         GaitSample {
             r_g,
@@ -255,8 +313,11 @@ impl GaitReference {
             q_d,
             qd_d,
             qdd_d,
-            right: leg(&h),
-            left: leg(&hl),
+            right: leg(&self.leg, &h),
+            left: match &self.leg_left {
+                Some(l) => leg(l, &h),
+                None => leg(&self.leg, &hl),
+            },
         }
     }
 }

@@ -5,6 +5,7 @@
 pub mod error;
 pub mod fourier;
 pub mod gait;
+pub mod gait_fit;
 
 pub use error::ModelError;
 pub mod device;
