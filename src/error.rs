@@ -10,6 +10,7 @@ use pelvic_core::json::JsonError;
 use pelvic_core::model::device::DesignFileError;
 use pelvic_core::model::error::ModelError;
 use pelvic_core::optimize::job::JobError;
+use pelvic_core::trial::{StorageError, TrialError};
 
 use crate::report::plot::FigureError;
 
@@ -40,6 +41,17 @@ pub enum Error {
         /// What is wrong, with the path of the offending key.
         source: JsonError,
     },
+    /// An OpenSim Storage file could not be read.
+    #[error("{}: {source}", path.display())]
+    Storage {
+        /// The file.
+        path: PathBuf,
+        /// What is wrong with it, with the line and column.
+        source: StorageError,
+    },
+    /// A trial gives no gait reference (a missing column, no full stride, events outside).
+    #[error(transparent)]
+    Trial(#[from] TrialError),
     /// The model rejected the case, the design or the ability.
     #[error(transparent)]
     Model(#[from] ModelError),

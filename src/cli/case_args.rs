@@ -22,12 +22,18 @@ const UPPER_BODY_INERTIA: &str = "upper-body-inertia";
 #[derive(Clone, Debug, Default)]
 pub(crate) struct CaseArgs {
     case: Case,
+    given: Vec<CaseValue>,
 }
 
 impl CaseArgs {
     /// The case the options describe (the defaults where an option is not given).
     pub(crate) fn case(&self) -> Case {
         self.case.clone()
+    }
+
+    /// Whether the option of setting `q` was given on the command line.
+    pub(crate) fn given(&self, q: CaseValue) -> bool {
+        self.given.contains(&q)
     }
 }
 
@@ -119,6 +125,7 @@ impl FromArgMatches for CaseArgs {
                 }
                 let si = if in_degrees(q) { v.to_radians() } else { v };
                 self.case.set(q, j, si);
+                self.given.push(q);
             }
         }
         if m.get_flag(UPPER_BODY_INERTIA) {
@@ -143,6 +150,9 @@ mod tests {
     fn no_option_is_the_default_case() {
         let c = Cli::try_parse_from(["x"]).unwrap();
         assert_eq!(c.case.case(), Case::default());
+        assert!(!c.case.given(CaseValue::StrideTime));
+        let c = Cli::try_parse_from(["x", "--stride-time", "1.2"]).unwrap();
+        assert!(c.case.given(CaseValue::StrideTime) && !c.case.given(CaseValue::BeltSpeed));
     }
 
     #[test]

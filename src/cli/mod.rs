@@ -10,6 +10,7 @@ use clap::{Parser, Subcommand};
 
 use crate::study::StudyOptions;
 use case_args::CaseArgs;
+use gait_args::GaitArgs;
 use optimize::OptimizeArgs;
 
 /// `println!` that ends the program quietly with status 141 (as a shell reports a process
@@ -40,6 +41,8 @@ pub(crate) fn say_line(args: std::fmt::Arguments) {
 
 mod case_args;
 mod fmu;
+mod gait;
+mod gait_args;
 mod optimize;
 mod progress;
 mod simulate;
@@ -75,6 +78,25 @@ enum Command {
         /// Trajectory CSV to write (seconds, radians, N, N·m, m).
         #[arg(long)]
         out: Option<String>,
+        /// OpenSim motion to write: the simulated pelvis, the prescribed legs and pelvis
+        /// translation in gait2392 coordinates (degrees).
+        #[arg(long, value_name = "RUN.mot")]
+        out_mot: Option<String>,
+        #[command(flatten)]
+        gait: GaitArgs,
+        #[command(flatten)]
+        case: CaseArgs,
+    },
+    /// Fit the gait reference of an OpenSim trial: print its summary, write the reference
+    /// (the `reference` of a job file's case) and its FMU start values.
+    Gait {
+        /// OpenSim inverse-kinematics motion (.mot/.sto).
+        ik: PathBuf,
+        #[command(flatten)]
+        events: gait::EventArgs,
+        /// JSON file to write: {"reference", "stride_time_s", "belt_speed_m_s", "fmu_start_values"}.
+        #[arg(long)]
+        out: Option<PathBuf>,
         #[command(flatten)]
         case: CaseArgs,
     },
@@ -82,6 +104,8 @@ enum Command {
     Optimize {
         #[command(flatten)]
         args: OptimizeArgs,
+        #[command(flatten)]
+        gait: GaitArgs,
         #[command(flatten)]
         case: CaseArgs,
     },
@@ -116,6 +140,8 @@ enum Command {
         #[arg(long)]
         quiet: bool,
         #[command(flatten)]
+        gait: GaitArgs,
+        #[command(flatten)]
         case: CaseArgs,
     },
 }
@@ -131,16 +157,31 @@ pub fn main() -> ExitCode {
             support,
             cycles,
             out,
+            out_mot,
+            gait,
             case,
-        } => simulate::simulate(
-            &design,
-            ability,
-            support,
-            cycles,
-            out.as_deref(),
-            &case.case(),
-        ),
-        Command::Optimize { args, case } => optimize::optimize(args, &case),
+        } => gait.case(&case, false).and_then(|c| {
+            simulate::simulate(
+                &design,
+                ability,
+                support,
+                cycles,
+                simulate::Outputs {
+                    csv: out.as_deref(),
+                    mot: out_mot.as_deref(),
+                },
+                &c,
+            )
+        }),
+        Command::Gait {
+            ik,
+            events,
+            out,
+            case,
+        } => gait::gait(ik, &events, out.as_deref(), &case),
+        Command::Optimize { args, gait, case } => gait
+            .case(&case, false)
+            .and_then(|c| optimize::optimize(args, &c, gait.is_given())),
         Command::Fmu { out } => fmu::package_fmu(&out),
         Command::Study {
             out,
@@ -150,8 +191,9 @@ pub fn main() -> ExitCode {
             periodic_cycles,
             monte_carlo,
             quiet,
+            gait,
             case,
-        } => {
+        } => gait.case(&case, true).and_then(|case| {
             let opts = StudyOptions {
                 out_dir: out,
                 budget,
@@ -159,11 +201,11 @@ pub fn main() -> ExitCode {
                 periodic,
                 periodic_cycles,
                 monte_carlo_samples: monte_carlo,
-                case: case.case(),
+                case,
                 ..StudyOptions::default()
             };
             study::run_study(&opts, quiet)
-        }
+        }),
     };
     match res {
         Ok(()) => ExitCode::SUCCESS,

@@ -10,10 +10,10 @@ use pelvic_core::json;
 use pelvic_core::optimize::job::{self, OptimizeJob};
 use pelvic_core::optimize::problem::ObjectiveSpec;
 
-use super::case_args::CaseArgs;
 use super::progress::{progress_bar, show, stop_flag};
 use crate::error::{Error, Result};
 use crate::files::{check_output_folder, read_text, to_json, write_text};
+use pelvic_core::case::Case;
 
 /// Options of `optimize` (each overrides the job file's field).
 #[derive(Args, Clone, Debug)]
@@ -69,14 +69,22 @@ fn parse_pin(p: &str) -> Result<(String, f64)> {
     Ok((name.trim().to_string(), v))
 }
 
-/// The job of `a` (its file, or the `case` options), with `a`'s overrides.
-fn job_of(a: &OptimizeArgs, case: &CaseArgs) -> Result<OptimizeJob> {
+/// The job of `a` (its file, or the `case` options), with `a`'s overrides; with a trial
+/// (`trial`) the case's reference, stride time and speed replace the job file's.
+fn job_of(a: &OptimizeArgs, case: &Case, trial: bool) -> Result<OptimizeJob> {
     let mut job = match &a.job {
         Some(path) => {
-            OptimizeJob::from_json(&read_text(path)?).map_err(Error::strict_json(path))?
+            let mut job =
+                OptimizeJob::from_json(&read_text(path)?).map_err(Error::strict_json(path))?;
+            if trial {
+                job.case.reference = case.reference.clone();
+                job.case.stride_time_s = case.stride_time_s;
+                job.case.belt_speed_m_s = case.belt_speed_m_s;
+            }
+            job
         }
         None => OptimizeJob {
-            case: case.case(),
+            case: case.clone(),
             ..OptimizeJob::default()
         },
     };
@@ -119,8 +127,8 @@ fn job_of(a: &OptimizeArgs, case: &CaseArgs) -> Result<OptimizeJob> {
 }
 
 /// Run the job of `a`, print its summary and write its result JSON.
-pub(super) fn optimize(a: OptimizeArgs, case: &CaseArgs) -> Result<()> {
-    let job = job_of(&a, case)?;
+pub(super) fn optimize(a: OptimizeArgs, case: &Case, trial: bool) -> Result<()> {
+    let job = job_of(&a, case, trial)?;
     job.validate()?;
     check_output_folder(&a.out)?;
     let stop = stop_flag();

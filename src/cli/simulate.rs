@@ -12,22 +12,36 @@ use pelvic_core::sim::{Simulator, Status};
 use crate::error::Result;
 use crate::files::{check_output_folder, write_text};
 
+/// The files `simulate` writes.
+pub(super) struct Outputs<'a> {
+    /// The trajectory CSV.
+    pub csv: Option<&'a str>,
+    /// The OpenSim motion.
+    pub mot: Option<&'a str>,
+}
+
 /// Simulate `design` (preset or file) at pelvic `ability` (0..=1) for `cycles` cycles, with
 /// the support force `support_n` (N) if given; print the errors and write the trajectory to
-/// `out` if given.
+/// the `files` given.
 pub(super) fn simulate(
     design: &str,
     ability: f64,
     support_n: Option<f64>,
     cycles: usize,
-    out: Option<&str>,
+    files: Outputs,
     case: &Case,
 ) -> Result<()> {
+    let out = files.csv;
     quantity::check_count(Named::Run(RunValue::Cycles), cycles as u64)?;
     case.validate()?;
     case.check_work("the simulation", 1, cycles as u64, quantity::MAX_RUN_STEPS)?;
-    if let Some(path) = out {
+    if let Some(path) = files.mot {
         check_output_folder(Path::new(path))?;
+    }
+    if out.is_some() || files.mot.is_some() {
+        if let Some(path) = out {
+            check_output_folder(Path::new(path))?;
+        }
         let rows = cycles as f64 * case.steps_per_cycle() + 1.0;
         if rows > quantity::MAX_RECORDED_ROWS {
             return Err(ModelError::TooMuchWork {
@@ -44,6 +58,11 @@ pub(super) fn simulate(
         design.f_g_n = f;
     }
     let ctx = case.context(true)?;
+    if case.reference.is_some() {
+        for line in super::gait::summary(case) {
+            say!("{line}");
+        }
+    }
     // Timed run: the simulation alone, as the optimizer runs it.
     let mut sim = Simulator::new(ctx.clone(), &design, ability, 0.0)?;
     let t = Instant::now();
@@ -84,8 +103,8 @@ pub(super) fn simulate(
         wall.as_secs_f64() * 1e3,
         sim.steps()
     );
-    if let Some(path) = out {
-        let mut sim = Simulator::new(ctx, &design, ability, 0.0)?;
+    if out.is_some() || files.mot.is_some() {
+        let mut sim = Simulator::new(ctx.clone(), &design, ability, 0.0)?;
         let mut rows = Vec::new();
         sim.run_cycles(cycles, Some(&mut rows));
         let unreachable = rows.iter().filter(|o| o.reach_ratio > 1.0).count();
@@ -95,8 +114,18 @@ pub(super) fn simulate(
                 100.0 * unreachable as f64 / rows.len() as f64
             );
         }
-        write_text(Path::new(path), &trajectory_csv(&rows))?;
-        say!("wrote {path} ({} rows)", rows.len());
+        if let Some(path) = out {
+            write_text(Path::new(path), &trajectory_csv(&rows))?;
+            say!("wrote {path} ({} rows)", rows.len());
+        }
+        if let Some(path) = files.mot {
+            let text = pelvic_core::trial::export::motion_text(&ctx.model, case, &rows);
+            write_text(Path::new(path), &text)?;
+            say!(
+                "wrote {path} ({} rows, gait2392 coordinates, degrees)",
+                rows.len()
+            );
+        }
     }
     Ok(())
 }

@@ -6,8 +6,10 @@
 use crate::model::dynamics::{Model, Options};
 use crate::model::error::ModelError;
 use crate::model::gait::{
-    GaitCoefficients, GaitReference, DEFAULT_BELT_SPEED_M_S, DEFAULT_HARMONICS, DEFAULT_STRIDE_TIME_S,
+    embedded_coefficients, GaitCoefficients, GaitReference, DEFAULT_BELT_SPEED_M_S,
+    DEFAULT_HARMONICS, DEFAULT_STRIDE_TIME_S,
 };
+use crate::model::gait_params::{coefficient_ids, CoefficientId};
 use crate::model::subject::{Subject, DEFAULT_MASS_KG, REFERENCE_HEIGHT_M};
 use crate::quantity::{self, CaseValue, Named, ANGLE_IDS};
 use crate::sim::{SimConfig, SimContext, Tunnel};
@@ -172,6 +174,46 @@ impl Case {
             ..Options::default()
         };
         Model::new(subject, gait, options)
+    }
+
+    /// The reference's coefficient `id` (the embedded one's when the case has none).
+    pub fn reference_coefficient(&self, id: CoefficientId) -> f64 {
+        match &self.reference {
+            Some(c) => id.get(c),
+            None => embedded_coefficients().map_or(0.0, |c| id.get(c)),
+        }
+    }
+
+    /// Set the reference's coefficient `id` to `v` (a case without a reference gets a copy
+    /// of the embedded one first; setting the value it has changes nothing).
+    pub fn set_reference_coefficient(&mut self, id: CoefficientId, v: f64) {
+        if self.reference_coefficient(id) == v {
+            return;
+        }
+        if self.reference.is_none() {
+            self.reference = embedded_coefficients().ok().cloned();
+        }
+        if let Some(c) = &mut self.reference {
+            id.set(c, v);
+        }
+    }
+
+    /// The structured names and values (SI units) of what differs from the default case:
+    /// the numeric settings (`gait.stride_time`) and, with a reference, all its coefficients
+    /// (`gait.series.psi_d.a[1]`): an FMU's start values for this case.
+    pub fn structured_values(&self) -> std::collections::BTreeMap<String, f64> {
+        let d = Case::default();
+        let mut out: std::collections::BTreeMap<String, f64> = Self::entries()
+            .into_iter()
+            .filter(|&(q, j)| self.get(q, j) != d.get(q, j))
+            .map(|(q, j)| (Named::Case(q, j).structured_name(), self.get(q, j)))
+            .collect();
+        if self.reference.is_some() {
+            out.extend(
+                coefficient_ids().map(|id| (id.structured_name(), self.reference_coefficient(id))),
+            );
+        }
+        out
     }
 
     /// Integrator and objective settings of this case.

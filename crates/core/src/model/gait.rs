@@ -13,6 +13,20 @@ use std::collections::BTreeMap;
 /// The committed coefficient file (JSON), embedded in the library.
 pub const EMBEDDED_COEFFICIENTS: &str = include_str!("../../../../data/gait_reference.json");
 
+/// The embedded coefficients, parsed once.
+pub fn embedded_coefficients() -> Result<&'static GaitCoefficients, ModelError> {
+    static PARSED: std::sync::OnceLock<Result<GaitCoefficients, String>> =
+        std::sync::OnceLock::new();
+    PARSED
+        .get_or_init(|| serde_json::from_str(EMBEDDED_COEFFICIENTS).map_err(|e| e.to_string()))
+        .as_ref()
+        .map_err(|e| ModelError::InvalidParameter {
+            name: "gait coefficients".into(),
+            value: f64::NAN,
+            reason: format!("embedded file does not parse: {e}"),
+        })
+}
+
 /// Default number of harmonics (8: at 0.69 Hz stride frequency about the customary 6 Hz
 /// low-pass of gait kinematics; MODEL.md §3).
 pub const DEFAULT_HARMONICS: usize = 8;
@@ -91,6 +105,11 @@ pub struct TrialSource {
     pub angles_mean_rad: [Vec<f64>; 3],
     /// Their standard deviation over the strides (rad; 0 with one stride).
     pub angles_sd_rad: [Vec<f64>; 3],
+    /// R̄, the zero posture: the rotation nearest the stride's mean of C·R_os·Cᵀ, N frame
+    /// (rows), so that an exported motion has the trial's absolute posture.
+    pub zero_posture: [[f64; 3]; 3],
+    /// Mean position of the pelvis frame's origin over the strides, OpenSim ground (m).
+    pub mean_pelvis_position_m: [f64; 3],
 }
 
 /// Names of the signals the model needs, in the order of [`GaitReference`]'s fields.
@@ -174,15 +193,12 @@ impl GaitReference {
         stride_time_s: f64,
         belt_speed_m_s: f64,
     ) -> Result<Self, ModelError> {
-        let coeffs: GaitCoefficients =
-            serde_json::from_str(EMBEDDED_COEFFICIENTS).map_err(|e| {
-                ModelError::InvalidParameter {
-                    name: "gait coefficients".into(),
-                    value: f64::NAN,
-                    reason: format!("embedded file does not parse: {e}"),
-                }
-            })?;
-        Self::from_coefficients(&coeffs, harmonics, stride_time_s, belt_speed_m_s)
+        Self::from_coefficients(
+            embedded_coefficients()?,
+            harmonics,
+            stride_time_s,
+            belt_speed_m_s,
+        )
     }
 
     /// Build from a coefficient set, truncating every series to `harmonics`.

@@ -6,6 +6,7 @@ pub mod error;
 pub mod fourier;
 pub mod gait;
 pub mod gait_fit;
+pub mod gait_params;
 
 pub use error::ModelError;
 pub mod device;

@@ -5,6 +5,7 @@
 
 pub mod convention;
 pub mod events;
+pub mod export;
 pub mod reference;
 pub mod storage;
 

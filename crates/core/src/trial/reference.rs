@@ -392,6 +392,10 @@ pub fn fit_trial(
         residual_harmonics: opts.harmonics,
         angles_mean_rad: std::array::from_fn(|j| band[j].0.clone()),
         angles_sd_rad: std::array::from_fn(|j| band[j].1.clone()),
+        zero_posture: std::array::from_fn(|i| std::array::from_fn(|j| r_bar[(i, j)])),
+        mean_pelvis_position_m: std::array::from_fn(|j| {
+            mean(&strides.iter().map(|s| mean(&s.pelvis[3 + j][..n])).collect::<Vec<_>>())
+        }),
     };
     Ok(GaitCoefficients {
         provenance: vec![
