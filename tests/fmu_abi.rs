@@ -807,3 +807,37 @@ fn logging_uses_a_fixed_format_and_honours_categories() {
         .iter()
         .all(|m| m.format == "%s" && m.instance == "log"));
 }
+
+#[test]
+fn a_gait_coefficient_changes_the_reference_and_survives_a_serialized_state() {
+    let h = 0.005;
+    let name = "gait.series.psi_d.a[1]";
+    let a = Inst::new("gait");
+    let start = pelvic_core::model::gait::embedded_coefficients()
+        .unwrap()
+        .signals["psi_d_rad"]
+        .series
+        .a[0];
+    assert_eq!(a.set_real_by(name, start + 0.02), OK);
+    a.init(0.0, None);
+    let b = Inst::new("default");
+    b.init(0.0, None);
+    assert_eq!(
+        b.real(name),
+        start,
+        "the default is the embedded reference's coefficient"
+    );
+    // ψ_d(0) = a0 + Σ a_k: one more 0.02 rad at t = 0.
+    assert!((a.real("reference.psi") - b.real("reference.psi") - 0.02).abs() < 1e-12);
+    run_outputs(&a, 0, 20, h);
+    let mut s: State = null_mut();
+    assert_eq!(a.get_state(&mut s), OK);
+    let bytes = a.serialize(s);
+    let reference = run_outputs(&a, 20, 40, h);
+    let c = Inst::new("restored");
+    let mut sc: State = null_mut();
+    assert_eq!(c.deserialize(&bytes, &mut sc), OK);
+    assert_eq!(c.set_state(sc), OK, "{:?}", c.messages());
+    assert_eq!(c.real(name), start + 0.02);
+    assert_eq!(run_outputs(&c, 20, 40, h), reference);
+}

@@ -234,6 +234,25 @@ impl Case {
     }
 }
 
+/// `#[serde(with = "pelvic_core::case::as_json")]`: a case as its JSON text, for formats that
+/// are not self-describing (postcard, in FMU states), where a field skipped when absent
+/// (the reference) would not read back.
+pub mod as_json {
+    use super::Case;
+    use serde::{de::Error as _, ser::Error as _, Deserialize, Deserializer, Serializer};
+
+    /// Write the case as a JSON string.
+    pub fn serialize<S: Serializer>(c: &Case, s: S) -> Result<S::Ok, S::Error> {
+        s.serialize_str(&serde_json::to_string(c).map_err(S::Error::custom)?)
+    }
+
+    /// Read the case from a JSON string.
+    pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<Case, D::Error> {
+        let text = String::deserialize(d)?;
+        serde_json::from_str(&text).map_err(D::Error::custom)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

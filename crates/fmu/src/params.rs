@@ -6,6 +6,7 @@ use crate::error::PelvisError;
 use crate::variables::{variables, Access, N_DESIGN};
 use pelvic_core::case::Case;
 use pelvic_core::model::device::{Design, PRESETS};
+use pelvic_core::model::gait_params::CoefficientId;
 use pelvic_core::quantity::CaseValue;
 use serde::{Deserialize, Serialize};
 
@@ -22,6 +23,9 @@ pub enum ParamId {
     UpperBodyInertia,
     /// A numeric setting of the case (angle `.1` for the tunnel's, else 0).
     Case(CaseValue, usize),
+    /// A Fourier coefficient of the gait reference (`gait.series.*`; default the embedded
+    /// reference's).
+    GaitCoefficient(CoefficientId),
 }
 
 /// Every parameter value of one instance (the start values are [`Params::default`]).
@@ -35,7 +39,9 @@ pub struct Params {
     pub preset: i32,
     /// Pelvic ability a.
     pub ability: f64,
-    /// Subject, gait, integrator and objective: the same [`Case`] as the command line's.
+    /// Subject, gait, integrator and objective: the same [`Case`] as the command line's
+    /// (in a state as its JSON text: postcard cannot skip its absent reference).
+    #[serde(with = "pelvic_core::case::as_json")]
     pub case: Case,
 }
 
@@ -70,6 +76,7 @@ impl Params {
             ParamId::Ability => self.ability,
             ParamId::UpperBodyInertia => f64::from(u8::from(self.case.upper_body_inertia)),
             ParamId::Case(q, j) => self.case.get(q, j),
+            ParamId::GaitCoefficient(c) => self.case.reference_coefficient(c),
         }
     }
 
@@ -95,6 +102,7 @@ impl Params {
             ParamId::Ability => self.ability = v,
             ParamId::UpperBodyInertia => self.case.upper_body_inertia = v != 0.0,
             ParamId::Case(q, j) => self.case.set(q, j, v),
+            ParamId::GaitCoefficient(c) => self.case.set_reference_coefficient(c, v),
         }
     }
 

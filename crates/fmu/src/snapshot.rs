@@ -156,7 +156,7 @@ fn check_sim(sim: &SimSnapshot, time_s: f64) -> Result<(), PelvisError> {
 
 /// The version of [`Snapshot`]'s serialized layout
 /// ([`FmuModel::STATE_VERSION`](fmi2_glue::FmuModel::STATE_VERSION)).
-pub const STATE_VERSION: u32 = 1;
+pub const STATE_VERSION: u32 = 2;
 
 /// An FMU state of this FMU: the mode and the [`Snapshot`].
 pub type FmuState = fmi2_glue::FmuState<Snapshot>;

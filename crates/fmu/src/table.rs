@@ -8,6 +8,7 @@ use crate::variables::{
     MAX_SUBJECT_MASS_KG, N_RODS, PRESET, SIDE,
 };
 use fmi2_glue::units::display_unit;
+use pelvic_core::model::gait_params::{coefficient_ids, Coefficient};
 use pelvic_core::quantity::{CaseValue, DesignValue, Named, Quantity, RodValue, Unit, ABILITY};
 
 /// `tunable` for values a fitted device or a running experiment may change, else `fixed`.
@@ -277,6 +278,30 @@ pub(crate) fn build() -> Vec<Variable> {
             _ => VarType::Real,
         };
         b.output(o.name(), ty, o.description(), o.unit(), o);
+    }
+
+    // --- Appended: the gait reference's Fourier coefficients (a patient's own gait; the
+    // start values are the embedded reference's, so the default FMU is unchanged). ---
+    for c in coefficient_ids() {
+        let which = match c.coefficient {
+            Coefficient::Mean => "mean a0".to_string(),
+            Coefficient::Cos(k) => format!("cosine coefficient a_{k}"),
+            Coefficient::Sin(k) => format!("sine coefficient b_{k}"),
+        };
+        b.param(
+            c.structured_name(),
+            VarType::Real,
+            Variability::Fixed,
+            format!(
+                "gait reference {}: {which} ({}) of y(s) = a0 + Σ a_k cos 2πks + b_k sin 2πks, s = t/T from right heel strike (`pelvic-assist gait` writes a trial's)",
+                c.signal_name(),
+                c.unit()
+            ),
+            Some(c.unit()),
+            (None, None),
+            None,
+            ParamId::GaitCoefficient(c),
+        );
     }
     b.vars
 }
