@@ -183,3 +183,55 @@ fn bad_trials_get_one_line_errors_and_write_nothing() {
     assert!(!out.exists());
     std::fs::remove_file(&bad).unwrap();
 }
+
+#[test]
+fn the_whole_study_runs_on_the_trial() {
+    let dir = temp("study");
+    let o = run(&[
+        "study",
+        "--gait",
+        &trial("subject01_walk1_ik.mot"),
+        "--grf",
+        &trial("subject01_walk1_grf.mot"),
+        "--budget",
+        "0.05",
+        "--monte-carlo",
+        "20",
+        "--quiet",
+        "--out",
+        dir.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let report = std::fs::read_to_string(dir.join("report.md")).unwrap();
+    assert!(
+        report.contains("Gait reference: the measured trial"),
+        "{report}"
+    );
+    assert!(
+        report.contains("symmetrised (MODEL.md §3)"),
+        "study default: symmetric"
+    );
+    assert!(report.contains("stride 1.234"), "the trial's stride time");
+    let svg = std::fs::read_to_string(dir.join("ability60_free_tracking.svg")).unwrap();
+    assert!(svg.contains("Trial (mean ± 1 SD over 1 stride)"));
+    // Each case's job is self-contained: its case carries the trial's reference; its FMU
+    // start values carry it too.
+    let res: serde_json::Value = serde_json::from_str(
+        &std::fs::read_to_string(dir.join("ability60_free.result.json")).unwrap(),
+    )
+    .unwrap();
+    let case: Case = serde_json::from_value(res["job"]["case"].clone()).unwrap();
+    let src = case.reference.as_ref().unwrap().source.as_ref().unwrap();
+    assert!(src.symmetric && src.file.ends_with("subject01_walk1_ik.mot"));
+    let start: serde_json::Value = serde_json::from_str(
+        &std::fs::read_to_string(dir.join("ability60_free.fmu_start_values.json")).unwrap(),
+    )
+    .unwrap();
+    assert_eq!(
+        start["gait.stride_time"].as_f64().unwrap(),
+        case.stride_time_s
+    );
+    assert_eq!(start["subject.ability"], 0.6);
+    assert!(start["gait.series.theta_d.b[1]"].is_f64());
+    std::fs::remove_dir_all(&dir).unwrap();
+}

@@ -273,6 +273,7 @@ fn tracking_bad_input_is_err() {
         pct: vec![],
         mean_deg: Default::default(),
         sd_deg: Default::default(),
+        label: "Healthy band (mean ± 1 SD)".into(),
     };
     plot_tracking(&stem, "No band", &ok, &ok, &none).unwrap();
     let svg = fs::read_to_string(dir.join("bad.svg")).unwrap();

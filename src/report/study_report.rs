@@ -12,6 +12,39 @@ fn f3(v: [f64; 3]) -> String {
     format!("{:.2} / {:.2} / {:.2}", v[0], v[1], v[2])
 }
 
+/// Which gait reference the study used, in one paragraph.
+fn gait_paragraph(case: &pelvic_core::case::Case) -> String {
+    let Some(src) = case.reference.as_ref().and_then(|r| r.source.as_ref()) else {
+        return "Gait reference: the embedded mean of 8 healthy adults (Fukuchi 2018, treadmill at 0.6 m/s), pelvis COM shapes rescaled to slow walking (MODEL.md §3); the figures' band is those subjects' ±1 SD.".into();
+    };
+    let residuals: Vec<String> = src
+        .residual_rms
+        .iter()
+        .map(|(name, rms)| {
+            if name.ends_with("_m") {
+                format!("{name} {:.2} mm", rms * 1e3)
+            } else {
+                format!("{name} {:.3}°", rms.to_degrees())
+            }
+        })
+        .collect();
+    format!(
+        "Gait reference: the measured trial `{}` ({}); {} stride(s) used ({}), {}; trial stride time {:.4} s and speed {:.3} m/s (used: {:.4} s, {:.3} m/s); pelvis COM {}. Fit residual per signal (RMS against the trial's mean stride, {} harmonics): {}. The figures' band is this trial's mean ± SD over its strides.",
+        src.file,
+        src.events,
+        src.strides_s.len(),
+        src.strides_s.iter().map(|s| format!("{:.3}–{:.3} s", s[0], s[1])).collect::<Vec<_>>().join(", "),
+        if src.symmetric { "symmetrised (MODEL.md §3)" } else { "as measured (its own left and right halves)" },
+        src.stride_time_s,
+        src.speed_m_s,
+        case.stride_time_s,
+        case.belt_speed_m_s,
+        src.com,
+        src.residual_harmonics,
+        residuals.join(", ")
+    )
+}
+
 /// The study's report: its setup, the optima (paper and periodic objectives), the paper's Table 2
 /// design, every design with its figures and springs, and the sensitivity analyses; `bw_n` is the
 /// body weight (N).
@@ -24,6 +57,7 @@ pub fn study_report(r: &StudyResult, bw_n: f64) -> Doc {
         o.case.mass_kg, o.case.height_m, o.case.belt_speed_m_s, o.case.stride_time_s, o.case.harmonics, o.case.max_step_s * 1e3,
         r.cases.first().map(|c| c.1.job.cmaes.max_evals).unwrap_or(0), o.budget, o.seed, r.wall_time_s, rayon::current_num_threads()
     ));
+    d.p(&gait_paragraph(&o.case));
     if let Some(not_run) = &r.interrupted {
         d.p(&format!(
             "**Interrupted (Ctrl-C).** The cases below ran (one stopped early keeps the best design found when it was stopped: `interrupted` in its result file); not run: {}.",
@@ -114,6 +148,16 @@ pub fn study_report(r: &StudyResult, bw_n: f64) -> Doc {
             "table2_paper_tracking.png",
         );
     }
+    let band = if o
+        .case
+        .reference
+        .as_ref()
+        .is_some_and(|r| r.source.is_some())
+    {
+        "the trial's"
+    } else {
+        "healthy"
+    };
     d.h(2, "Designs (Table 2 style)");
     for (c, res) in r.cases.iter().chain(r.periodic_cases.iter()) {
         d.h(
@@ -143,7 +187,7 @@ pub fn study_report(r: &StudyResult, bw_n: f64) -> Doc {
         let hr: Vec<&str> = h.iter().map(String::as_str).collect();
         d.table(&hr, rows);
         d.img(
-            &format!("{}: actual vs desired, healthy ±1 SD band", res.job.name),
+            &format!("{}: actual vs desired, {band} ±1 SD band", res.job.name),
             &format!("{}_tracking.png", res.job.name),
         );
         d.img(

@@ -71,7 +71,10 @@ pub(super) fn run_case(
         &dir.join(format!("{name}.design.json")),
         &res.design.to_json(),
     )?;
-    let mut start_values = res.design.structured_values();
+    // The case's own settings (a trial's reference, its stride time, the subject), then the
+    // design's values and the ability.
+    let mut start_values = setup.opts.case.structured_values();
+    start_values.extend(res.design.structured_values());
     start_values.insert(ABILITY.structured_name(), pc.ability);
     let path = dir.join(format!("{name}.fmu_start_values.json"));
     write_text(&path, &to_json(&path, &start_values)?)?;

@@ -221,7 +221,7 @@ pub fn run(
         period_s: ctx.model.period(),
         bw_n: ctx.model.body_weight_n(),
         ctx,
-        band: Band::embedded(),
+        band: Band::of_case(&opts.case),
         evals: ((DEFAULT_EVALS_PER_CASE as f64 * opts.budget).round() as u64).max(20),
     };
     let mut cases = Vec::new();

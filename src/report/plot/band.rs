@@ -15,7 +15,12 @@ pub struct Band {
     pub mean_deg: [Vec<f64>; 3],
     /// Standard deviation in degrees: psi, theta, phi; each as long as `pct`.
     pub sd_deg: [Vec<f64>; 3],
+    /// What the band is, for the figures' legend.
+    pub label: String,
 }
+
+/// The legend of the embedded band.
+const HEALTHY_LABEL: &str = "Healthy band (mean ± 1 SD)";
 
 /// The committed band, compiled in.
 const NORMAL_BAND_CSV: &str = include_str!("../../../data/normal_band.csv");
@@ -57,6 +62,7 @@ impl Band {
             })?;
         }
         let mut band = Band {
+            label: HEALTHY_LABEL.to_string(),
             pct: Vec::new(),
             mean_deg: [Vec::new(), Vec::new(), Vec::new()],
             sd_deg: [Vec::new(), Vec::new(), Vec::new()],
@@ -112,10 +118,31 @@ impl Band {
     /// panicking.
     pub fn embedded() -> Band {
         Band::parse(NORMAL_BAND_CSV).unwrap_or_else(|_| Band {
+            label: HEALTHY_LABEL.to_string(),
             pct: Vec::new(),
             mean_deg: [Vec::new(), Vec::new(), Vec::new()],
             sd_deg: [Vec::new(), Vec::new(), Vec::new()],
         })
+    }
+
+    /// The band of a case: its measured trial's mean ± SD over the strides used (phases
+    /// 0–99 %, row 100 = row 0) when its reference came from a trial, else the embedded one.
+    pub fn of_case(case: &pelvic_core::case::Case) -> Band {
+        let Some(src) = case.reference.as_ref().and_then(|r| r.source.as_ref()) else {
+            return Band::embedded();
+        };
+        let n = src.angles_mean_rad[0].len();
+        let rows = |v: &[f64]| -> Vec<f64> { (0..=n).map(|i| v[i % n].to_degrees()).collect() };
+        Band {
+            pct: (0..=n).map(|i| 100.0 * i as f64 / n as f64).collect(),
+            mean_deg: std::array::from_fn(|j| rows(&src.angles_mean_rad[j])),
+            sd_deg: std::array::from_fn(|j| rows(&src.angles_sd_rad[j])),
+            label: format!(
+                "Trial (mean ± 1 SD over {} stride{})",
+                src.strides_s.len(),
+                if src.strides_s.len() == 1 { "" } else { "s" }
+            ),
+        }
     }
 
     /// Number of rows.

@@ -78,6 +78,7 @@ struct Tracking<'a> {
     actual: [Runs; 3],
     desired: [Runs; 3],
     band: [BandRows; 3],
+    band_label: &'a str,
     x: Range<f64>,
     /// First and one-past-last cycle index the band is drawn for.
     cycles: Range<i64>,
@@ -132,7 +133,7 @@ impl Figure for Tracking<'_> {
             (Key::Dashed(DESIRED), "Desired".to_string()),
             (
                 Key::Fill(BAND_FILL, BAND_ALPHA),
-                "Healthy band (mean ± 1 SD)".to_string(),
+                self.band_label.to_string(),
             ),
         ];
         let legend = if self.band.iter().all(|b| b.len() < 2) {
@@ -256,6 +257,7 @@ pub fn plot_tracking(
 ) -> Result<(), FigureError> {
     let actual_runs = trace_runs("actual", actual)?;
     let desired_runs = trace_runs("desired", desired)?;
+    let band_label = band.label.as_str();
     let band = band_rows(band)?;
     let xs = actual_runs
         .iter()
@@ -279,6 +281,7 @@ pub fn plot_tracking(
         actual: actual_runs,
         desired: desired_runs,
         band,
+        band_label,
         x: (100.0 * c0)..(100.0 * c1),
         cycles: (c0 as i64)..(c1 as i64),
     };
