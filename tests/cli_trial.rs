@@ -233,5 +233,25 @@ fn the_whole_study_runs_on_the_trial() {
     );
     assert_eq!(start["subject.ability"], 0.6);
     assert!(start["gait.series.theta_d.b[1]"].is_f64());
+    // The validation against the force plates: over each single-support phase the model's
+    // vertical ground reaction has the measured shape (two peaks, a dip: correlation ≥ 0.9)
+    // and mean (the weight, within 5 %); measured here: 0.94 and 0.98.
+    assert!(report.contains("Validation: the stance-leg ground reaction"));
+    let study: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("study.json")).unwrap()).unwrap();
+    let v = &study["grf_validation"];
+    let w = v["windows"].as_array().unwrap();
+    let vertical: Vec<_> = w.iter().filter(|w| w["axis"] == "vertical").collect();
+    assert_eq!(vertical.len(), 2, "right and left single support");
+    for w in vertical {
+        let (meas, model) = (
+            w["measured_n"][0].as_f64().unwrap(),
+            w["model_n"][0].as_f64().unwrap(),
+        );
+        assert!(w["correlation"].as_f64().unwrap() >= 0.9, "{w}");
+        assert!((model - meas).abs() < 0.05 * meas, "{w}");
+    }
+    // The force plates weigh the subject: about 714 N (72.8 kg).
+    assert!((v["measured_weight_n"].as_f64().unwrap() - 714.6).abs() < 1.0);
     std::fs::remove_dir_all(&dir).unwrap();
 }

@@ -9,6 +9,7 @@ use clap::Args;
 use pelvic_core::case::Case;
 use pelvic_core::quantity::CaseValue;
 use pelvic_core::trial::events::DEFAULT_THRESHOLD_N;
+use pelvic_core::trial::grf::measured_grf;
 use pelvic_core::trial::{fit_trial, FootEvents, Storage, TrialError, TrialOptions};
 
 use super::case_args::CaseArgs;
@@ -98,10 +99,12 @@ impl EventArgs {
         let mut case = case_args.case();
         case.validate()?;
         let ik = storage(ik_path)?;
+        let mut force = None;
         let (heel_strikes, events) = match (&self.grf, &self.heel_strikes) {
             (Some(grf_path), _) => {
                 let threshold = self.threshold.unwrap_or(DEFAULT_THRESHOLD_N);
-                let ev = FootEvents::from_grf(&storage(grf_path)?, threshold)?;
+                let grf = storage(grf_path)?;
+                let ev = FootEvents::from_grf(&grf, threshold)?;
                 let t = ik.column("time").unwrap_or_default();
                 let (t0, t1) = (
                     t.first().copied().unwrap_or(0.0),
@@ -121,6 +124,7 @@ impl EventArgs {
                     ev.right_column,
                     ev.right_s
                 );
+                force = Some((grf, ev, threshold));
                 (inside, how)
             }
             (None, Some(hs)) => (hs.clone(), format!("right heel strikes given: {hs:?} s")),
@@ -140,7 +144,10 @@ impl EventArgs {
             height_m: case.height_m,
             harmonics: case.harmonics,
         };
-        let coeffs = fit_trial(&ik, &heel_strikes, &opts)?;
+        let mut coeffs = fit_trial(&ik, &heel_strikes, &opts)?;
+        if let (Some((grf, ev, threshold)), Some(src)) = (&force, coeffs.source.as_mut()) {
+            src.measured_grf = Some(measured_grf(grf, ev, &src.strides_s, *threshold)?);
+        }
         let src = coeffs
             .source
             .as_ref()

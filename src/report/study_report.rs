@@ -158,6 +158,51 @@ pub fn study_report(r: &StudyResult, bw_n: f64) -> Doc {
     } else {
         "healthy"
     };
+    if let Some(v) = &r.grf_validation {
+        d.h(
+            2,
+            "Validation: the stance-leg ground reaction against the trial's force plates",
+        );
+        d.p(&format!(
+            "The model along the trial's own reference (no device, the healthy hip torque τ_d, no support), its stance-foot ground reaction against the force plates' over the single-support phases (the other foot below the heel-strike threshold), N frame: vertical Z, fore-aft Y, mediolateral X. The force plates imply a body weight of {:.1} N ({:.1} kg; give it as --mass); the model's is {:.1} N.",
+            v.measured_weight_n, v.measured_weight_n / 9.81, v.model_weight_n
+        ));
+        let rows = v
+            .windows
+            .iter()
+            .map(|w| {
+                vec![
+                    format!(
+                        "{} single support ({:.0}–{:.0} %)",
+                        w.side, w.pct[0], w.pct[1]
+                    ),
+                    w.axis.clone(),
+                    format!(
+                        "{:.0} / {:.0} / {:.0}",
+                        w.measured_n[0], w.measured_n[1], w.measured_n[2]
+                    ),
+                    format!(
+                        "{:.0} / {:.0} / {:.0}",
+                        w.model_n[0], w.model_n[1], w.model_n[2]
+                    ),
+                    format!("{:.0}", w.rms_difference_n),
+                    format!("{:.2}", w.correlation),
+                ]
+            })
+            .collect();
+        d.table(
+            &[
+                "window",
+                "axis",
+                "measured mean / min / max (N)",
+                "model mean / min / max (N)",
+                "RMS difference (N)",
+                "correlation (shape)",
+            ],
+            rows,
+        );
+        d.p("What a single-support, prescribed-COM model can reproduce: the vertical force, whose mean is the body weight and whose shape (the two peaks and the mid-stance dip) is the prescribed vertical acceleration of the pelvis COM; its peaks are those of the pelvis alone, so they follow the trial's when the upper body moves with the pelvis. What it cannot: the load transfer of double support (the model switches legs at once at the half cycle, so the phases outside the windows above are not comparable); heel-strike transients and the foot's roll-over (no foot, an ankle pinned to the belt); the fore-aft braking and propulsion and the mediolateral force, which depend on the whole body's momentum, while the model prescribes only the pelvis COM and, by default, counts the upper body (more than half the mass) by its weight alone (`--upper-body-inertia` adds its inertial force −m_u·a_G, which on this trial raises the fore-aft correlation from about −0.2 to 0.6).");
+    }
     d.h(2, "Designs (Table 2 style)");
     for (c, res) in r.cases.iter().chain(r.periodic_cases.iter()) {
         d.h(

@@ -35,6 +35,9 @@ mod monte_carlo;
 mod recording;
 mod sensitivity;
 mod table2;
+mod validation;
+
+pub use validation::{GrfValidation, GrfWindow};
 
 pub use monte_carlo::{MonteCarlo, SUPPORT_TOLERANCE};
 pub use sensitivity::{SensitivityRow, TABLE3_TOLERANCE};
@@ -184,6 +187,10 @@ pub struct StudyResult {
     pub monte_carlo: Option<MonteCarlo>,
     /// What Ctrl-C left undone: the parts not run, in order (`None`: the study ran whole).
     pub interrupted: Option<Vec<String>>,
+    /// The model's stance ground reaction against the trial's measured one (a trial with
+    /// force data only).
+    #[serde(default)]
+    pub grf_validation: Option<GrfValidation>,
     /// Total wall time (s).
     pub wall_time_s: f64,
 }
@@ -272,7 +279,21 @@ pub fn run(
         (Some(t), Some(s), Some(m))
     };
 
+    let grf_validation = match opts
+        .case
+        .reference
+        .as_ref()
+        .and_then(|r| r.source.as_ref())
+        .and_then(|s| s.measured_grf.as_ref())
+    {
+        Some(grf) if !stopped => {
+            log("the model's ground reaction against the trial's");
+            Some(validation::validate(&setup.ctx, grf, setup.bw_n)?)
+        }
+        _ => None,
+    };
     let result = StudyResult {
+        grf_validation,
         options: opts.clone(),
         cases,
         periodic_cases,

@@ -244,3 +244,34 @@ fn bad_trials_and_events_get_clear_errors() {
         "{e}"
     );
 }
+
+#[test]
+fn the_measured_ground_reaction_has_its_phases_and_the_subjects_weight() {
+    let grf = read("opensim/subject01_walk1_grf.mot");
+    let e = FootEvents::from_grf(&grf, 20.0).unwrap();
+    let strides = [[e.right_s[0], e.right_s[1]]];
+    let m = pelvic_core::trial::grf::measured_grf(&grf, &e, &strides, 20.0).unwrap();
+    // At right heel strike the right (stance) foot carries the threshold force and the left
+    // still carries weight (double support); the left toe-off (~14 %) starts right single
+    // support, the left heel strike (1.247 s = 51 %) ends it.
+    assert!(
+        (m.stance_n[2][0] - 20.0).abs() < 5.0,
+        "{}",
+        m.stance_n[2][0]
+    );
+    assert!(!m.single_support[0] && m.single_support[30] && !m.single_support[52]);
+    assert!(m.single_support[80]);
+    let first = m.single_support.iter().position(|&s| s).unwrap();
+    assert!((10..=18).contains(&first), "left toe-off at {first} %");
+    // Steady walking: the mean total vertical force is the weight (72.8 kg).
+    assert!(
+        (m.mean_total_vertical_n / 9.81 - 72.8).abs() < 0.5,
+        "{}",
+        m.mean_total_vertical_n
+    );
+    // The ground pushes the stance foot medially: the right foot to the left (−X) in right
+    // stance, the left foot to the right (+X) in left stance.
+    assert!(m.stance_n[0][30] < 0.0 && m.stance_n[0][80] > 0.0);
+    let e = pelvic_core::trial::grf::measured_grf(&grf, &e, &[[0.618, 3.0]], 20.0).unwrap_err();
+    assert!(e.to_string().contains("3 s is outside"), "{e}");
+}

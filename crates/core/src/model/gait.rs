@@ -110,6 +110,10 @@ pub struct TrialSource {
     pub zero_posture: [[f64; 3]; 3],
     /// Mean position of the pelvis frame's origin over the strides, OpenSim ground (m).
     pub mean_pelvis_position_m: [f64; 3],
+    /// The trial's measured ground reaction over the stride, when its force data were given
+    /// (for validating the model's stance-leg ground reaction).
+    #[serde(default)]
+    pub measured_grf: Option<crate::trial::grf::MeasuredGrf>,
 }
 
 /// Names of the signals the model needs, in the order of [`GaitReference`]'s fields.

@@ -6,6 +6,7 @@
 pub mod convention;
 pub mod events;
 pub mod export;
+pub mod grf;
 pub mod reference;
 pub mod storage;
 

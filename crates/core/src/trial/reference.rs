@@ -393,6 +393,7 @@ pub fn fit_trial(
         angles_mean_rad: std::array::from_fn(|j| band[j].0.clone()),
         angles_sd_rad: std::array::from_fn(|j| band[j].1.clone()),
         zero_posture: std::array::from_fn(|i| std::array::from_fn(|j| r_bar[(i, j)])),
+        measured_grf: None,
         mean_pelvis_position_m: std::array::from_fn(|j| {
             mean(&strides.iter().map(|s| mean(&s.pelvis[3 + j][..n])).collect::<Vec<_>>())
         }),
