@@ -181,6 +181,21 @@ fn the_stride_average_matches_the_trials_own_101_point_resampling() {
 #[test]
 fn bad_trials_and_events_get_clear_errors() {
     let ik = ik();
+    let empty = Storage::parse("inDegrees=yes\nendheader\ntime pelvis_tilt\n").unwrap();
+    let e = fit_trial(&empty, &[0.618, 1.853], &opts(true)).unwrap_err();
+    assert!(e.to_string().contains("no column `pelvis_list`"), "{e}");
+    let text = std::fs::read_to_string(data("opensim/subject01_walk1_ik.mot")).unwrap();
+    let header_only = text[..text.find("\n      0.5").unwrap()].replace("nRows=211", "nRows=0");
+    let e = fit_trial(
+        &Storage::parse(&header_only).unwrap(),
+        &[0.618, 1.853],
+        &opts(true),
+    )
+    .unwrap_err();
+    assert!(
+        matches!(e, TrialError::NoFullStride { found: 0, .. }),
+        "{e}"
+    );
     let e = fit_trial(&ik, &[0.618], &opts(true)).unwrap_err();
     assert!(
         matches!(e, TrialError::NoFullStride { found: 1, .. }),

@@ -226,6 +226,29 @@ impl GaitReference {
                 reason: "must be a non-negative speed in m/s".into(),
             });
         }
+        for (name, sig) in &coeffs.signals {
+            let ser = &sig.series;
+            if ser.a.len() != ser.b.len() {
+                return Err(ModelError::InvalidParameter {
+                    name: name.clone(),
+                    value: ser.b.len() as f64,
+                    reason: format!(
+                        "a series needs as many sine as cosine coefficients ({})",
+                        ser.a.len()
+                    ),
+                });
+            }
+            if let Some(v) = std::iter::once(&ser.a0)
+                .chain(&ser.a)
+                .chain(&ser.b)
+                .find(|v| !v.is_finite())
+            {
+                return Err(ModelError::NotFinite {
+                    name: name.clone(),
+                    value: *v,
+                });
+            }
+        }
         let max_h = coeffs
             .signals
             .values()
@@ -360,5 +383,10 @@ mod tests {
         assert_eq!(stored as f64, bound);
         assert!(GaitReference::embedded(stored, 1.44, 0.6).is_ok());
         assert!(GaitReference::embedded(stored + 1, 1.44, 0.6).is_err());
+        // A malformed reference (a job file's) is refused, not a panic.
+        let mut bad = c.clone();
+        bad.signals.get_mut("psi_d_rad").unwrap().series.b.pop();
+        let e = GaitReference::from_coefficients(&bad, 8, 1.44, 0.6).unwrap_err();
+        assert!(e.to_string().contains("psi_d_rad"), "{e}");
     }
 }

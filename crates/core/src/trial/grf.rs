@@ -41,7 +41,10 @@ pub fn measured_grf(
 ) -> Result<MeasuredGrf, TrialError> {
     const FILE: &str = "the ground-reaction file";
     let time = checked_time(grf, FILE)?;
-    let (t0, t1) = (time[0], time[time.len() - 1]);
+    let (t0, t1) = match (time.first(), time.last()) {
+        (Some(&a), Some(&b)) if time.len() >= 2 => (a, b),
+        _ => (f64::INFINITY, f64::NEG_INFINITY), // no data: every stride is outside it
+    };
     let axes = |vertical: &str| -> Result<[Vec<f64>; 3], TrialError> {
         // OpenSim vx (forward), vy (up), vz (right) → N's Z right, X forward: (vz, vx, vy).
         let names = [

@@ -191,7 +191,16 @@ pub fn fit_trial(
             leg_cols.push(col(name, deg)?);
         }
     }
-    let (start_s, end_s) = (time[0], time[time.len() - 1]);
+    let (start_s, end_s) = match (time.first(), time.last()) {
+        (Some(&a), Some(&b)) if time.len() >= 2 => (a, b),
+        _ => {
+            return Err(TrialError::NoFullStride {
+                found: 0,
+                start_s: time.first().copied().unwrap_or(0.0),
+                end_s: time.last().copied().unwrap_or(0.0),
+            })
+        }
+    };
     check_events(heel_strikes_s, start_s, end_s)?;
     let n = SAMPLES_PER_STRIDE;
     let strides: Vec<StrideSamples> = heel_strikes_s
