@@ -227,8 +227,10 @@ impl Storage {
             }
             index.insert(lab.clone(), j);
         }
-        let mut rows = Vec::with_capacity(n_rows.unwrap_or(0));
-        let mut row_lines = Vec::with_capacity(n_rows.unwrap_or(0));
+        // A header's count is a claim: never reserve more rows than the text has lines.
+        let capacity = n_rows.unwrap_or(0).min(text.lines().count());
+        let mut rows = Vec::with_capacity(capacity);
+        let mut row_lines = Vec::with_capacity(capacity);
         for (ln, l) in lines {
             if rows.len() == MAX_ROWS {
                 return Err(StorageError::TooLarge {
