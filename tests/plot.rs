@@ -6,7 +6,7 @@ use std::io::BufReader;
 use std::path::PathBuf;
 
 use pelvic_assist::report::plot::{
-    plot_convergence, plot_histogram, plot_tracking, Band, FigureError, Trace,
+    plot_convergence, plot_ground_reaction, plot_histogram, plot_tracking, Band, FigureError, Trace,
 };
 
 /// A fresh output folder under cargo's per-target temp dir.
@@ -402,4 +402,38 @@ fn histogram_figure() {
     // Degenerate samples and a far-away reference still plot.
     plot_histogram(&dir.join("same"), "t", "x", &[3.0; 10], Some(f64::NAN)).unwrap();
     plot_histogram(&dir.join("one"), "t", "x", &[0.0], Some(100.0)).unwrap();
+}
+
+#[test]
+fn the_ground_reaction_figure_draws_both_curves_and_refuses_ragged_input() {
+    let dir = out_dir("ground_reaction");
+    let stem = dir.join("grf");
+    let pct: Vec<f64> = (0..100).map(f64::from).collect();
+    let model: Vec<f64> = pct.iter().map(|p| 700.0 + 50.0 * (p / 8.0).sin()).collect();
+    let measured: Vec<f64> = pct.iter().map(|p| 680.0 + 90.0 * (p / 8.0).sin()).collect();
+    let single: Vec<bool> = pct
+        .iter()
+        .map(|p| (15.0..48.0).contains(p) || *p > 65.0)
+        .collect();
+    plot_ground_reaction(&stem, "GRF test", &pct, &model, &measured, &single).unwrap();
+    let svg = fs::read_to_string(dir.join("grf.svg")).unwrap();
+    for want in [
+        "GRF test",
+        "Vertical ground reaction (N)",
+        "Single support",
+        "Measured",
+    ] {
+        assert!(svg.contains(want), "{want}");
+    }
+    let (w, h, ink) = decode_png(&dir.join("grf.png"));
+    assert_eq!((w, h), (800, 500));
+    assert!(ink > 5000, "{ink}");
+    assert!(
+        count_colour(&dir.join("grf.png"), [0, 90, 181], 30) > 200,
+        "the model's line"
+    );
+    let e = plot_ground_reaction(&stem, "x", &pct, &model[..99], &measured, &single).unwrap_err();
+    assert!(matches!(e, FigureError::Input(_)), "{e}");
+    let nan = vec![f64::NAN; 100];
+    assert!(plot_ground_reaction(&stem, "x", &pct, &nan, &nan, &single).is_err());
 }

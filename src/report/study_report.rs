@@ -201,6 +201,10 @@ pub fn study_report(r: &StudyResult, bw_n: f64) -> Doc {
             ],
             rows,
         );
+        d.img(
+            "Stance-foot vertical ground reaction: model against the force plates",
+            "ground_reaction.png",
+        );
         d.p("What a single-support, prescribed-COM model can reproduce: the vertical force, whose mean is the body weight and whose shape (the two peaks and the mid-stance dip) is the prescribed vertical acceleration of the pelvis COM; its peaks are those of the pelvis alone, so they follow the trial's when the upper body moves with the pelvis. What it cannot: the load transfer of double support (the model switches legs at once at the half cycle, so the phases outside the windows above are not comparable); heel-strike transients and the foot's roll-over (no foot, an ankle pinned to the belt); the fore-aft braking and propulsion and the mediolateral force, which depend on the whole body's momentum, while the model prescribes only the pelvis COM and, by default, counts the upper body (more than half the mass) by its weight alone (`--upper-body-inertia` adds its inertial force −m_u·a_G, which on this trial raises the fore-aft correlation from about −0.2 to 0.6).");
     }
     d.h(2, "Designs (Table 2 style)");

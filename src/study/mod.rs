@@ -288,7 +288,18 @@ pub fn run(
     {
         Some(grf) if !stopped => {
             log("the model's ground reaction against the trial's");
-            Some(validation::validate(&setup.ctx, grf, setup.bw_n)?)
+            let v = validation::validate(&setup.ctx, grf, setup.bw_n)?;
+            let n = grf.single_support.len();
+            let pct: Vec<f64> = (0..n).map(|i| 100.0 * i as f64 / n as f64).collect();
+            crate::report::plot::plot_ground_reaction(
+                &dir.join("ground_reaction"),
+                "Stance-foot vertical ground reaction: model against the trial",
+                &pct,
+                &v.model_n[2],
+                &grf.stance_n[2],
+                &grf.single_support,
+            )?;
+            Some(v)
         }
         _ => None,
     };

@@ -19,13 +19,14 @@
 //! * `style`: sizes and colours;
 //! * `render`: the `Figure` trait and the writing of `<stem>.svg` and `<stem>.png`;
 //! * `axes`: data runs and extents, axis ranges, tick labels, the title/legend header;
-//! * `tracking`, `convergence`, `histogram`: the three figures.
+//! * `tracking`, `convergence`, `histogram`, `ground_reaction`: the four figures.
 
 use std::path::PathBuf;
 
 mod axes;
 mod band;
 mod convergence;
+mod ground_reaction;
 mod histogram;
 mod render;
 mod style;
@@ -34,6 +35,7 @@ mod tracking;
 
 pub use band::Band;
 pub use convergence::plot_convergence;
+pub use ground_reaction::plot_ground_reaction;
 pub use histogram::plot_histogram;
 pub use tracking::plot_tracking;
 
