@@ -237,6 +237,7 @@ fn the_whole_study_runs_on_the_trial() {
     // vertical ground reaction has the measured shape (two peaks, a dip: correlation ≥ 0.9)
     // and mean (the weight, within 5 %); measured here: 0.94 and 0.98.
     assert!(report.contains("Validation: the stance-leg ground reaction"));
+    assert!(report.contains("ground_reaction.png") && dir.join("ground_reaction.svg").is_file());
     let study: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(dir.join("study.json")).unwrap()).unwrap();
     let v = &study["grf_validation"];
