@@ -174,6 +174,21 @@ fn bad_trials_get_one_line_errors_and_write_nothing() {
         out.to_str().unwrap(),
     ]);
     refused(&o, "line 12, column 5 (`pelvis_tx`)");
+    refused(
+        &run(&[
+            "gait",
+            &ik,
+            "--heel-strikes",
+            "0.618,1.853",
+            "--threshold",
+            "5",
+        ]),
+        "--threshold",
+    );
+    refused(
+        &run(&["gait", &ik, "--grf", &grf, "--threshold=-3"]),
+        "positive force",
+    );
     // Events without a trial; a trial without events.
     refused(&run(&["simulate", "--grf", &grf]), "--gait");
     refused(

@@ -96,6 +96,15 @@ impl EventArgs {
         case_args: &CaseArgs,
         symmetric_default: bool,
     ) -> Result<Case> {
+        if self.threshold.is_some() && self.grf.is_none() {
+            return Err(TrialError::BadOption {
+                name: "threshold",
+                reason:
+                    "finds heel strikes in --grf GRF.mot; it has no meaning with --heel-strikes"
+                        .into(),
+            }
+            .into());
+        }
         let mut case = case_args.case();
         case.validate()?;
         let ik = storage(ik_path)?;
