@@ -6,8 +6,10 @@
 use crate::model::dynamics::{Model, Options};
 use crate::model::error::ModelError;
 use crate::model::gait::{
-    GaitReference, DEFAULT_BELT_SPEED_M_S, DEFAULT_HARMONICS, DEFAULT_STRIDE_TIME_S,
+    embedded_coefficients, GaitCoefficients, GaitReference, DEFAULT_BELT_SPEED_M_S,
+    DEFAULT_HARMONICS, DEFAULT_STRIDE_TIME_S,
 };
+use crate::model::gait_params::{coefficient_ids, CoefficientId};
 use crate::model::subject::{Subject, DEFAULT_MASS_KG, REFERENCE_HEIGHT_M};
 use crate::quantity::{self, CaseValue, Named, ANGLE_IDS};
 use crate::sim::{SimConfig, SimContext, Tunnel};
@@ -40,6 +42,11 @@ pub struct Case {
     pub tunnel_width_rad: [f64; 3],
     /// Tunnel exponents; default (6, 6, 6).
     pub tunnel_exponent: [i32; 3],
+    /// The gait reference, in the shape of `data/gait_reference.json` (a measured trial's fit,
+    /// `crate::trial`); absent or null: the embedded Fukuchi mean. It makes a job file
+    /// self-contained (a worker needs no trial file).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub reference: Option<GaitCoefficients>,
 }
 
 impl Default for Case {
@@ -58,6 +65,7 @@ impl Default for Case {
             divergence_limit_rad: c.divergence_limit_rad,
             tunnel_width_rad: c.tunnel.width_rad,
             tunnel_exponent: c.tunnel.exponent,
+            reference: None,
         }
     }
 }
@@ -149,14 +157,63 @@ impl Case {
     pub fn model(&self) -> Result<Model, ModelError> {
         self.validate()?;
         let subject = Subject::from_mass_height(self.mass_kg, self.height_m)?;
-        let gait =
-            GaitReference::embedded(self.harmonics, self.stride_time_s, self.belt_speed_m_s)?;
+        let gait = match &self.reference {
+            None => {
+                GaitReference::embedded(self.harmonics, self.stride_time_s, self.belt_speed_m_s)?
+            }
+            Some(c) => GaitReference::from_coefficients(
+                c,
+                self.harmonics,
+                self.stride_time_s,
+                self.belt_speed_m_s,
+            )?,
+        };
         let options = Options {
             gravity_m_s2: self.gravity_m_s2,
             upper_body_inertia: self.upper_body_inertia,
             ..Options::default()
         };
         Model::new(subject, gait, options)
+    }
+
+    /// The reference's coefficient `id` (the embedded one's when the case has none).
+    pub fn reference_coefficient(&self, id: CoefficientId) -> f64 {
+        match &self.reference {
+            Some(c) => id.get(c),
+            None => embedded_coefficients().map_or(0.0, |c| id.get(c)),
+        }
+    }
+
+    /// Set the reference's coefficient `id` to `v` (a case without a reference gets a copy
+    /// of the embedded one first; setting the value it has changes nothing).
+    pub fn set_reference_coefficient(&mut self, id: CoefficientId, v: f64) {
+        if self.reference_coefficient(id) == v {
+            return;
+        }
+        if self.reference.is_none() {
+            self.reference = embedded_coefficients().ok().cloned();
+        }
+        if let Some(c) = &mut self.reference {
+            id.set(c, v);
+        }
+    }
+
+    /// The structured names and values (SI units) of what differs from the default case:
+    /// the numeric settings (`gait.stride_time`) and, with a reference, all its coefficients
+    /// (`gait.series.psi_d.a[1]`): an FMU's start values for this case.
+    pub fn structured_values(&self) -> std::collections::BTreeMap<String, f64> {
+        let d = Case::default();
+        let mut out: std::collections::BTreeMap<String, f64> = Self::entries()
+            .into_iter()
+            .filter(|&(q, j)| self.get(q, j) != d.get(q, j))
+            .map(|(q, j)| (Named::Case(q, j).structured_name(), self.get(q, j)))
+            .collect();
+        if self.reference.is_some() {
+            out.extend(
+                coefficient_ids().map(|id| (id.structured_name(), self.reference_coefficient(id))),
+            );
+        }
+        out
     }
 
     /// Integrator and objective settings of this case.
@@ -174,6 +231,25 @@ impl Case {
     /// A shared simulation context (`tabulate` for many runs on the canonical grid).
     pub fn context(&self, tabulate: bool) -> Result<Arc<SimContext>, ModelError> {
         SimContext::new(self.model()?, self.sim_config(), tabulate)
+    }
+}
+
+/// `#[serde(with = "pelvic_core::case::as_json")]`: a case as its JSON text, for formats that
+/// are not self-describing (postcard, in FMU states), where a field skipped when absent
+/// (the reference) would not read back.
+pub mod as_json {
+    use super::Case;
+    use serde::{de::Error as _, ser::Error as _, Deserialize, Deserializer, Serializer};
+
+    /// Write the case as a JSON string.
+    pub fn serialize<S: Serializer>(c: &Case, s: S) -> Result<S::Ok, S::Error> {
+        s.serialize_str(&serde_json::to_string(c).map_err(S::Error::custom)?)
+    }
+
+    /// Read the case from a JSON string.
+    pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<Case, D::Error> {
+        let text = String::deserialize(d)?;
+        serde_json::from_str(&text).map_err(D::Error::custom)
     }
 }
 
@@ -209,5 +285,25 @@ mod tests {
         };
         let e = c.validate().unwrap_err().to_string();
         assert!(e.contains("width_theta"), "{e}");
+    }
+
+    #[test]
+    fn a_case_without_reference_reads_and_writes_as_before_and_one_with_it_uses_it() {
+        let json = serde_json::to_string(&Case::default()).unwrap();
+        assert!(!json.contains("reference"));
+        let c: Case = serde_json::from_str(r#"{"reference": null}"#).unwrap();
+        assert_eq!(c, Case::default());
+        let mut coeffs: GaitCoefficients =
+            serde_json::from_str(crate::model::gait::EMBEDDED_COEFFICIENTS).unwrap();
+        coeffs.signals.get_mut("psi_d_rad").unwrap().series.a0 = 0.05;
+        let c = Case {
+            reference: Some(coeffs),
+            ..Case::default()
+        };
+        let back: Case = serde_json::from_str(&serde_json::to_string(&c).unwrap()).unwrap();
+        assert_eq!(back, c);
+        let s = c.model().unwrap().gait.sample(0.3);
+        let d = Case::default().model().unwrap().gait.sample(0.3);
+        assert!((s.q_d.x - d.q_d.x - 0.05).abs() < 1e-12);
     }
 }

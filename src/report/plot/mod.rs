@@ -19,7 +19,7 @@
 //! * `style`: sizes and colours;
 //! * `render`: the `Figure` trait and the writing of `<stem>.svg` and `<stem>.png`;
 //! * `axes`: data runs and extents, axis ranges, tick labels, the title/legend header;
-//! * `tracking`, `convergence`, `histogram`: the study's three figures;
+//! * `tracking`, `convergence`, `histogram`, `ground_reaction`: the study's four figures;
 //! * `ability`: a sweep's curves against the pelvic ability.
 
 use std::path::PathBuf;
@@ -28,6 +28,7 @@ mod ability;
 mod axes;
 mod band;
 mod convergence;
+mod ground_reaction;
 mod histogram;
 mod render;
 mod style;
@@ -37,6 +38,7 @@ mod tracking;
 pub use ability::{plot_vs_ability, AbilityPanel};
 pub use band::Band;
 pub use convergence::plot_convergence;
+pub use ground_reaction::plot_ground_reaction;
 pub use histogram::plot_histogram;
 pub use tracking::plot_tracking;
 

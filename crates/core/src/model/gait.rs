@@ -13,6 +13,20 @@ use std::collections::BTreeMap;
 /// The committed coefficient file (JSON), embedded in the library.
 pub const EMBEDDED_COEFFICIENTS: &str = include_str!("../../../../data/gait_reference.json");
 
+/// The embedded coefficients, parsed once.
+pub fn embedded_coefficients() -> Result<&'static GaitCoefficients, ModelError> {
+    static PARSED: std::sync::OnceLock<Result<GaitCoefficients, String>> =
+        std::sync::OnceLock::new();
+    PARSED
+        .get_or_init(|| serde_json::from_str(EMBEDDED_COEFFICIENTS).map_err(|e| e.to_string()))
+        .as_ref()
+        .map_err(|e| ModelError::InvalidParameter {
+            name: "gait coefficients".into(),
+            value: f64::NAN,
+            reason: format!("embedded file does not parse: {e}"),
+        })
+}
+
 /// Default number of harmonics (8: at 0.69 Hz stride frequency about the customary 6 Hz
 /// low-pass of gait kinematics; MODEL.md §3).
 pub const DEFAULT_HARMONICS: usize = 8;
@@ -52,8 +66,54 @@ pub struct StoredSignal {
 pub struct GaitCoefficients {
     /// Where the data came from, how it was processed, by which tool.
     pub provenance: Vec<String>,
-    /// Fitted signals by name (see [`SIGNAL_NAMES`]).
+    /// Fitted signals by name (see [`SIGNAL_NAMES`]; a trial fitted without symmetrisation
+    /// adds the left leg's [`LEFT_LEG_SIGNAL_NAMES`]).
     pub signals: BTreeMap<String, StoredSignal>,
+    /// The measured trial it was fitted from (absent for the embedded Fukuchi mean).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub source: Option<TrialSource>,
+}
+
+/// Facts of the measured trial a reference was fitted from, for the report and the summary.
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct TrialSource {
+    /// The kinematics file as given.
+    pub file: String,
+    /// Where the gait events came from (the ground-reaction file and its threshold, or the
+    /// heel strikes given).
+    pub events: String,
+    /// The strides used: right heel strike to the next (s).
+    pub strides_s: Vec<[f64; 2]>,
+    /// Mean stride time of the trial (s).
+    pub stride_time_s: f64,
+    /// Walking speed estimated from the trial (m/s): the stance ankle's backward speed relative
+    /// to the pelvis in mid-stance.
+    pub speed_m_s: f64,
+    /// Whether the angles, COM and legs were symmetrised (MODEL.md §3) or used as measured.
+    pub symmetric: bool,
+    /// How the pelvis COM was used ("measured": pelvis translation + COM offset, drift
+    /// removed, not rescaled).
+    pub com: String,
+    /// RMS of (series at `residual_harmonics` − the trial's own mean stride) per signal, in
+    /// the signal's unit, over the 100 phases.
+    pub residual_rms: BTreeMap<String, f64>,
+    /// The harmonic count of `residual_rms`.
+    pub residual_harmonics: usize,
+    /// The trial's pelvis angles ψ, θ, φ (rad) over the stride at phases i/100: the mean over
+    /// the strides used.
+    pub angles_mean_rad: [Vec<f64>; 3],
+    /// Their standard deviation over the strides (rad; 0 with one stride).
+    pub angles_sd_rad: [Vec<f64>; 3],
+    /// R̄, the zero posture: the rotation nearest the stride's mean of C·R_os·Cᵀ, N frame
+    /// (rows), so that an exported motion has the trial's absolute posture.
+    pub zero_posture: [[f64; 3]; 3],
+    /// Mean position of the pelvis frame's origin over the strides, OpenSim ground (m).
+    pub mean_pelvis_position_m: [f64; 3],
+    /// The trial's measured ground reaction over the stride, when its force data were given
+    /// (for validating the model's stance-leg ground reaction).
+    #[serde(default)]
+    pub measured_grf: Option<crate::trial::grf::MeasuredGrf>,
 }
 
 /// Names of the signals the model needs, in the order of [`GaitReference`]'s fields.
@@ -67,6 +127,14 @@ pub const SIGNAL_NAMES: [&str; 9] = [
     "hip_flexion_rad",
     "hip_adduction_rad",
     "knee_flexion_rad",
+];
+
+/// The left leg's own signals of a trial fitted without symmetrisation (hip flexion, hip
+/// adduction, knee flexion, rad, in the right stride's time base).
+pub const LEFT_LEG_SIGNAL_NAMES: [&str; 3] = [
+    "left_hip_flexion_rad",
+    "left_hip_adduction_rad",
+    "left_knee_flexion_rad",
 ];
 
 /// Leg angles relative to the pelvis (rad, rad/s, rad/s²): hip flexion f, hip adduction γ,
@@ -115,8 +183,11 @@ pub struct GaitReference {
     /// Desired pelvis angles ψ, θ, φ (rad).
     pub angles: [FourierSeries; 3],
     /// Right-leg hip flexion, hip adduction, knee flexion (rad); the left leg is the same curve
-    /// half a cycle later.
+    /// half a cycle later unless `leg_left` gives its own.
     pub leg: [FourierSeries; 3],
+    /// The left leg's own curves (rad, at the right stride's phase), for a measured trial used
+    /// without symmetrisation.
+    pub leg_left: Option<[FourierSeries; 3]>,
 }
 
 impl GaitReference {
@@ -126,15 +197,12 @@ impl GaitReference {
         stride_time_s: f64,
         belt_speed_m_s: f64,
     ) -> Result<Self, ModelError> {
-        let coeffs: GaitCoefficients =
-            serde_json::from_str(EMBEDDED_COEFFICIENTS).map_err(|e| {
-                ModelError::InvalidParameter {
-                    name: "gait coefficients".into(),
-                    value: f64::NAN,
-                    reason: format!("embedded file does not parse: {e}"),
-                }
-            })?;
-        Self::from_coefficients(&coeffs, harmonics, stride_time_s, belt_speed_m_s)
+        Self::from_coefficients(
+            embedded_coefficients()?,
+            harmonics,
+            stride_time_s,
+            belt_speed_m_s,
+        )
     }
 
     /// Build from a coefficient set, truncating every series to `harmonics`.
@@ -157,6 +225,29 @@ impl GaitReference {
                 value: belt_speed_m_s,
                 reason: "must be a non-negative speed in m/s".into(),
             });
+        }
+        for (name, sig) in &coeffs.signals {
+            let ser = &sig.series;
+            if ser.a.len() != ser.b.len() {
+                return Err(ModelError::InvalidParameter {
+                    name: name.clone(),
+                    value: ser.b.len() as f64,
+                    reason: format!(
+                        "a series needs as many sine as cosine coefficients ({})",
+                        ser.a.len()
+                    ),
+                });
+            }
+            if let Some(v) = std::iter::once(&ser.a0)
+                .chain(&ser.a)
+                .chain(&ser.b)
+                .find(|v| !v.is_finite())
+            {
+                return Err(ModelError::NotFinite {
+                    name: name.clone(),
+                    value: *v,
+                });
+            }
         }
         let max_h = coeffs
             .signals
@@ -200,6 +291,15 @@ impl GaitReference {
                 get(SIGNAL_NAMES[7])?,
                 get(SIGNAL_NAMES[8])?,
             ],
+            leg_left: if coeffs.signals.contains_key(LEFT_LEG_SIGNAL_NAMES[0]) {
+                Some([
+                    get(LEFT_LEG_SIGNAL_NAMES[0])?,
+                    get(LEFT_LEG_SIGNAL_NAMES[1])?,
+                    get(LEFT_LEG_SIGNAL_NAMES[2])?,
+                ])
+            } else {
+                None
+            },
         })
     }
 
@@ -209,6 +309,7 @@ impl GaitReference {
             .iter()
             .chain(self.angles.iter())
             .chain(self.leg.iter())
+            .chain(self.leg_left.iter().flatten())
             .map(|s| s.harmonics())
             .max()
             .unwrap_or(0)
@@ -243,10 +344,10 @@ impl GaitReference {
         };
         let (r_g, v_g, a_g) = v3(&self.com, &h);
         let (q_d, qd_d, qdd_d) = v3(&self.angles, &h);
-        let leg = |h: &Harmonics| LegAngles {
-            flexion: self.leg[0].eval_with(h, period),
-            adduction: self.leg[1].eval_with(h, period),
-            knee: self.leg[2].eval_with(h, period),
+        let leg = |l: &[FourierSeries; 3], h: &Harmonics| LegAngles {
+            flexion: l[0].eval_with(h, period),
+            adduction: l[1].eval_with(h, period),
+            knee: l[2].eval_with(h, period),
         };
         GaitSample {
             r_g,
@@ -255,8 +356,11 @@ impl GaitReference {
             q_d,
             qd_d,
             qdd_d,
-            right: leg(&h),
-            left: leg(&hl),
+            right: leg(&self.leg, &h),
+            left: match &self.leg_left {
+                Some(l) => leg(l, &h),
+                None => leg(&self.leg, &hl),
+            },
         }
     }
 }
@@ -279,5 +383,10 @@ mod tests {
         assert_eq!(stored as f64, bound);
         assert!(GaitReference::embedded(stored, 1.44, 0.6).is_ok());
         assert!(GaitReference::embedded(stored + 1, 1.44, 0.6).is_err());
+        // A malformed reference (a job file's) is refused, not a panic.
+        let mut bad = c.clone();
+        bad.signals.get_mut("psi_d_rad").unwrap().series.b.pop();
+        let e = GaitReference::from_coefficients(&bad, 8, 1.44, 0.6).unwrap_err();
+        assert!(e.to_string().contains("psi_d_rad"), "{e}");
     }
 }
