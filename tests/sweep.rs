@@ -87,16 +87,57 @@ fn a_spec_is_read_strictly_and_every_error_names_its_key() {
 }
 
 #[test]
-fn a_subject_gait_reference_is_a_seam_refused_until_case_has_it() {
+fn a_subject_gait_reference_reaches_its_jobs_case_and_changes_the_hash() {
+    use pelvic_core::model::gait::{GaitCoefficients, EMBEDDED_COEFFICIENTS};
     let dir = tmp("reference");
-    std::fs::write(dir.join("gait.json"), "{\"harmonics\": 24}").unwrap();
-    let s =
-        spec(r#"{"abilities": [0.3], "subjects": [{"label": "p1", "reference": "gait.json"}]}"#);
-    let e = expand(&s, &dir).unwrap_err().to_string();
-    assert!(
-        e.contains("subject `p1`") && e.contains("`reference`") && e.contains("not supported"),
-        "{e}"
+    // The embedded reference with one coefficient changed: a reference that is not the default.
+    let mut coefficients: GaitCoefficients = serde_json::from_str(EMBEDDED_COEFFICIENTS).unwrap();
+    let psi = coefficients.signals.get_mut("psi_d_rad").unwrap();
+    psi.series.a0 += 0.01;
+    let bare = serde_json::to_string(&coefficients).unwrap();
+    std::fs::write(dir.join("bare.json"), &bare).unwrap();
+    // The shape `pelvic-assist gait --out` writes: the reference with the trial's timing.
+    let gait_file = format!(
+        r#"{{"reference": {bare}, "stride_time_s": 1.234, "belt_speed_m_s": 0.98,
+            "fmu_start_values": {{}}}}"#
     );
+    std::fs::write(dir.join("gait.json"), gait_file).unwrap();
+    let plain = expand(
+        &spec(r#"{"abilities": [0.3], "subjects": [{"label": "p1"}]}"#),
+        &dir,
+    )
+    .unwrap();
+    let bare_plan = expand(
+        &spec(r#"{"abilities": [0.3], "subjects": [{"label": "p1", "reference": "bare.json"}]}"#),
+        &dir,
+    )
+    .unwrap();
+    let gait_plan = expand(
+        &spec(
+            r#"{"abilities": [0.3], "subjects": [
+                {"label": "p1", "reference": "gait.json"},
+                {"label": "p2", "reference": "gait.json", "stride_time_s": 1.5}]}"#,
+        ),
+        &dir,
+    )
+    .unwrap();
+    assert_eq!(plain.jobs[0].job.case.reference, None);
+    assert_eq!(
+        bare_plan.jobs[0].job.case.reference.as_ref(),
+        Some(&coefficients)
+    );
+    assert_eq!(
+        gait_plan.jobs[0].job.case.reference.as_ref(),
+        Some(&coefficients)
+    );
+    assert_eq!(gait_plan.jobs[0].job.case.stride_time_s, 1.234);
+    assert_eq!(gait_plan.jobs[0].job.case.belt_speed_m_s, 0.98);
+    assert_eq!(
+        gait_plan.jobs[1].job.case.stride_time_s, 1.5,
+        "the subject's own setting wins"
+    );
+    assert_ne!(plain.jobs[0].hash, bare_plan.jobs[0].hash);
+    assert_ne!(bare_plan.jobs[0].hash, gait_plan.jobs[0].hash);
     let s =
         spec(r#"{"abilities": [0.3], "subjects": [{"label": "p1", "reference": "missing.json"}]}"#);
     let e = expand(&s, &dir).unwrap_err().to_string();
@@ -106,6 +147,10 @@ fn a_subject_gait_reference_is_a_seam_refused_until_case_has_it() {
         spec(r#"{"abilities": [0.3], "subjects": [{"label": "p1", "reference": "list.json"}]}"#);
     let e = expand(&s, &dir).unwrap_err().to_string();
     assert!(e.contains("not a JSON object"), "{e}");
+    std::fs::write(dir.join("bad.json"), r#"{"signals": 3}"#).unwrap();
+    let s = spec(r#"{"abilities": [0.3], "subjects": [{"label": "p1", "reference": "bad.json"}]}"#);
+    let e = expand(&s, &dir).unwrap_err().to_string();
+    assert!(e.contains("p1") && e.contains("signals"), "{e}");
 }
 
 #[test]

@@ -28,16 +28,6 @@ pub enum SweepError {
         /// What is wrong.
         message: String,
     },
-    /// A subject carries a fitted gait reference, which this build's `Case` cannot hold yet.
-    #[error(
-        "sweep spec: subject `{label}`: `reference` (a fitted per-subject gait reference) is not \
-         supported by this build: its Case has no `reference` field yet; remove the key to use \
-         the embedded mean gait reference"
-    )]
-    ReferenceUnsupported {
-        /// The subject's label.
-        label: String,
-    },
     /// A job of the grid is refused (its objective, pins or optimizer settings).
     #[error("sweep spec: job `{name}`: {source}")]
     Job {

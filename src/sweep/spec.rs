@@ -13,8 +13,8 @@
 //! `cmaes.seed`. A subject is `"fukuchi"` (the 8 subjects of the data) or an object: a `label`,
 //! `Case` overrides laid over the spec's `case`, and optionally `reference`, a gait reference
 //! file (the shape of `data/gait_reference.json`, relative to the spec's folder) loaded into the
-//! job's `case.reference`: refused until `Case` has that field (see
-//! [`SweepError::ReferenceUnsupported`]).
+//! job's `case.reference` (a file written by `pelvic-assist gait --out` also gives the
+//! trial's stride time and speed, unless the subject sets them).
 
 use std::collections::BTreeSet;
 use std::path::Path;
@@ -155,7 +155,7 @@ fn subject_case(
     dir: &Path,
 ) -> Result<Case> {
     let mut case = base.clone();
-    case.extend(overrides);
+    let mut reference_value = None;
     if let Some(file) = reference {
         let path = dir.join(file);
         let err = |message: String| SweepError::ReferenceFile {
@@ -165,24 +165,33 @@ fn subject_case(
         };
         let text = std::fs::read_to_string(&path).map_err(|e| err(e.to_string()))?;
         let value: Value = serde_json::from_str(&text).map_err(|e| err(e.to_string()))?;
-        if !value.is_object() {
+        let Value::Object(mut object) = value else {
             return Err(err("not a JSON object".into()).into());
+        };
+        // A file written by `pelvic-assist gait --out`: its reference, and the trial's stride
+        // time and speed unless the subject sets them. Else a bare reference (the shape of
+        // `data/gait_reference.json`).
+        match object.remove("reference") {
+            Some(inner) => {
+                for key in ["stride_time_s", "belt_speed_m_s"] {
+                    if let Some(v) = object.remove(key) {
+                        case.insert(key.into(), v);
+                    }
+                }
+                reference_value = Some(inner);
+            }
+            None => reference_value = Some(Value::Object(object)),
         }
+    }
+    case.extend(overrides);
+    if let Some(value) = reference_value {
         case.insert("reference".into(), value);
     }
     let text = Value::Object(case).to_string();
     json::from_str_strict::<Case>(&text).map_err(|source| {
-        let unknown_reference = matches!(&source, json::JsonError::Invalid { message, .. }
-            if reference.is_some() && message.contains("unknown field `reference`"));
-        if unknown_reference {
-            SweepError::ReferenceUnsupported {
-                label: label.into(),
-            }
-        } else {
-            SweepError::Subject {
-                label: label.into(),
-                source,
-            }
+        SweepError::Subject {
+            label: label.into(),
+            source,
         }
         .into()
     })
