@@ -1,7 +1,7 @@
 //! The 8 Fukuchi 2018 subjects whose curves make the gait reference
 //! (`data/raw/gait-data/fukuchi2018_subset/subjects_selected.csv`, compiled in): each as the case
 //! settings of a sweep subject (body mass, height, treadmill speed and stride time at that
-//! speed).
+//! speed, and the subject's own gait reference, fitted to its own curves).
 //!
 //! Stride time T = 2 · 60 s / cadence (steps per minute) at the subject's own treadmill speed.
 //! Subject 23 lacks height and cadence in the release: its height is its leg length over the
@@ -20,6 +20,19 @@ const SUBJECTS_CSV: &str =
 const SPATIOTEMPORAL_JSON: &str =
     include_str!("../../data/raw/gait-data/fukuchi2018_spatiotemporal_at_0p6ms.json");
 
+/// Each subject's own fitted gait reference (`data/subjects/`, written by `tools/fit_gait` from
+/// the subject's curves in `data/raw/gait-data/fukuchi2018_subset/`), by subject id.
+const REFERENCES: [(u32, &str); 8] = [
+    (7, include_str!("../../data/subjects/fukuchi2018_S07.json")),
+    (9, include_str!("../../data/subjects/fukuchi2018_S09.json")),
+    (12, include_str!("../../data/subjects/fukuchi2018_S12.json")),
+    (14, include_str!("../../data/subjects/fukuchi2018_S14.json")),
+    (15, include_str!("../../data/subjects/fukuchi2018_S15.json")),
+    (16, include_str!("../../data/subjects/fukuchi2018_S16.json")),
+    (21, include_str!("../../data/subjects/fukuchi2018_S21.json")),
+    (23, include_str!("../../data/subjects/fukuchi2018_S23.json")),
+];
+
 /// One Fukuchi subject as case settings (SI units).
 #[derive(Clone, Debug, PartialEq)]
 pub struct FukuchiSubject {
@@ -35,6 +48,8 @@ pub struct FukuchiSubject {
     pub stride_time_s: f64,
     /// What was estimated rather than measured (empty: nothing).
     pub estimated: Vec<&'static str>,
+    /// The subject's own gait reference (the JSON object of its `data/subjects/` file).
+    pub reference: Value,
 }
 
 impl FukuchiSubject {
@@ -45,6 +60,7 @@ impl FukuchiSubject {
         m.insert("height_m".into(), self.height_m.into());
         m.insert("belt_speed_m_s".into(), self.belt_speed_m_s.into());
         m.insert("stride_time_s".into(), self.stride_time_s.into());
+        m.insert("reference".into(), self.reference.clone());
         m
     }
 }
@@ -131,9 +147,15 @@ pub fn subjects() -> Result<Vec<FukuchiSubject>, SweepError> {
     }
     let leg_per_height = ratios.iter().sum::<f64>() / ratios.len() as f64;
     let (slope, intercept) = stride_length_fit()?;
-    Ok(rows
-        .iter()
+    rows.iter()
         .map(|r| {
+            let text = REFERENCES
+                .iter()
+                .find(|(id, _)| *id == r.id)
+                .map(|(_, text)| *text)
+                .ok_or_else(|| bad(format!("subject {}: no gait reference", r.id)))?;
+            let reference: Value = serde_json::from_str(text)
+                .map_err(|e| bad(format!("subject {}: gait reference: {e}", r.id)))?;
             let mut estimated = Vec::new();
             let height_m = r.height_m.unwrap_or_else(|| {
                 estimated.push("height (leg length / mean leg-to-height ratio)");
@@ -146,16 +168,17 @@ pub fn subjects() -> Result<Vec<FukuchiSubject>, SweepError> {
                     (slope * height_m + intercept) / r.speed_m_s
                 }
             };
-            FukuchiSubject {
+            Ok(FukuchiSubject {
                 label: format!("fukuchi_S{:02}", r.id),
                 mass_kg: r.mass_kg,
                 height_m,
                 belt_speed_m_s: r.speed_m_s,
                 stride_time_s,
                 estimated,
-            }
+                reference,
+            })
         })
-        .collect())
+        .collect()
 }
 
 #[cfg(test)]
@@ -191,6 +214,18 @@ mod tests {
         assert!(s23.height_m > 1.5 && s23.height_m < 1.7, "{}", s23.height_m);
         assert!(s23.stride_time_s > 1.3 && s23.stride_time_s < 1.45);
         assert_eq!((s23.mass_kg, s23.belt_speed_m_s), (44.9, 0.61));
+        // Each subject carries its own gait reference, fitted to its own curves.
+        for x in &s {
+            let r: pelvic_core::model::gait::GaitCoefficients =
+                serde_json::from_value(x.reference.clone()).unwrap();
+            let id = &x.label["fukuchi_S".len()..];
+            assert!(
+                r.provenance[0].contains(&format!("WBDS{id}")),
+                "{}",
+                x.label
+            );
+        }
+        assert_ne!(s[0].reference, s[1].reference);
         // Every stride time is that of slow walking (cadence 75–88 steps/min).
         assert!(s
             .iter()

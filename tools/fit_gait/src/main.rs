@@ -73,6 +73,55 @@ fn signal(unit: &str, description: String, samples: &[f64], rows: Option<&[f64]>
     fit_signal(unit, description, samples, rows).expect("100 samples fit 24 harmonics")
 }
 
+/// The seven angle curves of a reference (degrees, 101 rows, row 100 = row 0 of the next
+/// stride, data sign conventions): the symmetrised pelvis angles, the raw tilt (whose mean
+/// refers the hip flexion to the model pelvis) and the right leg's angles.
+struct AngleCurves {
+    rotation_sym_deg: Vec<f64>,
+    obliquity_sym_deg: Vec<f64>,
+    tilt_sym_deg: Vec<f64>,
+    tilt_deg: Vec<f64>,
+    hip_flexion_deg: Vec<f64>,
+    hip_adduction_deg: Vec<f64>,
+    knee_flexion_deg: Vec<f64>,
+    /// The columns' names, in the field order above (they go into the descriptions).
+    names: [String; 7],
+}
+
+/// The six angle signals of a reference in the model's sign convention (rad), fitted on rows
+/// 0-99 with residuals over rows 0-100 against the curves as given; `from` names the columns.
+fn angle_signals(c: &AngleCurves) -> BTreeMap<String, StoredSignal> {
+    let deg = std::f64::consts::PI / 180.0;
+    let map = |v: &[f64], f: &dyn Fn(f64) -> f64| -> Vec<f64> { v.iter().map(|&x| f(x)).collect() };
+    let [rot, obl, tilt_sym, tilt, flex, add, knee] = &c.names;
+    let tilt_mean = mean(&cycle(&c.tilt_sym_deg));
+    let tilt_data_mean = mean(&cycle(&c.tilt_deg));
+    let angle_signals: [(&str, Vec<f64>, String); 6] = [
+        ("psi_d_rad", map(&c.rotation_sym_deg, &|v| v * deg),
+         format!("desired pelvis rotation ψ_d = {rot} (+ = right side forward)")),
+        ("theta_d_rad", map(&c.obliquity_sym_deg, &|v| -v * deg),
+         format!("desired pelvis obliquity θ_d = −{obl} (data + = right side up; model + = right side drops)")),
+        ("phi_d_rad", map(&c.tilt_sym_deg, &|v| -(v - tilt_mean) * deg),
+         format!("desired pelvis tilt φ_d = −({tilt_sym} − {tilt_mean:.4}°) (data + = anterior; model + = posterior tilt)")),
+        // Swing leg: right-leg curves; the left leg is the same curve half a cycle later.
+        ("hip_flexion_rad", map(&c.hip_flexion_deg, &|v| (v - tilt_data_mean) * deg),
+         format!("right hip flexion referred to the model pelvis: {flex} − mean({tilt}) = {flex} − {tilt_data_mean:.4}°")),
+        ("hip_adduction_rad", map(&c.hip_adduction_deg, &|v| v * deg),
+         format!("right hip adduction = {add} (+ = knee towards the midline)")),
+        ("knee_flexion_rad", map(&c.knee_flexion_deg, &|v| v * deg),
+         format!("right knee flexion = {knee} (+ = foot backwards)")),
+    ];
+    angle_signals
+        .into_iter()
+        .map(|(name, r, description)| {
+            (
+                name.to_string(),
+                signal("rad", description, &r[..100], Some(&r)),
+            )
+        })
+        .collect()
+}
+
 fn main() -> Result<(), Box<dyn Error>> {
     let args: Vec<String> = std::env::args().collect();
     let data = Path::new(
@@ -86,7 +135,6 @@ fn main() -> Result<(), Box<dyn Error>> {
     if chosen.rows.len() != 101 || band.rows.len() != 101 {
         return Err("expected 101 rows (0-100 % of the cycle)".into());
     }
-    let deg = std::f64::consts::PI / 180.0;
     let mut signals = BTreeMap::new();
 
     // Pelvis COM: remove the mean, symmetrise, scale the symmetrised samples, then fit.
@@ -122,32 +170,27 @@ fn main() -> Result<(), Box<dyn Error>> {
 
     // Reference pelvis angles and right-leg angles (rad) in the model's sign convention, all
     // 101 rows (fit on rows 0-99, residuals over 0-100 against the data as released).
-    let rows = |name: &str, f: &dyn Fn(f64) -> f64| -> Result<Vec<f64>, Box<dyn Error>> {
-        Ok(chosen.col(name)?.iter().map(|&v| f(v)).collect())
+    let mean_curves = AngleCurves {
+        rotation_sym_deg: chosen.col("pelvis_rotation_deg_sym")?,
+        obliquity_sym_deg: chosen.col("pelvis_obliquity_deg_sym")?,
+        tilt_sym_deg: chosen.col("pelvis_tilt_deg_sym")?,
+        tilt_deg: chosen.col("pelvis_tilt_deg")?,
+        hip_flexion_deg: chosen.col("hip_flexion_deg")?,
+        hip_adduction_deg: chosen.col("hip_adduction_deg")?,
+        knee_flexion_deg: chosen.col("knee_flexion_deg")?,
+        names: [
+            "pelvis_rotation_deg_sym",
+            "pelvis_obliquity_deg_sym",
+            "pelvis_tilt_deg_sym",
+            "pelvis_tilt_deg",
+            "hip_flexion_deg",
+            "hip_adduction_deg",
+            "knee_flexion_deg",
+        ]
+        .map(String::from),
     };
-    let tilt_mean = mean(&cycle(&chosen.col("pelvis_tilt_deg_sym")?));
-    let tilt_data_mean = mean(&cycle(&chosen.col("pelvis_tilt_deg")?));
-    let angle_signals: [(&str, &str, Vec<f64>, String); 6] = [
-        ("psi_d_rad", "pelvis_rotation_deg_sym", rows("pelvis_rotation_deg_sym", &|v| v * deg)?,
-         "desired pelvis rotation ψ_d = pelvis_rotation_deg_sym (+ = right side forward)".into()),
-        ("theta_d_rad", "pelvis_obliquity_deg_sym", rows("pelvis_obliquity_deg_sym", &|v| -v * deg)?,
-         "desired pelvis obliquity θ_d = −pelvis_obliquity_deg_sym (data + = right side up; model + = right side drops)".into()),
-        ("phi_d_rad", "pelvis_tilt_deg_sym", rows("pelvis_tilt_deg_sym", &|v| -(v - tilt_mean) * deg)?,
-         format!("desired pelvis tilt φ_d = −(pelvis_tilt_deg_sym − {tilt_mean:.4}°) (data + = anterior; model + = posterior tilt)")),
-        // Swing leg: right-leg curves; the left leg is the same curve half a cycle later.
-        ("hip_flexion_rad", "hip_flexion_deg", rows("hip_flexion_deg", &|v| (v - tilt_data_mean) * deg)?,
-         format!("right hip flexion referred to the model pelvis: hip_flexion_deg − mean(pelvis_tilt_deg) = hip_flexion_deg − {tilt_data_mean:.4}°")),
-        ("hip_adduction_rad", "hip_adduction_deg", rows("hip_adduction_deg", &|v| v * deg)?,
-         "right hip adduction = hip_adduction_deg (+ = knee towards the midline)".into()),
-        ("knee_flexion_rad", "knee_flexion_deg", rows("knee_flexion_deg", &|v| v * deg)?,
-         "right knee flexion = knee_flexion_deg (+ = foot backwards)".into()),
-    ];
-    for (name, _column, r, description) in &angle_signals {
-        signals.insert(
-            (*name).into(),
-            signal("rad", description.clone(), &r[..100], Some(r)),
-        );
-    }
+    let com_signals = signals.clone();
+    signals.extend(angle_signals(&mean_curves));
 
     let coeffs = GaitCoefficients {
         provenance: vec![
@@ -165,6 +208,75 @@ fn main() -> Result<(), Box<dyn Error>> {
         out.join("gait_reference.json"),
         serde_json::to_string_pretty(&coeffs)? + "\n",
     )?;
+
+    // One reference per Fukuchi subject: the subject's own curves (the same columns whose mean
+    // across the 8 is `chosen_trajectories_101.csv`), symmetrised as the mean is, with the
+    // shared COM shapes. The mean of their coefficients is the embedded reference's (the fit
+    // is linear), to the data's rounding: a test checks it.
+    let subject_dir = out.join("subjects");
+    fs::create_dir_all(&subject_dir)?;
+    let subset = data.join("fukuchi2018_subset");
+    let mut files: Vec<_> = fs::read_dir(&subset)?
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.extension().is_some_and(|x| x == "tsv"))
+        .collect();
+    files.sort();
+    for path in &files {
+        let stem = path
+            .file_stem()
+            .and_then(|s| s.to_str())
+            .unwrap_or_default();
+        let id: u32 = stem
+            .strip_prefix("WBDS")
+            .and_then(|r| r.get(..2))
+            .and_then(|d| d.parse().ok())
+            .ok_or(format!("{}: not a WBDSnn file", path.display()))?;
+        let t = Table::read(path, '\t')?;
+        if t.rows.len() != 101 {
+            return Err(format!("{}: expected 101 rows", path.display()).into());
+        }
+        let odd = |v: Vec<f64>| -> Vec<f64> {
+            let h = odd_half(&v[..100]);
+            h.iter().chain(std::iter::once(&h[0])).copied().collect()
+        };
+        let even = |v: Vec<f64>| -> Vec<f64> {
+            let h = even_half(&v[..100]);
+            h.iter().chain(std::iter::once(&h[0])).copied().collect()
+        };
+        let curves = AngleCurves {
+            rotation_sym_deg: odd(t.col("RPelvisAngleY")?),
+            obliquity_sym_deg: odd(t.col("RPelvisAngleX")?),
+            tilt_sym_deg: even(t.col("RPelvisAngleZ")?),
+            tilt_deg: t.col("RPelvisAngleZ")?,
+            hip_flexion_deg: t.col("RHipAngleZ")?,
+            hip_adduction_deg: t.col("RHipAngleX")?,
+            knee_flexion_deg: t.col("RKneeAngleZ")?,
+            names: [
+                format!("{stem} RPelvisAngleY, symmetrised"),
+                format!("{stem} RPelvisAngleX, symmetrised"),
+                format!("{stem} RPelvisAngleZ, symmetrised"),
+                format!("{stem} RPelvisAngleZ"),
+                format!("{stem} RHipAngleZ"),
+                format!("{stem} RHipAngleX"),
+                format!("{stem} RKneeAngleZ"),
+            ],
+        };
+        let mut subject_signals = com_signals.clone();
+        subject_signals.extend(angle_signals(&curves));
+        let file = GaitCoefficients {
+            provenance: vec![
+                format!("Fitted by tools/fit_gait (cargo run -p fit_gait) from data/raw/gait-data/fukuchi2018_subset/{stem}.tsv: subject {id} of Fukuchi, Fukuchi & Duarte 2018, PeerJ 6:e4640, data doi 10.6084/m9.figshare.5722711 (CC BY 4.0), treadmill walking at the speed of subjects_selected.csv."),
+                "Pelvis angles symmetrised as the 8-subject mean is (obliquity and rotation: odd part over a half cycle; tilt: even part, its mean removed); leg angles of the right leg, the left leg half a cycle later; the COM shapes are the shared ones of the embedded reference (data/gait_reference.json), as no per-subject translation was released.".into(),
+                format!("Least squares (QR) on rows 0-99 at phase s = row/100, {STORED_HARMONICS} harmonics stored; series convention and residuals as in data/gait_reference.json."),
+            ],
+            signals: subject_signals,
+            source: None,
+        };
+        fs::write(
+            subject_dir.join(format!("fukuchi2018_S{id:02}.json")),
+            serde_json::to_string_pretty(&file)? + "\n",
+        )?;
+    }
 
     // Healthy band in the model's convention (degrees, for plots): ψ = rotation, θ = −obliquity,
     // φ = −(tilt − mean tilt).

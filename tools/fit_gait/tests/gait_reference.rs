@@ -273,3 +273,114 @@ fn the_fitting_tool_reproduces_the_committed_file() {
     assert_eq!(band, committed, "data/normal_band.csv is stale");
     let _ = std::fs::remove_dir_all(out);
 }
+
+/// The per-subject references of `data/subjects/` (written by the tool from the subjects' own
+/// curves in `data/raw/gait-data/fukuchi2018_subset/`).
+fn subject_references() -> Vec<(String, GaitCoefficients)> {
+    let dir = root().join("data/subjects");
+    let mut v: Vec<(String, GaitCoefficients)> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|x| x == "json"))
+        .map(|p| {
+            let text = std::fs::read_to_string(&p).unwrap();
+            (
+                p.file_stem().unwrap().to_string_lossy().into_owned(),
+                serde_json::from_str(&text).unwrap(),
+            )
+        })
+        .collect();
+    v.sort_by(|a, b| a.0.cmp(&b.0));
+    v
+}
+
+#[test]
+fn the_mean_of_the_subjects_references_is_the_embedded_reference() {
+    // The fit is linear and the embedded reference is fitted to the mean of these 8 subjects'
+    // curves (rounded to 0.001° in the release), so the mean of their coefficients must be the
+    // embedded coefficients to that rounding.
+    let subjects = subject_references();
+    assert_eq!(subjects.len(), 8);
+    let embedded = coefficients();
+    let tol_rad = 0.0011_f64.to_radians();
+    for name in SIGNAL_NAMES {
+        let e = &embedded.signals[name].series;
+        let mean = |f: &dyn Fn(&FourierSeries) -> f64| {
+            subjects
+                .iter()
+                .map(|(_, s)| f(&s.signals[name].series))
+                .sum::<f64>()
+                / subjects.len() as f64
+        };
+        let tol = if name.ends_with("_m") { 1e-12 } else { tol_rad };
+        assert!((mean(&|s| s.a0) - e.a0).abs() <= tol, "{name} a0");
+        for k in 0..e.a.len() {
+            assert!((mean(&|s| s.a[k]) - e.a[k]).abs() <= tol, "{name} a[{k}]");
+            assert!((mean(&|s| s.b[k]) - e.b[k]).abs() <= tol, "{name} b[{k}]");
+        }
+    }
+    // And the subjects differ from one another (each is its own curve, not the mean).
+    let spread = subjects
+        .iter()
+        .map(|(_, s)| {
+            let first = &s.signals["theta_d_rad"].series;
+            first.a[0].hypot(first.b[0]) // amplitude of the first harmonic (rad)
+        })
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), x| {
+            (lo.min(x), hi.max(x))
+        });
+    assert!(spread.1 - spread.0 > 0.2_f64.to_radians(), "{spread:?}");
+}
+
+#[test]
+fn each_subjects_reference_reproduces_its_own_curves() {
+    let deg = std::f64::consts::PI / 180.0;
+    for (stem, coeffs) in subject_references() {
+        let id = &stem["fukuchi2018_S".len()..];
+        let file = std::fs::read_dir(gait_data_dir().join("fukuchi2018_subset"))
+            .unwrap()
+            .map(|e| e.unwrap().path())
+            .find(|p| {
+                p.file_name()
+                    .unwrap()
+                    .to_string_lossy()
+                    .starts_with(&format!("WBDS{id}"))
+            })
+            .unwrap();
+        let text = std::fs::read_to_string(&file).unwrap();
+        let mut lines = text.lines();
+        let header: Vec<&str> = lines.next().unwrap().split('\t').collect();
+        let rows: Vec<Vec<f64>> = lines
+            .filter(|l| !l.is_empty())
+            .map(|l| l.split('\t').map(|v| v.parse().unwrap()).collect())
+            .collect();
+        let col = |name: &str| -> Vec<f64> {
+            let j = header.iter().position(|h| *h == name).unwrap();
+            rows.iter().map(|r| r[j]).collect()
+        };
+        // Independently of the tool: the knee and the adduction are used as measured.
+        for (signal, column) in [
+            ("knee_flexion_rad", "RKneeAngleZ"),
+            ("hip_adduction_rad", "RHipAngleX"),
+        ] {
+            let series = coeffs.signals[signal].series.truncated(24);
+            let data = col(column);
+            let rms = (data
+                .iter()
+                .enumerate()
+                .map(|(i, v)| (series.value(i as f64 / 100.0) - v * deg).powi(2))
+                .sum::<f64>()
+                / data.len() as f64)
+                .sqrt();
+            assert!(rms < 0.05 * deg, "{stem} {signal}: {rms} rad");
+        }
+        // Obliquity: the odd half of the subject's curve, model sign (right side drops = +).
+        let obl = col("RPelvisAngleX");
+        let series = coeffs.signals["theta_d_rad"].series.truncated(24);
+        for i in 0..100 {
+            let odd = 0.5 * (obl[i] - obl[(i + 50) % 100]);
+            let e = (series.value(i as f64 / 100.0) + odd * deg).abs();
+            assert!(e < 0.1 * deg, "{stem} obliquity row {i}: {e} rad");
+        }
+    }
+}
