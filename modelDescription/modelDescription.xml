@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="PelvicAssist"
-  guid="{b4510a7c-f16e-88c7-a7ea-1fa3cb7ccdc8}"
+  guid="{f896e869-4143-81b2-9c4c-56a08ff7f023}"
   description="Pelvis and passive pelvic assist device during treadmill walking: Newton–Euler dynamics of the pelvis (ψ, θ, φ) with six spring–mass rods and body-weight support, prescribed single-support gait (Fukuchi 2018, OpenSim gait2354), fixed-step RK4 landing on every stance switch"
   version="0.2.0"
   license="MIT"
@@ -560,7 +560,7 @@
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 124 -->
-    <ScalarVariable name="stance.knee" valueReference="123" description="stance knee flexion (full extension = 0 when the leg cannot reach)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="stance.knee" valueReference="123" description="stance knee flexion (0 = full extension; straightens smoothly from reach ratio 0.99, straight from 1.02 on)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 125 -->
@@ -584,7 +584,7 @@
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 130 -->
-    <ScalarVariable name="stance.reach_ratio" valueReference="129" description="stance hip–ankle distance / leg length (&gt; 1: the leg cannot reach, knee reported straight)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="stance.reach_ratio" valueReference="129" description="stance hip–ankle distance / leg length (&gt; 1: the leg cannot reach, knee reported straight from 1.02 on)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
   </ModelVariables>

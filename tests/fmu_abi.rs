@@ -148,20 +148,30 @@ fn full_simulation_matches_the_library() {
             );
             break;
         }
-        assert!(
-            status == OK || status == WARNING,
-            "step {k}: {:?}",
-            inst.messages()
-        );
+        assert_eq!(status, OK, "step {k}: {:?}", inst.messages());
         lib.unwrap();
-        // The once-per-run warning comes with the first step whose stance leg cannot reach.
+        // The once-per-run message comes with the first step whose stance leg cannot reach;
+        // the step itself is exact (the stance leg is kinematic only), so it returns OK.
         let out_of_reach = sim.outputs().reach_ratio > 1.0;
-        if status == WARNING {
-            assert!(out_of_reach && !warned, "warning at t = {}", t + h);
-            assert!(inst.logged("the stance leg cannot reach"));
+        let messages = inst
+            .messages()
+            .iter()
+            .filter(|m| m.text.contains("the stance leg cannot reach"))
+            .map(|m| (m.status, m.category.clone()))
+            .collect::<Vec<_>>();
+        if out_of_reach {
             warned = true;
         }
-        assert!(warned || !out_of_reach, "no warning at t = {}", t + h);
+        assert_eq!(
+            messages,
+            if warned {
+                vec![(WARNING, "logStatusWarning".to_string())]
+            } else {
+                vec![]
+            },
+            "t = {}",
+            t + h
+        );
         let a = outputs_of(&inst);
         let b = outputs_of_sim(&sim);
         for (i, (x, y)) in a.iter().zip(&b).enumerate() {

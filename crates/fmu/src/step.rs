@@ -1,6 +1,6 @@
 //! `fmi2DoStep` of this model: the time checks, one `Simulator::advance_to` with the inputs
 //! held, the divergence as `fmi2Discard`, the stance-switch events and the once-per-run
-//! out-of-reach warning.
+//! out-of-reach message.
 
 use crate::error::PelvisError;
 use crate::instance::PelvisFmu;
@@ -84,7 +84,8 @@ impl PelvisFmu {
                 if logging_events {
                     self.log_switches(ctx, before, target);
                 }
-                Ok(self.check_reach(ctx))
+                self.check_reach(ctx);
+                Ok(Status::Ok)
             }
             Err(e) => match sim.status().clone() {
                 SimStatus::Diverged { time_s, message }
@@ -128,19 +129,23 @@ impl PelvisFmu {
         }
     }
 
-    /// The once-per-run warning of MODEL.md §3 when the stance leg cannot reach: the reach
-    /// ratio is the model's own ([`pelvic_core::model::Model::reach_ratio`]).
-    fn check_reach(&mut self, ctx: &Context) -> Status {
+    /// The once-per-run message of MODEL.md §3 when the stance leg cannot reach: the reach
+    /// ratio is the model's own ([`pelvic_core::model::Model::reach_ratio`]). The stance leg
+    /// is kinematic only (the pelvis equations do not depend on it), so the step itself is
+    /// exact: the message is logged with status `fmi2Warning` in the category
+    /// `logStatusWarning`, but the step returns `fmi2OK` (strict masters such as fmusim stop
+    /// on any other status of `fmi2DoStep`).
+    fn check_reach(&mut self, ctx: &Context) {
         if self.run.reach_warned {
-            return Status::Ok;
+            return;
         }
         let Some(sim) = &self.sim else {
-            return Status::Ok;
+            return;
         };
         let t = sim.time();
         let ratio = sim.model().reach_ratio(t, &sim.q());
         if ratio <= 1.0 {
-            return Status::Ok;
+            return;
         }
         self.run.reach_warned = true;
         ctx.report(
@@ -149,10 +154,10 @@ impl PelvisFmu {
             &format!(
                 "fmi2DoStep: at t = {t} s the stance leg cannot reach the belt (hip–ankle \
                  distance {:.4} × leg length): the knee is reported straight \
-                 (stance.reach_ratio shows it); warned once per run",
+                 (stance.reach_ratio shows it); the pelvis motion is unaffected; logged once \
+                 per run",
                 ratio
             ),
         );
-        Status::Warning
     }
 }

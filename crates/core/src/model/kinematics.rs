@@ -2,6 +2,7 @@
 //! relative to the pelvis, and the stance leg's inverse kinematics (MODEL.md §1, §3).
 
 use crate::model::gait::LegAngles;
+use crate::model::knee_lock::knee_placement_distance;
 use nalgebra::{Matrix3, Vector3};
 
 /// Elementary rotation about x by `a` (rad).
@@ -343,8 +344,9 @@ pub struct StanceLegPose {
 /// Stance-leg inverse kinematics: hip `h` and ankle `a` (N frame, m), pelvis rotation `r_p`,
 /// thigh and shank lengths (m), σ of the leg. The knee hinge axis is the projection of the
 /// belt's X onto the plane normal to the shank (universal ankle joint: belt X, then shank y);
-/// the knee lies ahead of the hip–ankle line. Beyond reach the knee is straight. Never NaN for
-/// finite input.
+/// the knee lies ahead of the hip–ankle line. Above 0.99 of the leg length the knee straightens
+/// smoothly ([`crate::model::knee_lock`]); beyond reach it is straight. Never NaN for finite
+/// input.
 pub fn stance_leg_ik(
     h: &Vector3<f64>,
     a: &Vector3<f64>,
@@ -353,9 +355,16 @@ pub fn stance_leg_ik(
     ls: f64,
     sigma: f64,
 ) -> StanceLegPose {
-    let d = h - a;
-    let dist = d.norm();
-    let reach_ratio = dist / (lt + ls);
+    let reach_ratio = (h - a).norm() / (lt + ls);
+    // The knee is placed for the hip–ankle distance of the smoothed approach to full
+    // extension (knee_lock): the true one up to 0.99 of the leg length.
+    let d_true = h - a;
+    let dist = knee_placement_distance(d_true.norm(), lt, ls);
+    let d = if dist == d_true.norm() {
+        d_true
+    } else {
+        d_true * (dist / d_true.norm())
+    };
     // z: unit vector from ankle to knee.
     let z = if dist >= lt + ls || dist < 1e-9 {
         if dist < 1e-9 {
@@ -399,8 +408,8 @@ pub fn stance_leg_ik(
         }
     };
     let yt = zt.cross(&xs);
-    let knee_flexion = if reach_ratio >= 1.0 {
-        0.0 // out of reach: reported at full extension
+    let knee_flexion = if dist >= lt + ls {
+        0.0 // straight: reported at full extension
     } else {
         yt.dot(&z).atan2(zt.dot(&z)).max(0.0)
     };

@@ -10,6 +10,7 @@ pub use error::ModelError;
 pub mod device;
 pub mod dynamics;
 pub mod kinematics;
+pub mod knee_lock;
 pub mod mass;
 pub mod springs;
 pub mod stance_leg;

@@ -49,7 +49,7 @@ pub struct Outputs {
     pub stance_ankle_rad: [f64; 2],
     /// Stance hip flexion, adduction, rotation (rad).
     pub stance_hip_rad: [f64; 3],
-    /// Stance hip–ankle distance / leg length (> 1: out of reach, knee reported straight).
+    /// Stance hip–ankle distance / leg length (> 1: out of reach; knee straight from 1.02 on).
     pub reach_ratio: f64,
 }
 
@@ -298,13 +298,15 @@ impl Output {
                 format!("ground reaction on the stance foot, {} (N frame)", AXES[j])
             }
             Output::Knee => {
-                "stance knee flexion (full extension = 0 when the leg cannot reach)".into()
+                "stance knee flexion (0 = full extension; straightens smoothly from reach ratio \
+                 0.99, straight from 1.02 on)"
+                    .into()
             }
             Output::Ankle(0) => "stance ankle angle about the belt's X axis".into(),
             Output::Ankle(_) => "stance ankle angle about the shank's y axis".into(),
             Output::HipAngle(k) => format!("stance hip {} relative to the pelvis", HIP_WORDS[k]),
             Output::ReachRatio => "stance hip–ankle distance / leg length (> 1: the leg cannot \
-                                   reach, knee reported straight)"
+                                   reach, knee reported straight from 1.02 on)"
                 .into(),
         }
     }
