@@ -38,3 +38,19 @@ def test_model_description(model_description):
     assert v["input.hip_torque_x"].causality == "input"
     assert v["stance.side"].type == "Enumeration"
     assert {c.name for c in md.logCategories} == {"logStatusError", "logStatusWarning", "logFmiCall", "logEvents"}
+
+
+def test_fmutool_check_finds_no_problem(fmu_path):
+    """fmu-manipulation-toolbox's `fmutool -check`: generic conformity and semantic checks
+    against FMI 2.0 (an independent checker next to fmpy's validator)."""
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    fmutool = Path(sys.executable).parent / "fmutool"
+    assert fmutool.is_file(), "fmutool not installed: pip install -r python_tests/requirements.txt"
+    r = subprocess.run([str(fmutool), "-input", fmu_path, "-check"], capture_output=True, text=True, timeout=300)
+    log = r.stdout + r.stderr
+    assert r.returncode == 0, log
+    assert "seems to be compliant with FMI-2.0" in log and "No semantic error" in log, log
+    assert not any(line.startswith(("ERROR", "WARNING")) for line in log.splitlines()), log

@@ -1,8 +1,11 @@
 #!/usr/bin/env bash
 # Runs every test of pelvic-assist from scratch on a fresh machine:
-#   1. Rust: format and lint checks, the release build, the FMU package, `cargo test`;
-#   2. Python: a venv with fmpy and pytest (python_tests/requirements.txt), then pytest against
-#      the built FMU and the command line.
+#   1. Rust: format and lint checks, the release build, `cargo test`;
+#   2. the multi-platform FMU (scripts/cross-build.sh: installs the cross tools if missing,
+#      builds linux64 for glibc >= 2.17, win64 and aarch64-linux, packages one FMU);
+#   3. Python: a venv with fmpy, pytest and fmutool (python_tests/requirements.txt), then pytest
+#      against that FMU and the command line, including each binary run where it runs (the C
+#      host natively, under Wine and under qemu-aarch64: python_tests/test_platforms.py).
 # Usage: bash scripts/test-all.sh   (from anywhere; CARGO_TARGET_DIR is honoured)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -26,15 +29,19 @@ step "format and lint"
 cargo fmt --all -- --check
 cargo clippy --release --workspace --all-targets --locked -- -D warnings
 
-step "build (release): every crate, the FMU's cdylib, the command line, the FMU"
+step "build (release): every crate, the FMU's cdylib, the command line"
 cargo build --release --locked --workspace
-cargo run --release --locked -p fmu_build
 
 step "Rust tests"
 cargo test --release --locked --workspace
 
-step "Python venv (fmpy, pytest)"
 VENV=${VENV:-$PWD/.venv}
+export VENV
+
+step "the multi-platform FMU: linux64 (glibc >= 2.17), win64, aarch64-linux"
+bash scripts/cross-build.sh
+
+step "Python venv (fmpy, pytest, fmutool)"
 [ -x "$VENV/bin/python" ] || "$PY" -m venv "$VENV"
 "$VENV/bin/python" -m pip install -q --upgrade pip
 "$VENV/bin/python" -m pip install -q -r python_tests/requirements.txt

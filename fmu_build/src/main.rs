@@ -12,16 +12,24 @@
 //! * `--out PATH`: write PelvicAssist.fmu there instead.
 //! * `--so PATH`: package this shared library as PelvicAssist.fmu instead of building one
 //!   (only that FMU is written then: the controller and the SSP need their own build).
+//! * `--binary PLATFORM=PATH` (repeatable): put the shared library at PATH into
+//!   `binaries/PLATFORM/` of PelvicAssist.fmu (PLATFORM one of `linux64`, `win64`,
+//!   `aarch64-linux`, ... — `fmi2_glue::package::PLATFORMS`); this build's own platform gets
+//!   the native build unless it is given too. `scripts/cross-build.sh` builds the linux64
+//!   (glibc ≥ 2.17), win64 and aarch64-linux libraries and passes them here.
 
 #![deny(missing_docs)]
 
-use pelvic_fmu::package::{build_fmu, cdylib_name, with_current_variables, CDYLIB_PACKAGE};
+use pelvic_fmu::package::{
+    build_fmu_for, cdylib_name, platform, with_current_variables, Binary, CDYLIB_PACKAGE, PLATFORMS,
+};
 use pelvic_fmu::{guid, model_description_xml};
 use std::io;
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode, ExitStatus};
 
-const USAGE: &str = "usage: fmu_build [--write-golden] [--out PATH] [--so PATH]";
+const USAGE: &str =
+    "usage: fmu_build [--write-golden] [--out PATH] [--so PATH] [--binary PLATFORM=PATH]...";
 
 /// Why the build stopped (printed after `fmu_build: `).
 #[derive(Debug, thiserror::Error)]
@@ -67,6 +75,21 @@ enum BuildError {
     /// An option without its value.
     #[error("{}", USAGE)]
     Usage,
+    /// A `--binary` value that is not `PLATFORM=PATH` with a known platform folder.
+    #[error(
+        "--binary {value}: expected PLATFORM=PATH with PLATFORM one of {}",
+        PLATFORMS.iter().map(|(p, _)| *p).collect::<Vec<_>>().join(", ")
+    )]
+    BadBinary {
+        /// The value given.
+        value: String,
+    },
+    /// A platform folder given twice.
+    #[error("--binary: platform folder {platform} given twice")]
+    DuplicatePlatform {
+        /// The folder.
+        platform: String,
+    },
     /// An argument that is not an option.
     #[error("unknown argument `{argument}`\n{}", USAGE)]
     UnknownArgument {
@@ -167,12 +190,22 @@ fn build_cdylibs() -> Result<(PathBuf, PathBuf), BuildError> {
 fn run(args: &[String]) -> Result<(), BuildError> {
     let mut out: Option<PathBuf> = None;
     let mut so: Option<PathBuf> = None;
+    let mut binaries: Vec<Binary> = Vec::new();
     let mut it = args.iter();
     while let Some(a) = it.next() {
         match a.as_str() {
             "--write-golden" => return write_golden(),
             "--out" => out = Some(it.next().ok_or(BuildError::Usage)?.into()),
             "--so" => so = Some(it.next().ok_or(BuildError::Usage)?.into()),
+            "--binary" => {
+                let b = parse_binary(it.next().ok_or(BuildError::Usage)?)?;
+                if binaries.iter().any(|o| o.platform == b.platform) {
+                    return Err(BuildError::DuplicatePlatform {
+                        platform: b.platform,
+                    });
+                }
+                binaries.push(b);
+            }
             "-h" | "--help" => {
                 println!("{USAGE}");
                 return Ok(());
@@ -187,13 +220,21 @@ fn run(args: &[String]) -> Result<(), BuildError> {
     let dir = target_dir().join("fmu");
     let out = out.unwrap_or_else(|| dir.join("PelvicAssist.fmu"));
     if let Some(so) = so {
-        build_fmu(&out, &so).map_err(BuildError::Package)?;
+        with_native(&mut binaries, &so);
+        build_fmu_for(&out, &binaries).map_err(BuildError::Package)?;
         println!("wrote {} (guid {})", out.display(), guid());
         return Ok(());
     }
     let (so, controller_so) = build_cdylibs()?;
-    build_fmu(&out, &so).map_err(BuildError::Package)?;
-    println!("wrote {} (guid {})", out.display(), guid());
+    with_native(&mut binaries, &so);
+    build_fmu_for(&out, &binaries).map_err(BuildError::Package)?;
+    let folders: Vec<&str> = binaries.iter().map(|b| b.platform.as_str()).collect();
+    println!(
+        "wrote {} (guid {}; binaries: {})",
+        out.display(),
+        guid(),
+        folders.join(", ")
+    );
     let packager = target_dir().join("release").join(format!(
         "{CONTROLLER_PACKAGER}{}",
         std::env::consts::EXE_SUFFIX
@@ -213,6 +254,28 @@ fn run(args: &[String]) -> Result<(), BuildError> {
         return Err(BuildError::PackagerFailed { packager, status });
     }
     Ok(())
+}
+
+/// `PLATFORM=PATH` of `--binary`.
+fn parse_binary(value: &str) -> Result<Binary, BuildError> {
+    let bad = || BuildError::BadBinary {
+        value: value.to_string(),
+    };
+    let (platform, path) = value.split_once('=').ok_or_else(bad)?;
+    if path.is_empty() || !PLATFORMS.iter().any(|(p, _)| *p == platform) {
+        return Err(bad());
+    }
+    Ok(Binary {
+        platform: platform.to_string(),
+        path: path.into(),
+    })
+}
+
+/// Add this build's library for this build's platform folder unless one was given.
+fn with_native(binaries: &mut Vec<Binary>, so: &Path) {
+    if !binaries.iter().any(|b| b.platform == platform()) {
+        binaries.insert(0, Binary::native(so));
+    }
 }
 
 fn main() -> ExitCode {

@@ -84,8 +84,7 @@ fn build() -> PathBuf {
 }
 
 fn unpack(fmu: &Path) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("HipController.unpacked.{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
+    let dir = crate::fmu_support::unpack_dir(fmu);
     let f = std::fs::File::open(fmu).expect("open the FMU");
     zip::ZipArchive::new(f)
         .expect("the FMU is a zip archive")

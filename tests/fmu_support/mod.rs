@@ -292,25 +292,51 @@ fn is_fresh(so: &Path) -> bool {
         return false;
     };
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
-    ["crates", "data", "docs/FMU.md", "Cargo.toml", "Cargo.lock"]
-        .iter()
-        .all(|p| newest(&root.join(p)) <= built)
+    [
+        "crates",
+        "data",
+        "docs/FMU.md",
+        "docs/fmu-licenses.txt",
+        "LICENSE",
+        "Cargo.toml",
+        "Cargo.lock",
+    ]
+    .iter()
+    .all(|p| newest(&root.join(p)) <= built)
 }
 
-fn unpack(fmu: &Path) -> PathBuf {
+/// The folder to unpack `fmu` into: `<fmu without .fmu>.unpacked.<pid>` next to it. Folders
+/// of earlier runs (processes that are gone) are removed first, next to it and in the
+/// temporary folder (where earlier versions of the controller tests unpacked).
+pub fn unpack_dir(fmu: &Path) -> PathBuf {
+    let stem = fmu
+        .file_stem()
+        .map(|s| s.to_string_lossy().into_owned())
+        .unwrap_or_default();
+    let prefix = format!("{stem}.unpacked.");
     let dir = fmu.with_extension(format!("unpacked.{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
-    // Remove what earlier runs (processes that are gone) unpacked next to it.
-    if let Some(parent) = fmu.parent() {
+    for parent in [
+        fmu.parent().map(Path::to_path_buf),
+        Some(std::env::temp_dir()),
+    ]
+    .into_iter()
+    .flatten()
+    {
         for e in std::fs::read_dir(parent).into_iter().flatten().flatten() {
             let name = e.file_name().to_string_lossy().into_owned();
-            if let Some(pid) = name.strip_prefix("PelvicAssist.unpacked.") {
+            if let Some(pid) = name.strip_prefix(&prefix) {
                 if !Path::new("/proc").join(pid).exists() {
                     let _ = std::fs::remove_dir_all(e.path());
                 }
             }
         }
     }
+    dir
+}
+
+fn unpack(fmu: &Path) -> PathBuf {
+    let dir = unpack_dir(fmu);
     let f = std::fs::File::open(fmu).expect("open the FMU");
     let mut z = zip::ZipArchive::new(f).expect("the FMU is a zip archive");
     for i in 0..z.len() {

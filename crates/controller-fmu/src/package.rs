@@ -58,12 +58,13 @@ pub fn build_fmu(out_path: &Path, so_path: &Path) -> io::Result<()> {
     let html = documentation_html();
     fmi2_glue::package::write_fmu(
         out_path,
-        so_path,
+        &[fmi2_glue::package::Binary::native(so_path)],
         fmi2_glue::package::Contents {
             model_identifier: MODEL_IDENTIFIER,
             model_description: &xml,
             documentation_html: &html,
             resources: vec![],
+            documentation: vec![],
         },
     )
 }

@@ -6,13 +6,19 @@ use crate::variables::variables;
 use crate::{model_description_xml, MODEL_IDENTIFIER};
 use fmi2_glue::doc;
 pub use fmi2_glue::doc::{BEGIN_VARIABLES, END_VARIABLES};
-pub use fmi2_glue::package::platform;
+pub use fmi2_glue::package::{platform, Binary, PLATFORMS};
 use pelvic_core::model::Design;
 use std::io;
 use std::path::Path;
 
 /// The user documentation (`docs/FMU.md`), the source of `documentation/index.html`.
 pub const FMU_MD: &str = include_str!("../../../docs/FMU.md");
+
+/// The project's licence (`LICENSE`), `documentation/licenses/LICENSE-pelvic-assist.txt`.
+pub const PROJECT_LICENSE: &str = include_str!("../../../LICENSE");
+/// The FMU's licence entry point (`docs/fmu-licenses.txt`: the project's licence, the data
+/// licences, the crates), `documentation/licenses/license.txt`.
+pub const LICENSES_TXT: &str = include_str!("../../../docs/fmu-licenses.txt");
 
 /// The cargo package whose cdylib is the FMU's shared library (this one).
 pub const CDYLIB_PACKAGE: &str = "pelvic-fmu";
@@ -47,16 +53,24 @@ pub fn documentation_html() -> String {
     doc::documentation_html(FMU_MD, MODEL_IDENTIFIER, variables())
 }
 
-/// Write the FMU archive to `out_path` from the shared library at `so_path`:
-/// `modelDescription.xml`, `binaries/<platform>/PelvicAssist.<ext>`, `documentation/index.html`
-/// and `resources/design_table2.json`, deflate-compressed, forward slashes, fixed timestamps
-/// (the archive is reproducible). Written to a temporary file first and renamed.
+/// Write the FMU archive to `out_path` from the shared library at `so_path`, for this build's
+/// platform only; see [`build_fmu_for`].
 pub fn build_fmu(out_path: &Path, so_path: &Path) -> io::Result<()> {
+    build_fmu_for(out_path, &[Binary::native(so_path)])
+}
+
+/// Write the FMU archive to `out_path` with one shared library per platform folder:
+/// `modelDescription.xml`, `binaries/<platform>/PelvicAssist.<ext>` for each of `binaries`,
+/// `documentation/index.html`, `documentation/licenses/` (the entry point `license.txt` and
+/// the project's licence) and `resources/design_table2.json`, deflate-compressed, forward
+/// slashes, fixed timestamps (the archive is reproducible). Written to a temporary file
+/// first and renamed.
+pub fn build_fmu_for(out_path: &Path, binaries: &[Binary]) -> io::Result<()> {
     let xml = model_description_xml();
     let html = documentation_html();
     fmi2_glue::package::write_fmu(
         out_path,
-        so_path,
+        binaries,
         fmi2_glue::package::Contents {
             model_identifier: MODEL_IDENTIFIER,
             model_description: &xml,
@@ -65,6 +79,16 @@ pub fn build_fmu(out_path: &Path, so_path: &Path) -> io::Result<()> {
                 "design_table2.json".into(),
                 Design::table2().to_json().into_bytes(),
             )],
+            documentation: vec![
+                (
+                    "licenses/license.txt".into(),
+                    LICENSES_TXT.as_bytes().to_vec(),
+                ),
+                (
+                    "licenses/LICENSE-pelvic-assist.txt".into(),
+                    PROJECT_LICENSE.as_bytes().to_vec(),
+                ),
+            ],
         },
     )
 }

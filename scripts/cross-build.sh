@@ -1,0 +1,73 @@
+#!/usr/bin/env bash
+# Builds the shared library of PelvicAssist.fmu for every platform of the one multi-platform
+# FMU and packages them (fmu_build --binary):
+#   binaries/linux64        x86_64 Linux, glibc >= 2.17 (cargo-zigbuild + ziglang, target
+#                           x86_64-unknown-linux-gnu.2.17)
+#   binaries/win64          x86_64 Windows DLL (x86_64-pc-windows-gnu, MinGW-w64 linker; only
+#                           system DLLs imported)
+#   binaries/aarch64-linux  64-bit ARM Linux, glibc >= 2.17 (cargo-zigbuild,
+#                           aarch64-unknown-linux-gnu.2.17): FMI 2.0.5 names no folder for ARM
+#                           and prescribes the FMI 3.0 platform tuple (docs/FMU.md)
+# Each library is the cdylib built alone (`cargo rustc --crate-type cdylib`), without debug
+# information or symbol table (the exported fmi2* functions stay). First installs what is
+# missing, quietly and idempotently: Debian packages (MinGW-w64, the aarch64 cross compiler
+# and libc, qemu-user, wine), the rustup targets, ziglang (PyPI, into $VENV) and
+# cargo-zigbuild (crates.io). A missing tool fails the script.
+# Usage: bash scripts/cross-build.sh   (CARGO_TARGET_DIR and VENV are honoured)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+TARGET_DIR="${CARGO_TARGET_DIR:-$PWD/target}"
+VENV=${VENV:-$PWD/.venv}
+PY=${PYTHON:-python3}
+ZIGBUILD_VERSION=0.25.0
+started=$(date +%s)
+elapsed() { echo "$(( $(date +%s) - started )) s"; }
+
+# --- tools -----------------------------------------------------------------------------------
+APT_PACKAGES=(gcc-mingw-w64-x86-64 binutils-mingw-w64-x86-64 gcc-aarch64-linux-gnu
+  libc6-dev-arm64-cross binutils-aarch64-linux-gnu qemu-user wine wine64 binutils)
+missing=()
+for p in "${APT_PACKAGES[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "cross-build: installing ${missing[*]}"
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -qq
+  apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+fi
+rustup target add x86_64-pc-windows-gnu aarch64-unknown-linux-gnu x86_64-unknown-linux-gnu \
+  >/dev/null 2>&1 || { echo "cross-build: rustup target add failed" >&2; exit 1; }
+[ -x "$VENV/bin/python" ] || "$PY" -m venv "$VENV"
+"$VENV/bin/python" -c 'import ziglang' 2>/dev/null || "$VENV/bin/python" -m pip install -q ziglang
+# cargo-zigbuild finds zig through `python3 -m ziglang`: the venv's python first on PATH.
+export PATH="$VENV/bin:$HOME/.cargo/bin:$PATH"
+if [ "$(cargo-zigbuild --version 2>/dev/null)" != "cargo-zigbuild $ZIGBUILD_VERSION" ]; then
+  cargo install --quiet --locked cargo-zigbuild --version "$ZIGBUILD_VERSION"
+fi
+for tool in cargo-zigbuild x86_64-w64-mingw32-gcc x86_64-w64-mingw32-objdump \
+  aarch64-linux-gnu-gcc qemu-aarch64 wine objdump; do
+  command -v "$tool" >/dev/null || { echo "cross-build: $tool not found" >&2; exit 1; }
+done
+echo "cross-build: tools ready ($(elapsed))"
+
+# --- the three libraries ---------------------------------------------------------------------
+export CARGO_TARGET_X86_64_PC_WINDOWS_GNU_LINKER=x86_64-w64-mingw32-gcc
+build() { # build TOOL TRIPLE
+  "$1" rustc --release --locked --quiet -p pelvic-fmu --lib --crate-type cdylib --target "$2" \
+    -- -C strip=symbols
+  echo "cross-build: $2 ($(elapsed))"
+}
+build cargo-zigbuild x86_64-unknown-linux-gnu.2.17
+build cargo x86_64-pc-windows-gnu
+build cargo-zigbuild aarch64-unknown-linux-gnu.2.17
+
+linux64="$TARGET_DIR/x86_64-unknown-linux-gnu/release/libpelvic_fmu.so"
+win64="$TARGET_DIR/x86_64-pc-windows-gnu/release/pelvic_fmu.dll"
+aarch64="$TARGET_DIR/aarch64-unknown-linux-gnu/release/libpelvic_fmu.so"
+cargo run --release --locked --quiet -p fmu_build -- \
+  --binary "linux64=$linux64" --binary "win64=$win64" --binary "aarch64-linux=$aarch64"
+for f in "$linux64" "$win64" "$aarch64"; do
+  printf 'cross-build: %9d bytes  %s\n' "$(stat -c %s "$f")" "${f#"$TARGET_DIR"/}"
+done
+echo "cross-build: done ($(elapsed))"
