@@ -28,6 +28,7 @@ fi
 step "format and lint"
 cargo fmt --all -- --check
 cargo clippy --release --workspace --all-targets --locked -- -D warnings
+cargo fmt --manifest-path tools/fmi_crate_host/Cargo.toml -- --check
 
 step "build (release): every crate, the FMU's cdylib, the command line"
 cargo build --release --locked --workspace
@@ -40,6 +41,13 @@ export VENV
 
 step "the multi-platform FMU: linux64 (glibc >= 2.17), win64, aarch64-linux"
 bash scripts/cross-build.sh
+
+step "a second Rust host: the fmi crate (crates.io) runs the FMU over 10 cycles, fmi2OK only"
+# bindgen in fmi-sys needs libclang at build time.
+dpkg-query -W -f='${Status}' libclang-dev 2>/dev/null | grep -q "install ok installed" || {
+  DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends libclang-dev >/dev/null; }
+cargo run --release --locked --quiet --manifest-path tools/fmi_crate_host/Cargo.toml -- \
+  "$TARGET_DIR/fmu/PelvicAssist.fmu" 10
 
 step "Python venv (fmpy, pytest, fmutool)"
 [ -x "$VENV/bin/python" ] || "$PY" -m venv "$VENV"
