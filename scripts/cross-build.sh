@@ -11,7 +11,7 @@
 # Each library is the cdylib built alone (`cargo rustc --crate-type cdylib`), without debug
 # information or symbol table (the exported fmi2* functions stay). First installs what is
 # missing, quietly and idempotently: Debian packages (MinGW-w64, the aarch64 cross compiler
-# and libc, qemu-user, wine), the rustup targets, ziglang (PyPI, into $VENV) and
+# and libc, qemu-user, wine, libclang-dev), the rustup targets, ziglang (PyPI, into $VENV) and
 # cargo-zigbuild (crates.io). A missing tool fails the script.
 # Usage: bash scripts/cross-build.sh   (CARGO_TARGET_DIR and VENV are honoured)
 set -euo pipefail
@@ -24,8 +24,9 @@ started=$(date +%s)
 elapsed() { echo "$(( $(date +%s) - started )) s"; }
 
 # --- tools -----------------------------------------------------------------------------------
+# (libclang-dev: for the second Rust host of scripts/test-all.sh, whose fmi-sys runs bindgen.)
 APT_PACKAGES=(gcc-mingw-w64-x86-64 binutils-mingw-w64-x86-64 gcc-aarch64-linux-gnu
-  libc6-dev-arm64-cross binutils-aarch64-linux-gnu qemu-user wine wine64 binutils)
+  libc6-dev-arm64-cross binutils-aarch64-linux-gnu qemu-user wine wine64 binutils libclang-dev)
 missing=()
 for p in "${APT_PACKAGES[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -42,10 +42,18 @@ export VENV
 step "the multi-platform FMU: linux64 (glibc >= 2.17), win64, aarch64-linux"
 bash scripts/cross-build.sh
 
+step "the FMU's Rust C-ABI tests on aarch64-linux under qemu-aarch64 (user mode, no binfmt)"
+# Built like the cross library (cargo-zigbuild, so the dependencies are shared) and run by
+# qemu as cargo's runner; the tests load binaries/aarch64-linux of the multi-platform FMU.
+# Without binfmt a test cannot spawn itself or the command line, so only the FMU tests run.
+PATH="$VENV/bin:$HOME/.cargo/bin:$PATH" \
+  CARGO_TARGET_AARCH64_UNKNOWN_LINUX_GNU_RUNNER="qemu-aarch64 -L /usr/aarch64-linux-gnu" \
+  PELVIC_FMU="$TARGET_DIR/fmu/PelvicAssist.fmu" \
+  cargo-zigbuild test --release --locked --target aarch64-unknown-linux-gnu.2.17 \
+  --test fmu_abi --test fmu_strict
+
 step "a second Rust host: the fmi crate (crates.io) runs the FMU over 10 cycles, fmi2OK only"
-# bindgen in fmi-sys needs libclang at build time.
-dpkg-query -W -f='${Status}' libclang-dev 2>/dev/null | grep -q "install ok installed" || {
-  DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends libclang-dev >/dev/null; }
+# (bindgen in fmi-sys needs libclang at build time: scripts/cross-build.sh installs it.)
 cargo run --release --locked --quiet --manifest-path tools/fmi_crate_host/Cargo.toml -- \
   "$TARGET_DIR/fmu/PelvicAssist.fmu" 10
 
