@@ -3,6 +3,8 @@
 #   1. Rust: format and lint checks, the release build, `cargo test`;
 #   2. the multi-platform FMU (scripts/cross-build.sh: installs the cross tools if missing,
 #      builds linux64 for glibc >= 2.17, win64 and aarch64-linux, packages one FMU);
+#      then the FMU's Rust C-ABI tests (fmu_abi, fmu_strict) on aarch64 under qemu and on win64
+#      under Wine, and a second Rust host (the fmi crate) over 10 cycles;
 #   3. Python: a venv with fmpy, pytest and fmutool (python_tests/requirements.txt), then pytest
 #      against that FMU and the command line, including each binary run where it runs (the C
 #      host natively, under Wine and under qemu-aarch64: python_tests/test_platforms.py).
@@ -51,6 +53,14 @@ PATH="$VENV/bin:$HOME/.cargo/bin:$PATH" \
   PELVIC_FMU="$TARGET_DIR/fmu/PelvicAssist.fmu" \
   cargo-zigbuild test --release --locked --target aarch64-unknown-linux-gnu.2.17 \
   --test fmu_abi --test fmu_strict
+
+step "the FMU's Rust C-ABI tests on win64 under Wine"
+# cargo's runner is scripts/wine-runner.sh (Wine with the test-only ProcessPrng stand-in);
+# the tests load binaries/win64 of the multi-platform FMU.
+CARGO_TARGET_X86_64_PC_WINDOWS_GNU_LINKER=x86_64-w64-mingw32-gcc \
+  CARGO_TARGET_X86_64_PC_WINDOWS_GNU_RUNNER="$PWD/scripts/wine-runner.sh" \
+  PELVIC_FMU="$TARGET_DIR/fmu/PelvicAssist.fmu" \
+  cargo test --release --locked --target x86_64-pc-windows-gnu --test fmu_abi --test fmu_strict
 
 step "a second Rust host: the fmi crate (crates.io) runs the FMU over 10 cycles, fmi2OK only"
 # (bindgen in fmi-sys needs libclang at build time: scripts/cross-build.sh installs it.)

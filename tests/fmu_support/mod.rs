@@ -67,11 +67,14 @@ fn s(p: *const c_char) -> String {
 /// The logger given to the FMU. Rust cannot define C-variadic functions on stable, so it is
 /// defined with exactly the arguments the FMU passes: the four fixed ones, the format and one
 /// `char*` variadic argument (the FMU always calls `logger(env, name, status, category, "%s",
-/// text)`). On the x86-64 System V and AArch64 Linux ABIs a variadic call with one pointer
-/// argument passes it exactly where this non-variadic definition reads it.
-#[cfg(all(
-    target_os = "linux",
-    any(target_arch = "x86_64", target_arch = "aarch64")
+/// text)`). On the x86-64 System V, AArch64 Linux and x64 Windows ABIs a variadic call with
+/// one pointer argument passes it exactly where this non-variadic definition reads it.
+#[cfg(any(
+    all(
+        target_os = "linux",
+        any(target_arch = "x86_64", target_arch = "aarch64")
+    ),
+    all(target_os = "windows", target_arch = "x86_64")
 ))]
 extern "C" fn record(
     env: *mut c_void,
@@ -663,6 +666,7 @@ pub fn real_outputs() -> Vec<(String, Vr)> {
 }
 
 /// Resident set size of this process (bytes), from /proc/self/statm.
+#[cfg(target_os = "linux")]
 pub fn rss_bytes() -> u64 {
     let statm = std::fs::read_to_string("/proc/self/statm").expect("/proc/self/statm");
     let pages: u64 = statm.split_whitespace().nth(1).unwrap().parse().unwrap();
