@@ -560,7 +560,7 @@
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 124 -->
-    <ScalarVariable name="stance.knee" valueReference="123" description="stance knee flexion (full extension = 0 when the leg cannot reach)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="stance.knee" valueReference="123" description="stance knee flexion (0 = full extension; straightens smoothly from reach ratio 0.99, straight from 1.02 on)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 125 -->
@@ -584,7 +584,7 @@
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 130 -->
-    <ScalarVariable name="stance.reach_ratio" valueReference="129" description="stance hip–ankle distance / leg length (&gt; 1: the leg cannot reach, knee reported straight)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="stance.reach_ratio" valueReference="129" description="stance hip–ankle distance / leg length (&gt; 1: the leg cannot reach, knee reported straight from 1.02 on)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
     <!-- index 131 -->

@@ -1,8 +1,13 @@
 #!/usr/bin/env bash
 # Runs every test of pelvic-assist from scratch on a fresh machine:
-#   1. Rust: format and lint checks, the release build, the FMU package, `cargo test`;
-#   2. Python: a venv with fmpy and pytest (python_tests/requirements.txt), then pytest against
-#      the built FMU and the command line.
+#   1. Rust: format and lint checks, the release build, `cargo test`;
+#   2. the multi-platform FMU (scripts/cross-build.sh: installs the cross tools if missing,
+#      builds linux64 for glibc >= 2.17, win64 and aarch64-linux, packages one FMU);
+#      then the FMU's Rust C-ABI tests (fmu_abi, fmu_strict) on aarch64 under qemu and on win64
+#      under Wine, and a second Rust host (the fmi crate) over 10 cycles;
+#   3. Python: a venv with fmpy, pytest and fmutool (python_tests/requirements.txt), then pytest
+#      against that FMU and the command line, including each binary run where it runs (the C
+#      host natively, under Wine and under qemu-aarch64: python_tests/test_platforms.py).
 # Usage: bash scripts/test-all.sh   (from anywhere; CARGO_TARGET_DIR is honoured)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -25,16 +30,44 @@ fi
 step "format and lint"
 cargo fmt --all -- --check
 cargo clippy --release --workspace --all-targets --locked -- -D warnings
+cargo fmt --manifest-path tools/fmi_crate_host/Cargo.toml -- --check
 
-step "build (release): every crate, the FMU's cdylib, the command line, the FMU"
+step "build (release): every crate, the FMU's cdylib, the command line"
 cargo build --release --locked --workspace
-cargo run --release --locked -p fmu_build
 
 step "Rust tests"
 cargo test --release --locked --workspace
 
-step "Python venv (fmpy, pytest)"
 VENV=${VENV:-$PWD/.venv}
+export VENV
+
+step "the multi-platform FMU: linux64 (glibc >= 2.17), win64, aarch64-linux"
+bash scripts/cross-build.sh
+
+step "the FMU's Rust C-ABI tests on aarch64-linux under qemu-aarch64 (user mode, no binfmt)"
+# Built like the cross library (cargo-zigbuild, so the dependencies are shared) and run by
+# qemu as cargo's runner; the tests load binaries/aarch64-linux of the multi-platform FMU.
+# Without binfmt a test cannot spawn itself or the command line, so only the FMU tests run.
+PATH="$VENV/bin:$HOME/.cargo/bin:$PATH" \
+  CARGO_TARGET_AARCH64_UNKNOWN_LINUX_GNU_RUNNER="qemu-aarch64 -L /usr/aarch64-linux-gnu" \
+  PELVIC_FMU="$TARGET_DIR/fmu/PelvicAssist.fmu" \
+  cargo-zigbuild test --release --locked --target aarch64-unknown-linux-gnu.2.17 \
+  --test fmu_abi --test fmu_strict
+
+step "the FMU's Rust C-ABI tests on win64 under Wine"
+# cargo's runner is scripts/wine-runner.sh (Wine with the test-only ProcessPrng stand-in);
+# the tests load binaries/win64 of the multi-platform FMU.
+CARGO_TARGET_X86_64_PC_WINDOWS_GNU_LINKER=x86_64-w64-mingw32-gcc \
+  CARGO_TARGET_X86_64_PC_WINDOWS_GNU_RUNNER="$PWD/scripts/wine-runner.sh" \
+  PELVIC_FMU="$TARGET_DIR/fmu/PelvicAssist.fmu" \
+  cargo test --release --locked --target x86_64-pc-windows-gnu --test fmu_abi --test fmu_strict
+
+step "a second Rust host: the fmi crate (crates.io) runs the FMU over 10 cycles, fmi2OK only"
+# (bindgen in fmi-sys needs libclang at build time: scripts/cross-build.sh installs it.)
+cargo run --release --locked --quiet --manifest-path tools/fmi_crate_host/Cargo.toml -- \
+  "$TARGET_DIR/fmu/PelvicAssist.fmu" 10
+
+step "Python venv (fmpy, pytest, fmutool)"
 [ -x "$VENV/bin/python" ] || "$PY" -m venv "$VENV"
 "$VENV/bin/python" -m pip install -q --upgrade pip
 "$VENV/bin/python" -m pip install -q -r python_tests/requirements.txt

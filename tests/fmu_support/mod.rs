@@ -67,11 +67,14 @@ fn s(p: *const c_char) -> String {
 /// The logger given to the FMU. Rust cannot define C-variadic functions on stable, so it is
 /// defined with exactly the arguments the FMU passes: the four fixed ones, the format and one
 /// `char*` variadic argument (the FMU always calls `logger(env, name, status, category, "%s",
-/// text)`). On the x86-64 System V and AArch64 Linux ABIs a variadic call with one pointer
-/// argument passes it exactly where this non-variadic definition reads it.
-#[cfg(all(
-    target_os = "linux",
-    any(target_arch = "x86_64", target_arch = "aarch64")
+/// text)`). On the x86-64 System V, AArch64 Linux and x64 Windows ABIs a variadic call with
+/// one pointer argument passes it exactly where this non-variadic definition reads it.
+#[cfg(any(
+    all(
+        target_os = "linux",
+        any(target_arch = "x86_64", target_arch = "aarch64")
+    ),
+    all(target_os = "windows", target_arch = "x86_64")
 ))]
 extern "C" fn record(
     env: *mut c_void,
@@ -292,25 +295,51 @@ fn is_fresh(so: &Path) -> bool {
         return false;
     };
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
-    ["crates", "data", "docs/FMU.md", "Cargo.toml", "Cargo.lock"]
-        .iter()
-        .all(|p| newest(&root.join(p)) <= built)
+    [
+        "crates",
+        "data",
+        "docs/FMU.md",
+        "docs/fmu-licenses.txt",
+        "LICENSE",
+        "Cargo.toml",
+        "Cargo.lock",
+    ]
+    .iter()
+    .all(|p| newest(&root.join(p)) <= built)
 }
 
-fn unpack(fmu: &Path) -> PathBuf {
+/// The folder to unpack `fmu` into: `<fmu without .fmu>.unpacked.<pid>` next to it. Folders
+/// of earlier runs (processes that are gone) are removed first, next to it and in the
+/// temporary folder (where earlier versions of the controller tests unpacked).
+pub fn unpack_dir(fmu: &Path) -> PathBuf {
+    let stem = fmu
+        .file_stem()
+        .map(|s| s.to_string_lossy().into_owned())
+        .unwrap_or_default();
+    let prefix = format!("{stem}.unpacked.");
     let dir = fmu.with_extension(format!("unpacked.{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
-    // Remove what earlier runs (processes that are gone) unpacked next to it.
-    if let Some(parent) = fmu.parent() {
+    for parent in [
+        fmu.parent().map(Path::to_path_buf),
+        Some(std::env::temp_dir()),
+    ]
+    .into_iter()
+    .flatten()
+    {
         for e in std::fs::read_dir(parent).into_iter().flatten().flatten() {
             let name = e.file_name().to_string_lossy().into_owned();
-            if let Some(pid) = name.strip_prefix("PelvicAssist.unpacked.") {
+            if let Some(pid) = name.strip_prefix(&prefix) {
                 if !Path::new("/proc").join(pid).exists() {
                     let _ = std::fs::remove_dir_all(e.path());
                 }
             }
         }
     }
+    dir
+}
+
+fn unpack(fmu: &Path) -> PathBuf {
+    let dir = unpack_dir(fmu);
     let f = std::fs::File::open(fmu).expect("open the FMU");
     let mut z = zip::ZipArchive::new(f).expect("the FMU is a zip archive");
     for i in 0..z.len() {
@@ -637,6 +666,7 @@ pub fn real_outputs() -> Vec<(String, Vr)> {
 }
 
 /// Resident set size of this process (bytes), from /proc/self/statm.
+#[cfg(target_os = "linux")]
 pub fn rss_bytes() -> u64 {
     let statm = std::fs::read_to_string("/proc/self/statm").expect("/proc/self/statm");
     let pages: u64 = statm.split_whitespace().nth(1).unwrap().parse().unwrap();
