@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="PelvicAssist"
-  guid="{b4510a7c-f16e-88c7-a7ea-1fa3cb7ccdc8}"
+  guid="{721c3ffa-cc8f-8bc8-b14d-49e7bb1f8410}"
   description="Pelvis and passive pelvic assist device during treadmill walking: Newton–Euler dynamics of the pelvis (ψ, θ, φ) with six spring–mass rods and body-weight support, prescribed single-support gait (Fukuchi 2018, OpenSim gait2354), fixed-step RK4 landing on every stance switch"
   version="0.2.0"
   license="MIT"
@@ -28,6 +28,9 @@
     </Unit>
     <Unit name="N/m">
       <BaseUnit kg="1" s="-2"/>
+    </Unit>
+    <Unit name="N.s/m">
+      <BaseUnit kg="1" s="-1"/>
     </Unit>
     <Unit name="N.m">
       <BaseUnit kg="1" m="2" s="-2"/>
@@ -586,6 +589,30 @@
     <!-- index 130 -->
     <ScalarVariable name="stance.reach_ratio" valueReference="129" description="stance hip–ankle distance / leg length (&gt; 1: the leg cannot reach, knee reported straight)" causality="output" variability="continuous" initial="calculated">
       <Real/>
+    </ScalarVariable>
+    <!-- index 131 -->
+    <ScalarVariable name="device.rod[1].c" valueReference="130" description="rod 1 c (N.s/m): damper coefficient of a linear viscous damper in parallel with the spring: axial force c·dL/dt (0 = no damper, the paper&apos;s device)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N.s/m" min="0.0" max="200.0" nominal="30.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 132 -->
+    <ScalarVariable name="device.rod[2].c" valueReference="131" description="rod 2 c (N.s/m): damper coefficient of a linear viscous damper in parallel with the spring: axial force c·dL/dt (0 = no damper, the paper&apos;s device)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N.s/m" min="0.0" max="200.0" nominal="30.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 133 -->
+    <ScalarVariable name="device.rod[3].c" valueReference="132" description="rod 3 c (N.s/m): damper coefficient of a linear viscous damper in parallel with the spring: axial force c·dL/dt (0 = no damper, the paper&apos;s device)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N.s/m" min="0.0" max="200.0" nominal="30.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 134 -->
+    <ScalarVariable name="device.rod[4].c" valueReference="133" description="rod 4 c (N.s/m): damper coefficient of a linear viscous damper in parallel with the spring: axial force c·dL/dt (0 = no damper, the paper&apos;s device)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N.s/m" min="0.0" max="200.0" nominal="30.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 135 -->
+    <ScalarVariable name="device.rod[5].c" valueReference="134" description="rod 5 c (N.s/m): damper coefficient of a linear viscous damper in parallel with the spring: axial force c·dL/dt (0 = no damper, the paper&apos;s device)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N.s/m" min="0.0" max="200.0" nominal="30.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 136 -->
+    <ScalarVariable name="device.rod[6].c" valueReference="135" description="rod 6 c (N.s/m): damper coefficient of a linear viscous damper in parallel with the spring: axial force c·dL/dt (0 = no damper, the paper&apos;s device)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N.s/m" min="0.0" max="200.0" nominal="30.0" start="0.0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -326,3 +326,49 @@ fn a_study_with_no_budget_is_refused_naming_the_setting_before_any_file() {
         assert!(!dir.exists(), "validation comes before any file");
     }
 }
+
+#[test]
+fn the_dampers_are_searched_only_when_asked() {
+    let ctx = SimContext::default_context();
+    let start = Design::table2();
+    let none = BTreeMap::new();
+    let paper =
+        DesignProblem::new(ctx.clone(), 0.3, ObjectiveSpec::default(), &start, &none).unwrap();
+    // The paper's 9n + 1 values, in their order: the damper-free search is the one of before.
+    assert_eq!(paper.free.len(), 55);
+    assert_eq!(paper.design(&paper.free_start()), start);
+    let damped = DesignProblem::with_dampers(
+        ctx.clone(),
+        0.3,
+        ObjectiveSpec::default(),
+        &start,
+        &none,
+        true,
+    )
+    .unwrap();
+    assert_eq!(damped.free.len(), 61);
+    // A damper changes the objective: the search over c is not empty.
+    let mut x = damped.free_start();
+    let c1 = damped
+        .free
+        .iter()
+        .position(|&i| {
+            i == pelvic_core::quantity::DesignValue::parse("rod1.c", 6)
+                .unwrap()
+                .index(6)
+        })
+        .unwrap();
+    x[c1] = 30.0;
+    assert_eq!(damped.design(&x).rods[0].c_n_s_per_m, 30.0);
+    assert_ne!(
+        damped.evaluate(&x).objective,
+        damped.evaluate(&damped.free_start()).objective
+    );
+    // A pinned damper outside its box is refused by name.
+    let mut bad = BTreeMap::new();
+    bad.insert("rod2.c".to_string(), 300.0);
+    let e = DesignProblem::with_dampers(ctx, 0.3, ObjectiveSpec::default(), &start, &bad, true)
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("rod2.c"), "{e}");
+}

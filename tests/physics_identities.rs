@@ -145,6 +145,59 @@ fn energy_is_conserved_with_fixed_hips_and_frozen_leg() {
     assert!(d2 < d1 / 10.0, "drift does not converge: {d1:e} → {d2:e}");
 }
 
+/// Damped run of `design` with RK4 steps of `step` s over 1.44 s: (the largest
+/// |E(t) − E(0) + ∫₀ᵗ Σ c_i L̇_i² dt| (J), the energy dissipated by then (J)). The dissipated
+/// power is integrated by composite Simpson on the step grid (fourth order, like RK4).
+fn damped_energy_balance(model: &Model, step: f64, design: &Design) -> (f64, f64) {
+    let cfg = SimConfig {
+        max_step_s: step,
+        ..SimConfig::default()
+    };
+    let ctx = SimContext::new(model.clone(), cfg, false).unwrap();
+    let mut sim = Simulator::new(ctx, design, 0.0, 0.0).unwrap();
+    sim.set_state(Vector3::new(0.1, -0.05, 0.08), Vector3::new(0.5, -0.3, 0.4));
+    let power = |sim: &Simulator| -> f64 {
+        let o = sim.outputs();
+        o.springs
+            .iter()
+            .zip(&sim.device().rods)
+            .map(|(s, r)| r.c * s.length_rate_m_s * s.length_rate_m_s)
+            .sum()
+    };
+    let e0 = energy(&sim);
+    let n = (1.44 / step).round() as usize;
+    let (mut dissipated, mut worst) = (0.0, 0.0_f64);
+    let mut p0 = power(&sim);
+    for k in (0..n).step_by(2) {
+        sim.advance_to((k + 1) as f64 * step).unwrap();
+        let p1 = power(&sim);
+        sim.advance_to((k + 2) as f64 * step).unwrap();
+        let p2 = power(&sim);
+        dissipated += 2.0 * step / 6.0 * (p0 + 4.0 * p1 + p2);
+        p0 = p2;
+        worst = worst.max((energy(&sim) - e0 + dissipated).abs());
+    }
+    (worst, dissipated)
+}
+
+#[test]
+fn dampers_dissipate_exactly_the_energy_lost() {
+    // MODEL.md §9.1: hips at G, G fixed, frozen leg, τ_h = 0: dE/dt = −Σ c_i L̇_i².
+    let model = conservative_model(false);
+    let mut design = gentle_design();
+    for (i, r) in design.rods.iter_mut().enumerate() {
+        r.c_n_s_per_m = 10.0 + 8.0 * i as f64;
+    }
+    let (r1, lost) = damped_energy_balance(&model, 0.004, &design);
+    let (r2, _) = damped_energy_balance(&model, 0.002, &design);
+    assert!(lost > 1e-2, "the dampers dissipated only {lost:e} J");
+    assert!(
+        r1 < 1e-6 * lost,
+        "balance off by {r1:e} J of {lost} J dissipated"
+    );
+    assert!(r2 < r1 / 10.0, "balance does not converge: {r1:e} → {r2:e}");
+}
+
 #[test]
 fn energy_is_not_conserved_when_the_com_moves() {
     let fixed = energy_drift(&conservative_model(false), 0.004, &gentle_design()).0;
@@ -176,6 +229,7 @@ fn one_spring_one_mass_oscillates_at_the_closed_form_frequency() {
         m_kg: m,
         d_m_m: d_m,
         d_s_m: d_s,
+        c_n_s_per_m: 0.0,
     };
     let izz = model.subject.pelvis_inertia_kgm2[2] + m * d_m * d_m;
     let omega = d_s * (k / izz).sqrt();

@@ -4,6 +4,7 @@ use nalgebra::Vector3;
 use pelvic_core::model::device::{Design, Rod};
 use pelvic_core::model::kinematics::{stance_leg_ik, PelvisKinematics, Side};
 use pelvic_core::model::{Model, ModelError};
+use pelvic_core::quantity::{DesignValue, RodValue};
 use pelvic_core::sim::{SimConfig, SimContext, Simulator, Status};
 
 fn bw() -> f64 {
@@ -16,7 +17,10 @@ fn out_of_bound_values_are_named() {
     let mut d = Design::table2();
     d.rods[2].k_n_per_m = 200.0;
     d.validate(bw()).unwrap();
-    assert_eq!(Design::bounds(6, bw()).1[9 * 2 + 4], 150.0);
+    let k3 = DesignValue::Rod(2, RodValue::K).index(6);
+    assert_eq!(Design::bounds(6, bw()).1[k3], 150.0);
+    let c3 = DesignValue::Rod(2, RodValue::C).index(6);
+    assert_eq!(Design::bounds(6, bw()).1[c3], 200.0);
     let mut d = Design::table2();
     d.rods[2].k_n_per_m = 1e5;
     let e = d.validate(bw()).unwrap_err();
@@ -110,6 +114,7 @@ fn a_collapsing_spring_ends_the_run_naming_rod_and_time() {
         m_kg: 0.5,
         d_m_m: 0.5,
         d_s_m: 0.5,
+        c_n_s_per_m: 0.0,
     };
     d.f_g_n = 600.0;
     let ctx = SimContext::default_context();

@@ -46,6 +46,10 @@ pub(super) struct OptimizeArgs {
     /// Add the cycle-to-cycle mismatch penalty (a periodic gait).
     #[arg(long)]
     periodic: bool,
+    /// Search the dampers' coefficients too (rod{i}.c ∈ [0, 200] N·s/m; without, they stay
+    /// at the start design's).
+    #[arg(long)]
+    dampers: bool,
     /// Restart strategy: none, ipop, bipop.
     #[arg(long)]
     restart: Option<String>,
@@ -109,6 +113,9 @@ fn job_of(a: &OptimizeArgs, case: &CaseArgs) -> Result<OptimizeJob> {
     }
     if a.periodic {
         job.objective.periodic = true;
+    }
+    if a.dampers {
+        job.dampers = true;
     }
     if let Some(r) = &a.restart {
         job.cmaes.restart = r

@@ -1,6 +1,7 @@
 //! The study's report document (`report.md`, `report.html`): what [`crate::study::run`] found, as
 //! tables and figures.
 
+use pelvic_core::analysis::fabrication;
 use pelvic_core::optimize::job::OptimizeResult;
 use pelvic_core::quantity::RodValue;
 
@@ -125,7 +126,13 @@ pub fn study_report(r: &StudyResult, bw_n: f64) -> Doc {
                 100.0 * res.design.f_g_n / bw_n
             ),
         );
-        let rows = RodValue::ALL
+        // The damper row only for a design that has dampers.
+        let values: &[RodValue] = if res.design.has_dampers() {
+            &RodValue::ALL
+        } else {
+            &RodValue::PAPER
+        };
+        let rows = values
             .iter()
             .map(|&v| {
                 let mut row = vec![v.quantity().label()];
@@ -188,6 +195,36 @@ pub fn study_report(r: &StudyResult, bw_n: f64) -> Doc {
             ],
             springs,
         );
+        if !res.dampers.is_empty() {
+            let rows = res
+                .dampers
+                .iter()
+                .map(|x| {
+                    vec![
+                        x.rod.to_string(),
+                        format!("{:.1}", x.c_n_s_per_m),
+                        format!("{:.1}", x.peak_force_n),
+                        format!("{:.3}", x.peak_speed_m_s),
+                        format!("{:.2}", x.mean_power_w),
+                    ]
+                })
+                .collect();
+            d.p(&format!(
+                "Dampers, {} (one cycle; total mean dissipated power {:.2} W):",
+                c.name,
+                fabrication::total_damper_power_w(&res.dampers)
+            ));
+            d.table(
+                &[
+                    "rod",
+                    "c (N·s/m)",
+                    "peak force (N)",
+                    "peak speed (m/s)",
+                    "mean power c·L̇² (W)",
+                ],
+                rows,
+            );
+        }
     }
     if let (Some(sensitivity), Some(mc)) = (&r.sensitivity, &r.monte_carlo) {
         d.h(

@@ -48,6 +48,7 @@ pub(super) fn run_case(
         start: "table2".into(),
         pins,
         objective: spec,
+        dampers: false,
         cmaes: CmaesConfig {
             max_evals: evals,
             seed: opts.seed + k as u64,

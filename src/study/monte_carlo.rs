@@ -5,6 +5,7 @@ use std::sync::Arc;
 
 use bipop_cmaes::rng::SplitMix64;
 use pelvic_core::model::device::Design;
+use pelvic_core::quantity::{DesignValue, RodValue};
 use pelvic_core::sim::SimContext;
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
@@ -56,14 +57,16 @@ pub(super) fn run(
     let n = d0.rods.len();
     let designs: Vec<Design> = (0..samples)
         .map(|_| {
-            let changes: Vec<(usize, f64)> = (0..Design::len_for(n))
-                .map(|i| {
-                    let tol = if i == 9 * n {
-                        SUPPORT_TOLERANCE
-                    } else {
-                        TABLE3_TOLERANCE[i % 9]
+            // Table 3 has no damper: the coefficients are taken as exact (no draw, so a
+            // damper-free design sees the same samples as before dampers existed).
+            let changes: Vec<(usize, f64)> = DesignValue::all(n)
+                .filter_map(|v| {
+                    let tol = match v {
+                        DesignValue::SupportForce => SUPPORT_TOLERANCE,
+                        DesignValue::Rod(_, RodValue::C) => return None,
+                        DesignValue::Rod(_, rv) => TABLE3_TOLERANCE[rv.index()],
                     };
-                    (i, tol * (2.0 * rng.uniform() - 1.0))
+                    Some((v.index(n), tol * (2.0 * rng.uniform() - 1.0)))
                 })
                 .collect();
             perturbed(d0, &changes, bw_n)

@@ -28,6 +28,7 @@ pub fn random_design(rng: &mut Rng, body_weight_n: f64) -> Design {
                 m_kg: rng.uniform_in(0.0, 1.5),
                 d_m_m: rng.uniform_in(0.166, 1.0),
                 d_s_m: rng.uniform_in(0.166, 1.0),
+                c_n_s_per_m: rng.uniform_in(0.0, 200.0),
             }
         })
         .collect();

@@ -28,6 +28,8 @@ pub enum Unit {
     M,
     /// newton per metre (spring stiffness)
     NPerM,
+    /// newton second per metre (damping coefficient)
+    NSPerM,
     /// kilogram
     Kg,
     /// newton
@@ -49,6 +51,7 @@ impl Unit {
             Unit::Rad => "rad",
             Unit::M => "m",
             Unit::NPerM => "N/m",
+            Unit::NSPerM => "N.s/m",
             Unit::Kg => "kg",
             Unit::N => "N",
             Unit::S => "s",
@@ -64,6 +67,7 @@ impl Unit {
             Unit::Rad => "_rad",
             Unit::M => "_m",
             Unit::NPerM => "_n_per_m",
+            Unit::NSPerM => "_n_s_per_m",
             Unit::Kg => "_kg",
             Unit::N => "_N",
             Unit::S => "_s",
@@ -153,7 +157,8 @@ impl Quantity {
 /// COM (m): the pelvis half-width; a keep-out, not a sign constraint (MODEL.md §4).
 pub const KEEP_OUT_RADIUS_M: f64 = 0.166;
 
-/// The nine values of one rod, in design-vector order (MODEL.md §4, Table 1).
+/// The ten values of one rod, in design-vector order: the paper's nine (MODEL.md §4, Table 1)
+/// and the damper coefficient c (MODEL.md §9.1), last.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum RodValue {
     /// Rod direction β in the pelvis transverse plane (rad).
@@ -174,7 +179,12 @@ pub enum RodValue {
     DM,
     /// Distance of the spring attachment from the pelvis COM along the rod (m).
     DS,
+    /// Damper coefficient c of the viscous damper in parallel with the spring (N·s/m).
+    C,
 }
+
+/// Values per rod in the design vector (the paper's nine and the damper coefficient).
+pub const VALUES_PER_ROD: usize = 10;
 
 /// A design value: the optimizer searches `search` (Table 1), a run accepts `admissible` (a
 /// physically meaningful device, wider: a stiffer spring than Table 1's simulates fine), in
@@ -207,7 +217,9 @@ const fn design(
 // Admissible ranges: anchors within a 5 m room around the treadmill (±3 m vertically), springs up
 // to 10 kN/m (with the pelvis' ≈ 0.1 kg·m² on a 1 m lever, ω ≈ 316 rad/s: the default 7.2 ms RK4
 // step still resolves it, h·ω < 2.8), pretension up to ±2 m, masses up to 20 kg, rods up to 2 m.
-const ROD_QUANTITIES: [Quantity; 9] = [
+// Dampers (MODEL.md §9.1): up to 200 N·s/m, of the order of critical damping for one of the
+// stiffest springs on a 0.2 m lever; admissible = search box.
+const ROD_QUANTITIES: [Quantity; VALUES_PER_ROD] = [
     design("beta", "β", Unit::Rad, (-PI, PI), (-PI, PI), false, "rod direction in the pelvis transverse plane, u = (cos β, sin β, 0) in P"),
     design("x_o", "x_o", Unit::M, (-1.5, 1.5), (-5.0, 5.0), true, "spring anchor X in the treadmill frame (+ right); √(x_o² + y_o²) ≥ 0.166 m"),
     design("y_o", "y_o", Unit::M, (-1.5, 1.5), (-5.0, 5.0), true, "spring anchor Y in the treadmill frame (+ forward); √(x_o² + y_o²) ≥ 0.166 m"),
@@ -217,11 +229,26 @@ const ROD_QUANTITIES: [Quantity; 9] = [
     design("m", "m", Unit::Kg, (0.0, 1.5), (0.0, 20.0), false, "point mass on the rod"),
     design("d_m", "d_m", Unit::M, (0.166, 1.0), (0.0, 2.0), true, "distance of the point mass from the pelvis COM along the rod"),
     design("d_s", "d_s", Unit::M, (0.166, 1.0), (0.0, 2.0), false, "distance of the spring attachment from the pelvis COM along the rod"),
+    design("c", "c", Unit::NSPerM, (0.0, 200.0), (0.0, 200.0), true, "damper coefficient of a linear viscous damper in parallel with the spring: axial force c·dL/dt (0 = no damper, the paper's device)"),
 ];
 
 impl RodValue {
-    /// The nine values in design-vector order.
-    pub const ALL: [RodValue; 9] = [
+    /// The ten values in design-vector order.
+    pub const ALL: [RodValue; VALUES_PER_ROD] = [
+        RodValue::Beta,
+        RodValue::XO,
+        RodValue::YO,
+        RodValue::ZO,
+        RodValue::K,
+        RodValue::Delta,
+        RodValue::M,
+        RodValue::DM,
+        RodValue::DS,
+        RodValue::C,
+    ];
+
+    /// The paper's nine values (MODEL.md §4), without the damper.
+    pub const PAPER: [RodValue; 9] = [
         RodValue::Beta,
         RodValue::XO,
         RodValue::YO,
@@ -233,7 +260,7 @@ impl RodValue {
         RodValue::DS,
     ];
 
-    /// Position within a rod's nine values.
+    /// Position within a rod's ten values.
     pub const fn index(self) -> usize {
         self as usize
     }
@@ -277,9 +304,12 @@ impl DesignValue {
     /// The entry at position `index` of the design vector of a device with `rods` rods
     /// (`None` past its end).
     pub fn at(index: usize, rods: usize) -> Option<DesignValue> {
-        if index < 9 * rods {
-            Some(DesignValue::Rod(index / 9, RodValue::ALL[index % 9]))
-        } else if index == 9 * rods {
+        if index < VALUES_PER_ROD * rods {
+            Some(DesignValue::Rod(
+                index / VALUES_PER_ROD,
+                RodValue::ALL[index % VALUES_PER_ROD],
+            ))
+        } else if index == VALUES_PER_ROD * rods {
             Some(DesignValue::SupportForce)
         } else {
             None
@@ -288,14 +318,14 @@ impl DesignValue {
 
     /// Every entry of a device with `rods` rods, in design-vector order.
     pub fn all(rods: usize) -> impl Iterator<Item = DesignValue> {
-        (0..=9 * rods).filter_map(move |i| DesignValue::at(i, rods))
+        (0..=VALUES_PER_ROD * rods).filter_map(move |i| DesignValue::at(i, rods))
     }
 
     /// Position in the design vector of a device with `rods` rods.
     pub fn index(self, rods: usize) -> usize {
         match self {
-            DesignValue::Rod(r, v) => 9 * r + v.index(),
-            DesignValue::SupportForce => 9 * rods,
+            DesignValue::Rod(r, v) => VALUES_PER_ROD * r + v.index(),
+            DesignValue::SupportForce => VALUES_PER_ROD * rods,
         }
     }
 
@@ -630,7 +660,13 @@ mod tests {
             assert_eq!(DesignValue::at(i, 6), Some(v));
             assert_eq!(DesignValue::parse(&v.name(), 6), Some(v));
         }
-        assert_eq!(DesignValue::all(6).count(), 55);
-        assert_eq!(DesignValue::at(55, 6), None);
+        assert_eq!(DesignValue::all(6).count(), 61);
+        assert_eq!(DesignValue::at(61, 6), None);
+        let c = DesignValue::Rod(2, RodValue::C);
+        assert_eq!(c.name(), "rod3.c");
+        assert_eq!(c.structured_name(), "device.rod[3].c");
+        assert_eq!(c.quantity().json_key(), "c_n_s_per_m");
+        assert_eq!(c.quantity().label(), "c (N.s/m)");
+        assert_eq!(c.search(686.7), Range::new(0.0, 200.0));
     }
 }

@@ -7,7 +7,7 @@ use crate::variables::UnitDef;
 const DEG: f64 = 180.0 / std::f64::consts::PI;
 
 /// The units, with their SI decomposition (exponents of kg, m, s, rad) and display units.
-pub static SI: [UnitDef; 12] = [
+pub static SI: [UnitDef; 13] = [
     UnitDef {
         name: "s",
         base: &[("s", 1)],
@@ -36,6 +36,11 @@ pub static SI: [UnitDef; 12] = [
     UnitDef {
         name: "N/m",
         base: &[("kg", 1), ("s", -2)],
+        display: &[],
+    },
+    UnitDef {
+        name: "N.s/m",
+        base: &[("kg", 1), ("s", -1)],
         display: &[],
     },
     UnitDef {

@@ -12,7 +12,7 @@ use serde::{Deserialize, Serialize};
 /// Identity of a parameter: where [`Params`] keeps it.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum ParamId {
-    /// Design-vector entry (rod i's nine values at 9(i−1).., f_g last).
+    /// Design-vector entry (rod i's ten values at 10(i−1).., f_g last).
     Design(usize),
     /// The design preset (`PelvicAssist.Preset`).
     Preset,
@@ -27,7 +27,7 @@ pub enum ParamId {
 /// Every parameter value of one instance (the start values are [`Params::default`]).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Params {
-    /// Design vector (9 per rod + f_g), SI units.
+    /// Design vector (10 per rod + f_g), SI units.
     pub design: Vec<f64>,
     /// Which design values were set explicitly (the preset does not overwrite those).
     pub design_set: Vec<bool>,
@@ -100,7 +100,7 @@ impl Params {
 
     /// The design as a [`Design`].
     pub fn design(&self) -> Design {
-        Design::from_slice(&self.design).expect("the FMU's design vector has 9n + 1 values")
+        Design::from_slice(&self.design).expect("the FMU's design vector has 10n + 1 values")
     }
 
     /// Check every value against the table (type, min, max) and the vector lengths: for

@@ -111,43 +111,11 @@ pub(crate) fn build() -> Vec<Variable> {
         access: Access::Time,
     });
 
-    // --- Device design: 9 values per rod, then f_g (MODEL.md §4, Table 1). ---
-    for v in DesignValue::all(N_RODS) {
-        let q = v.quantity();
-        let unit = Some(q.unit.symbol());
-        let id = ParamId::Design(v.index(N_RODS));
-        match v {
-            DesignValue::Rod(rod, rv) => b.param(
-                v.structured_name(),
-                VarType::Real,
-                variability_of(q),
-                format!(
-                    "rod {} {} ({}): {}",
-                    rod + 1,
-                    q.id,
-                    q.unit.symbol(),
-                    q.description
-                ),
-                unit,
-                (Some(q.admissible.lower), Some(q.admissible.upper)),
-                (rv == RodValue::K).then_some(100.0),
-                id,
-            ),
-            DesignValue::SupportForce => b.param(
-                v.structured_name(),
-                VarType::Real,
-                variability_of(q),
-                format!(
-                    "{} (N); at most the subject's body weight M·g, checked at initialization \
-                     (686.7 N for 70 kg)",
-                    q.description
-                ),
-                unit,
-                (Some(0.0), Some(MAX_SUBJECT_MASS_KG * GRAVITY_M_S2)),
-                Some(500.0),
-                id,
-            ),
-        }
+    // --- Device design: the paper's 9 values per rod, then f_g (MODEL.md §4, Table 1); the
+    // dampers' coefficients (MODEL.md §9.1) come after every other variable, so the value
+    // references of the paper's FMU are unchanged. ---
+    for v in DesignValue::all(N_RODS).filter(|v| !is_damper(*v)) {
+        design_param(&mut b, v);
     }
     b.param(
         "device.preset".into(),
@@ -278,5 +246,58 @@ pub(crate) fn build() -> Vec<Variable> {
         };
         b.output(o.name(), ty, o.description(), o.unit(), o);
     }
+
+    // --- Appended: the dampers (default 0 = the paper's device). ---
+    for r in 0..N_RODS {
+        design_param(&mut b, DesignValue::Rod(r, RodValue::C));
+    }
     b.vars
+}
+
+/// Whether `v` is a damper coefficient (appended at the end of the table).
+fn is_damper(v: DesignValue) -> bool {
+    matches!(v, DesignValue::Rod(_, RodValue::C))
+}
+
+/// The parameter row of design value `v`.
+fn design_param(b: &mut Builder, v: DesignValue) {
+    let q = v.quantity();
+    let unit = Some(q.unit.symbol());
+    let id = ParamId::Design(v.index(N_RODS));
+    match v {
+        DesignValue::Rod(rod, rv) => b.param(
+            v.structured_name(),
+            VarType::Real,
+            variability_of(q),
+            format!(
+                "rod {} {} ({}): {}",
+                rod + 1,
+                q.id,
+                q.unit.symbol(),
+                q.description
+            ),
+            unit,
+            (Some(q.admissible.lower), Some(q.admissible.upper)),
+            match rv {
+                RodValue::K => Some(100.0),
+                RodValue::C => Some(30.0),
+                _ => None,
+            },
+            id,
+        ),
+        DesignValue::SupportForce => b.param(
+            v.structured_name(),
+            VarType::Real,
+            variability_of(q),
+            format!(
+                "{} (N); at most the subject's body weight M·g, checked at initialization \
+                 (686.7 N for 70 kg)",
+                q.description
+            ),
+            unit,
+            (Some(0.0), Some(MAX_SUBJECT_MASS_KG * GRAVITY_M_S2)),
+            Some(500.0),
+            id,
+        ),
+    }
 }

@@ -24,8 +24,8 @@ pub type Variable = fmi2_glue::Variable<Access>;
 
 /// Number of rods of the FMU's device (the paper's six).
 pub const N_RODS: usize = DEFAULT_RODS;
-/// Number of design values: 9 per rod + f_g.
-pub const N_DESIGN: usize = 9 * N_RODS + 1;
+/// Number of design values: 10 per rod (the paper's 9 and the damper) + f_g.
+pub const N_DESIGN: usize = pelvic_core::quantity::VALUES_PER_ROD * N_RODS + 1;
 /// Number of real inputs.
 pub const N_INPUTS: usize = 4;
 
@@ -128,7 +128,13 @@ mod tests {
             .iter()
             .filter(|v| matches!(v.access, Access::Param(ParamId::Design(_))))
             .count();
-        assert_eq!(params, 55);
+        assert_eq!(params, 61);
+        let last: Vec<&str> = vars[vars.len() - N_RODS..]
+            .iter()
+            .map(|v| v.name.as_str())
+            .collect();
+        assert_eq!(last[0], "device.rod[1].c", "the dampers come last");
+        assert_eq!(by_name("device.rod[6].c").unwrap().start, Some(0.0));
         assert_eq!(
             by_name("device.f_g").unwrap().start,
             Some(675.6),

@@ -1,10 +1,12 @@
 //! The passive device (MODEL.md §4): n rods in the pelvis' transverse plane, each with a point
 //! mass and a linear spring to an anchor fixed in the treadmill frame, plus the body-weight
-//! support f_g. The design vector has 9 values per rod and f_g last (9n + 1 = 55 for n = 6).
+//! support f_g, and optionally a viscous damper per rod (MODEL.md §9.1). The design vector has
+//! 10 values per rod (the paper's nine, then the damper coefficient c) and f_g last
+//! (10n + 1 = 61 for n = 6); a damper-free search pins every c at 0, leaving the paper's 9n + 1.
 
 use crate::json;
 use crate::model::error::ModelError;
-use crate::quantity::{self, DesignValue, Named, RodValue, SUPPORT_FORCE};
+use crate::quantity::{self, DesignValue, Named, RodValue, SUPPORT_FORCE, VALUES_PER_ROD};
 use serde::de::{self, MapAccess, Visitor};
 use serde::ser::SerializeMap;
 use serde::{Deserialize, Deserializer, Serialize, Serializer};
@@ -59,8 +61,10 @@ pub enum DesignFileError {
 }
 
 /// One rod of the device (SI units, names as in MODEL.md §4). As JSON an object whose keys
-/// are the [`RodValue`]s' JSON keys (`beta_rad`, `x_o_m`, …); every key is required, unknown
-/// and repeated keys are refused.
+/// are the [`RodValue`]s' JSON keys (`beta_rad`, `x_o_m`, …); every key of the paper's nine is
+/// required, the damper's `c_n_s_per_m` is optional (absent = 0, and a rod without a damper is
+/// written without it, so damper-free files are the paper's format byte for byte); unknown and
+/// repeated keys are refused.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Rod {
     /// Rod direction β (rad) in the pelvis transverse plane.
@@ -81,6 +85,8 @@ pub struct Rod {
     pub d_m_m: f64,
     /// Spring-attachment distance from the COM along the rod (m).
     pub d_s_m: f64,
+    /// Damper coefficient c (N·s/m) of the viscous damper in parallel with the spring (0 = none).
+    pub c_n_s_per_m: f64,
 }
 
 impl Rod {
@@ -96,6 +102,7 @@ impl Rod {
             RodValue::M => self.m_kg,
             RodValue::DM => self.d_m_m,
             RodValue::DS => self.d_s_m,
+            RodValue::C => self.c_n_s_per_m,
         }
     }
 
@@ -111,17 +118,20 @@ impl Rod {
             RodValue::M => &mut self.m_kg,
             RodValue::DM => &mut self.d_m_m,
             RodValue::DS => &mut self.d_s_m,
+            RodValue::C => &mut self.c_n_s_per_m,
         };
         *field = x;
     }
 
-    fn to_array(self) -> [f64; 9] {
+    fn to_array(self) -> [f64; VALUES_PER_ROD] {
         RodValue::ALL.map(|v| self.get(v))
     }
 
+    /// From the first values of `a` in design-vector order: the paper's nine, or all ten (a
+    /// missing damper coefficient is 0).
     fn from_array(a: &[f64]) -> Rod {
         let mut r = Rod::inactive();
-        for v in RodValue::ALL {
+        for v in RodValue::ALL.into_iter().take(a.len()) {
             r.set(v, a[v.index()]);
         }
         r
@@ -139,6 +149,7 @@ impl Rod {
             m_kg: 0.0,
             d_m_m: 0.5,
             d_s_m: 0.5,
+            c_n_s_per_m: 0.0,
         }
     }
 }
@@ -194,32 +205,38 @@ impl Design {
         }
     }
 
-    /// Number of design values, 9 per rod + f_g.
+    /// Number of design values, 10 per rod + f_g.
     pub fn len_for(rods: usize) -> usize {
-        9 * rods + 1
+        VALUES_PER_ROD * rods + 1
     }
 
-    /// Flat design vector: rod 1's nine values, …, rod n's, then f_g.
+    /// Whether any rod carries a damper (c > 0).
+    pub fn has_dampers(&self) -> bool {
+        self.rods.iter().any(|r| r.c_n_s_per_m != 0.0)
+    }
+
+    /// Flat design vector: rod 1's ten values, …, rod n's, then f_g.
     pub fn to_vec(&self) -> Vec<f64> {
         let mut v: Vec<f64> = self.rods.iter().flat_map(|r| r.to_array()).collect();
         v.push(self.f_g_n);
         v
     }
 
-    /// From a flat vector of 9n + 1 values.
+    /// From a flat vector of 10n + 1 values.
     pub fn from_slice(v: &[f64]) -> Result<Design, ModelError> {
-        if v.len() < 10 || (v.len() - 1) % 9 != 0 {
+        let k = VALUES_PER_ROD;
+        if v.len() < k + 1 || (v.len() - 1) % k != 0 {
             return Err(ModelError::WrongLength {
                 expected: Self::len_for(DEFAULT_RODS),
                 got: v.len(),
             });
         }
-        let n = (v.len() - 1) / 9;
+        let n = (v.len() - 1) / k;
         Ok(Design {
             rods: (0..n)
-                .map(|i| Rod::from_array(&v[9 * i..9 * i + 9]))
+                .map(|i| Rod::from_array(&v[k * i..k * i + k]))
                 .collect(),
-            f_g_n: v[9 * n],
+            f_g_n: v[k * n],
         })
     }
 
@@ -336,9 +353,12 @@ impl Design {
 
     /// Every design value by its structured name (`device.rod[3].x_o` → value, SI units): the
     /// start values that give the design to a run described by structured names (a co-simulation host).
+    /// A damper coefficient of 0 is left out (it is the default: a damper-free design gives the
+    /// paper's 9n + 1 values).
     pub fn structured_values(&self) -> std::collections::BTreeMap<String, f64> {
         DesignValue::all(self.rods.len())
             .zip(self.to_vec())
+            .filter(|(v, x)| !(matches!(v, DesignValue::Rod(_, RodValue::C)) && *x == 0.0))
             .map(|(v, x)| (v.structured_name(), x))
             .collect()
     }
@@ -354,8 +374,13 @@ impl Design {
 
 impl Serialize for Rod {
     fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
-        let mut m = s.serialize_map(Some(RodValue::ALL.len()))?;
-        for v in RodValue::ALL {
+        // A rod without a damper is written in the paper's nine keys (absent c = 0).
+        let values: Vec<RodValue> = RodValue::ALL
+            .into_iter()
+            .filter(|&v| v != RodValue::C || self.c_n_s_per_m != 0.0)
+            .collect();
+        let mut m = s.serialize_map(Some(values.len()))?;
+        for v in values {
             m.serialize_entry(&v.quantity().json_key(), &self.get(v))?;
         }
         m.end()
@@ -372,7 +397,7 @@ impl<'de> Deserialize<'de> for Rod {
                 f.write_str(&rod_keys().join(", "))
             }
             fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> Result<Rod, A::Error> {
-                let mut values: [Option<f64>; 9] = [None; 9];
+                let mut values: [Option<f64>; VALUES_PER_ROD] = [None; VALUES_PER_ROD];
                 while let Some(key) = map.next_key::<String>()? {
                     let v = RodValue::ALL
                         .into_iter()
@@ -389,7 +414,9 @@ impl<'de> Deserialize<'de> for Rod {
                     values[v.index()] = Some(map.next_value()?);
                 }
                 let mut rod = Rod::inactive();
-                for v in RodValue::ALL {
+                // The damper is optional: absent = no damper.
+                rod.c_n_s_per_m = values[RodValue::C.index()].unwrap_or(0.0);
+                for v in RodValue::PAPER {
                     let x = values[v.index()].ok_or_else(|| {
                         de::Error::custom(format!("rod key `{}` missing", v.quantity().json_key()))
                     })?;
@@ -501,6 +528,30 @@ mod tests {
             }
         }
         assert_eq!(n, 10, "the ten designs of docs/study");
+    }
+
+    #[test]
+    fn dampers_are_optional_in_files_and_written_only_where_present() {
+        let paper = serde_json::to_string(&Rod::inactive()).unwrap();
+        assert!(!paper.contains("c_n_s_per_m"), "{paper}");
+        let mut damped = Rod::inactive();
+        damped.c_n_s_per_m = 30.0;
+        let text = serde_json::to_string(&damped).unwrap();
+        assert!(text.contains("\"c_n_s_per_m\":30.0"), "{text}");
+        assert_eq!(serde_json::from_str::<Rod>(&text).unwrap(), damped);
+        assert_eq!(
+            serde_json::from_str::<Rod>(&paper).unwrap().c_n_s_per_m,
+            0.0
+        );
+        let mut d = Design::table2();
+        assert!(!d.has_dampers());
+        d.rods[2].c_n_s_per_m = 250.0;
+        let e = d.validate(686.7).unwrap_err().to_string();
+        assert!(e.contains("rod3.c"), "{e}");
+        d.rods[2].c_n_s_per_m = 200.0;
+        d.validate(686.7).unwrap();
+        assert_eq!(Design::from_slice(&d.to_vec()).unwrap(), d);
+        assert_eq!(d.to_vec().len(), 61);
     }
 
     #[test]

@@ -77,6 +77,8 @@ pub struct TimeSample {
     pub stance: Side,
     /// Pelvis COM position (m, N).
     pub r_g: Vector3<f64>,
+    /// Pelvis COM velocity (m/s, N).
+    pub v_g: Vector3<f64>,
     /// Pelvis COM acceleration (m/s², N).
     pub a_g: Vector3<f64>,
     /// Desired angles (rad).
@@ -223,6 +225,7 @@ impl Model {
             t: t_s,
             stance,
             r_g: g.r_g,
+            v_g: g.v_g,
             a_g: g.a_g,
             q_d: g.q_d,
             qd_d: g.qd_d,
@@ -314,7 +317,7 @@ impl Model {
         springs: Option<&mut [SpringState]>,
     ) -> Result<(Matrix3<f64>, Vector3<f64>), ModelError> {
         let ts = pose.ts;
-        let sm = self.spring_moment(dev, &pose.kin, &ts.r_g, ts.stance, ts.t, springs)?;
+        let sm = self.spring_moment(dev, &pose.kin, &ts.r_g, &ts.v_g, ts.stance, ts.t, springs)?;
         Ok(self.balance(&pose.bodies, ts, &pose.kin, dev.f_g_n + f_extra_n, sm))
     }
 

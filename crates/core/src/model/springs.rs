@@ -1,5 +1,6 @@
-//! The device as the dynamics sees it: springs with their unstretched lengths fixed at the
-//! start, the point masses reduced to mass tensors, and the springs' forces and moment.
+//! The device as the dynamics sees it: springs (with their optional parallel dampers,
+//! MODEL.md §9.1) with their unstretched lengths fixed at the start, the point masses reduced
+//! to mass tensors, and the rods' forces and moment.
 
 use crate::model::device::Design;
 use crate::model::dynamics::Model;
@@ -19,6 +20,15 @@ pub struct DeviceRod {
     pub k: f64,
     /// Unstretched length L0 = L* − δ (m); negative = pulley spring.
     pub l0: f64,
+    /// Damper coefficient c (N·s/m) in parallel with the spring; 0 = no damper.
+    pub c: f64,
+}
+
+impl DeviceRod {
+    /// Whether the rod pulls on the pelvis at all (a spring or a damper).
+    pub fn acts(&self) -> bool {
+        self.k != 0.0 || self.c != 0.0
+    }
 }
 
 /// A design made ready to simulate from a start time t0: unstretched lengths fixed in the
@@ -40,9 +50,13 @@ pub struct Device {
 pub struct SpringState {
     /// Length L (m).
     pub length_m: f64,
-    /// Tension T = k(L − L0) (N); negative = compression.
+    /// Tension T = k(L − L0) (N) of the spring alone; negative = compression.
     pub tension_n: f64,
-    /// Force on the pelvis (N, N frame).
+    /// Rate of change of the length L̇ (m/s).
+    pub length_rate_m_s: f64,
+    /// Axial force of the damper c·L̇ (N), added to the tension; 0 without a damper.
+    pub damper_n: f64,
+    /// Force on the pelvis (T + c·L̇)·ℓ/L (N, N frame).
     pub force_n: Vector3<f64>,
 }
 
@@ -75,6 +89,7 @@ impl Model {
                     anchor_n,
                     k: r.k_n_per_m,
                     l0: l_star - r.delta_m,
+                    c: r.c_n_s_per_m,
                 }
             })
             .collect();
@@ -86,28 +101,33 @@ impl Model {
         })
     }
 
-    /// Springs' moment about the stance hip (P frame, N·m); errors on a collapsed spring.
-    /// Writes each spring's state into `out` when given.
+    /// Springs' and dampers' moment about the stance hip (P frame, N·m), the COM at `r_g` (m)
+    /// moving at `v_g` (m/s, N frame); errors on a collapsed spring. Writes each rod's state
+    /// into `out` when given.
+    #[allow(clippy::too_many_arguments)]
     pub fn spring_moment(
         &self,
         dev: &Device,
         kin: &PelvisKinematics,
         r_g: &Vector3<f64>,
+        v_g: &Vector3<f64>,
         stance: Side,
         t_s: f64,
         mut out: Option<&mut [SpringState]>,
     ) -> Result<Vector3<f64>, ModelError> {
         let rh = self.hip(stance);
         let rt = kin.r.transpose();
+        let v_g_p = rt * v_g;
         let mut moment = Vector3::zeros();
         for (i, rod) in dev.rods.iter().enumerate() {
-            if rod.k == 0.0 && out.is_none() {
+            if !rod.acts() && out.is_none() {
                 continue;
             }
             let ell = rt * (rod.anchor_n - r_g) - rod.attach_p;
             let len = ell.norm();
-            // NaN lengths count as collapsed too.
-            if rod.k != 0.0 && (len.is_nan() || len < self.options.spring_min_length_m) {
+            // NaN lengths count as collapsed too; a damper needs the direction as much as a
+            // spring does.
+            if rod.acts() && (len.is_nan() || len < self.options.spring_min_length_m) {
                 return Err(ModelError::SpringCollapsed {
                     rod: i + 1,
                     time_s: t_s,
@@ -116,16 +136,25 @@ impl Model {
                 });
             }
             let tension = rod.k * (len - rod.l0);
-            let f = if rod.k == 0.0 {
+            // L̇ = −(ℓ/L)·v_s, v_s = ṙ_G + ω × (R s) the attachment's velocity (P components).
+            let length_rate = if rod.c == 0.0 && out.is_none() {
+                0.0
+            } else {
+                -ell.dot(&(v_g_p + kin.omega_p.cross(&rod.attach_p))) / len
+            };
+            let damper = rod.c * length_rate;
+            let f = if !rod.acts() {
                 Vector3::zeros()
             } else {
-                ell * (tension / len)
+                ell * ((tension + damper) / len)
             };
             moment += (rod.attach_p - rh).cross(&f);
             if let Some(o) = out.as_deref_mut() {
                 o[i] = SpringState {
                     length_m: len,
                     tension_n: tension,
+                    length_rate_m_s: length_rate,
+                    damper_n: damper,
                     force_n: kin.r * f,
                 };
             }

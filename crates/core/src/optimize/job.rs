@@ -1,7 +1,7 @@
 //! An optimization job: what to optimize (as a JSON-able object, so many jobs can be farmed
 //! out), the ask/tell loop evaluating each generation in parallel, and the result.
 
-use crate::analysis::fabrication::{self, SpringSpec};
+use crate::analysis::fabrication::{self, DamperSpec, SpringSpec};
 use crate::analysis::stability::{self, Stability};
 use crate::case::Case;
 use crate::json;
@@ -36,6 +36,11 @@ pub struct OptimizeJob {
     pub pins: BTreeMap<String, f64>,
     /// Objective: cycles and periodicity penalty.
     pub objective: ObjectiveSpec,
+    /// Search the dampers' coefficients too (MODEL.md §9.1, `rod{i}.c` ∈ [0, 200] N·s/m);
+    /// without, every c stays at the start design's value (0 for the presets) and the search
+    /// is the paper's 9n + 1 values.
+    #[serde(skip_serializing_if = "std::ops::Not::not")]
+    pub dampers: bool,
     /// The optimizer's settings: exact evaluation budget over all restarts (`max_evals`,
     /// default here 100 000), seed (default 1; same seed, same result, whatever the thread
     /// count), restart strategy, initial step size as a fraction of each box width, population
@@ -56,6 +61,7 @@ impl Default for OptimizeJob {
             start: "table2".into(),
             pins: BTreeMap::new(),
             objective: ObjectiveSpec::default(),
+            dampers: false,
             cmaes: CmaesConfig {
                 max_evals: DEFAULT_MAX_EVALS,
                 seed: 1,
@@ -178,6 +184,9 @@ pub struct OptimizeResult {
     pub stability: Stability,
     /// Per spring: pulley, compression, length and force ranges.
     pub springs: Vec<SpringSpec>,
+    /// Per damper (rods with c > 0): peak force and mean dissipated power over the cycle.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub dampers: Vec<DamperSpec>,
 }
 
 /// Why a job could not run.
@@ -211,7 +220,14 @@ pub fn run(
     job.validate()?;
     let ctx = job.case.context(true)?;
     let start = Design::load(&job.start)?;
-    let problem = DesignProblem::new(ctx.clone(), job.ability, job.objective, &start, &job.pins)?;
+    let problem = DesignProblem::with_dampers(
+        ctx.clone(),
+        job.ability,
+        job.objective,
+        &start,
+        &job.pins,
+        job.dampers,
+    )?;
     if problem.free.is_empty() {
         return Err(JobError::AllPinned);
     }
@@ -282,6 +298,7 @@ pub fn run(
     let mut rows = Vec::new();
     let one = sim.run_cycles(1, Some(&mut rows));
     let springs = fabrication::springs(&sim, &rows);
+    let dampers = fabrication::dampers(&sim, &rows);
     let stability = stability::analyze(&ctx, &design, job.ability, job.stability_cycles);
     let result = es.result();
     Ok(OptimizeResult {
@@ -304,6 +321,7 @@ pub fn run(
         history,
         stability,
         springs,
+        dampers,
     })
 }
 

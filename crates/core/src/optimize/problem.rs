@@ -68,14 +68,29 @@ pub struct DesignProblem {
 }
 
 impl DesignProblem {
-    /// A problem starting from `start`, with the values named in `pins` (`rod1.k`, `f_g`, …)
-    /// pinned. Pinned values are checked against their bounds.
+    /// A damper-free problem ([`DesignProblem::with_dampers`] with `dampers` false): the
+    /// paper's 9n + 1 values are searched.
     pub fn new(
         ctx: Arc<SimContext>,
         ability: f64,
         spec: ObjectiveSpec,
         start: &Design,
         pins: &BTreeMap<String, f64>,
+    ) -> Result<Self, ModelError> {
+        Self::with_dampers(ctx, ability, spec, start, pins, false)
+    }
+
+    /// A problem starting from `start`, with the values named in `pins` (`rod1.k`, `f_g`, …)
+    /// pinned. Pinned values are checked against their bounds. Without `dampers` every damper
+    /// coefficient stays at the start's value (0 for the paper's device) and the search runs
+    /// over the paper's 9n + 1 values in their order, exactly as before dampers existed.
+    pub fn with_dampers(
+        ctx: Arc<SimContext>,
+        ability: f64,
+        spec: ObjectiveSpec,
+        start: &Design,
+        pins: &BTreeMap<String, f64>,
+        dampers: bool,
     ) -> Result<Self, ModelError> {
         quantity::check_admissible(Named::Ability, ability)?;
         quantity::check_count(Named::Run(RunValue::Cycles), spec.cycles as u64)?;
@@ -88,6 +103,11 @@ impl DesignProblem {
             base[i] = base[i].clamp(lower[i], upper[i]);
         }
         let mut pinned = vec![false; base.len()];
+        if !dampers {
+            for r in 0..rods {
+                pinned[DesignValue::Rod(r, RodValue::C).index(rods)] = true;
+            }
+        }
         for (name, &v) in pins {
             let q = DesignValue::parse(name, rods).ok_or_else(|| ModelError::InvalidParameter {
                 name: name.clone(),
@@ -95,7 +115,7 @@ impl DesignProblem {
                 reason: format!(
                     "no such design parameter (names are {} … {}, {})",
                     DesignValue::Rod(0, RodValue::Beta),
-                    DesignValue::Rod(rods - 1, RodValue::DS),
+                    DesignValue::Rod(rods - 1, RodValue::C),
                     DesignValue::SupportForce
                 ),
             })?;
@@ -159,13 +179,19 @@ impl DesignProblem {
 
     /// The design of free values `x`.
     pub fn design(&self, x: &[f64]) -> Design {
-        Design::from_slice(&self.expand(x)).expect("length is 9n + 1 by construction")
+        Design::from_slice(&self.expand(x)).expect("length is 10n + 1 by construction")
     }
 
     /// Total keep-out violation Σ max(0, r_keep − √(x_o² + y_o²)) (m) of a full vector.
     pub fn keep_out_violation(&self, full: &[f64]) -> f64 {
         (0..self.rods)
-            .map(|r| (KEEP_OUT_RADIUS_M - full[9 * r + 1].hypot(full[9 * r + 2])).max(0.0))
+            .map(|r| {
+                let (x, y) = (
+                    full[DesignValue::Rod(r, RodValue::XO).index(self.rods)],
+                    full[DesignValue::Rod(r, RodValue::YO).index(self.rods)],
+                );
+                (KEEP_OUT_RADIUS_M - x.hypot(y)).max(0.0)
+            })
             .sum()
     }
 

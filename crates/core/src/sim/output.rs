@@ -84,18 +84,15 @@ impl Simulator {
         let clean = |v: Vector3<f64>| v.map(|x| if x.is_finite() { x } else { 0.0 });
         let springs = springs
             .into_iter()
-            .map(|s| SpringState {
-                length_m: if s.length_m.is_finite() {
-                    s.length_m
-                } else {
-                    0.0
-                },
-                tension_n: if s.tension_n.is_finite() {
-                    s.tension_n
-                } else {
-                    0.0
-                },
-                force_n: clean(s.force_n),
+            .map(|s| {
+                let finite = |x: f64| if x.is_finite() { x } else { 0.0 };
+                SpringState {
+                    length_m: finite(s.length_m),
+                    tension_n: finite(s.tension_n),
+                    length_rate_m_s: finite(s.length_rate_m_s),
+                    damper_n: finite(s.damper_n),
+                    force_n: clean(s.force_n),
+                }
             })
             .collect();
         Outputs {
