@@ -80,8 +80,13 @@ fn exports_and_model_description() {
         vars.iter()
             .filter(|v| matches!(v.access, Access::Param(table::ParamId::Design(_))))
             .count(),
-        55
+        61,
+        "the paper's 55 design values and the six dampers"
     );
+    // The dampers come after every other variable: the paper's value references are kept.
+    let first_c = vr("device.rod[1].c") as usize;
+    assert_eq!(first_c, vars.len() - 6);
+    assert!(vars[..first_c].iter().all(|v| !v.name.ends_with("].c")));
     // ModelStructure: 1-based indices of the outputs, dependencies on inputs only.
     let outputs: Vec<usize> = f
         .vars

@@ -316,8 +316,31 @@ impl Model {
         f_extra_n: f64,
         springs: Option<&mut [SpringState]>,
     ) -> Result<(Matrix3<f64>, Vector3<f64>), ModelError> {
+        let min = self.options.spring_min_length_m;
+        self.balance_at_min(dev, pose, f_extra_n, springs, min)
+    }
+
+    /// [`Model::balance_at`] with springs shorter than `min_length_m` (m) counted as collapsed.
+    #[inline]
+    fn balance_at_min(
+        &self,
+        dev: &Device,
+        pose: &Pose,
+        f_extra_n: f64,
+        springs: Option<&mut [SpringState]>,
+        min_length_m: f64,
+    ) -> Result<(Matrix3<f64>, Vector3<f64>), ModelError> {
         let ts = pose.ts;
-        let sm = self.spring_moment(dev, &pose.kin, &ts.r_g, &ts.v_g, ts.stance, ts.t, springs)?;
+        let sm = self.spring_moment(
+            dev,
+            &pose.kin,
+            &ts.r_g,
+            &ts.v_g,
+            ts.stance,
+            ts.t,
+            springs,
+            min_length_m,
+        )?;
         Ok(self.balance(&pose.bodies, ts, &pose.kin, dev.f_g_n + f_extra_n, sm))
     }
 
@@ -344,6 +367,7 @@ impl Model {
 
     /// Forward dynamics: q̈ (rad/s²) at time sample `ts`, state (q, q̇), for a device, a stance
     /// hip torque `tau_n` (N·m, N frame) and an extra upward force at G `f_extra_n` (N).
+    /// A point of a solution: a spring shorter than the 1 mm rule (`Options`) is collapsed.
     pub fn forward(
         &self,
         dev: &Device,
@@ -353,8 +377,27 @@ impl Model {
         tau_n: &Vector3<f64>,
         f_extra_n: f64,
     ) -> Result<Vector3<f64>, ModelError> {
+        let min = self.options.spring_min_length_m;
+        self.forward_min(dev, ts, q, qd, tau_n, f_extra_n, min)
+    }
+
+    /// [`Model::forward`] with springs shorter than `min_length_m` (m) counted as collapsed: the
+    /// integrator's intermediate stages pass 0 (a stage state is not a point of the solution,
+    /// MODEL.md §4; only a length of zero, where ℓ/L has no direction, stops it there).
+    #[allow(clippy::too_many_arguments)]
+    #[inline]
+    pub fn forward_min(
+        &self,
+        dev: &Device,
+        ts: &TimeSample,
+        q: &Vector3<f64>,
+        qd: &Vector3<f64>,
+        tau_n: &Vector3<f64>,
+        f_extra_n: f64,
+        min_length_m: f64,
+    ) -> Result<Vector3<f64>, ModelError> {
         let pose = self.pose(dev, ts, q, qd);
-        let (m, b) = self.balance_at(dev, &pose, f_extra_n, None)?;
+        let (m, b) = self.balance_at_min(dev, &pose, f_extra_n, None, min_length_m)?;
         self.solve_at(&pose, &m, &b, tau_n)
     }
 

@@ -102,7 +102,7 @@ pub enum ModelError {
     /// The pelvis left the divergence limit.
     #[error("simulation diverged at t = {time_s:.6} s: {angle} = {value_deg:.2}° beyond the limit ±{limit_deg:.1}°")]
     Diverged {
-        /// Time of the first step found beyond the limit (s).
+        /// Time the continuous run reaches the limit, located inside the step (s).
         time_s: f64,
         /// Which angle: "psi", "theta", "phi" or "state" (non-finite).
         angle: &'static str,

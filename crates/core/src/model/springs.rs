@@ -102,8 +102,8 @@ impl Model {
     }
 
     /// Springs' and dampers' moment about the stance hip (P frame, N·m), the COM at `r_g` (m)
-    /// moving at `v_g` (m/s, N frame); errors on a collapsed spring. Writes each rod's state
-    /// into `out` when given.
+    /// moving at `v_g` (m/s, N frame); errors on a spring shorter than `min_length_m` (m) or of
+    /// zero length. Writes each rod's state into `out` when given.
     #[allow(clippy::too_many_arguments)]
     pub fn spring_moment(
         &self,
@@ -114,6 +114,7 @@ impl Model {
         stance: Side,
         t_s: f64,
         mut out: Option<&mut [SpringState]>,
+        min_length_m: f64,
     ) -> Result<Vector3<f64>, ModelError> {
         let rh = self.hip(stance);
         let rt = kin.r.transpose();
@@ -127,7 +128,7 @@ impl Model {
             let len = ell.norm();
             // NaN lengths count as collapsed too; a damper needs the direction as much as a
             // spring does.
-            if rod.acts() && (len.is_nan() || len < self.options.spring_min_length_m) {
+            if rod.acts() && !(len > 0.0 && len >= min_length_m) {
                 return Err(ModelError::SpringCollapsed {
                     rod: i + 1,
                     time_s: t_s,
@@ -161,4 +162,19 @@ impl Model {
         }
         Ok(moment)
     }
+}
+
+/// Length L (m) and its rate L̇ (m/s) of `rod` with the pelvis at `kin`, its COM at `r_g` (m)
+/// moving at `v_g` (m/s, N frame).
+pub fn rod_length_and_rate(
+    rod: &DeviceRod,
+    kin: &PelvisKinematics,
+    r_g: &Vector3<f64>,
+    v_g: &Vector3<f64>,
+) -> (f64, f64) {
+    let rt = kin.r.transpose();
+    let ell = rt * (rod.anchor_n - r_g) - rod.attach_p;
+    let len = ell.norm();
+    let rate = -ell.dot(&(rt * v_g + kin.omega_p.cross(&rod.attach_p))) / len;
+    (len, rate)
 }

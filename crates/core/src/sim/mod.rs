@@ -15,6 +15,7 @@ pub mod csv;
 mod output;
 mod run;
 mod simulator;
+mod step_check;
 mod table;
 
 pub use crate::model::dynamics::TimeSample;

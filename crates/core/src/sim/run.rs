@@ -12,14 +12,14 @@ pub enum Status {
     Running,
     /// Stopped: an angle left the limit (or the state became non-finite) at `time_s`.
     Diverged {
-        /// Time of the step found beyond the limit (s).
+        /// Time the continuous run reached the limit, located inside the step (s).
         time_s: f64,
         /// The cause, in words.
         message: String,
     },
     /// Stopped: a spring collapsed (a divergence for the objective).
     Collapsed {
-        /// Time of the stage that found it (s).
+        /// Time the continuous run got shorter than the 1 mm rule, located inside the step (s).
         time_s: f64,
         /// The cause, in words.
         message: String,

@@ -9,6 +9,7 @@ use crate::quantity::{self, Named};
 use crate::sim::context::SimContext;
 use crate::sim::output::Output;
 use crate::sim::run::{Quadrature, Status};
+use crate::sim::step_check::{self, StepEvent, StepInterpolant};
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 use std::sync::Arc;
@@ -272,15 +273,23 @@ impl Simulator {
         Ok(())
     }
 
+    /// The right-hand side at `y`; springs shorter than `min_length_m` (m) end the run (the
+    /// 1 mm rule at a point of the solution, 0 at a stage state).
     #[inline]
-    fn deriv(&self, ts: &TimeSample, t_actual: f64, y: &Y) -> Result<Y, ModelError> {
+    fn deriv(
+        &self,
+        ts: &TimeSample,
+        t_actual: f64,
+        y: &Y,
+        min_length_m: f64,
+    ) -> Result<Y, ModelError> {
         let q = Vector3::new(y[0], y[1], y[2]);
         let qd = Vector3::new(y[3], y[4], y[5]);
         let tau = ts.tau_d * self.ability + self.tau_ext_n;
         let qdd = self
             .ctx
             .model
-            .forward(&self.device, ts, &q, &qd, &tau, self.f_ext_n)
+            .forward_min(&self.device, ts, &q, &qd, &tau, self.f_ext_n, min_length_m)
             .map_err(|e| match e {
                 ModelError::SpringCollapsed {
                     rod,
@@ -323,10 +332,12 @@ impl Simulator {
             }
             o
         };
-        let k1 = self.deriv(&s[0], ta, y)?;
-        let k2 = self.deriv(&s[1], tm, &add(y, &k1, 0.5 * h))?;
-        let k3 = self.deriv(&s[1], tm, &add(y, &k2, 0.5 * h))?;
-        let k4 = self.deriv(&s[2], tb, &add(y, &k3, h))?;
+        // k1 is at a point of the solution; the other stages are predictor states, which
+        // never decide a collapse (MODEL.md §4): the accepted step's interpolant does.
+        let k1 = self.deriv(&s[0], ta, y, self.ctx.model.options.spring_min_length_m)?;
+        let k2 = self.deriv(&s[1], tm, &add(y, &k1, 0.5 * h), 0.0)?;
+        let k3 = self.deriv(&s[1], tm, &add(y, &k2, 0.5 * h), 0.0)?;
+        let k4 = self.deriv(&s[2], tb, &add(y, &k3, h), 0.0)?;
         let mut o = *y;
         for i in 0..STATE {
             o[i] += h / 6.0 * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i]);
@@ -448,28 +459,45 @@ impl Simulator {
                     return Err(e);
                 }
             };
-            // Divergence: any angle beyond the limit or any non-finite value.
-            let names = ["psi", "theta", "phi"];
-            let bad = (0..6)
-                .find(|&i| !y1[i].is_finite())
-                .map(|_| ("state", f64::NAN))
-                .or_else(|| {
-                    (0..3)
-                        .find(|&i| y1[i].abs() > limit)
-                        .map(|i| (names[i], y1[i]))
-                });
-            if let Some((angle, v)) = bad {
-                let e = ModelError::Diverged {
+            // A non-finite state ends the run at the step's end.
+            if y1[..6].iter().any(|v| !v.is_finite()) {
+                return Err(self.fail(ModelError::Diverged {
                     time_s: tb,
-                    angle,
-                    value_deg: v.to_degrees(),
+                    angle: "state",
+                    value_deg: f64::NAN,
                     limit_deg: limit.to_degrees(),
-                };
-                self.status = Status::Diverged {
-                    time_s: tb,
-                    message: e.to_string(),
-                };
-                return Err(e);
+                }));
+            }
+            // The continuous run over the step: an angle beyond the limit or a spring below
+            // 1 mm anywhere in it, at the located time (MODEL.md §4–5).
+            let ip = StepInterpolant::new(&y, &y1, &samples[0], &samples[2]);
+            let min_len = model.options.spring_min_length_m;
+            match step_check::first_event(&self.device, &ip, limit, min_len) {
+                Some(StepEvent::Diverged {
+                    time_s,
+                    angle,
+                    value_rad,
+                }) => {
+                    return Err(self.fail(ModelError::Diverged {
+                        time_s,
+                        angle: crate::quantity::ANGLE_IDS[angle],
+                        value_deg: value_rad.to_degrees(),
+                        limit_deg: limit.to_degrees(),
+                    }))
+                }
+                Some(StepEvent::Collapsed {
+                    time_s,
+                    rod,
+                    length_m,
+                }) => {
+                    return Err(self.fail(ModelError::SpringCollapsed {
+                        rod: rod + 1,
+                        time_s,
+                        length_m,
+                        min_length_m: min_len,
+                    }))
+                }
+                None => {}
             }
             // Accept.
             self.quad.objective += y1[6] - y[6];
@@ -488,6 +516,21 @@ impl Simulator {
             on_step(self);
         }
         Ok(())
+    }
+
+    /// End the run with `e` (a divergence or a collapse at its time): the status says so, the
+    /// state stays at the last accepted step.
+    fn fail(&mut self, e: ModelError) -> ModelError {
+        let message = e.to_string();
+        self.status = match e {
+            ModelError::SpringCollapsed { time_s, .. } => Status::Collapsed { time_s, message },
+            ModelError::Diverged { time_s, .. } => Status::Diverged { time_s, message },
+            _ => Status::Diverged {
+                time_s: self.t,
+                message,
+            },
+        };
+        e
     }
 
     /// (q, q̇) as one array (rad, rad/s).
