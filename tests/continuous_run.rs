@@ -115,7 +115,11 @@ fn a_stage_state_below_1_mm_is_no_collapse() {
     .unwrap();
     let psi_end = omega0 * 0.2 - 0.5 * alpha * 0.04;
     // (to 1e-6 rad: the 1e-6 N/m spring pulls a little)
-    assert!((sim.q().x - psi_end).abs() < 1e-6, "{} vs {psi_end}", sim.q().x);
+    assert!(
+        (sim.q().x - psi_end).abs() < 1e-6,
+        "{} vs {psi_end}",
+        sim.q().x
+    );
     assert!(shortest > 1e-3, "{shortest}");
 }
 

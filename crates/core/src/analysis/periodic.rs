@@ -1,0 +1,322 @@
+//! The periodic gait of a design and its Floquet multipliers (MODEL.md §9.2).
+//!
+//! The cycle map P takes the state x = (q, q̇) (rad, rad/s) at a right heel strike t0 (the
+//! start, where the unstretched lengths are fixed) to the state one stride T later. A periodic
+//! gait is a fixed point x* = P(x*); its multipliers are the eigenvalues of DP(x*).
+//!
+//! The search ([`find`]) starts at the reference state x_d(t0): a few plain iterations of P
+//! (kept while each at least halves the residual: they converge at rate ρ where the gait is
+//! stable), then Newton on P(x) − x with a forward-difference Jacobian, Broyden updates between
+//! Jacobians and a backtracking line search on |P(x) − x| (halving the step up to six times; a
+//! fresh Jacobian when a step does not halve the residual, and one when the residual first
+//! falls below 1e-5, whose Newton step polishes x*). It stops at |P(x) − x| ≤ [`RESIDUAL_TOL`].
+//! DP(x*) is that last fresh Jacobian when it was taken within 1e-6 of x*, else it is taken
+//! afresh at x* (forward differences either way).
+//!
+//! Difference steps (documented rule, one per column j): forward h_j = 1e-7·(1 + |x_j|)
+//! (truncation O(h) ≈ 1e-7 relative, round-off ≈ 1e-14/h ≈ 1e-7); central h_j = 1e-5·(1 + |x_j|)
+//! (truncation O(h²) ≈ 1e-10, round-off ≈ 1e-9). The map is smooth in x: the integrator has
+//! fixed steps and no adaptive control. [`monodromy_central`] is the independent second
+//! Jacobian the tests compare against.
+
+use crate::model::{Design, ModelError};
+use crate::sim::{SimContext, Simulator};
+use nalgebra::{Matrix6, Vector6};
+use serde::{Deserialize, Serialize};
+use std::sync::Arc;
+
+/// The fixed-point residual the search stops at (|P(x) − x|, rad and rad/s, Euclidean).
+pub const RESIDUAL_TOL: f64 = 1e-9;
+/// Below this residual one fresh Jacobian is taken (rad, rad/s).
+const POLISH_RESIDUAL: f64 = 1e-7;
+/// A fresh Jacobian taken this close to x* is used as DP(x*) (rad, rad/s): its error
+/// (distance × |D²P|) stays at the forward difference's own.
+const REUSE_DISTANCE: f64 = 2e-6;
+/// Plain iterations of P tried before Newton.
+const PLAIN_ITERATIONS: usize = 3;
+/// Newton iterations at most.
+const NEWTON_ITERATIONS: usize = 12;
+/// Step halvings of the line search at most.
+const HALVINGS: usize = 6;
+
+/// Why no periodic gait was found.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum OrbitError {
+    /// The design cannot be simulated at all (invalid values, keep-out).
+    #[error(transparent)]
+    Model(#[from] ModelError),
+    /// The first cycle from the reference start already fails (a divergence or a collapse):
+    /// nothing to iterate on.
+    #[error("no periodic gait: the cycle from the reference start fails ({cause})")]
+    StartFails {
+        /// The failure, in words.
+        cause: String,
+    },
+    /// Newton did not reach the tolerance (or its fixed point lies beyond the divergence
+    /// limit).
+    #[error(
+        "no periodic gait found: the smallest |P(x) − x| seen was {smallest_residual:.3e} \
+         (rad, rad/s) after {cycle_maps} cycle maps"
+    )]
+    NotFound {
+        /// The smallest residual met (rad, rad/s).
+        smallest_residual: f64,
+        /// The state where it was met (rad, rad/s).
+        best_state: [f64; 6],
+        /// Cycle maps spent.
+        cycle_maps: usize,
+    },
+}
+
+/// A periodic gait and its stability.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct PeriodicGait {
+    /// x* = (q, q̇) at the right heel strike (rad, rad/s).
+    pub state: [f64; 6],
+    /// |P(x*) − x*| (rad, rad/s).
+    pub residual: f64,
+    /// |x* − x_d(t0)|: how far the gait starts from the reference (rad, rad/s).
+    pub offset_from_reference: f64,
+    /// The monodromy matrix DP(x*), row-major.
+    pub monodromy: [[f64; 6]; 6],
+    /// Floquet multipliers (re, im), largest modulus first.
+    pub multipliers: Vec<[f64; 2]>,
+    /// Spectral radius ρ = max |λ|: < 1 is an asymptotically stable gait.
+    pub spectral_radius: f64,
+    /// det DP(x*) = Π λ: the volume change of one cycle (1 without dissipation).
+    pub det_dp: f64,
+    /// Cycle maps spent on the search and the multipliers.
+    pub cycle_maps: usize,
+}
+
+impl PeriodicGait {
+    /// Whether the gait is stable with margin: ρ ≤ `rho_max`.
+    pub fn stable_within(&self, rho_max: f64) -> bool {
+        self.spectral_radius <= rho_max
+    }
+}
+
+/// The cycle map of one design at one ability: one prepared simulator cloned per evaluation.
+#[derive(Clone, Debug)]
+pub struct CycleMap {
+    proto: Simulator,
+    period_s: f64,
+    limit_rad: f64,
+    maps: std::cell::Cell<usize>,
+}
+
+impl CycleMap {
+    /// The cycle map of `design` at pelvic ability `ability`, started at t0 = 0 (right heel
+    /// strike; unstretched lengths fixed in the reference pose there).
+    pub fn new(ctx: &Arc<SimContext>, design: &Design, ability: f64) -> Result<Self, ModelError> {
+        Ok(CycleMap {
+            proto: Simulator::new(ctx.clone(), design, ability, 0.0)?,
+            period_s: ctx.model.period(),
+            limit_rad: ctx.config.divergence_limit_rad,
+            maps: std::cell::Cell::new(0),
+        })
+    }
+
+    /// The reference start x_d(t0) (rad, rad/s).
+    pub fn reference(&self) -> Vector6<f64> {
+        Vector6::from_row_slice(&self.proto.state6())
+    }
+
+    /// P(x), or the failure of the cycle (a divergence or a collapse).
+    pub fn apply(&self, x: &Vector6<f64>) -> Result<Vector6<f64>, ModelError> {
+        self.maps.set(self.maps.get() + 1);
+        let mut sim = self.proto.clone();
+        sim.set_state(x.fixed_rows::<3>(0).into(), x.fixed_rows::<3>(3).into());
+        sim.advance_to(self.period_s)?;
+        Ok(Vector6::from_row_slice(&sim.state6()))
+    }
+
+    /// Cycle maps applied so far.
+    pub fn count(&self) -> usize {
+        self.maps.get()
+    }
+
+    /// DP(x) by forward differences from P(x) = `px` (6 maps; see the module's step rule).
+    pub fn jacobian_forward(
+        &self,
+        x: &Vector6<f64>,
+        px: &Vector6<f64>,
+    ) -> Result<Matrix6<f64>, ModelError> {
+        let mut m = Matrix6::zeros();
+        for j in 0..6 {
+            let h = 1e-7 * (1.0 + x[j].abs());
+            let mut xp = *x;
+            xp[j] += h;
+            let h = xp[j] - x[j];
+            m.set_column(j, &((self.apply(&xp)? - px) / h));
+        }
+        Ok(m)
+    }
+
+    /// DP(x) by central differences (12 maps; see the module's step rule).
+    pub fn jacobian_central(&self, x: &Vector6<f64>) -> Result<Matrix6<f64>, ModelError> {
+        let mut m = Matrix6::zeros();
+        for j in 0..6 {
+            let h = 1e-5 * (1.0 + x[j].abs());
+            let (mut xp, mut xm) = (*x, *x);
+            xp[j] += h;
+            xm[j] -= h;
+            let col = (self.apply(&xp)? - self.apply(&xm)?) / (xp[j] - xm[j]);
+            m.set_column(j, &col);
+        }
+        Ok(m)
+    }
+}
+
+/// Floquet multipliers of `m` (re, im), largest modulus first, its spectral radius and its
+/// determinant.
+pub fn multipliers_of(m: &Matrix6<f64>) -> (Vec<[f64; 2]>, f64, f64) {
+    let mut mult: Vec<[f64; 2]> = m
+        .complex_eigenvalues()
+        .iter()
+        .map(|c| [c.re, c.im])
+        .collect();
+    mult.sort_by(|a, b| b[0].hypot(b[1]).total_cmp(&a[0].hypot(a[1])));
+    let rho = mult.first().map_or(f64::NAN, |c| c[0].hypot(c[1]));
+    (mult, rho, m.determinant())
+}
+
+/// The monodromy matrix of `design` at `x` by central differences (the independent Jacobian
+/// to compare [`find`]'s with).
+pub fn monodromy_central(
+    ctx: &Arc<SimContext>,
+    design: &Design,
+    ability: f64,
+    x: &[f64; 6],
+) -> Result<Matrix6<f64>, ModelError> {
+    CycleMap::new(ctx, design, ability)?.jacobian_central(&Vector6::from_row_slice(x))
+}
+
+/// The periodic gait of `design` at pelvic `ability` and its multipliers (see the module
+/// documentation for the search), or why there is none.
+pub fn find(
+    ctx: &Arc<SimContext>,
+    design: &Design,
+    ability: f64,
+) -> Result<PeriodicGait, OrbitError> {
+    let map = CycleMap::new(ctx, design, ability)?;
+    find_with(&map)
+}
+
+/// [`find`] on a prepared cycle map.
+pub fn find_with(map: &CycleMap) -> Result<PeriodicGait, OrbitError> {
+    let x_ref = map.reference();
+    let mut x = x_ref;
+    let mut px = map.apply(&x).map_err(|e| OrbitError::StartFails {
+        cause: e.to_string(),
+    })?;
+    let mut r = px - x;
+    let (mut best, mut best_x) = (r.norm(), x);
+    let not_found = |best: f64, best_x: &Vector6<f64>, map: &CycleMap| OrbitError::NotFound {
+        smallest_residual: best,
+        best_state: (*best_x).into(),
+        cycle_maps: map.count(),
+    };
+    // Plain iterations while they converge well.
+    for _ in 0..PLAIN_ITERATIONS {
+        if r.norm() <= RESIDUAL_TOL {
+            break;
+        }
+        let Ok(pp) = map.apply(&px) else { break };
+        let r_next = pp - px;
+        if r_next.norm() > 0.5 * r.norm() {
+            break;
+        }
+        (x, px, r) = (px, pp, r_next);
+        if r.norm() < best {
+            (best, best_x) = (r.norm(), x);
+        }
+    }
+    // Safeguarded Newton.
+    let mut jac: Option<Matrix6<f64>> = None;
+    // The last Jacobian taken afresh, with where: near x* it is DP(x*).
+    let mut fresh: Option<(Vector6<f64>, Matrix6<f64>)> = None;
+    let mut polished = false;
+    let mut iterations = 0;
+    while r.norm() > RESIDUAL_TOL {
+        if iterations == NEWTON_ITERATIONS {
+            return Err(not_found(best, &best_x, map));
+        }
+        iterations += 1;
+        // Near the fixed point one fresh Jacobian: its Newton step polishes x*, and it is
+        // the monodromy matrix there.
+        let polish = !polished && r.norm() <= POLISH_RESIDUAL;
+        let j = match jac {
+            Some(j) if !polish => j,
+            _ => {
+                polished |= polish;
+                let j = map
+                    .jacobian_forward(&x, &px)
+                    .map_err(|_| not_found(best, &best_x, map))?;
+                fresh = Some((x, j));
+                j
+            }
+        };
+        let Some(step) = (j - Matrix6::identity()).lu().solve(&(-r)) else {
+            return Err(not_found(best, &best_x, map));
+        };
+        let mut lambda = 1.0;
+        let mut accepted = None;
+        for _ in 0..=HALVINGS {
+            let xt = x + step * lambda;
+            if let Ok(pt) = map.apply(&xt) {
+                let rt = pt - xt;
+                if rt.norm() < r.norm() {
+                    accepted = Some((xt, pt, rt));
+                    break;
+                }
+            }
+            lambda *= 0.5;
+        }
+        let Some((xn, pn, rn)) = accepted else {
+            if jac.is_some() {
+                jac = None; // a stale Jacobian: take a fresh one and retry
+                continue;
+            }
+            return Err(not_found(best, &best_x, map));
+        };
+        let halved = rn.norm() <= 0.5 * r.norm();
+        // Broyden's update of DP − I along the step taken, then of DP.
+        let s = xn - x;
+        let y = (pn - xn) - r;
+        let a = j - Matrix6::identity();
+        let upd = (y - a * s) * s.transpose() / s.norm_squared();
+        jac = halved.then(|| j + upd);
+        (x, px, r) = (xn, pn, rn);
+        if r.norm() < best {
+            (best, best_x) = (r.norm(), x);
+        }
+    }
+    // A fixed point beyond the divergence limit is no gait.
+    if (0..3).any(|i| x[i].abs() > map.limit_rad) {
+        return Err(not_found(best, &best_x, map));
+    }
+    let m = match fresh {
+        Some((xf, j)) if (x - xf).norm() <= REUSE_DISTANCE => j,
+        _ => map
+            .jacobian_forward(&x, &px)
+            .map_err(|_| not_found(best, &best_x, map))?,
+    };
+    let (multipliers, spectral_radius, det_dp) = multipliers_of(&m);
+    let mut monodromy = [[0.0; 6]; 6];
+    for (i, row) in monodromy.iter_mut().enumerate() {
+        for (j, v) in row.iter_mut().enumerate() {
+            *v = m[(i, j)];
+        }
+    }
+    Ok(PeriodicGait {
+        state: x.into(),
+        residual: r.norm(),
+        offset_from_reference: (x - x_ref).norm(),
+        monodromy,
+        multipliers,
+        spectral_radius,
+        det_dp,
+        cycle_maps: map.count(),
+    })
+}
