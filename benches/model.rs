@@ -1,6 +1,8 @@
-//! Hot paths of the physics: one right-hand side, one time-only sample, one gait cycle.
+//! Hot paths of the physics: one right-hand side, one time-only sample, one gait cycle, and
+//! one periodic gait with its multipliers against one cycle of the same design.
 use criterion::{criterion_group, criterion_main, Criterion};
 use nalgebra::Vector3;
+use pelvic_core::analysis::periodic;
 use pelvic_core::model::kinematics::Side;
 use pelvic_core::model::{Design, Model};
 use pelvic_core::sim::{SimContext, Simulator};
@@ -36,6 +38,40 @@ fn benches(c: &mut Criterion) {
             sim.run_cycles(1, None).objective
         })
     });
+    // The periodic gait of a typical design (the study's 30 % one-cycle optimum, with and
+    // without 30 N·s/m dampers) against one cycle of it: the budget is 20 cycles.
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/data/designs/ability30_free.design.json"
+    );
+    let opt = Design::load(path).unwrap();
+    let mut damped = opt.clone();
+    for r in &mut damped.rods {
+        r.c_n_s_per_m = 30.0;
+    }
+    c.bench_function("one gait cycle, 30 % optimum (tabulated)", |b| {
+        b.iter(|| {
+            let mut sim = Simulator::new(ctx.clone(), black_box(&opt), 0.3, 0.0).unwrap();
+            sim.run_cycles(1, None).objective
+        })
+    });
+    c.bench_function("orbit + multipliers, 30 % optimum", |b| {
+        b.iter(|| {
+            periodic::find(&ctx, black_box(&opt), 0.3)
+                .unwrap()
+                .spectral_radius
+        })
+    });
+    c.bench_function(
+        "orbit + multipliers, 30 % optimum + 30 N·s/m dampers",
+        |b| {
+            b.iter(|| {
+                periodic::find(&ctx, black_box(&damped), 0.3)
+                    .unwrap()
+                    .spectral_radius
+            })
+        },
+    );
     let fly = SimContext::new(Model::default_model(), Default::default(), false).unwrap();
     c.bench_function("one gait cycle, table2, default step (on the fly)", |b| {
         b.iter(|| {

@@ -166,12 +166,13 @@ fn the_monodromy_of_a_damped_linear_oscillator_is_its_closed_form() {
             }
         }
     }
-    let mut worst: f64 = 0.0;
-    for i in 0..6 {
-        for j in 0..6 {
-            worst = worst.max((g.monodromy[i][j] - expected[i][j]).abs());
-        }
-    }
+    let worst = g
+        .monodromy
+        .iter()
+        .flatten()
+        .zip(expected.iter().flatten())
+        .map(|(a, b)| (a - b).abs())
+        .fold(0.0, f64::max);
     assert!(worst < 1e-5, "DP differs from exp(A T) by {worst:e}");
     // det exp(A T) = exp(tr A · T) = e^{−2γT}; the ψ pair is e^{(−γ ± iω_d)T}.
     assert!((g.det_dp - (-2.0 * gamma * period).exp()).abs() < 1e-6);
