@@ -66,6 +66,9 @@ pub enum Error {
     /// An unknown `--restart` strategy.
     #[error("--restart `{0}`: expected none, ipop or bipop")]
     Restart(String),
+    /// An unknown `--objective`.
+    #[error("--objective: {0}")]
+    Objective(String),
     /// Ctrl-C: the run stopped early; what it wrote is complete (the command line exits 130).
     #[error("interrupted: {what}")]
     Interrupted {

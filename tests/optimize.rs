@@ -4,7 +4,7 @@ use bipop_cmaes::CmaesConfig;
 use pelvic_assist::study::{self, StudyOptions};
 use pelvic_core::model::Design;
 use pelvic_core::optimize::job::{self, OptimizeJob};
-use pelvic_core::optimize::problem::{DesignProblem, ObjectiveSpec};
+use pelvic_core::optimize::problem::{DesignProblem, ObjectiveKind, ObjectiveSpec};
 use pelvic_core::sim::SimContext;
 use std::collections::BTreeMap;
 use std::sync::atomic::AtomicBool;
@@ -97,7 +97,7 @@ fn constraint_handling_ranks_infeasible_below_diverged_below_finished() {
         1.0,
         ObjectiveSpec {
             cycles: 3,
-            periodic: false,
+            ..ObjectiveSpec::default()
         },
         &Design::none(),
         &BTreeMap::new(),
@@ -173,7 +173,7 @@ fn periodic_objective_penalises_cycle_to_cycle_mismatch() {
         0.0,
         ObjectiveSpec {
             cycles: 2,
-            periodic: false,
+            ..ObjectiveSpec::default()
         },
         &Design::table2(),
         &BTreeMap::new(),
@@ -184,7 +184,7 @@ fn periodic_objective_penalises_cycle_to_cycle_mismatch() {
         0.0,
         ObjectiveSpec {
             cycles: 2,
-            periodic: true,
+            ..ObjectiveSpec::of(ObjectiveKind::Periodic)
         },
         &Design::table2(),
         &BTreeMap::new(),
@@ -216,7 +216,7 @@ fn a_small_study_writes_every_file_and_improves_on_the_start() {
     assert_eq!(res.periodic_cases.len(), 5);
     for (c, r) in &res.periodic_cases {
         assert!(
-            r.job.objective.periodic && r.job.objective.cycles == 2,
+            r.job.objective.kind == ObjectiveKind::Periodic && r.job.objective.cycles == 2,
             "{}",
             c.name
         );

@@ -8,7 +8,7 @@ use bipop_cmaes::RestartStrategy;
 use clap::Args;
 use pelvic_core::json;
 use pelvic_core::optimize::job::{self, OptimizeJob};
-use pelvic_core::optimize::problem::ObjectiveSpec;
+use pelvic_core::optimize::problem::{ObjectiveKind, ObjectiveSpec};
 
 use super::case_args::CaseArgs;
 use super::progress::{progress_bar, show, stop_flag};
@@ -43,9 +43,13 @@ pub(super) struct OptimizeArgs {
     /// Cycles per evaluation (the paper: 1).
     #[arg(long)]
     cycles: Option<usize>,
-    /// Add the cycle-to-cycle mismatch penalty (a periodic gait).
+    /// Objective: paper (MODEL.md §6), periodic (plus the cycle-to-cycle mismatch penalty) or
+    /// stable (tracking on the periodic gait, Floquet radius ≤ --rho-max first; §9.3).
+    #[arg(long, value_name = "paper|periodic|stable")]
+    objective: Option<String>,
+    /// The stable objective's margin on the Floquet radius (default 0.8).
     #[arg(long)]
-    periodic: bool,
+    rho_max: Option<f64>,
     /// Search the dampers' coefficients too (rod{i}.c ∈ [0, 200] N·s/m; without, they stay
     /// at the start design's).
     #[arg(long)]
@@ -111,8 +115,11 @@ fn job_of(a: &OptimizeArgs, case: &CaseArgs) -> Result<OptimizeJob> {
             ..job.objective
         };
     }
-    if a.periodic {
-        job.objective.periodic = true;
+    if let Some(k) = &a.objective {
+        job.objective.kind = k.parse::<ObjectiveKind>().map_err(Error::Objective)?;
+    }
+    if let Some(r) = a.rho_max {
+        job.objective.rho_max = r;
     }
     if a.dampers {
         job.dampers = true;

@@ -21,7 +21,7 @@ use std::time::Instant;
 
 use pelvic_core::case::Case;
 use pelvic_core::optimize::job::{JobProgress, OptimizeResult};
-use pelvic_core::optimize::problem::ObjectiveSpec;
+use pelvic_core::optimize::problem::{ObjectiveKind, ObjectiveSpec};
 use pelvic_core::sim::SimContext;
 use serde::{Deserialize, Serialize};
 
@@ -230,8 +230,9 @@ pub fn run(
         .chain(opts.periodic.then_some((
             true,
             ObjectiveSpec {
+                kind: ObjectiveKind::Periodic,
                 cycles: opts.periodic_cycles,
-                periodic: true,
+                ..ObjectiveSpec::default()
             },
         )))
         .collect();

@@ -488,9 +488,11 @@ pub enum RunValue {
     Budget,
     /// Monte Carlo samples of the study's sensitivity analysis.
     MonteCarloSamples,
+    /// The stable objective's margin ρ_max on the Floquet radius.
+    RhoMax,
 }
 
-const RUN_QUANTITIES: [Quantity; 7] = [
+const RUN_QUANTITIES: [Quantity; 8] = [
     setting("cycles", "cycles", Unit::One, 1.0, 1000.0, "run", "gait cycles simulated (1000 cycles ≈ 24 min of walking: a recorded run of that length holds about 200 000 rows)"),
     setting("evaluations", "evaluations", Unit::One, 1.0, 1e8, "run", "evaluations of the objective over all restarts (1e8 ≈ 8 h of one-cycle runs on one core)"),
     setting("population", "λ", Unit::One, 2.0, 10_000.0, "run", "population size of the optimizer's first run (default 4 + ⌊3 ln n⌋)"),
@@ -498,6 +500,7 @@ const RUN_QUANTITIES: [Quantity; 7] = [
     setting("stability_cycles", "stability cycles", Unit::One, 1.0, 1000.0, "run", "gait cycles of the stability check of an optimum"),
     setting("budget", "budget", Unit::One, 1e-4, 100.0, "run", "scale of the study's evaluation budget (1 = 100 000 evaluations per case)"),
     setting("monte_carlo", "samples", Unit::One, 0.0, 100_000.0, "run", "Monte Carlo samples of the study's sensitivity analysis"),
+    setting("rho_max", "ρ_max", Unit::One, 1e-3, 1.0, "run", "the stable objective's margin on the Floquet radius: a periodic gait with ρ ≤ ρ_max beats every gait with ρ > ρ_max (default 0.8)"),
 ];
 
 impl RunValue {

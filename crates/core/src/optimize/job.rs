@@ -7,7 +7,7 @@ use crate::case::Case;
 use crate::json;
 use crate::model::device::DesignFileError;
 use crate::model::{Design, ModelError};
-use crate::optimize::problem::{DesignProblem, ObjectiveSpec};
+use crate::optimize::problem::{DesignProblem, ObjectiveKind, ObjectiveSpec};
 use crate::quantity::{self, Named, RunValue};
 use crate::sim::{CycleStats, Simulator};
 use bipop_cmaes::{Cmaes, CmaesConfig, CmaesError, RestartStrategy};
@@ -111,6 +111,7 @@ impl OptimizeJob {
         self.case.validate()?;
         quantity::check_admissible(Named::Ability, self.ability)?;
         quantity::check_count(Named::Run(RunValue::Cycles), self.objective.cycles as u64)?;
+        quantity::check_admissible(Named::Run(RunValue::RhoMax), self.objective.rho_max)?;
         quantity::check_count(Named::Run(RunValue::Evaluations), self.cmaes.max_evals)?;
         if let Some(n) = self.cmaes.population_size {
             quantity::check_count(Named::Run(RunValue::Population), n as u64)?;
@@ -123,10 +124,23 @@ impl OptimizeJob {
         self.case.check_work(
             "the optimization",
             self.cmaes.max_evals,
-            self.objective.cycles as u64,
+            self.cycles_per_evaluation(),
             quantity::MAX_JOB_STEPS,
         )?;
         Ok(())
+    }
+}
+
+impl OptimizeJob {
+    /// Gait cycles one evaluation simulates at most: the objective's cycles, or for the
+    /// stable objective the cycle maps of a periodic-gait search at most (1 + 3 plain +
+    /// 12 Newton iterations of 6 + 7 + a final 6) with the cycle from the reference and the one
+    /// on the gait: 170.
+    pub fn cycles_per_evaluation(&self) -> u64 {
+        match self.objective.kind {
+            ObjectiveKind::Stable => 170,
+            _ => self.objective.cycles as u64,
+        }
     }
 }
 

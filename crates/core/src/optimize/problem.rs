@@ -1,38 +1,18 @@
 //! The design-optimization problem: a design vector with pinned values removed, the keep-out
-//! constraint, and the objective of MODEL.md §6 (one cycle, N cycles, or N cycles with a
-//! periodicity penalty).
+//! constraint, and the objective ([`ObjectiveSpec`]): the paper's of MODEL.md §6 (one cycle or
+//! N cycles), N cycles with a periodicity penalty, or the stable-design objective of §9.3.
 
+use crate::analysis::periodic::{self, OrbitError, PeriodicGait};
 use crate::model::device::{Design, KEEP_OUT_RADIUS_M};
 use crate::model::error::ModelError;
+use crate::optimize::objective::STABLE_REFUSED_OFFSET;
 use crate::quantity::{self, DesignValue, Named, RodValue, RunValue};
 use crate::sim::{RunSummary, SimContext, Simulator};
 use nalgebra::Vector3;
-use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use std::sync::Arc;
 
-/// Which objective to minimize.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(default, deny_unknown_fields)]
-pub struct ObjectiveSpec {
-    /// Cycles simulated per evaluation (1 = the paper's objective). With more, the objective is
-    /// the mean tracking cost per cycle.
-    pub cycles: usize,
-    /// Add a cycle-to-cycle mismatch penalty: T·Σ_j (|Δq_j|/d_j)^n_j + T·Σ_j (|Δq̇_j|·T/(2π)/d_j)^n_j,
-    /// Δ the state change over the last cycle (for one cycle: against the reference start,
-    /// itself periodic). It prices a mismatch like a constant tracking error of that size over
-    /// a cycle, in the objective's own units.
-    pub periodic: bool,
-}
-
-impl Default for ObjectiveSpec {
-    fn default() -> Self {
-        ObjectiveSpec {
-            cycles: 1,
-            periodic: false,
-        }
-    }
-}
+pub use crate::optimize::objective::{ObjectiveKind, ObjectiveSpec, StableTier};
 
 /// Result of one evaluation.
 #[derive(Clone, Debug)]
@@ -44,6 +24,10 @@ pub struct Evaluation {
     pub summary: Option<RunSummary>,
     /// The periodicity penalty included in `objective`.
     pub periodic_penalty: f64,
+    /// The stable objective's periodic gait (`None` for the other objectives, or without one).
+    pub gait: Option<PeriodicGait>,
+    /// The stable objective's tier (`None` for the other objectives).
+    pub tier: Option<StableTier>,
 }
 
 /// A design problem: which values are free, their bounds, and how a design is scored.
@@ -94,6 +78,7 @@ impl DesignProblem {
     ) -> Result<Self, ModelError> {
         quantity::check_admissible(Named::Ability, ability)?;
         quantity::check_count(Named::Run(RunValue::Cycles), spec.cycles as u64)?;
+        quantity::check_admissible(Named::Run(RunValue::RhoMax), spec.rho_max)?;
         let rods = start.rods.len();
         let bw = ctx.model.body_weight_n();
         let (lower, upper) = Design::bounds(rods, bw);
@@ -205,10 +190,16 @@ impl DesignProblem {
     pub fn evaluate(&self, x: &[f64]) -> Evaluation {
         let full = self.expand(x);
         let violation = self.keep_out_violation(&full);
+        let offset = match self.spec.kind {
+            ObjectiveKind::Stable => STABLE_REFUSED_OFFSET,
+            _ => 3.0,
+        };
         let refused = |extra: f64| Evaluation {
-            objective: self.ctx.j_cap * (3.0 + extra),
+            objective: self.ctx.j_cap * (offset + extra),
             summary: None,
             periodic_penalty: 0.0,
+            gait: None,
+            tier: None,
         };
         if violation > 0.0 {
             return refused(violation / KEEP_OUT_RADIUS_M);
@@ -221,19 +212,80 @@ impl DesignProblem {
             Ok(s) => s,
             Err(_) => return refused(1.0),
         };
+        if self.spec.kind == ObjectiveKind::Stable {
+            return self.evaluate_stable(&design, sim);
+        }
         let summary = sim.run_cycles(self.spec.cycles, None);
         let mut penalty = 0.0;
-        if self.spec.periodic && summary.failure.is_none() {
+        if self.spec.kind == ObjectiveKind::Periodic && summary.failure.is_none() {
             penalty = self.periodic_penalty(&summary);
         }
         Evaluation {
             objective: summary.objective + penalty,
             summary: Some(summary),
             periodic_penalty: penalty,
+            gait: None,
+            tier: None,
         }
     }
 
-    /// The cycle-to-cycle mismatch penalty of a finished run (see [`ObjectiveSpec::periodic`]).
+    /// The stable-design objective (MODEL.md §9.3; tiers in [`StableTier`]): the cycle from
+    /// the reference start, the periodic gait, its radius, tracking over one cycle from x*.
+    /// `sim` is the design's simulator at the reference start.
+    fn evaluate_stable(&self, design: &Design, mut sim: Simulator) -> Evaluation {
+        let period = self.ctx.model.period();
+        let (j_cap, rho_max) = (self.ctx.j_cap, self.spec.rho_max);
+        let mut from_x = sim.clone();
+        let first = sim.run_cycles(1, None);
+        let done = |tier: StableTier, summary: RunSummary, gait: Option<PeriodicGait>| Evaluation {
+            objective: tier.cost(j_cap, rho_max, period),
+            summary: Some(summary),
+            periodic_penalty: 0.0,
+            gait,
+            tier: Some(tier),
+        };
+        if first.failure.is_some() {
+            let tier = StableTier::Diverged {
+                t_fail_s: first.duration_s,
+            };
+            return done(tier, first, None);
+        }
+        let gait = match periodic::find(&self.ctx, design, self.ability) {
+            Ok(g) => g,
+            Err(OrbitError::NotFound {
+                smallest_residual, ..
+            }) => return done(StableTier::NoOrbit { smallest_residual }, first, None),
+            Err(_) => {
+                let tier = StableTier::NoOrbit {
+                    smallest_residual: f64::INFINITY,
+                };
+                return done(tier, first, None);
+            }
+        };
+        if gait.spectral_radius > rho_max {
+            let tier = StableTier::Unstable {
+                rho: gait.spectral_radius,
+            };
+            return done(tier, first, Some(gait));
+        }
+        let x = &gait.state;
+        from_x.set_state(
+            Vector3::new(x[0], x[1], x[2]),
+            Vector3::new(x[3], x[4], x[5]),
+        );
+        let on_gait = from_x.run_cycles(1, None);
+        let tier = match on_gait.failure {
+            None => StableTier::Stable {
+                tracking: on_gait.objective,
+            },
+            Some(_) => StableTier::NoOrbit {
+                smallest_residual: gait.residual,
+            },
+        };
+        done(tier, on_gait, Some(gait))
+    }
+
+    /// The cycle-to-cycle mismatch penalty of a finished run (see [`ObjectiveKind::Periodic`]).
     fn periodic_penalty(&self, s: &RunSummary) -> f64 {
         let period = self.ctx.model.period();
         let end = &s.final_state;
