@@ -1,4 +1,4 @@
-//! The command line: `simulate`, `optimize`, `study` and `fmu`, each in its own file; this file
+//! The command line: `simulate`, `stability`, `optimize`, `study` and `fmu`, each in its own file; this file
 //! parses the arguments and dispatches. `src/main.rs` only calls [`main`].
 //!
 //! What it may import: everything (it is the application's top).
@@ -43,6 +43,7 @@ mod fmu;
 mod optimize;
 mod progress;
 mod simulate;
+mod stability;
 mod study;
 
 #[derive(Parser)]
@@ -75,6 +76,21 @@ enum Command {
         /// Trajectory CSV to write (seconds, radians, N, N·m, m).
         #[arg(long)]
         out: Option<String>,
+        #[command(flatten)]
+        case: CaseArgs,
+    },
+    /// The robustness check of a design: periodic gait, Floquet multipliers, det DP, the 62
+    /// perturbed starts, 100 cycles, ρ at ±5 % stride time and under the Table 3 tolerances.
+    Stability {
+        /// A preset (`table2`, `none`) or a design JSON file (also an optimizer result file).
+        #[arg(long)]
+        design: String,
+        /// Pelvic ability a ∈ [0, 1].
+        #[arg(long, default_value_t = 0.0)]
+        ability: f64,
+        /// Report JSON to write.
+        #[arg(long)]
+        out: Option<PathBuf>,
         #[command(flatten)]
         case: CaseArgs,
     },
@@ -140,6 +156,12 @@ pub fn main() -> ExitCode {
             out.as_deref(),
             &case.case(),
         ),
+        Command::Stability {
+            design,
+            ability,
+            out,
+            case,
+        } => stability::stability(&design, ability, out.as_deref(), &case.case()),
         Command::Optimize { args, case } => optimize::optimize(args, &case),
         Command::Fmu { out } => fmu::package_fmu(&out),
         Command::Study {

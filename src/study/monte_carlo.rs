@@ -4,18 +4,16 @@ use std::path::Path;
 use std::sync::Arc;
 
 use bipop_cmaes::rng::SplitMix64;
+use pelvic_core::analysis::tolerance;
 use pelvic_core::model::device::Design;
-use pelvic_core::quantity::{DesignValue, RodValue};
 use pelvic_core::sim::SimContext;
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
-use super::sensitivity::{perturbed, rms_of, TABLE3_TOLERANCE};
+use super::sensitivity::{perturbed, rms_of};
 use crate::error::Result;
 use crate::report::plot;
-
-/// Tolerance assumed for the support force in the Monte Carlo (fraction; not in Table 3).
-pub const SUPPORT_TOLERANCE: f64 = 0.01;
+pub use pelvic_core::analysis::tolerance::SUPPORT_TOLERANCE;
 
 /// Monte Carlo over all design values with the Table 3 tolerances (uniform within ± each).
 #[derive(Clone, Debug, Serialize, Deserialize)]
@@ -57,18 +55,7 @@ pub(super) fn run(
     let n = d0.rods.len();
     let designs: Vec<Design> = (0..samples)
         .map(|_| {
-            // Table 3 has no damper: the coefficients are taken as exact (no draw, so a
-            // damper-free design sees the same samples as before dampers existed).
-            let changes: Vec<(usize, f64)> = DesignValue::all(n)
-                .filter_map(|v| {
-                    let tol = match v {
-                        DesignValue::SupportForce => SUPPORT_TOLERANCE,
-                        DesignValue::Rod(_, RodValue::C) => return None,
-                        DesignValue::Rod(_, rv) => TABLE3_TOLERANCE[rv.index()],
-                    };
-                    Some((v.index(n), tol * (2.0 * rng.uniform() - 1.0)))
-                })
-                .collect();
+            let changes = tolerance::random_changes(&mut rng, n);
             perturbed(d0, &changes, bw_n)
         })
         .collect();

@@ -8,9 +8,7 @@ use pelvic_core::quantity::{DesignValue, RodValue};
 use pelvic_core::sim::{SimContext, Simulator};
 use serde::{Deserialize, Serialize};
 
-/// Table 3 of the paper: tolerances (fraction of the value) for β, x_o, y_o, z_o, k, δ, m, d_m,
-/// d_s, in the order of a rod's values in `Design::to_vec`.
-pub const TABLE3_TOLERANCE: [f64; 9] = [0.02, 0.03, 0.01, 0.05, 0.04, 0.02, 0.01, 0.03, 0.02];
+pub use pelvic_core::analysis::tolerance::{perturbed, TABLE3_TOLERANCE};
 
 /// One sensitivity row: rod 1's parameter perturbed by ±tolerance.
 #[derive(Clone, Debug, Serialize, Deserialize)]
@@ -37,20 +35,6 @@ pub(super) fn rms_of(ctx: &Arc<SimContext>, design: &Design, ability: f64) -> ([
         }
         Err(_) => ([f64::NAN; 3], true),
     }
-}
-
-/// Scale the values of `base` at the indices of `changes` by (1 + fraction) and bring them back
-/// into the bounds (body weight `bw_n`, N) and outside the keep-out.
-pub(super) fn perturbed(base: &Design, changes: &[(usize, f64)], bw_n: f64) -> Design {
-    let mut v = base.to_vec();
-    let n = base.rods.len();
-    let (lo, hi) = Design::bounds(n, bw_n);
-    for &(i, f) in changes {
-        v[i] = (v[i] * (1.0 + f)).clamp(lo[i], hi[i]);
-    }
-    Design::from_slice(&v)
-        .expect("same length")
-        .pushed_out_of_keep_out()
 }
 
 /// Rod 1's nine values of `d0`, each perturbed by ± its Table 3 tolerance, one cycle each.
