@@ -224,6 +224,32 @@ fn a_small_study_writes_every_file_and_improves_on_the_start() {
             .join(format!("{}_periodic.design.json", c.name))
             .exists());
     }
+    // The section "gaits that last": per case paper, periodic, stable, stable + dampers.
+    assert_eq!(res.lasting.len(), 20);
+    for row in &res.lasting {
+        let stable = row.variant.starts_with("stable");
+        if stable {
+            let suffix = if row.variant == "stable + dampers" {
+                "_stable_dampers"
+            } else {
+                "_stable"
+            };
+            for ext in [".design.json", ".result.json", ".robustness.json"] {
+                assert!(dir.join(format!("{}{suffix}{ext}", row.case)).exists());
+            }
+        }
+        // Only the damped search may add dampers; without them no power is dissipated.
+        assert_eq!(
+            row.design.has_dampers(),
+            row.variant == "stable + dampers" && row.design.has_dampers()
+        );
+        if !row.design.has_dampers() {
+            assert_eq!(row.damper_power_w, 0.0);
+        }
+        assert!(row.robustness.returned <= 62);
+    }
+    let report = std::fs::read_to_string(dir.join("report.md")).unwrap();
+    assert!(report.contains("Gaits that last"));
     for (c, r) in &res.cases {
         assert!(
             r.objective < r.start_objective,

@@ -11,6 +11,7 @@ use clap::{Parser, Subcommand};
 use crate::study::StudyOptions;
 use case_args::CaseArgs;
 use optimize::OptimizeArgs;
+use pelvic_core::optimize::problem::ObjectiveKind;
 
 /// `println!` that ends the program quietly with status 141 (as a shell reports a process
 /// ended by SIGPIPE) when stdout is closed (`pelvic-assist simulate | head -1`), instead of
@@ -125,6 +126,13 @@ enum Command {
         /// Cycles of the periodic objective.
         #[arg(long, default_value_t = 5)]
         periodic_cycles: usize,
+        /// Which section beside the paper's: stable (the default: "gaits that last", the
+        /// stable objective without and with dampers), periodic (as --periodic), paper (none).
+        #[arg(long, value_name = "paper|periodic|stable", default_value = "stable")]
+        objective: String,
+        /// The stable objective's margin on the Floquet radius.
+        #[arg(long, default_value_t = 0.8)]
+        rho_max: f64,
         /// Monte Carlo samples of the sensitivity analysis.
         #[arg(long, default_value_t = 300)]
         monte_carlo: usize,
@@ -170,22 +178,29 @@ pub fn main() -> ExitCode {
             seed,
             periodic,
             periodic_cycles,
+            objective,
+            rho_max,
             monte_carlo,
             quiet,
             case,
-        } => {
+        } => (|| {
+            let kind = objective
+                .parse::<ObjectiveKind>()
+                .map_err(crate::Error::Objective)?;
             let opts = StudyOptions {
                 out_dir: out,
                 budget,
                 seed,
-                periodic,
+                periodic: periodic || kind == ObjectiveKind::Periodic,
                 periodic_cycles,
+                stable: kind == ObjectiveKind::Stable,
+                rho_max,
                 monte_carlo_samples: monte_carlo,
                 case: case.case(),
                 ..StudyOptions::default()
             };
             study::run_study(&opts, quiet)
-        }
+        })(),
     };
     match res {
         Ok(()) => ExitCode::SUCCESS,

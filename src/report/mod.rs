@@ -5,12 +5,15 @@
 //!   same on any machine (no system fonts, no Python);
 //! * [`document`]: a generic document (headings, paragraphs, tables, images) rendered to
 //!   Markdown and HTML;
-//! * [`study_report`]: the study's report, built from its result.
+//! * [`study_report`]: the study's report, built from its result, with its section
+//!   [`lasting_report`] ("gaits that last").
 //!
-//! What it may import: `pelvic_core`, the plotting crates and, for [`study_report`] only,
+//! What it may import: `pelvic_core`, the plotting crates and, for [`study_report`] and
+//! [`lasting_report`] only,
 //! [`crate::study`]'s result types; never [`crate::cli`]. [`plot`] and [`document`] import
 //! nothing of this crate.
 
 pub mod document;
+pub mod lasting_report;
 pub mod plot;
 pub mod study_report;

@@ -104,6 +104,7 @@ pub fn study_report(r: &StudyResult, bw_n: f64) -> Doc {
         );
         d.table(&header, summary(&r.periodic_cases));
     }
+    super::lasting_report::section(&mut d, &r.lasting, o.rho_max);
     if let Some(t2) = &r.table2 {
         d.h(2, "The paper's Table 2 design in this model (ability 0 %)");
         d.p(&format!(

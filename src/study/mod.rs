@@ -31,11 +31,13 @@ use crate::report::plot::Band;
 use crate::report::study_report::study_report;
 
 mod case_run;
+mod lasting;
 mod monte_carlo;
 mod recording;
 mod sensitivity;
 mod table2;
 
+pub use lasting::LastingRow;
 pub use monte_carlo::{MonteCarlo, SUPPORT_TOLERANCE};
 pub use sensitivity::{SensitivityRow, TABLE3_TOLERANCE};
 pub use table2::OptimizeResultLite;
@@ -56,6 +58,11 @@ pub struct StudyOptions {
     pub periodic: bool,
     /// Gait cycles of the periodic objective.
     pub periodic_cycles: usize,
+    /// Run the section "gaits that last": every case with the stable objective, without and
+    /// with dampers, and the robustness check of every optimum.
+    pub stable: bool,
+    /// The stable objective's margin on the Floquet radius.
+    pub rho_max: f64,
     /// Gait cycles of the stability check (and of the `_<n>cycles` files and figures).
     pub stability_cycles: usize,
     /// Monte Carlo samples of the sensitivity analysis.
@@ -71,6 +78,7 @@ impl StudyOptions {
         self.case.validate()?;
         quantity::check_admissible(Named::Run(RunValue::Budget), self.budget)?;
         quantity::check_count(Named::Run(RunValue::Cycles), self.periodic_cycles as u64)?;
+        quantity::check_admissible(Named::Run(RunValue::RhoMax), self.rho_max)?;
         quantity::check_count(
             Named::Run(RunValue::StabilityCycles),
             self.stability_cycles as u64,
@@ -91,6 +99,8 @@ impl Default for StudyOptions {
             seed: 1,
             periodic: false,
             periodic_cycles: 5,
+            stable: true,
+            rho_max: pelvic_core::optimize::objective::DEFAULT_RHO_MAX,
             stability_cycles: 10,
             monte_carlo_samples: 300,
             case: Case::default(),
@@ -175,6 +185,10 @@ pub struct StudyResult {
     pub cases: Vec<(PaperCase, OptimizeResult)>,
     /// The periodic-objective optima (same order), when asked.
     pub periodic_cases: Vec<(PaperCase, OptimizeResult)>,
+    /// The section "gaits that last": per case, its paper (and periodic) optimum and the
+    /// stable-objective optima without and with dampers, each with its robustness check.
+    #[serde(default)]
+    pub lasting: Vec<LastingRow>,
     /// The paper's Table 2 design in our model at ability 0: one cycle's statistics, stability
     /// and springs (`None` when the study was interrupted before it).
     pub table2: Option<OptimizeResultLite>,
@@ -257,6 +271,22 @@ pub fn run(
             }
         }
     }
+    let mut lasting_rows = Vec::new();
+    if opts.stable {
+        for (k, (pc, res)) in cases.iter().enumerate() {
+            if stop.load(Ordering::Relaxed) {
+                not_run.push(format!("{}_stable", pc.name));
+                continue;
+            }
+            let periodic = periodic_cases
+                .iter()
+                .find(|(c, _)| c.name == pc.name)
+                .map(|(_, r)| r);
+            lasting_rows.extend(lasting::run_case(
+                &setup, k, pc, res, periodic, log, progress, stop,
+            )?);
+        }
+    }
     let stopped = stop.load(Ordering::Relaxed);
     let (table2, sensitivity, monte_carlo) = if stopped {
         not_run.extend(
@@ -277,6 +307,7 @@ pub fn run(
         options: opts.clone(),
         cases,
         periodic_cases,
+        lasting: lasting_rows,
         table2,
         sensitivity,
         monte_carlo,

@@ -113,5 +113,5 @@ pub fn dampers(sim: &Simulator, rows: &[Outputs]) -> Vec<DamperSpec> {
 
 /// Total mean dissipated power of the dampers (W).
 pub fn total_damper_power_w(dampers: &[DamperSpec]) -> f64 {
-    dampers.iter().map(|d| d.mean_power_w).sum()
+    dampers.iter().fold(0.0, |p, d| p + d.mean_power_w)
 }
