@@ -31,7 +31,10 @@ def test_model_description(model_description):
     assert cs.canGetAndSetFMUstate and cs.canSerializeFMUstate
     v = {x.name: x for x in md.modelVariables}
     design = [n for n in v if n.startswith("device.rod[") and v[n].causality == "parameter"]
-    assert len(design) + 1 == 55  # + device.f_g
+    assert len(design) + 1 == 61  # 9 per rod + a damper per rod + device.f_g
+    dampers = [n for n in design if n.endswith("].c")]
+    assert len(dampers) == 6 and all(v[n].start == "0.0" and v[n].variability == "tunable" for n in dampers)
+    assert all(v[n].valueReference > v["stance.reach_ratio"].valueReference for n in dampers)
     assert v["device.f_g"].start == "675.6" and v["device.f_g"].variability == "tunable"
     assert v["device.rod[1].beta"].variability == "fixed"
     assert v["device.rod[1].beta"].unit == "rad" and v["device.rod[1].beta"].displayUnit == "deg"

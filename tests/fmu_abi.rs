@@ -253,6 +253,40 @@ fn start_values_and_parameters() {
 }
 
 #[test]
+fn dampers_set_in_the_fmu_run_as_in_the_library() {
+    // Default 0 (the paper's device); 30 N·s/m on every rod gives the library's damped run.
+    let inst = Inst::new("dampers");
+    assert_eq!(inst.setup(0.0, None), OK);
+    assert_eq!(inst.enter_init(), OK);
+    for i in 1..=6 {
+        assert_eq!(inst.real(&format!("device.rod[{i}].c")), 0.0);
+        assert_eq!(inst.set_real_by(&format!("device.rod[{i}].c"), 30.0), OK);
+    }
+    assert_eq!(inst.exit_init(), OK);
+    let mut design = Design::table2();
+    for r in &mut design.rods {
+        r.c_n_s_per_m = 30.0;
+    }
+    let mut sim = library_sim(&design, 0.0, 0.0);
+    let mut plain = library_sim(&Design::table2(), 0.0, 0.0);
+    let h = 0.0072;
+    for k in 0..50 {
+        let t = k as f64 * h;
+        assert_ne!(inst.do_step(t, h), ERROR, "{:?}", inst.messages());
+        sim.advance_to(t + h).unwrap();
+        plain.advance_to(t + h).unwrap();
+    }
+    for (x, y) in outputs_of(&inst).iter().zip(outputs_of_sim(&sim)) {
+        assert!((x - y).abs() <= 1e-12 * y.abs().max(1.0), "{x} vs {y}");
+    }
+    assert!(
+        (inst.real("pelvis.theta") - plain.q().y).abs() > 1e-6,
+        "the dampers act"
+    );
+    assert_eq!(inst.terminate(), OK);
+}
+
+#[test]
 fn tunable_parameters_and_inputs_change_the_run() {
     let base = Inst::new("base");
     let tuned = Inst::new("tuned");
