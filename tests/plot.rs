@@ -6,7 +6,8 @@ use std::io::BufReader;
 use std::path::PathBuf;
 
 use pelvic_assist::report::plot::{
-    plot_convergence, plot_histogram, plot_tracking, Band, FigureError, Trace,
+    plot_convergence, plot_histogram, plot_multipliers, plot_perturbed_starts, plot_tracking, Band,
+    FigureError, Trace,
 };
 
 /// A fresh output folder under cargo's per-target temp dir.
@@ -401,4 +402,49 @@ fn histogram_figure() {
     // Degenerate samples and a far-away reference still plot.
     plot_histogram(&dir.join("same"), "t", "x", &[3.0; 10], Some(f64::NAN)).unwrap();
     plot_histogram(&dir.join("one"), "t", "x", &[0.0], Some(100.0)).unwrap();
+}
+
+#[test]
+fn floquet_figures_draw_their_points_and_refuse_bad_input() {
+    let dir = out_dir("floquet");
+    let stem = dir.join("multipliers");
+    // Two sets; the blue one (ACTUAL, 0 90 181) appears only in the legend and its points.
+    let sets = vec![
+        (
+            "a".to_string(),
+            vec![[0.5, 0.5], [0.5, -0.5], [f64::NAN, 0.0]],
+        ),
+        ("b".to_string(), vec![[1.2, 0.0]]),
+    ];
+    plot_multipliers(&stem, "m", &sets).unwrap();
+    let png = stem.with_extension("png");
+    assert_eq!(decode_png(&png).0, 640);
+    let three = vec![
+        sets[0].clone(),
+        sets[1].clone(),
+        ("c".into(), vec![[0.0, 0.9]]),
+    ];
+    plot_multipliers(&stem, "m", &three).unwrap();
+    assert!(
+        count_colour(&png, [0, 90, 181], 8) > 100,
+        "the third set is drawn"
+    );
+    assert!(matches!(
+        plot_multipliers(&stem, "m", &[]),
+        Err(FigureError::Input(_))
+    ));
+    let starts_stem = dir.join("starts");
+    let starts = vec![
+        (
+            true,
+            vec![[1.0, 0.5, 0.2], [0.1, 0.05, 0.02], [0.01, 0.0, 0.0]],
+        ),
+        (false, vec![[1.0, 2.0, 0.2], [5.0, f64::INFINITY, 0.0]]),
+    ];
+    plot_perturbed_starts(&starts_stem, "s", &starts, 0.1).unwrap();
+    assert!(decode_png(&starts_stem.with_extension("png")).2 > 1000);
+    assert!(matches!(
+        plot_perturbed_starts(&starts_stem, "s", &[], 0.1),
+        Err(FigureError::Input(_))
+    ));
 }

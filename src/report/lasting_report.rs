@@ -64,6 +64,18 @@ pub fn section(d: &mut Doc, rows: &[LastingRow], rho_max: f64) {
         ],
         body,
     );
+    let mut cases: Vec<&str> = rows.iter().map(|r| r.case.as_str()).collect();
+    cases.dedup();
+    for c in &cases {
+        d.img(
+            &format!("{c}: Floquet multipliers with the unit circle"),
+            &format!("{c}_multipliers.png"),
+        );
+        d.img(
+            &format!("{c}: perturbed starts, distance from the gait per cycle"),
+            &format!("{c}_perturbed_starts.png"),
+        );
+    }
     let best = |variant: &str| {
         rows.iter()
             .filter(|r| r.variant == variant)

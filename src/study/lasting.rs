@@ -18,6 +18,7 @@ use serde::{Deserialize, Serialize};
 use super::{PaperCase, Setup};
 use crate::error::Result;
 use crate::files::{to_json, write_text};
+use crate::report::plot;
 
 /// Evaluations of each stable-objective job at `--budget 1` (the stable objective costs about
 /// 20–30 cycles per evaluation, the paper's one).
@@ -178,5 +179,44 @@ pub(super) fn run_case(
         ));
         rows.push(r);
     }
+    figures(dir, pc, &rows)?;
     Ok(rows)
+}
+
+/// `<case>_multipliers` (paper, stable, stable + dampers) and `<case>_perturbed_starts` (of
+/// the damped optimum).
+fn figures(dir: &std::path::Path, pc: &PaperCase, rows: &[LastingRow]) -> Result<()> {
+    let sets: Vec<(String, Vec<[f64; 2]>)> = rows
+        .iter()
+        .filter(|r| r.variant != "periodic")
+        .filter_map(|r| {
+            let g = r.robustness.gait.as_ref()?;
+            Some((
+                format!("{} (ρ {:.2})", r.variant, g.spectral_radius),
+                g.multipliers.clone(),
+            ))
+        })
+        .collect();
+    if !sets.is_empty() {
+        plot::plot_multipliers(
+            &dir.join(format!("{}_multipliers", pc.name)),
+            &format!("{}: Floquet multipliers", pc.name),
+            &sets,
+        )?;
+    }
+    if let Some(r) = rows.iter().rfind(|r| !r.robustness.starts.is_empty()) {
+        let starts: Vec<(bool, Vec<[f64; 3]>)> = r
+            .robustness
+            .starts
+            .iter()
+            .map(|s| (s.returned, s.error_deg_per_cycle.clone()))
+            .collect();
+        plot::plot_perturbed_starts(
+            &dir.join(format!("{}_perturbed_starts", pc.name)),
+            &format!("{} ({}): perturbed starts", pc.name, r.variant),
+            &starts,
+            r.robustness.spec.return_tol_rad.to_degrees(),
+        )?;
+    }
+    Ok(())
 }

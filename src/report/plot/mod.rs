@@ -19,13 +19,15 @@
 //! * `style`: sizes and colours;
 //! * `render`: the `Figure` trait and the writing of `<stem>.svg` and `<stem>.png`;
 //! * `axes`: data runs and extents, axis ranges, tick labels, the title/legend header;
-//! * `tracking`, `convergence`, `histogram`: the three figures.
+//! * `tracking`, `convergence`, `histogram`: the three figures of the paper's study;
+//! * `floquet`: a periodic gait's multipliers and its perturbed starts.
 
 use std::path::PathBuf;
 
 mod axes;
 mod band;
 mod convergence;
+mod floquet;
 mod histogram;
 mod render;
 mod style;
@@ -34,6 +36,7 @@ mod tracking;
 
 pub use band::Band;
 pub use convergence::plot_convergence;
+pub use floquet::{plot_multipliers, plot_perturbed_starts};
 pub use histogram::plot_histogram;
 pub use tracking::plot_tracking;
 
