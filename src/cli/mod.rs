@@ -133,6 +133,10 @@ enum Command {
         /// The stable objective's margin on the Floquet radius.
         #[arg(long, default_value_t = 0.8)]
         rho_max: f64,
+        /// Scale of the stable section's budget on top of --budget (1 = 3 000 evaluations per
+        /// job).
+        #[arg(long, default_value_t = 1.0)]
+        stable_budget: f64,
         /// Monte Carlo samples of the sensitivity analysis.
         #[arg(long, default_value_t = 300)]
         monte_carlo: usize,
@@ -180,6 +184,7 @@ pub fn main() -> ExitCode {
             periodic_cycles,
             objective,
             rho_max,
+            stable_budget,
             monte_carlo,
             quiet,
             case,
@@ -195,6 +200,7 @@ pub fn main() -> ExitCode {
                 periodic_cycles,
                 stable: kind == ObjectiveKind::Stable,
                 rho_max,
+                stable_budget,
                 monte_carlo_samples: monte_carlo,
                 case: case.case(),
                 ..StudyOptions::default()

@@ -110,7 +110,8 @@ pub(super) fn run_case(
         rows.push(row(setup, pc, "periodic", &p.design, None)?);
     }
     let start = dir.join(format!("{}.design.json", pc.name));
-    let evals = ((STABLE_EVALS_PER_CASE as f64 * opts.budget).round() as u64).max(20);
+    let scale = opts.budget * opts.stable_budget;
+    let evals = ((STABLE_EVALS_PER_CASE as f64 * scale).round() as u64).max(20);
     for dampers in [false, true] {
         let name = format!(
             "{}_stable{}",

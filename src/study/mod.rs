@@ -42,6 +42,10 @@ pub use monte_carlo::{MonteCarlo, SUPPORT_TOLERANCE};
 pub use sensitivity::{SensitivityRow, TABLE3_TOLERANCE};
 pub use table2::OptimizeResultLite;
 
+fn one() -> f64 {
+    1.0
+}
+
 /// Evaluations per case at `--budget 1`.
 pub const DEFAULT_EVALS_PER_CASE: u64 = 100_000;
 
@@ -63,6 +67,10 @@ pub struct StudyOptions {
     pub stable: bool,
     /// The stable objective's margin on the Floquet radius.
     pub rho_max: f64,
+    /// Scales the stable section's budget on top of `budget` (1 = 3 000 evaluations per job at
+    /// `budget` 1, the default study's; the stable objective costs 20–30 cycles per evaluation).
+    #[serde(default = "one")]
+    pub stable_budget: f64,
     /// Gait cycles of the stability check (and of the `_<n>cycles` files and figures).
     pub stability_cycles: usize,
     /// Monte Carlo samples of the sensitivity analysis.
@@ -79,6 +87,7 @@ impl StudyOptions {
         quantity::check_admissible(Named::Run(RunValue::Budget), self.budget)?;
         quantity::check_count(Named::Run(RunValue::Cycles), self.periodic_cycles as u64)?;
         quantity::check_admissible(Named::Run(RunValue::RhoMax), self.rho_max)?;
+        quantity::check_admissible(Named::Run(RunValue::Budget), self.stable_budget)?;
         quantity::check_count(
             Named::Run(RunValue::StabilityCycles),
             self.stability_cycles as u64,
@@ -101,6 +110,7 @@ impl Default for StudyOptions {
             periodic_cycles: 5,
             stable: true,
             rho_max: pelvic_core::optimize::objective::DEFAULT_RHO_MAX,
+            stable_budget: 1.0,
             stability_cycles: 10,
             monte_carlo_samples: 300,
             case: Case::default(),
