@@ -313,3 +313,62 @@ fn ctrl_c_stops_the_study_at_once_and_its_report_says_so() {
     assert!(!Path::new(&dir.join("ability0_free.design.json")).exists());
     let _ = std::fs::remove_dir_all(dir);
 }
+
+#[test]
+fn the_stability_check_and_the_objective_kinds_refuse_bad_input() {
+    refused(
+        &run(&["stability", "--design", "table2", "--ability", "2"]),
+        "`ability` = 2",
+        "[0, 1]",
+    );
+    refused(
+        &run(&["stability", "--design", "table2", "--stride-time", "9"]),
+        "`stride_time` = 9 s",
+        "[0.4, 4] s",
+    );
+    refused(
+        &run(&["optimize", "--objective", "steady", "--evals", "10"]),
+        "unknown objective `steady`",
+        "paper, periodic, stable",
+    );
+    refused(
+        &run(&[
+            "optimize",
+            "--objective",
+            "stable",
+            "--rho-max",
+            "3",
+            "--evals",
+            "10",
+        ]),
+        "`rho_max` = 3",
+        "[0.001, 1]",
+    );
+    refused(
+        &run(&[
+            "study",
+            "--objective",
+            "steady",
+            "--out",
+            temp("study").to_str().unwrap(),
+        ]),
+        "unknown objective `steady`",
+        "paper, periodic, stable",
+    );
+    // No device, no gait: the check still runs, says so and writes its report.
+    let out = temp("stability.json");
+    let o = run(&[
+        "stability",
+        "--design",
+        "none",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = String::from_utf8_lossy(&o.stdout);
+    assert!(text.contains("no periodic gait"), "{text}");
+    assert!(std::fs::read_to_string(&out)
+        .unwrap()
+        .contains("\"returned\": 0"));
+    let _ = std::fs::remove_file(out);
+}
