@@ -35,7 +35,7 @@ const REUSE_DISTANCE: f64 = 2e-6;
 /// Plain iterations of P tried before Newton.
 const PLAIN_ITERATIONS: usize = 3;
 /// Newton iterations at most.
-const NEWTON_ITERATIONS: usize = 12;
+const NEWTON_ITERATIONS: usize = 25;
 /// Step halvings of the line search at most.
 const HALVINGS: usize = 6;
 

@@ -134,11 +134,11 @@ impl OptimizeJob {
 impl OptimizeJob {
     /// Gait cycles one evaluation simulates at most: the objective's cycles, or for the
     /// stable objective the cycle maps of a periodic-gait search at most (1 + 3 plain +
-    /// 12 Newton iterations of 6 + 7 + a final 6) with the cycle from the reference and the one
-    /// on the gait: 170.
+    /// 25 Newton iterations of 6 + 7 + a final 6) with the cycle from the reference and the one
+    /// on the gait: 337, rounded up.
     pub fn cycles_per_evaluation(&self) -> u64 {
         match self.objective.kind {
-            ObjectiveKind::Stable => 170,
+            ObjectiveKind::Stable => 340,
             _ => self.objective.cycles as u64,
         }
     }
