@@ -419,6 +419,9 @@ impl Simulator {
             self.q.x, self.q.y, self.q.z, self.qd.x, self.qd.y, self.qd.z, 0.0, 0.0, 0.0, 0.0,
         ];
         let limit = ctx.config.divergence_limit_rad;
+        // Per rod, a lower bound of its length at the current time (unknown at the start of a
+        // segment): most steps then need no trigonometry for the 1 mm rule.
+        let mut shortest = vec![f64::NEG_INFINITY; self.device.rods.len()];
         for k in 0..n {
             let ta = ta0 + k as f64 * h;
             let tb = if k + 1 == n {
@@ -472,7 +475,7 @@ impl Simulator {
             // 1 mm anywhere in it, at the located time (MODEL.md §4–5).
             let ip = StepInterpolant::new(&y, &y1, &samples[0], &samples[2]);
             let min_len = model.options.spring_min_length_m;
-            match step_check::first_event(&self.device, &ip, limit, min_len) {
+            match step_check::first_event(&self.device, &ip, limit, min_len, &mut shortest) {
                 Some(StepEvent::Diverged {
                     time_s,
                     angle,

@@ -175,14 +175,30 @@ fn bisect(margin: &dyn Fn(f64) -> f64, mut a: f64, mut b: f64) -> f64 {
     b
 }
 
+/// A bound on |L̇| of a rod with its attachment at distance `attach_m` from G along the
+/// interpolant of the step (m/s): |ṙ_G| + |ω|·|s|, with |ω| ≤ Σ_j |q̇_j| (the columns of E are
+/// unit vectors) and the derivative of a cubic Hermite bounded by 1.5|Δp|/h + |v_a| + |v_b|.
+fn speed_bound(ip: &StepInterpolant, attach_m: f64) -> f64 {
+    let h = ip.h;
+    let com = 1.5 * (ip.r_g[1] - ip.r_g[0]).norm() / h + ip.v_g[0].norm() + ip.v_g[1].norm();
+    let rate: f64 = (0..3)
+        .map(|j| 1.5 * (ip.q[1][j] - ip.q[0][j]).abs() / h + ip.qd[0][j].abs() + ip.qd[1][j].abs())
+        .sum();
+    com + rate * attach_m
+}
+
 /// The first event of the continuous run over the step of `ip`: an angle beyond `limit_rad`,
 /// or an acting rod of `dev` shorter than `min_length_m` (m). Cheap when nothing is near: an
 /// angle or a rod is examined only when its values and rates at the ends allow it to cross.
+/// `shortest` holds per rod a lower bound of its length at the step's start (m; −∞ when
+/// unknown) and is advanced to the step's end: a rod whose bound minus the step's largest
+/// travel stays above `min_length_m` needs no kinematics.
 pub(crate) fn first_event(
     dev: &Device,
     ip: &StepInterpolant,
     limit_rad: f64,
     min_length_m: f64,
+    shortest: &mut [f64],
 ) -> Option<StepEvent> {
     let (ta, tb, h) = (ip.ta, ip.tb(), ip.h);
     let mut first: Option<StepEvent> = None;
@@ -206,18 +222,28 @@ pub(crate) fn first_event(
             });
         }
     }
-    let ends = [ta, tb].map(|t| {
-        let (q, qd) = ip.state(t);
-        let (r, v) = ip.com(t);
-        (PelvisKinematics::new(&q, &qd), r, v)
-    });
+    let mut ends = None;
     for (i, rod) in dev.rods.iter().enumerate() {
         if !rod.acts() {
             continue;
         }
-        let [(la, ra), (lb, rb)] =
-            [&ends[0], &ends[1]].map(|(kin, r, v)| rod_length_and_rate(rod, kin, r, v));
-        if la.min(lb) - min_length_m > 2.0 * h * ra.abs().max(rb.abs()) {
+        let travel = h * speed_bound(ip, rod.attach_p.norm());
+        if shortest[i] - travel > min_length_m {
+            shortest[i] -= travel;
+            continue;
+        }
+        let ends = ends.get_or_insert_with(|| {
+            [ta, tb].map(|t| {
+                let (q, qd) = ip.state(t);
+                let (r, v) = ip.com(t);
+                (PelvisKinematics::new(&q, &qd), r, v)
+            })
+        });
+        let [la, lb] =
+            [&ends[0], &ends[1]].map(|(kin, r, v)| rod_length_and_rate(rod, kin, r, v).0);
+        shortest[i] = if lb.is_nan() { f64::NEG_INFINITY } else { lb };
+        // L(t) ≥ max(L_a − (t − ta)·V, L_b − (tb − t)·V) ≥ (L_a + L_b − h·V)/2 over the step.
+        if 0.5 * (la + lb - travel) > min_length_m {
             continue;
         }
         let length = |t: f64| {
