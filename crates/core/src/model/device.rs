@@ -527,7 +527,9 @@ mod tests {
                 n += 1;
             }
         }
-        assert_eq!(n, 10, "the ten designs of docs/study");
+        // Ten paper and periodic optima; a snapshot with the section "gaits that last" adds
+        // ten stable-objective ones (with dampers: written with `c_n_s_per_m`).
+        assert!(n == 10 || n == 20, "{n} designs in docs/study");
     }
 
     #[test]
