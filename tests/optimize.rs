@@ -4,7 +4,7 @@ use bipop_cmaes::CmaesConfig;
 use pelvic_assist::study::{self, StudyOptions};
 use pelvic_core::model::Design;
 use pelvic_core::optimize::job::{self, OptimizeJob};
-use pelvic_core::optimize::problem::{DesignProblem, ObjectiveSpec};
+use pelvic_core::optimize::problem::{DesignProblem, ObjectiveKind, ObjectiveSpec};
 use pelvic_core::sim::SimContext;
 use std::collections::BTreeMap;
 use std::sync::atomic::AtomicBool;
@@ -97,7 +97,7 @@ fn constraint_handling_ranks_infeasible_below_diverged_below_finished() {
         1.0,
         ObjectiveSpec {
             cycles: 3,
-            periodic: false,
+            ..ObjectiveSpec::default()
         },
         &Design::none(),
         &BTreeMap::new(),
@@ -173,7 +173,7 @@ fn periodic_objective_penalises_cycle_to_cycle_mismatch() {
         0.0,
         ObjectiveSpec {
             cycles: 2,
-            periodic: false,
+            ..ObjectiveSpec::default()
         },
         &Design::table2(),
         &BTreeMap::new(),
@@ -184,7 +184,7 @@ fn periodic_objective_penalises_cycle_to_cycle_mismatch() {
         0.0,
         ObjectiveSpec {
             cycles: 2,
-            periodic: true,
+            ..ObjectiveSpec::of(ObjectiveKind::Periodic)
         },
         &Design::table2(),
         &BTreeMap::new(),
@@ -216,7 +216,7 @@ fn a_small_study_writes_every_file_and_improves_on_the_start() {
     assert_eq!(res.periodic_cases.len(), 5);
     for (c, r) in &res.periodic_cases {
         assert!(
-            r.job.objective.periodic && r.job.objective.cycles == 2,
+            r.job.objective.kind == ObjectiveKind::Periodic && r.job.objective.cycles == 2,
             "{}",
             c.name
         );
@@ -224,6 +224,32 @@ fn a_small_study_writes_every_file_and_improves_on_the_start() {
             .join(format!("{}_periodic.design.json", c.name))
             .exists());
     }
+    // The section "gaits that last": per case paper, periodic, stable, stable + dampers.
+    assert_eq!(res.lasting.len(), 20);
+    for row in &res.lasting {
+        let stable = row.variant.starts_with("stable");
+        if stable {
+            let suffix = if row.variant == "stable + dampers" {
+                "_stable_dampers"
+            } else {
+                "_stable"
+            };
+            for ext in [".design.json", ".result.json", ".robustness.json"] {
+                assert!(dir.join(format!("{}{suffix}{ext}", row.case)).exists());
+            }
+        }
+        // Only the damped search may add dampers; without them no power is dissipated.
+        assert_eq!(
+            row.design.has_dampers(),
+            row.variant == "stable + dampers" && row.design.has_dampers()
+        );
+        if !row.design.has_dampers() {
+            assert_eq!(row.damper_power_w, 0.0);
+        }
+        assert!(row.robustness.returned <= 62);
+    }
+    let report = std::fs::read_to_string(dir.join("report.md")).unwrap();
+    assert!(report.contains("Gaits that last"));
     for (c, r) in &res.cases {
         assert!(
             r.objective < r.start_objective,
@@ -325,4 +351,50 @@ fn a_study_with_no_budget_is_refused_naming_the_setting_before_any_file() {
         assert!(e.to_string().contains("outside its bounds"), "{e}");
         assert!(!dir.exists(), "validation comes before any file");
     }
+}
+
+#[test]
+fn the_dampers_are_searched_only_when_asked() {
+    let ctx = SimContext::default_context();
+    let start = Design::table2();
+    let none = BTreeMap::new();
+    let paper =
+        DesignProblem::new(ctx.clone(), 0.3, ObjectiveSpec::default(), &start, &none).unwrap();
+    // The paper's 9n + 1 values, in their order: the damper-free search is the one of before.
+    assert_eq!(paper.free.len(), 55);
+    assert_eq!(paper.design(&paper.free_start()), start);
+    let damped = DesignProblem::with_dampers(
+        ctx.clone(),
+        0.3,
+        ObjectiveSpec::default(),
+        &start,
+        &none,
+        true,
+    )
+    .unwrap();
+    assert_eq!(damped.free.len(), 61);
+    // A damper changes the objective: the search over c is not empty.
+    let mut x = damped.free_start();
+    let c1 = damped
+        .free
+        .iter()
+        .position(|&i| {
+            i == pelvic_core::quantity::DesignValue::parse("rod1.c", 6)
+                .unwrap()
+                .index(6)
+        })
+        .unwrap();
+    x[c1] = 30.0;
+    assert_eq!(damped.design(&x).rods[0].c_n_s_per_m, 30.0);
+    assert_ne!(
+        damped.evaluate(&x).objective,
+        damped.evaluate(&damped.free_start()).objective
+    );
+    // A pinned damper outside its box is refused by name.
+    let mut bad = BTreeMap::new();
+    bad.insert("rod2.c".to_string(), 300.0);
+    let e = DesignProblem::with_dampers(ctx, 0.3, ObjectiveSpec::default(), &start, &bad, true)
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("rod2.c"), "{e}");
 }

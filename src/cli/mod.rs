@@ -1,4 +1,4 @@
-//! The command line: `simulate`, `optimize`, `sweep`, `study` and `fmu`, each in its own file; this file
+//! The command line: `simulate`, `stability`, `optimize`, `sweep`, `study`, `gait` and `fmu`, each in its own file; this file
 //! parses the arguments and dispatches. `src/main.rs` only calls [`main`].
 //!
 //! What it may import: everything (it is the application's top).
@@ -12,6 +12,7 @@ use crate::study::StudyOptions;
 use case_args::CaseArgs;
 use gait_args::GaitArgs;
 use optimize::OptimizeArgs;
+use pelvic_core::optimize::problem::ObjectiveKind;
 
 /// `println!` that ends the program quietly with status 141 (as a shell reports a process
 /// ended by SIGPIPE) when stdout is closed (`pelvic-assist simulate | head -1`), instead of
@@ -46,6 +47,7 @@ mod gait_args;
 mod optimize;
 mod progress;
 mod simulate;
+mod stability;
 mod study;
 mod sweep;
 
@@ -101,6 +103,23 @@ enum Command {
         #[command(flatten)]
         case: CaseArgs,
     },
+    /// The robustness check of a design: periodic gait, Floquet multipliers, det DP, the 62
+    /// perturbed starts, 100 cycles, ρ at ±5 % stride time and under the Table 3 tolerances.
+    Stability {
+        /// A preset (`table2`, `none`) or a design JSON file (also an optimizer result file).
+        #[arg(long)]
+        design: String,
+        /// Pelvic ability a ∈ [0, 1].
+        #[arg(long, default_value_t = 0.0)]
+        ability: f64,
+        /// Report JSON to write.
+        #[arg(long)]
+        out: Option<PathBuf>,
+        #[command(flatten)]
+        gait: GaitArgs,
+        #[command(flatten)]
+        case: CaseArgs,
+    },
     /// Optimize a design (CMA-ES); writes a JSON result (design, objective, errors, budget).
     Optimize {
         #[command(flatten)]
@@ -140,6 +159,17 @@ enum Command {
         /// Cycles of the periodic objective.
         #[arg(long, default_value_t = 5)]
         periodic_cycles: usize,
+        /// Which section beside the paper's: stable (the default: "gaits that last", the
+        /// stable objective without and with dampers), periodic (as --periodic), paper (none).
+        #[arg(long, value_name = "paper|periodic|stable", default_value = "stable")]
+        objective: String,
+        /// The stable objective's margin on the Floquet radius.
+        #[arg(long, default_value_t = 0.8)]
+        rho_max: f64,
+        /// Scale of the stable section's budget on top of --budget (1 = 3 000 evaluations per
+        /// job).
+        #[arg(long, default_value_t = 1.0)]
+        stable_budget: f64,
         /// Monte Carlo samples of the sensitivity analysis.
         #[arg(long, default_value_t = 300)]
         monte_carlo: usize,
@@ -180,6 +210,15 @@ pub fn main() -> ExitCode {
                 &c,
             )
         }),
+        Command::Stability {
+            design,
+            ability,
+            out,
+            gait,
+            case,
+        } => gait
+            .case(&case, false)
+            .and_then(|c| stability::stability(&design, ability, out.as_deref(), &c)),
         Command::Gait {
             ik,
             events,
@@ -197,17 +236,26 @@ pub fn main() -> ExitCode {
             seed,
             periodic,
             periodic_cycles,
+            objective,
+            rho_max,
+            stable_budget,
             monte_carlo,
             quiet,
             gait,
             case,
         } => gait.case(&case, true).and_then(|case| {
+            let kind = objective
+                .parse::<ObjectiveKind>()
+                .map_err(crate::Error::Objective)?;
             let opts = StudyOptions {
                 out_dir: out,
                 budget,
                 seed,
-                periodic,
+                periodic: periodic || kind == ObjectiveKind::Periodic,
                 periodic_cycles,
+                stable: kind == ObjectiveKind::Stable,
+                rho_max,
+                stable_budget,
                 monte_carlo_samples: monte_carlo,
                 case,
                 ..StudyOptions::default()

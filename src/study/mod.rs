@@ -21,7 +21,7 @@ use std::time::Instant;
 
 use pelvic_core::case::Case;
 use pelvic_core::optimize::job::{JobProgress, OptimizeResult};
-use pelvic_core::optimize::problem::ObjectiveSpec;
+use pelvic_core::optimize::problem::{ObjectiveKind, ObjectiveSpec};
 use pelvic_core::sim::SimContext;
 use serde::{Deserialize, Serialize};
 
@@ -31,6 +31,7 @@ use crate::report::plot::Band;
 use crate::report::study_report::study_report;
 
 mod case_run;
+mod lasting;
 mod monte_carlo;
 mod recording;
 mod sensitivity;
@@ -39,9 +40,14 @@ mod validation;
 
 pub use validation::{GrfValidation, GrfWindow};
 
+pub use lasting::LastingRow;
 pub use monte_carlo::{MonteCarlo, SUPPORT_TOLERANCE};
 pub use sensitivity::{SensitivityRow, TABLE3_TOLERANCE};
 pub use table2::OptimizeResultLite;
+
+fn one() -> f64 {
+    1.0
+}
 
 /// Evaluations per case at `--budget 1`.
 pub const DEFAULT_EVALS_PER_CASE: u64 = 100_000;
@@ -59,6 +65,15 @@ pub struct StudyOptions {
     pub periodic: bool,
     /// Gait cycles of the periodic objective.
     pub periodic_cycles: usize,
+    /// Run the section "gaits that last": every case with the stable objective, without and
+    /// with dampers, and the robustness check of every optimum.
+    pub stable: bool,
+    /// The stable objective's margin on the Floquet radius.
+    pub rho_max: f64,
+    /// Scales the stable section's budget on top of `budget` (1 = 3 000 evaluations per job at
+    /// `budget` 1, the default study's; the stable objective costs 20–30 cycles per evaluation).
+    #[serde(default = "one")]
+    pub stable_budget: f64,
     /// Gait cycles of the stability check (and of the `_<n>cycles` files and figures).
     pub stability_cycles: usize,
     /// Monte Carlo samples of the sensitivity analysis.
@@ -74,6 +89,8 @@ impl StudyOptions {
         self.case.validate()?;
         quantity::check_admissible(Named::Run(RunValue::Budget), self.budget)?;
         quantity::check_count(Named::Run(RunValue::Cycles), self.periodic_cycles as u64)?;
+        quantity::check_admissible(Named::Run(RunValue::RhoMax), self.rho_max)?;
+        quantity::check_admissible(Named::Run(RunValue::Budget), self.stable_budget)?;
         quantity::check_count(
             Named::Run(RunValue::StabilityCycles),
             self.stability_cycles as u64,
@@ -94,6 +111,9 @@ impl Default for StudyOptions {
             seed: 1,
             periodic: false,
             periodic_cycles: 5,
+            stable: true,
+            rho_max: pelvic_core::optimize::objective::DEFAULT_RHO_MAX,
+            stable_budget: 1.0,
             stability_cycles: 10,
             monte_carlo_samples: 300,
             case: Case::default(),
@@ -178,6 +198,10 @@ pub struct StudyResult {
     pub cases: Vec<(PaperCase, OptimizeResult)>,
     /// The periodic-objective optima (same order), when asked.
     pub periodic_cases: Vec<(PaperCase, OptimizeResult)>,
+    /// The section "gaits that last": per case, its paper (and periodic) optimum and the
+    /// stable-objective optima without and with dampers, each with its robustness check.
+    #[serde(default)]
+    pub lasting: Vec<LastingRow>,
     /// The paper's Table 2 design in our model at ability 0: one cycle's statistics, stability
     /// and springs (`None` when the study was interrupted before it).
     pub table2: Option<OptimizeResultLite>,
@@ -237,8 +261,9 @@ pub fn run(
         .chain(opts.periodic.then_some((
             true,
             ObjectiveSpec {
+                kind: ObjectiveKind::Periodic,
                 cycles: opts.periodic_cycles,
-                periodic: true,
+                ..ObjectiveSpec::default()
             },
         )))
         .collect();
@@ -261,6 +286,22 @@ pub fn run(
             } else {
                 cases.push((pc, res));
             }
+        }
+    }
+    let mut lasting_rows = Vec::new();
+    if opts.stable {
+        for (k, (pc, res)) in cases.iter().enumerate() {
+            if stop.load(Ordering::Relaxed) {
+                not_run.push(format!("{}_stable", pc.name));
+                continue;
+            }
+            let periodic = periodic_cases
+                .iter()
+                .find(|(c, _)| c.name == pc.name)
+                .map(|(_, r)| r);
+            lasting_rows.extend(lasting::run_case(
+                &setup, k, pc, res, periodic, log, progress, stop,
+            )?);
         }
     }
     let stopped = stop.load(Ordering::Relaxed);
@@ -308,6 +349,7 @@ pub fn run(
         options: opts.clone(),
         cases,
         periodic_cases,
+        lasting: lasting_rows,
         table2,
         sensitivity,
         monte_carlo,

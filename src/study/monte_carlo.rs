@@ -4,17 +4,16 @@ use std::path::Path;
 use std::sync::Arc;
 
 use bipop_cmaes::rng::SplitMix64;
+use pelvic_core::analysis::tolerance;
 use pelvic_core::model::device::Design;
 use pelvic_core::sim::SimContext;
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
-use super::sensitivity::{perturbed, rms_of, TABLE3_TOLERANCE};
+use super::sensitivity::{perturbed, rms_of};
 use crate::error::Result;
 use crate::report::plot;
-
-/// Tolerance assumed for the support force in the Monte Carlo (fraction; not in Table 3).
-pub const SUPPORT_TOLERANCE: f64 = 0.01;
+pub use pelvic_core::analysis::tolerance::SUPPORT_TOLERANCE;
 
 /// Monte Carlo over all design values with the Table 3 tolerances (uniform within ± each).
 #[derive(Clone, Debug, Serialize, Deserialize)]
@@ -56,16 +55,7 @@ pub(super) fn run(
     let n = d0.rods.len();
     let designs: Vec<Design> = (0..samples)
         .map(|_| {
-            let changes: Vec<(usize, f64)> = (0..Design::len_for(n))
-                .map(|i| {
-                    let tol = if i == 9 * n {
-                        SUPPORT_TOLERANCE
-                    } else {
-                        TABLE3_TOLERANCE[i % 9]
-                    };
-                    (i, tol * (2.0 * rng.uniform() - 1.0))
-                })
-                .collect();
+            let changes = tolerance::random_changes(&mut rng, n);
             perturbed(d0, &changes, bw_n)
         })
         .collect();

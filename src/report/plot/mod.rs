@@ -19,7 +19,9 @@
 //! * `style`: sizes and colours;
 //! * `render`: the `Figure` trait and the writing of `<stem>.svg` and `<stem>.png`;
 //! * `axes`: data runs and extents, axis ranges, tick labels, the title/legend header;
-//! * `tracking`, `convergence`, `histogram`, `ground_reaction`: the study's four figures;
+//! * `tracking`, `convergence`, `histogram`, `ground_reaction`: the study's figures of the
+//!   paper's objective and of a measured trial;
+//! * `floquet`: a periodic gait's multipliers and its perturbed starts;
 //! * `ability`: a sweep's curves against the pelvic ability.
 
 use std::path::PathBuf;
@@ -28,6 +30,7 @@ mod ability;
 mod axes;
 mod band;
 mod convergence;
+mod floquet;
 mod ground_reaction;
 mod histogram;
 mod render;
@@ -38,6 +41,7 @@ mod tracking;
 pub use ability::{plot_vs_ability, AbilityPanel};
 pub use band::Band;
 pub use convergence::plot_convergence;
+pub use floquet::{plot_multipliers, plot_perturbed_starts};
 pub use ground_reaction::plot_ground_reaction;
 pub use histogram::plot_histogram;
 pub use tracking::plot_tracking;

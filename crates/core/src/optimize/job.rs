@@ -1,13 +1,13 @@
 //! An optimization job: what to optimize (as a JSON-able object, so many jobs can be farmed
 //! out), the ask/tell loop evaluating each generation in parallel, and the result.
 
-use crate::analysis::fabrication::{self, SpringSpec};
+use crate::analysis::fabrication::{self, DamperSpec, SpringSpec};
 use crate::analysis::stability::{self, Stability};
 use crate::case::Case;
 use crate::json;
 use crate::model::device::DesignFileError;
 use crate::model::{Design, ModelError};
-use crate::optimize::problem::{DesignProblem, ObjectiveSpec};
+use crate::optimize::problem::{DesignProblem, ObjectiveKind, ObjectiveSpec};
 use crate::quantity::{self, Named, RunValue};
 use crate::sim::{CycleStats, Simulator};
 use bipop_cmaes::{Cmaes, CmaesConfig, CmaesError, RestartStrategy};
@@ -36,6 +36,11 @@ pub struct OptimizeJob {
     pub pins: BTreeMap<String, f64>,
     /// Objective: cycles and periodicity penalty.
     pub objective: ObjectiveSpec,
+    /// Search the dampers' coefficients too (MODEL.md §9.1, `rod{i}.c` ∈ [0, 200] N·s/m);
+    /// without, every c stays at the start design's value (0 for the presets) and the search
+    /// is the paper's 9n + 1 values.
+    #[serde(skip_serializing_if = "std::ops::Not::not")]
+    pub dampers: bool,
     /// The optimizer's settings: exact evaluation budget over all restarts (`max_evals`,
     /// default here 100 000), seed (default 1; same seed, same result, whatever the thread
     /// count), restart strategy, initial step size as a fraction of each box width, population
@@ -56,6 +61,7 @@ impl Default for OptimizeJob {
             start: "table2".into(),
             pins: BTreeMap::new(),
             objective: ObjectiveSpec::default(),
+            dampers: false,
             cmaes: CmaesConfig {
                 max_evals: DEFAULT_MAX_EVALS,
                 seed: 1,
@@ -105,6 +111,7 @@ impl OptimizeJob {
         self.case.validate()?;
         quantity::check_admissible(Named::Ability, self.ability)?;
         quantity::check_count(Named::Run(RunValue::Cycles), self.objective.cycles as u64)?;
+        quantity::check_admissible(Named::Run(RunValue::RhoMax), self.objective.rho_max)?;
         quantity::check_count(Named::Run(RunValue::Evaluations), self.cmaes.max_evals)?;
         if let Some(n) = self.cmaes.population_size {
             quantity::check_count(Named::Run(RunValue::Population), n as u64)?;
@@ -117,10 +124,23 @@ impl OptimizeJob {
         self.case.check_work(
             "the optimization",
             self.cmaes.max_evals,
-            self.objective.cycles as u64,
+            self.cycles_per_evaluation(),
             quantity::MAX_JOB_STEPS,
         )?;
         Ok(())
+    }
+}
+
+impl OptimizeJob {
+    /// Gait cycles one evaluation simulates at most: the objective's cycles, or for the
+    /// stable objective the cycle maps of a periodic-gait search at most (1 + 3 plain +
+    /// 25 Newton iterations of 6 + 7 + a final 6) with the cycle from the reference and the one
+    /// on the gait: 337, rounded up.
+    pub fn cycles_per_evaluation(&self) -> u64 {
+        match self.objective.kind {
+            ObjectiveKind::Stable => 340,
+            _ => self.objective.cycles as u64,
+        }
     }
 }
 
@@ -178,6 +198,9 @@ pub struct OptimizeResult {
     pub stability: Stability,
     /// Per spring: pulley, compression, length and force ranges.
     pub springs: Vec<SpringSpec>,
+    /// Per damper (rods with c > 0): peak force and mean dissipated power over the cycle.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub dampers: Vec<DamperSpec>,
 }
 
 /// Why a job could not run.
@@ -211,7 +234,14 @@ pub fn run(
     job.validate()?;
     let ctx = job.case.context(true)?;
     let start = Design::load(&job.start)?;
-    let problem = DesignProblem::new(ctx.clone(), job.ability, job.objective, &start, &job.pins)?;
+    let problem = DesignProblem::with_dampers(
+        ctx.clone(),
+        job.ability,
+        job.objective,
+        &start,
+        &job.pins,
+        job.dampers,
+    )?;
     if problem.free.is_empty() {
         return Err(JobError::AllPinned);
     }
@@ -282,6 +312,7 @@ pub fn run(
     let mut rows = Vec::new();
     let one = sim.run_cycles(1, Some(&mut rows));
     let springs = fabrication::springs(&sim, &rows);
+    let dampers = fabrication::dampers(&sim, &rows);
     let stability = stability::analyze(&ctx, &design, job.ability, job.stability_cycles);
     let result = es.result();
     Ok(OptimizeResult {
@@ -304,6 +335,7 @@ pub fn run(
         history,
         stability,
         springs,
+        dampers,
     })
 }
 
