@@ -83,10 +83,21 @@ fn exports_and_model_description() {
         61,
         "the paper's 55 design values and the six dampers"
     );
-    // The dampers come after every other variable: the paper's value references are kept.
+    // The dampers and then the gait coefficients are appended after the first version's
+    // variables, so the paper's value references are kept.
     let first_c = vr("device.rod[1].c") as usize;
-    assert_eq!(first_c, vars.len() - 6);
-    assert!(vars[..first_c].iter().all(|v| !v.name.ends_with("].c")));
+    for r in 0..6 {
+        assert_eq!(
+            vr(&format!("device.rod[{}].c", r + 1)) as usize,
+            first_c + r
+        );
+    }
+    assert!(vars[..first_c]
+        .iter()
+        .all(|v| !v.name.ends_with("].c") && !v.name.starts_with("gait.series.")));
+    assert!(vars[first_c + 6..]
+        .iter()
+        .all(|v| v.name.starts_with("gait.series.")));
     // ModelStructure: 1-based indices of the outputs, dependencies on inputs only.
     let outputs: Vec<usize> = f
         .vars

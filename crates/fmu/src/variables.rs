@@ -129,11 +129,18 @@ mod tests {
             .filter(|v| matches!(v.access, Access::Param(ParamId::Design(_))))
             .count();
         assert_eq!(params, 61);
-        let last: Vec<&str> = vars[vars.len() - N_RODS..]
+        // The first version's variables keep their value references: the dampers, then the
+        // gait coefficients, are appended after them.
+        let first_damper = by_name("device.rod[1].c").unwrap().value_reference as usize;
+        assert!(vars[first_damper..first_damper + N_RODS]
             .iter()
-            .map(|v| v.name.as_str())
-            .collect();
-        assert_eq!(last[0], "device.rod[1].c", "the dampers come last");
+            .all(|v| v.name.starts_with("device.rod[") && v.name.ends_with("].c")));
+        assert!(vars[..first_damper]
+            .iter()
+            .all(|v| !v.name.ends_with("].c") && !v.name.starts_with("gait.series.")));
+        assert!(vars[first_damper + N_RODS..]
+            .iter()
+            .all(|v| v.name.starts_with("gait.series.")));
         assert_eq!(by_name("device.rod[6].c").unwrap().start, Some(0.0));
         assert_eq!(
             by_name("device.f_g").unwrap().start,
