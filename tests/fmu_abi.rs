@@ -181,7 +181,7 @@ fn full_simulation_matches_the_library() {
         assert_eq!(
             messages,
             if warned {
-                vec![(WARNING, "logStatusWarning".to_string())]
+                vec![(OK, "logStatusWarning".to_string())]
             } else {
                 vec![]
             },

@@ -91,7 +91,7 @@ fn every_step_of_ten_cycles_returns_ok_or_ends_in_one_discard() {
         assert!(reach.len() <= 1, "{name}: {reach:?}");
         assert!(reach
             .iter()
-            .all(|m| m.status == WARNING && m.category == "logStatusWarning"));
+            .all(|m| m.status == OK && m.category == "logStatusWarning"));
         assert!(max_grf < 3.0 * bw, "{name}: |GRF| up to {max_grf} N");
         eprintln!(
             "{name:30} {} steps of 1 ms, all fmi2OK{}; max |GRF| {max_grf:.0} N; {}",

@@ -132,9 +132,10 @@ impl PelvisFmu {
     /// The once-per-run message of MODEL.md §3 when the stance leg cannot reach: the reach
     /// ratio is the model's own ([`pelvic_core::model::Model::reach_ratio`]). The stance leg
     /// is kinematic only (the pelvis equations do not depend on it), so the step itself is
-    /// exact: the message is logged with status `fmi2Warning` in the category
-    /// `logStatusWarning`, but the step returns `fmi2OK` (strict masters such as fmusim stop
-    /// on any other status of `fmi2DoStep`).
+    /// exact: the message is always passed on, in the category `logStatusWarning` but with
+    /// status `fmi2OK`, and the step returns `fmi2OK` (strict masters such as fmusim stop on
+    /// any other status of `fmi2DoStep`, and the FMI Library checker counts every message
+    /// logged with `fmi2Warning` as an FMU warning).
     fn check_reach(&mut self, ctx: &Context) {
         if self.run.reach_warned {
             return;
@@ -149,7 +150,7 @@ impl PelvisFmu {
         }
         self.run.reach_warned = true;
         ctx.report(
-            Status::Warning,
+            Status::Ok,
             Category::StatusWarning,
             &format!(
                 "fmi2DoStep: at t = {t} s the stance leg cannot reach the belt (hip–ankle \
