@@ -17,8 +17,9 @@ use pelvic_core::model::gait::GaitCoefficients;
 /// What `gait --out` writes.
 #[derive(Serialize)]
 struct GaitFile<'a> {
-    /// The fitted reference (`GaitCoefficients`, the shape of `data/gait_reference.json`).
-    reference: &'a GaitCoefficients,
+    /// The fitted reference (`GaitCoefficients`, the shape of `data/gait_reference.json`;
+    /// always present for a trial's case).
+    reference: Option<&'a GaitCoefficients>,
     /// The stride time used (s): the trial's unless `--stride-time` was given.
     stride_time_s: f64,
     /// The treadmill speed used (m/s): the trial's unless `--speed` was given.
@@ -83,10 +84,7 @@ pub(super) fn gait(
     }
     if let Some(path) = out {
         let file = GaitFile {
-            reference: case
-                .reference
-                .as_ref()
-                .expect("a trial case has its reference"),
+            reference: case.reference.as_ref(),
             stride_time_s: case.stride_time_s,
             belt_speed_m_s: case.belt_speed_m_s,
             fmu_start_values: case.structured_values(),

@@ -157,15 +157,15 @@ impl EventArgs {
         if let (Some((grf, ev, threshold)), Some(src)) = (&force, coeffs.source.as_mut()) {
             src.measured_grf = Some(measured_grf(grf, ev, &src.strides_s, *threshold)?);
         }
-        let src = coeffs
-            .source
-            .as_ref()
-            .expect("a fitted trial has its source");
-        if !case_args.given(CaseValue::StrideTime) {
-            case.stride_time_s = src.stride_time_s;
-        }
-        if !case_args.given(CaseValue::BeltSpeed) {
-            case.belt_speed_m_s = src.speed_m_s;
+        // A fitted trial always has its source (the trial's timing); the settings given on
+        // the command line win.
+        if let Some(src) = coeffs.source.as_ref() {
+            if !case_args.given(CaseValue::StrideTime) {
+                case.stride_time_s = src.stride_time_s;
+            }
+            if !case_args.given(CaseValue::BeltSpeed) {
+                case.belt_speed_m_s = src.speed_m_s;
+            }
         }
         case.reference = Some(coeffs);
         case.validate()?;
