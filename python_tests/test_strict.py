@@ -15,7 +15,9 @@ from test_simulation import ROD_KEYS
 
 CYCLES = 10
 STUDY = sorted((ROOT / "docs" / "study").glob("*.design.json"))
-assert len(STUDY) == 10, "the study's ten optima"
+# The snapshot's optima: paper and periodic objectives, and the stable objective without and
+# with dampers.
+assert len(STUDY) == 20, "the study's twenty optima"
 
 
 def run(fmu_path, start_values):
@@ -60,6 +62,8 @@ def test_the_default_experiment_runs_ten_cycles_with_only_ok(fmu_path):
 def test_every_study_optimum_returns_only_ok_until_it_ends(fmu_path, path):
     design = json.loads(path.read_text())
     start = {f"device.rod[{i + 1}].{name}": rod[key] for i, rod in enumerate(design["rods"]) for key, name in ROD_KEYS.items()}
+    # A rod's damper (N·s/m), when the design has one.
+    start.update({f"device.rod[{i + 1}].c": rod["c_n_s_per_m"] for i, rod in enumerate(design["rods"]) if "c_n_s_per_m" in rod})
     start["device.f_g"] = design["f_g_N"]
     start["subject.ability"] = int(re.match(r"ability(\d+)", path.name).group(1)) / 100
     res, statuses = run(fmu_path, start)

@@ -33,7 +33,8 @@ fn cases() -> Vec<(String, Design, f64)> {
         })
         .collect();
     study.sort_by(|a, b| a.0.cmp(&b.0));
-    assert_eq!(study.len(), 10, "the study's ten optima");
+    // Paper and periodic objectives, and the stable one without and with dampers.
+    assert_eq!(study.len(), 20, "the study's twenty optima");
     out.extend(study);
     out
 }

@@ -99,7 +99,7 @@ fn ground_reaction_stays_physical_over_ten_cycles() {
     let ten_s = 10.0 * ctx.model.period();
     let mut cases = vec![("table2".to_string(), Design::table2(), 0.0)];
     cases.extend(study_designs());
-    assert!(cases.len() >= 11, "the study's 10 designs and Table 2");
+    assert!(cases.len() >= 21, "the study's 20 designs and Table 2");
     let mut lasting = 0;
     for (name, d, a) in cases {
         let e = extremes(&ctx, &d, a, 10.0);
@@ -121,7 +121,11 @@ fn ground_reaction_stays_physical_over_ten_cycles() {
             e.max_at_s
         );
         let lasts = (e.lasted_s - ten_s).abs() < 1e-9;
-        let bound = if lasts { 0.02 } else { 0.25 };
+        // At most 0.1 BW per 1 ms sample (100 BW/s, the upper end of the loading rates of a
+        // heel strike) while the run lasts, 0.25 BW on the way to a divergence; the artefact
+        // of differentiating the stance leg's inverse kinematics at full reach was 1e5–1e6 N
+        // in one sample.
+        let bound = if lasts { 0.1 } else { 0.25 };
         assert!(
             e.max_jump_n < bound * bw,
             "{name}: GRF jumps {} N at {} s",
