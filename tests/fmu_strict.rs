@@ -5,6 +5,7 @@
 //! own simulator) ends with one fmi2Discard; the stance leg's out-of-reach message is logged
 //! once, never returned as a status; the ground reaction stays below 3 body weights.
 
+mod common;
 mod fmu_support;
 
 use fmu_support::*;
@@ -14,25 +15,8 @@ use pelvic_core::sim::{SimConfig, SimContext, Simulator};
 const H_S: f64 = 1e-3;
 
 fn cases() -> Vec<(String, Design, f64)> {
-    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/study");
     let mut out = vec![("table2 (the default)".to_string(), Design::table2(), 0.0)];
-    let mut study: Vec<(String, Design, f64)> = std::fs::read_dir(&dir)
-        .unwrap()
-        .flatten()
-        .filter_map(|e| {
-            let name = e.file_name().to_string_lossy().into_owned();
-            let stem = name.strip_suffix(".design.json")?.to_string();
-            let pct: f64 = stem
-                .strip_prefix("ability")?
-                .split('_')
-                .next()?
-                .parse()
-                .ok()?;
-            let design = Design::load(e.path().to_str().unwrap()).unwrap();
-            Some((stem, design, pct / 100.0))
-        })
-        .collect();
-    study.sort_by(|a, b| a.0.cmp(&b.0));
+    let study = common::study_designs();
     // Paper and periodic objectives, and the stable one without and with dampers.
     assert_eq!(study.len(), 20, "the study's twenty optima");
     out.extend(study);

@@ -3,6 +3,9 @@
 //! bound on what a walking leg carries and changes continuously between samples of one
 //! stance, including where the knee reaches full extension.
 
+mod common;
+
+use common::study_designs;
 use pelvic_core::model::{Design, Model};
 use pelvic_core::sim::{SimConfig, SimContext, Simulator};
 use std::sync::Arc;
@@ -58,29 +61,6 @@ fn extremes(ctx: &Arc<SimContext>, design: &Design, ability: f64, cycles: f64) -
         last = Some((o.stance, grf));
     }
     e
-}
-
-/// The committed study optima (docs/study/*.design.json) with the ability in their name.
-fn study_designs() -> Vec<(String, Design, f64)> {
-    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/study");
-    let mut out: Vec<(String, Design, f64)> = std::fs::read_dir(&dir)
-        .unwrap()
-        .flatten()
-        .filter_map(|e| {
-            let name = e.file_name().to_string_lossy().into_owned();
-            let stem = name.strip_suffix(".design.json")?.to_string();
-            let pct: f64 = stem
-                .strip_prefix("ability")?
-                .split('_')
-                .next()?
-                .parse()
-                .ok()?;
-            let design = Design::load(e.path().to_str().unwrap()).unwrap();
-            Some((stem, design, pct / 100.0))
-        })
-        .collect();
-    out.sort_by(|a, b| a.0.cmp(&b.0));
-    out
 }
 
 fn context() -> Arc<SimContext> {

@@ -37,3 +37,27 @@ pub fn random_design(rng: &mut Rng, body_weight_n: f64) -> Design {
         f_g_n: rng.uniform_in(0.0, body_weight_n),
     }
 }
+
+/// The committed study optima (`docs/study/*.design.json`), each with the pelvic ability its
+/// name gives (`ability60_free_stable` → 0.6), sorted by name.
+pub fn study_designs() -> Vec<(String, Design, f64)> {
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/study");
+    let mut out: Vec<(String, Design, f64)> = std::fs::read_dir(&dir)
+        .unwrap()
+        .flatten()
+        .filter_map(|e| {
+            let name = e.file_name().to_string_lossy().into_owned();
+            let stem = name.strip_suffix(".design.json")?.to_string();
+            let pct: f64 = stem
+                .strip_prefix("ability")?
+                .split('_')
+                .next()?
+                .parse()
+                .ok()?;
+            let design = Design::load(e.path().to_str().unwrap()).unwrap();
+            Some((stem, design, pct / 100.0))
+        })
+        .collect();
+    out.sort_by(|a, b| a.0.cmp(&b.0));
+    out
+}
