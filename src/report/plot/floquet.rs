@@ -24,8 +24,10 @@ struct Multipliers<'a> {
 }
 
 impl Figure for Multipliers<'_> {
+    /// 100 px of header above a body whose plot area is square (556 × 556 px inside the 12 px
+    /// margins, 60 px of y labels and 46 px of x labels), so the unit circle is round.
     fn size(&self) -> (u32, u32) {
-        (640, 640)
+        (640, 100 + 12 + 556 + 12 + 46)
     }
 
     fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<(), FigureError> {
