@@ -160,7 +160,8 @@ fn the_grid_has_a_job_per_subject_ability_and_seed_with_the_spec_copied_in() {
         r#"{{"name": "cohort", "abilities": {abilities:?}, "seeds": [1, 2, 3],
             "subjects": ["fukuchi", {{"label": "tall", "height_m": 1.95, "mass_kg": 90}}],
             "budget": 1234, "objective": {{"cycles": 3}}, "pins": {{"f_g": 206.5}},
-            "cmaes": {{"restart": "ipop"}}, "case": {{"harmonics": 6}}, "stability_cycles": 4}}"#
+            "cmaes": {{"restart": "ipop"}}, "case": {{"harmonics": 6}}, "stability_cycles": 4,
+            "dampers": true}}"#
     );
     let plan = expand(&spec(&text), Path::new(".")).unwrap();
     assert_eq!(plan.subjects.len(), 9);
@@ -171,6 +172,7 @@ fn the_grid_has_a_job_per_subject_ability_and_seed_with_the_spec_copied_in() {
     assert_eq!(hashes.len(), plan.jobs.len(), "every job its own hash");
     for j in &plan.jobs {
         assert_eq!(j.job.cmaes.max_evals, 1234);
+        assert!(j.job.dampers, "the spec's dampers reach every job");
         assert_eq!(j.job.cmaes.seed, j.seed);
         assert_eq!(j.job.objective.cycles, 3);
         assert_eq!(j.job.pins.get("f_g"), Some(&206.5));

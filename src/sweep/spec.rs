@@ -72,6 +72,9 @@ pub struct SweepSpec {
     /// The jobs' stability cycles.
     #[serde(default)]
     pub stability_cycles: Option<usize>,
+    /// Whether the jobs search a damper per rod (`c`, N·s/m; the job file's `dampers`).
+    #[serde(default)]
+    pub dampers: Option<bool>,
 }
 
 fn default_name() -> String {
@@ -348,6 +351,7 @@ pub fn expand(spec: &SweepSpec, dir: &Path) -> Result<Plan> {
                     ("pins", spec.pins.clone()),
                     ("start", spec.start.clone().map(Value::from)),
                     ("stability_cycles", spec.stability_cycles.map(Value::from)),
+                    ("dampers", spec.dampers.map(Value::from)),
                 ];
                 for (key, value) in verbatim {
                     if let Some(v) = value {
