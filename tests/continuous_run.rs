@@ -4,32 +4,14 @@
 //! massless legs) has a closed-form motion that RK4 reproduces exactly (ψ linear or quadratic
 //! in t), so the times are known.
 
+mod common;
+
+use common::free_pelvis_model;
 use nalgebra::Vector3;
 use pelvic_core::model::device::{Design, Rod};
-use pelvic_core::model::dynamics::{Model, Options};
-use pelvic_core::model::fourier::FourierSeries;
-use pelvic_core::model::gait::GaitReference;
-use pelvic_core::model::{ModelError, Subject};
+use pelvic_core::model::ModelError;
 use pelvic_core::sim::{SimConfig, SimContext, Simulator, Status};
 use std::sync::Arc;
-
-/// A free pelvis: hips at G, G fixed, no gravity, massless legs, reference angles zero.
-fn spinning_model() -> Model {
-    let mut subject = Subject::default_subject();
-    subject.hip_right_m = [0.0, 0.0, 0.0];
-    subject.thigh_mass_kg = 0.0;
-    subject.shank_mass_kg = 0.0;
-    subject.foot_mass_kg = 0.0;
-    let mut gait = GaitReference::embedded(8, 1.44, 0.6).unwrap();
-    let zero = || FourierSeries::constant(0.0);
-    gait.com = [zero(), zero(), zero()];
-    gait.angles = [zero(), zero(), zero()];
-    let options = Options {
-        gravity_m_s2: 0.0,
-        ..Options::default()
-    };
-    Model::new(subject, gait, options).unwrap()
-}
 
 /// Rod 1 of an otherwise empty device: attachment on the rod at d_s = `d_m` along x of P,
 /// a negligible spring (1e-6 N/m) anchored at radius `radius_m` and azimuth `azimuth_rad`.
@@ -55,7 +37,7 @@ fn spinning(design: &Design, step_s: f64, rate_rad_s: f64) -> Simulator {
         max_step_s: step_s,
         ..SimConfig::default()
     };
-    let ctx = SimContext::new(spinning_model(), cfg, false).unwrap();
+    let ctx = SimContext::new(free_pelvis_model(), cfg, false).unwrap();
     let mut sim = Simulator::new(Arc::clone(&ctx), design, 0.0, 0.0).unwrap();
     sim.set_state(Vector3::zeros(), Vector3::new(rate_rad_s, 0.0, 0.0));
     sim
@@ -96,7 +78,7 @@ fn a_stage_state_below_1_mm_is_no_collapse() {
     // past the true turning angle; an anchor 0.3 mm off that predicted point is 1.5 mm from
     // the true path's closest point: no collapse, though the stage state is at 0.3 mm.
     let (d, eps, alpha, h, t_turn): (f64, f64, f64, f64, f64) = (0.5, 3e-4, 60.0, 0.02, 0.11);
-    let model = spinning_model();
+    let model = free_pelvis_model();
     let i_zz = model.subject.pelvis_inertia_kgm2[2];
     let omega0 = alpha * t_turn;
     let psi_true = omega0 * t_turn - 0.5 * alpha * t_turn * t_turn;

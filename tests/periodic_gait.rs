@@ -1,13 +1,11 @@
 //! MODEL.md §9.2: the periodic gait (fixed point of the cycle map) and its Floquet multipliers,
 //! checked against a closed-form monodromy, an independent Jacobian and its own invariants.
 
+mod common;
+
 use nalgebra::{Matrix2, Vector3};
 use pelvic_core::analysis::periodic::{self, OrbitError};
 use pelvic_core::model::device::{Design, Rod};
-use pelvic_core::model::dynamics::{Model, Options};
-use pelvic_core::model::fourier::FourierSeries;
-use pelvic_core::model::gait::GaitReference;
-use pelvic_core::model::Subject;
 use pelvic_core::sim::{SimConfig, SimContext};
 use std::sync::Arc;
 
@@ -103,20 +101,7 @@ fn forward_and_central_difference_jacobians_agree_on_three_designs() {
 /// damped oscillator in ψ (ω² = k d²/I, 2γ = c d²/I) and free in θ and φ.
 #[test]
 fn the_monodromy_of_a_damped_linear_oscillator_is_its_closed_form() {
-    let mut subject = Subject::default_subject();
-    subject.hip_right_m = [0.0, 0.0, 0.0];
-    subject.thigh_mass_kg = 0.0;
-    subject.shank_mass_kg = 0.0;
-    subject.foot_mass_kg = 0.0;
-    let mut gait = GaitReference::embedded(8, 1.44, 0.6).unwrap();
-    let zero = || FourierSeries::constant(0.0);
-    gait.com = [zero(), zero(), zero()];
-    gait.angles = [zero(), zero(), zero()];
-    let options = Options {
-        gravity_m_s2: 0.0,
-        ..Options::default()
-    };
-    let model = Model::new(subject, gait, options).unwrap();
+    let model = common::free_pelvis_model();
     let (k, c, d_s, m, d_m, a) = (120.0, 20.0, 0.6, 1.2, 0.8, 0.5);
     let mut design = Design::none();
     design.rods[0] = Rod {

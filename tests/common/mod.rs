@@ -61,3 +61,25 @@ pub fn study_designs() -> Vec<(String, Design, f64)> {
     out.sort_by(|a, b| a.0.cmp(&b.0));
     out
 }
+
+/// A free pelvis: hips at G, G fixed, no gravity, massless legs, reference angles zero (the
+/// default subject and the embedded gait's timing at 8 harmonics).
+pub fn free_pelvis_model() -> pelvic_core::model::dynamics::Model {
+    use pelvic_core::model::dynamics::{Model, Options};
+    use pelvic_core::model::fourier::FourierSeries;
+    use pelvic_core::model::gait::GaitReference;
+    let mut subject = pelvic_core::model::Subject::default_subject();
+    subject.hip_right_m = [0.0, 0.0, 0.0];
+    subject.thigh_mass_kg = 0.0;
+    subject.shank_mass_kg = 0.0;
+    subject.foot_mass_kg = 0.0;
+    let mut gait = GaitReference::embedded(8, 1.44, 0.6).unwrap();
+    let zero = || FourierSeries::constant(0.0);
+    gait.com = [zero(), zero(), zero()];
+    gait.angles = [zero(), zero(), zero()];
+    let options = Options {
+        gravity_m_s2: 0.0,
+        ..Options::default()
+    };
+    Model::new(subject, gait, options).unwrap()
+}
