@@ -1,6 +1,5 @@
 //! One case of the study: optimize, record, and write its files and figures.
 
-use std::collections::BTreeMap;
 use std::sync::atomic::AtomicBool;
 
 use bipop_cmaes::{CmaesConfig, RestartStrategy};
@@ -37,10 +36,7 @@ pub(super) fn run_case(
     } else {
         pc.name.clone()
     };
-    let mut pins = BTreeMap::new();
-    if let Some(f) = pc.support_fixed_bw {
-        pins.insert("f_g".to_string(), f * setup.bw_n);
-    }
+    let pins = pc.pins(setup.bw_n);
     let job = OptimizeJob {
         name: name.clone(),
         case: opts.case.clone(),

@@ -3,7 +3,6 @@
 //! optimum, beside that optimum (and the periodic one when run), each with the robustness
 //! check of its periodic gait.
 
-use std::collections::BTreeMap;
 use std::sync::atomic::AtomicBool;
 
 use bipop_cmaes::{CmaesConfig, RestartStrategy};
@@ -118,10 +117,7 @@ pub(super) fn run_case(
             pc.name,
             if dampers { "_dampers" } else { "" }
         );
-        let mut pins = BTreeMap::new();
-        if let Some(f) = pc.support_fixed_bw {
-            pins.insert("f_g".to_string(), f * setup.bw_n);
-        }
+        let pins = pc.pins(setup.bw_n);
         let job = OptimizeJob {
             name: name.clone(),
             case: opts.case.clone(),

@@ -135,6 +135,17 @@ pub struct PaperCase {
     pub paper_support_bw: Option<f64>,
 }
 
+impl PaperCase {
+    /// The case's pinned design values: the support force f_g (N) when it is fixed, as a
+    /// fraction `support_fixed_bw` of the body weight `body_weight_n` (N).
+    pub fn pins(&self, body_weight_n: f64) -> std::collections::BTreeMap<String, f64> {
+        self.support_fixed_bw
+            .map(|f| ("f_g".to_string(), f * body_weight_n))
+            .into_iter()
+            .collect()
+    }
+}
+
 /// The paper's cases, in its order.
 pub fn paper_cases() -> Vec<PaperCase> {
     let c = |name: &str, a: f64, fixed: Option<f64>, paper: Option<f64>| PaperCase {
