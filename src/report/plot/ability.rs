@@ -8,11 +8,12 @@ use std::path::Path;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
-use super::axes::{axis_step, draw_header, finite_extent, finite_range, finite_runs, padded};
+use super::axes::{
+    axis_step, draw_header, finite_extent, finite_range, finite_runs, padded, HouseStyle,
+};
 use super::axes::{tick_label, Key};
 use super::render::{de, write_figure, Figure};
-use super::style::{ACTUAL, BAND_ALPHA, BAND_FILL, DESIRED, GRID, GUIDE, Y_TICKS};
-use super::text::font;
+use super::style::{ACTUAL, BAND_ALPHA, BAND_FILL, DESIRED, GUIDE, Y_TICKS};
 use super::FigureError;
 
 /// Width of the figure and height of one panel (pixels).
@@ -83,11 +84,7 @@ impl Figure for VsAbility<'_> {
                 .y_labels(Y_TICKS)
                 .x_label_formatter(&x_fmt)
                 .y_label_formatter(&y_fmt)
-                .max_light_lines(0)
-                .bold_line_style(GRID)
-                .axis_style(GUIDE)
-                .label_style(font(15.0))
-                .axis_desc_style(font(18.0))
+                .house_style()
                 .y_desc(p.y_desc);
             if last {
                 mesh.x_desc("Pelvic ability (%)");

@@ -192,6 +192,25 @@ pub(super) fn draw_header<DB: DrawingBackend>(
     Ok(())
 }
 
+/// The house style of every chart's mesh, as a step of plotters' mesh builder chain.
+pub(super) trait HouseStyle {
+    /// No light lines, the grid and axis colours, 15 px tick labels and 18 px axis titles (a
+    /// figure may override any of them after this call).
+    fn house_style(&mut self) -> &mut Self;
+}
+
+impl<X: Ranged, Y: Ranged, DB: DrawingBackend> HouseStyle
+    for plotters::chart::MeshStyle<'_, '_, X, Y, DB>
+{
+    fn house_style(&mut self) -> &mut Self {
+        self.max_light_lines(0)
+            .bold_line_style(super::style::GRID)
+            .axis_style(GUIDE)
+            .label_style(font(15.0))
+            .axis_desc_style(font(18.0))
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -6,10 +6,11 @@ use std::path::Path;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
-use super::axes::{axis_step, draw_header, finite_extent, finite_range, padded, tick_label};
+use super::axes::{
+    axis_step, draw_header, finite_extent, finite_range, padded, tick_label, HouseStyle,
+};
 use super::render::{de, write_figure, Figure};
-use super::style::{ACTUAL, GRID, GUIDE, SMALL_SIZE};
-use super::text::font;
+use super::style::{ACTUAL, SMALL_SIZE};
 use super::FigureError;
 
 struct Convergence<'a> {
@@ -47,11 +48,7 @@ impl Figure for Convergence<'_> {
             .y_labels(7)
             .x_label_formatter(&x_fmt)
             .y_label_formatter(&y_fmt)
-            .max_light_lines(0)
-            .bold_line_style(GRID)
-            .axis_style(GUIDE)
-            .label_style(font(15.0))
-            .axis_desc_style(font(18.0))
+            .house_style()
             .x_desc("Objective evaluations")
             .y_desc("log₁₀(best objective)")
             .draw()

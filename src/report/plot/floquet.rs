@@ -8,9 +8,9 @@ use plotters::coord::Shift;
 use plotters::element::DashedPathElement;
 use plotters::prelude::*;
 
-use super::axes::{axis_step, draw_header, tick_label, Key};
+use super::axes::{axis_step, draw_header, tick_label, HouseStyle, Key};
 use super::render::{de, write_figure, Figure};
-use super::style::{ACTUAL, DESIRED, GRID, GUIDE, SMALL_SIZE};
+use super::style::{ACTUAL, DESIRED, GUIDE, SMALL_SIZE};
 use super::text::font;
 use super::FigureError;
 
@@ -59,10 +59,7 @@ impl Figure for Multipliers<'_> {
             .y_labels(7)
             .x_label_formatter(&fmt)
             .y_label_formatter(&fmt)
-            .max_light_lines(0)
-            .bold_line_style(GRID)
-            .axis_style(GUIDE)
-            .label_style(font(15.0))
+            .house_style()
             .axis_desc_style(font(17.0))
             .x_desc("Re λ")
             .y_desc("Im λ")
@@ -169,11 +166,7 @@ impl Figure for Starts<'_> {
             .x_labels(11)
             .y_labels(7)
             .y_label_formatter(&y_fmt)
-            .max_light_lines(0)
-            .bold_line_style(GRID)
-            .axis_style(GUIDE)
-            .label_style(font(15.0))
-            .axis_desc_style(font(18.0))
+            .house_style()
             .x_desc("Gait cycle")
             .y_desc("log₁₀ max |q − q*| (deg)")
             .draw()

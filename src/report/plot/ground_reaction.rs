@@ -8,10 +8,11 @@ use plotters::coord::Shift;
 use plotters::element::DashedPathElement;
 use plotters::prelude::*;
 
-use super::axes::{axis_step, draw_header, finite_extent, finite_range, padded, tick_label, Key};
+use super::axes::{
+    axis_step, draw_header, finite_extent, finite_range, padded, tick_label, HouseStyle, Key,
+};
 use super::render::{de, write_figure, Figure};
-use super::style::{ACTUAL, BAND_ALPHA, BAND_FILL, DESIRED, GRID, GUIDE, SMALL_SIZE};
-use super::text::font;
+use super::style::{ACTUAL, BAND_ALPHA, BAND_FILL, DESIRED, SMALL_SIZE};
 use super::FigureError;
 
 struct GroundReaction<'a> {
@@ -56,11 +57,7 @@ impl Figure for GroundReaction<'_> {
             .y_labels(7)
             .x_label_formatter(&x_fmt)
             .y_label_formatter(&y_fmt)
-            .max_light_lines(0)
-            .bold_line_style(GRID)
-            .axis_style(GUIDE)
-            .label_style(font(15.0))
-            .axis_desc_style(font(18.0))
+            .house_style()
             .x_desc("Gait cycle (%)")
             .y_desc("Vertical ground reaction (N)")
             .draw()

@@ -8,11 +8,10 @@ use plotters::element::DashedPathElement;
 use plotters::prelude::*;
 
 use super::axes::{
-    axis_step, draw_header, finite_extent, finite_range, padded, short, tick_label, Key,
+    axis_step, draw_header, finite_extent, finite_range, padded, short, tick_label, HouseStyle, Key,
 };
 use super::render::{de, write_figure, Figure};
-use super::style::{BARS, BAR_EDGE, DESIRED, GRID, GUIDE, SMALL_SIZE};
-use super::text::font;
+use super::style::{BARS, BAR_EDGE, DESIRED, SMALL_SIZE};
 use super::FigureError;
 
 struct Histogram<'a> {
@@ -59,11 +58,7 @@ impl Figure for Histogram<'_> {
             .y_labels(6)
             .x_label_formatter(&x_fmt)
             .y_label_formatter(&y_fmt)
-            .max_light_lines(0)
-            .bold_line_style(GRID)
-            .axis_style(GUIDE)
-            .label_style(font(15.0))
-            .axis_desc_style(font(18.0))
+            .house_style()
             .x_desc(self.x_label)
             .y_desc("Count")
             .draw()

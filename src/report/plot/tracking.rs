@@ -9,13 +9,13 @@ use plotters::element::DashedPathElement;
 use plotters::prelude::*;
 
 use super::axes::{
-    axis_step, draw_header, finite_extent, finite_range, finite_runs, padded, tick_label, Key, Runs,
+    axis_step, draw_header, finite_extent, finite_range, finite_runs, padded, tick_label,
+    HouseStyle, Key, Runs,
 };
 use super::render::{de, write_figure, Figure};
 use super::style::{
-    ACTUAL, BAND_ALPHA, BAND_FILL, DESIRED, GRID, GUIDE, MAX_CYCLES, TRACKING_SIZE, Y_TICKS,
+    ACTUAL, BAND_ALPHA, BAND_FILL, DESIRED, GUIDE, MAX_CYCLES, TRACKING_SIZE, Y_TICKS,
 };
-use super::text::font;
 use super::{Band, FigureError, Trace};
 
 /// Panel order as in the paper: tilt, obliquity, rotation; indices into `Trace::deg`.
@@ -176,11 +176,7 @@ impl Figure for Tracking<'_> {
                 .y_labels(Y_TICKS)
                 .x_label_formatter(&x_fmt)
                 .y_label_formatter(&y_fmt)
-                .max_light_lines(0)
-                .bold_line_style(GRID)
-                .axis_style(GUIDE)
-                .label_style(font(15.0))
-                .axis_desc_style(font(18.0))
+                .house_style()
                 .y_desc(*y_desc);
             if last {
                 mesh.x_desc("Gait cycle (%)");
