@@ -208,10 +208,12 @@ fn a_small_study_writes_every_file_and_improves_on_the_start() {
         periodic_cycles: 2,
         monte_carlo_samples: 20,
         stability_cycles: 3,
+        stable_seeds: 2,
         ..StudyOptions::default()
     };
     let stop = AtomicBool::new(false);
     let res = study::run(&opts, &mut |_| {}, &mut |_, _| {}, &stop).unwrap();
+    let ctx = opts.case.context(true).unwrap();
     assert_eq!(res.cases.len(), 5);
     assert_eq!(res.periodic_cases.len(), 5);
     for (c, r) in &res.periodic_cases {
@@ -224,16 +226,20 @@ fn a_small_study_writes_every_file_and_improves_on_the_start() {
             .join(format!("{}_periodic.design.json", c.name))
             .exists());
     }
-    // The section "gaits that last": per case paper, periodic, stable, stable + dampers.
-    assert_eq!(res.lasting.len(), 20);
+    // The section "gaits that last": per case paper, periodic, stable, and stable + dampers
+    // once per seed.
+    assert_eq!(res.lasting.len(), 25);
     for row in &res.lasting {
         let stable = row.variant.starts_with("stable");
         if stable {
-            let suffix = if row.variant == "stable + dampers" {
-                "_stable_dampers"
+            let mut suffix = if row.variant == "stable + dampers" {
+                "_stable_dampers".to_string()
             } else {
-                "_stable"
+                "_stable".to_string()
             };
+            if row.replicate > 0 {
+                suffix += &format!("_seed{}", row.seed);
+            }
             for ext in [".design.json", ".result.json", ".robustness.json"] {
                 assert!(dir.join(format!("{}{suffix}{ext}", row.case)).exists());
             }
@@ -250,6 +256,81 @@ fn a_small_study_writes_every_file_and_improves_on_the_start() {
     }
     let report = std::fs::read_to_string(dir.join("report.md")).unwrap();
     assert!(report.contains("Gaits that last"));
+    let stable_spec = ObjectiveSpec {
+        rho_max: opts.rho_max,
+        ..ObjectiveSpec::of(ObjectiveKind::Stable)
+    };
+    let mut cases_meeting = 0;
+    for (k, ((c, paper), (_, periodic))) in res.cases.iter().zip(&res.periodic_cases).enumerate() {
+        let pins = c.pins(ctx.model.body_weight_n());
+        // The damped job ran once per seed, seeds apart by the stride, from one start.
+        let damped: Vec<_> = res
+            .lasting
+            .iter()
+            .filter(|r| r.case == c.name && r.variant == "stable + dampers")
+            .collect();
+        let seeds: Vec<u64> = damped.iter().map(|r| r.seed).collect();
+        let k = k as u64;
+        assert_eq!(
+            seeds,
+            [opts.seed + k, opts.seed + k + study::SEED_STRIDE],
+            "{}",
+            c.name
+        );
+        assert!(damped
+            .iter()
+            .all(|r| r.started_from == damped[0].started_from));
+        // Its warm start scores no worse than any candidate: the paper and the periodic
+        // optimum, each with every trial damper on every rod.
+        let cost = |d: &Design| {
+            let p =
+                DesignProblem::with_dampers(ctx.clone(), c.ability, stable_spec, d, &pins, true)
+                    .unwrap();
+            p.evaluate(&p.free_start()).objective
+        };
+        let start_file = dir.join(format!("{}_stable_dampers.start.design.json", c.name));
+        let start = Design::load(start_file.to_str().unwrap()).unwrap();
+        let start_cost = cost(&start);
+        for candidate in [&paper.design, &periodic.design] {
+            for damping in study::START_DAMPING_N_S_PER_M {
+                let mut d = candidate.clone();
+                d.rods.iter_mut().for_each(|r| r.c_n_s_per_m = damping);
+                assert!(
+                    start_cost <= cost(&d),
+                    "{}: start {start_cost} > {}",
+                    c.name,
+                    cost(&d)
+                );
+            }
+        }
+        assert!(start
+            .rods
+            .iter()
+            .all(|r| r.c_n_s_per_m == start.rods[0].c_n_s_per_m));
+        // The report's count of cases meeting every target, recomputed from the rows.
+        let one = res
+            .lasting
+            .iter()
+            .find(|r| r.case == c.name && r.variant == "paper")
+            .and_then(|r| r.one_cycle_rms_deg);
+        let meets = damped.iter().all(|r| {
+            let rob = &r.robustness;
+            rob.gait
+                .as_ref()
+                .is_some_and(|g| g.spectral_radius <= opts.rho_max)
+                && rob.returned == rob.starts.len()
+                && rob.long_run_cycles_completed == rob.long_run_cycles
+                && match (r.rms_on_gait_deg, one) {
+                    (Some(rms), Some(one)) => (0..3).all(|i| rms[i] <= 2.0 * one[i]),
+                    _ => false,
+                }
+        });
+        cases_meeting += meets as usize;
+    }
+    assert!(
+        report.contains(&format!("{cases_meeting} of 5 cases meet every target")),
+        "the report's count differs from {cases_meeting}"
+    );
     for (c, r) in &res.cases {
         assert!(
             r.objective < r.start_objective,
@@ -343,6 +424,14 @@ fn a_study_with_no_budget_is_refused_naming_the_setting_before_any_file() {
                 ..StudyOptions::default()
             },
             "`cycles` = 0",
+        ),
+        (
+            StudyOptions {
+                out_dir: dir.clone(),
+                stable_seeds: 0,
+                ..StudyOptions::default()
+            },
+            "`stable_seeds` = 0",
         ),
     ] {
         let stop = AtomicBool::new(false);

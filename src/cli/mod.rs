@@ -170,6 +170,10 @@ enum Command {
         /// job).
         #[arg(long, default_value_t = 1.0)]
         stable_budget: f64,
+        /// Seeds of each case's damped stable job (the report shows their spread; the first
+        /// seed's optimum is the case's).
+        #[arg(long, default_value_t = 1)]
+        stable_seeds: usize,
         /// Monte Carlo samples of the sensitivity analysis.
         #[arg(long, default_value_t = 300)]
         monte_carlo: usize,
@@ -239,6 +243,7 @@ pub fn main() -> ExitCode {
             objective,
             rho_max,
             stable_budget,
+            stable_seeds,
             monte_carlo,
             quiet,
             gait,
@@ -256,6 +261,7 @@ pub fn main() -> ExitCode {
                 stable: kind == ObjectiveKind::Stable,
                 rho_max,
                 stable_budget,
+                stable_seeds,
                 monte_carlo_samples: monte_carlo,
                 case,
                 ..StudyOptions::default()

@@ -19,8 +19,9 @@ pub fn section(d: &mut Doc, rows: &[LastingRow], rho_max: f64) {
         "Gaits that last (MODEL.md §9: periodic gait, Floquet multipliers, dampers)",
     );
     d.p(&format!(
-        "Each case's paper optimum (and periodic optimum when run) beside the optima of the stable-design objective (tracking on the periodic gait, Floquet radius ρ ≤ {rho_max} first), started from the paper optimum, without and with dampers. RMS is over one cycle on the periodic gait x*; basin: perturbed starts (±2°, ±10°/s: 12 on the axes, 50 random) back within 0.1° of x* after 20 cycles; cycles: survived of 100 from the reference start; det DP = Π λ bounds ρ ≥ |det DP|^(1/6)."
+        "Each case's paper optimum (and periodic optimum when run) beside the optima of the stable-design objective (tracking on the periodic gait, Floquet radius ρ ≤ {rho_max} first), without and with dampers, each warm-started from the best of the case's optima so far (for the damped job also with the same damper on every rod, 0–100 N·s/m). RMS is over one cycle on the periodic gait x*; basin: perturbed starts (±2°, ±10°/s: 12 on the axes, 50 random) back within 0.1° of x* after 20 cycles; cycles: survived of 100 from the reference start; det DP = Π λ bounds ρ ≥ |det DP|^(1/6)."
     ));
+    let seeds = rows.iter().map(|r| r.replicate + 1).max().unwrap_or(1);
     let body = rows
         .iter()
         .map(|r| {
@@ -33,9 +34,14 @@ pub fn section(d: &mut Doc, rows: &[LastingRow], rho_max: f64) {
                 ),
                 None => ("no gait".into(), "–".into(), "–".into()),
             };
+            let variant = if r.seed > 0 && seeds > 1 {
+                format!("{} (seed {})", r.variant, r.seed)
+            } else {
+                r.variant.clone()
+            };
             vec![
                 r.case.clone(),
-                r.variant.clone(),
+                variant,
                 r.rms_on_gait_deg.map_or("–".into(), f3),
                 rho,
                 det,
@@ -66,6 +72,18 @@ pub fn section(d: &mut Doc, rows: &[LastingRow], rho_max: f64) {
     );
     let mut cases: Vec<&str> = rows.iter().map(|r| r.case.as_str()).collect();
     cases.dedup();
+    let starts: Vec<String> = rows
+        .iter()
+        .filter(|r| r.replicate == 0 && !r.started_from.is_empty())
+        .map(|r| format!("{} {}: {}", r.case, r.variant, r.started_from))
+        .collect();
+    if !starts.is_empty() {
+        d.p(&format!(
+            "Starts of the stable jobs: {}.",
+            starts.join("; ")
+        ));
+    }
+    targets(d, rows, &cases, seeds, rho_max);
     for c in &cases {
         d.img(
             &format!("{c}: Floquet multipliers with the unit circle"),
@@ -78,7 +96,7 @@ pub fn section(d: &mut Doc, rows: &[LastingRow], rho_max: f64) {
     }
     let best = |variant: &str| {
         rows.iter()
-            .filter(|r| r.variant == variant)
+            .filter(|r| r.variant == variant && r.replicate == 0)
             .filter_map(|r| r.robustness.gait.as_ref().map(|g| (r, g.spectral_radius)))
             .min_by(|a, b| a.1.total_cmp(&b.1))
     };
@@ -86,6 +104,7 @@ pub fn section(d: &mut Doc, rows: &[LastingRow], rho_max: f64) {
         rows.iter()
             .filter(|r| {
                 r.variant == variant
+                    && r.replicate == 0
                     && r.robustness
                         .gait
                         .as_ref()
@@ -117,4 +136,131 @@ pub fn section(d: &mut Doc, rows: &[LastingRow], rho_max: f64) {
         ": the dampers' dissipation is what lets every multiplier move inside the unit circle.",
     );
     d.p(&say);
+}
+
+/// How every seed of a case's damped optimum meets the targets: ρ ≤ ρ_max (the table's ρ),
+/// 62/62 perturbed starts back, 100/100 cycles, and each angle's RMS on the gait within twice
+/// the one-cycle RMS of the case's paper optimum.
+fn meets(r: &LastingRow, paper: &LastingRow, rho_max: f64) -> Option<[bool; 3]> {
+    let (rms, one) = (r.rms_on_gait_deg?, paper.one_cycle_rms_deg?);
+    r.robustness
+        .gait
+        .as_ref()
+        .filter(|g| g.spectral_radius <= rho_max)?;
+    Some(std::array::from_fn(|i| rms[i] <= 2.0 * one[i]))
+}
+
+fn range(v: impl Iterator<Item = f64>) -> String {
+    let v: Vec<f64> = v.collect();
+    let lo = v.iter().copied().fold(f64::INFINITY, f64::min);
+    let hi = v.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    if v.is_empty() {
+        "–".into()
+    } else if hi - lo < 0.005 {
+        format!("{lo:.2}")
+    } else {
+        format!("{lo:.2}–{hi:.2}")
+    }
+}
+
+/// The targets table of the damped optima over their seeds.
+fn targets(d: &mut Doc, rows: &[LastingRow], cases: &[&str], seeds: usize, rho_max: f64) {
+    let mut body = Vec::new();
+    let mut all_met = 0;
+    for c in cases {
+        let Some(paper) = rows.iter().find(|r| r.case == *c && r.variant == "paper") else {
+            continue;
+        };
+        let damped: Vec<&LastingRow> = rows
+            .iter()
+            .filter(|r| r.case == *c && r.variant == "stable + dampers")
+            .collect();
+        if damped.is_empty() {
+            continue;
+        }
+        let rho = damped
+            .iter()
+            .map(|r| {
+                r.robustness
+                    .gait
+                    .as_ref()
+                    .map_or("none".into(), |g| format!("{:.3}", g.spectral_radius))
+            })
+            .collect::<Vec<_>>()
+            .join(" / ");
+        let basin = damped
+            .iter()
+            .map(|r| r.robustness.returned)
+            .min()
+            .unwrap_or(0);
+        let cycles = damped
+            .iter()
+            .map(|r| r.robustness.long_run_cycles_completed)
+            .min()
+            .unwrap_or(0);
+        let rms = (0..3)
+            .map(|i| {
+                range(
+                    damped
+                        .iter()
+                        .filter_map(|r| r.rms_on_gait_deg.map(|v| v[i])),
+                )
+            })
+            .collect::<Vec<_>>()
+            .join(" / ");
+        let target = paper
+            .one_cycle_rms_deg
+            .map_or("–".into(), |v| f3(v.map(|x| 2.0 * x)));
+        let met: Vec<Option<[bool; 3]>> = damped.iter().map(|r| meets(r, paper, rho_max)).collect();
+        let angle_met = |i: usize| met.iter().all(|m| m.is_some_and(|m| m[i]));
+        let basin_ok = damped.iter().all(|r| {
+            r.robustness.returned == r.robustness.starts.len()
+                && r.robustness.long_run_cycles_completed == r.robustness.long_run_cycles
+        });
+        if basin_ok && (0..3).all(angle_met) {
+            all_met += 1;
+        }
+        let yes = |b: bool| if b { "yes" } else { "no" };
+        body.push(vec![
+            c.to_string(),
+            damped.len().to_string(),
+            rho,
+            format!("{basin}/62"),
+            format!("{cycles}/100"),
+            rms,
+            target,
+            format!(
+                "{} / {} / {}",
+                yes(angle_met(0)),
+                yes(angle_met(1)),
+                yes(angle_met(2))
+            ),
+            range(damped.iter().map(|r| 100.0 * r.support_fraction_bw)) + " %",
+        ]);
+    }
+    if body.is_empty() {
+        return;
+    }
+    let n = body.len();
+    d.h(3, "Targets: the damped optima over their seeds");
+    d.p(&format!(
+        "Every seed of each case's damped stable job ({seeds} per case; seed s of case k is the study's seed + k + 100 s): ρ of each seed, the smallest basin and number of cycles survived, the range of the RMS on the gait, and whether each angle is within twice the one-cycle RMS of the case's paper optimum (its first cycle from the reference start) at every seed with ρ ≤ {rho_max}."
+    ));
+    d.table(
+        &[
+            "case",
+            "seeds",
+            "ρ per seed",
+            "basin (fewest)",
+            "cycles (fewest)",
+            "RMS on the gait ψ/θ/φ (°), range",
+            "2× paper one-cycle RMS (°)",
+            "within 2×, every seed",
+            "support (BW), range",
+        ],
+        body,
+    );
+    d.p(&format!(
+        "{all_met} of {n} cases meet every target at every seed (ρ ≤ {rho_max}, every perturbed start back, every cycle, each angle within 2×)."
+    ));
 }

@@ -1,7 +1,12 @@
 //! The study's section "gaits that last" (MODEL.md §9): for each paper case, the optimum of the
-//! stable-design objective without and with dampers, started from the case's paper-objective
-//! optimum, beside that optimum (and the periodic one when run), each with the robustness
-//! check of its periodic gait.
+//! stable-design objective without and with dampers, beside the case's paper-objective optimum
+//! (and the periodic one when run), each with the robustness check of its periodic gait.
+//!
+//! Each stable job is warm-started ([`warm_start`]): of the case's optima found so far (paper,
+//! periodic) and, for the damped job, each with one damper coefficient on every rod from
+//! [`START_DAMPING_N_S_PER_M`], the design the stable objective scores lowest. The damped job
+//! runs once per seed of `--stable-seeds` (the spread the report shows); the first seed's
+//! optimum is the case's.
 
 use std::sync::atomic::AtomicBool;
 
@@ -10,7 +15,7 @@ use pelvic_core::analysis::fabrication;
 use pelvic_core::analysis::robustness::{self, Robustness, RobustnessSpec};
 use pelvic_core::model::Design;
 use pelvic_core::optimize::job::{self, JobProgress, OptimizeJob, OptimizeResult};
-use pelvic_core::optimize::problem::{ObjectiveKind, ObjectiveSpec};
+use pelvic_core::optimize::problem::{DesignProblem, ObjectiveKind, ObjectiveSpec};
 use pelvic_core::sim::Simulator;
 use serde::{Deserialize, Serialize};
 
@@ -23,6 +28,15 @@ use crate::report::plot;
 /// 20–30 cycles per evaluation, the paper's one).
 pub const STABLE_EVALS_PER_CASE: u64 = 3_000;
 
+/// The damper coefficients c (N·s/m, the same on every rod) tried on each candidate start of a
+/// damped stable job: 0 (the optimum as found) up to half the bound, where over-damping already
+/// slows the slowest mode (MODEL.md §9.1).
+pub const START_DAMPING_N_S_PER_M: [f64; 7] = [0.0, 5.0, 10.0, 20.0, 30.0, 50.0, 100.0];
+
+/// Seed offset between the replicates of a damped stable job: replicate r of case k uses
+/// `seed + k + SEED_STRIDE·r`, so no two jobs of one study share a seed.
+pub const SEED_STRIDE: u64 = 100;
+
 /// One design of the section: its objective's variant and what its periodic gait does.
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct LastingRow {
@@ -30,6 +44,20 @@ pub struct LastingRow {
     pub case: String,
     /// `paper`, `periodic`, `stable` or `stable + dampers`.
     pub variant: String,
+    /// Which run of the variant: 0 for the study's own seed, r ≥ 1 for the extra seeds of the
+    /// damped job (`--stable-seeds`).
+    #[serde(default)]
+    pub replicate: usize,
+    /// The optimizer's seed of the stable job (0 for the designs it starts from).
+    #[serde(default)]
+    pub seed: u64,
+    /// Where the stable job started (`paper optimum, c = 10 N·s/m`; empty for the others).
+    #[serde(default)]
+    pub started_from: String,
+    /// RMS error per angle over one cycle from the reference start, the paper's measure
+    /// (degrees; `None` when that cycle fails).
+    #[serde(default)]
+    pub one_cycle_rms_deg: Option<[f64; 3]>,
     /// The design.
     pub design: Design,
     /// Support f_g as a fraction of the body weight.
@@ -46,6 +74,13 @@ pub struct LastingRow {
     pub wall_time_s: f64,
 }
 
+/// RMS over one cycle from the reference start (degrees), or `None` when it fails.
+fn one_cycle(setup: &Setup, design: &Design, ability: f64) -> Option<[f64; 3]> {
+    let mut sim = Simulator::new(setup.ctx.clone(), design, ability, 0.0).ok()?;
+    let s = sim.run_cycles(1, None);
+    s.failure.is_none().then_some(s.total.rms_deg)
+}
+
 /// RMS on the gait and the dampers' power over one recorded cycle from x*.
 fn on_gait(setup: &Setup, design: &Design, ability: f64, x: &[f64; 6]) -> Option<([f64; 3], f64)> {
     let mut sim = Simulator::new(setup.ctx.clone(), design, ability, 0.0).ok()?;
@@ -59,12 +94,20 @@ fn on_gait(setup: &Setup, design: &Design, ability: f64, x: &[f64; 6]) -> Option
     Some((s.total.rms_deg, power))
 }
 
+/// Which stable job a row comes from: replicate, seed and start (see [`LastingRow`]).
+#[derive(Default)]
+struct JobTag {
+    replicate: usize,
+    seed: u64,
+    started_from: String,
+}
+
 fn row(
     setup: &Setup,
     pc: &PaperCase,
     variant: &str,
     design: &Design,
-    job: Option<&OptimizeResult>,
+    job: Option<(&OptimizeResult, JobTag)>,
 ) -> Result<LastingRow> {
     let spec = RobustnessSpec {
         tolerance_samples: setup.opts.monte_carlo_samples.min(100),
@@ -76,9 +119,17 @@ fn row(
         .gait
         .as_ref()
         .and_then(|g| on_gait(setup, design, pc.ability, &g.state));
+    let (job, tag) = match job {
+        Some((j, t)) => (Some(j), t),
+        None => (None, JobTag::default()),
+    };
     Ok(LastingRow {
         case: pc.name.clone(),
         variant: variant.into(),
+        replicate: tag.replicate,
+        seed: tag.seed,
+        started_from: tag.started_from,
+        one_cycle_rms_deg: one_cycle(setup, design, pc.ability),
         design: design.clone(),
         support_fraction_bw: design.f_g_n / setup.bw_n,
         rms_on_gait_deg: gait.map(|g| g.0),
@@ -89,8 +140,68 @@ fn row(
     })
 }
 
+/// A stable job's start: the design, where it comes from, and its stable-objective cost.
+struct WarmStart {
+    design: Design,
+    from: String,
+    cost: f64,
+}
+
+/// The warm start of a stable job of case `pc` (see the module documentation): of the
+/// `candidates` (labelled optima) and, with `dampers`, each with every coefficient of
+/// [`START_DAMPING_N_S_PER_M`] on every rod (without, each as it is), the design the stable
+/// objective scores lowest; the first on a tie. A few dozen evaluations, in a fixed order.
+fn warm_start(
+    setup: &Setup,
+    pc: &PaperCase,
+    candidates: &[(&str, &Design)],
+    dampers: bool,
+) -> Result<Option<WarmStart>> {
+    let spec = ObjectiveSpec {
+        rho_max: setup.opts.rho_max,
+        ..ObjectiveSpec::of(ObjectiveKind::Stable)
+    };
+    let pins = pc.pins(setup.bw_n);
+    let mut best: Option<WarmStart> = None;
+    for (label, design) in candidates {
+        let coefficients: Vec<Option<f64>> = if dampers {
+            START_DAMPING_N_S_PER_M.iter().copied().map(Some).collect()
+        } else {
+            vec![None]
+        };
+        for c in coefficients {
+            let mut d = (*design).clone();
+            if let Some(c) = c {
+                d.rods.iter_mut().for_each(|r| r.c_n_s_per_m = c);
+            }
+            let problem = DesignProblem::with_dampers(
+                setup.ctx.clone(),
+                pc.ability,
+                spec,
+                &d,
+                &pins,
+                dampers,
+            )?;
+            let cost = problem.evaluate(&problem.free_start()).objective;
+            if best.as_ref().is_none_or(|b| cost < b.cost) {
+                let from = match c {
+                    Some(c) => format!("{label} optimum, c = {c} N·s/m"),
+                    None => format!("{label} optimum"),
+                };
+                best = Some(WarmStart {
+                    design: d,
+                    from,
+                    cost,
+                });
+            }
+        }
+    }
+    Ok(best)
+}
+
 /// The section for case `pc` (the `k`-th) from its paper optimum `paper` (and periodic one):
-/// the stable objective without and with dampers, every design checked.
+/// the stable objective without and with dampers (the latter once per seed), every design
+/// checked.
 #[allow(clippy::too_many_arguments)]
 pub(super) fn run_case(
     setup: &Setup,
@@ -105,76 +216,94 @@ pub(super) fn run_case(
     let opts = setup.opts;
     let dir = &opts.out_dir;
     let mut rows = vec![row(setup, pc, "paper", &paper.design, None)?];
+    let mut candidates = vec![("paper", &paper.design)];
     if let Some(p) = periodic {
         rows.push(row(setup, pc, "periodic", &p.design, None)?);
+        candidates.push(("periodic", &p.design));
     }
-    let start = dir.join(format!("{}.design.json", pc.name));
     let scale = opts.budget * opts.stable_budget;
     let evals = ((STABLE_EVALS_PER_CASE as f64 * scale).round() as u64).max(20);
     for dampers in [false, true] {
-        let name = format!(
+        let base = format!(
             "{}_stable{}",
             pc.name,
             if dampers { "_dampers" } else { "" }
         );
-        let pins = pc.pins(setup.bw_n);
-        let job = OptimizeJob {
-            name: name.clone(),
-            case: opts.case.clone(),
-            ability: pc.ability,
-            start: start.to_string_lossy().into_owned(),
-            pins,
-            objective: ObjectiveSpec {
-                rho_max: opts.rho_max,
-                ..ObjectiveSpec::of(ObjectiveKind::Stable)
-            },
-            dampers,
-            // A warm start from the paper optimum: a tenth of each box width.
-            cmaes: CmaesConfig {
-                max_evals: evals,
-                seed: opts.seed + k as u64,
-                restart: RestartStrategy::Bipop,
-                initial_sigma: 0.1,
-                ..OptimizeJob::default().cmaes
-            },
-            stability_cycles: opts.stability_cycles,
+        let variant = if dampers {
+            "stable + dampers"
+        } else {
+            "stable"
         };
+        let Some(start) = warm_start(setup, pc, &candidates, dampers)? else {
+            continue;
+        };
+        let start_path = dir.join(format!("{base}.start.design.json"));
+        write_text(&start_path, &start.design.to_json())?;
         log(&format!(
-            "case {name}: stable objective, {evals} evaluations"
+            "case {base}: stable objective from the {} ({:.3e}), {evals} evaluations",
+            start.from, start.cost
         ));
-        let res = job::run(&job, &mut |p| progress(&name, p), stop)?;
-        write_text(
-            &dir.join(format!("{name}.design.json")),
-            &res.design.to_json(),
-        )?;
-        let path = dir.join(format!("{name}.result.json"));
-        write_text(&path, &to_json(&path, &res)?)?;
-        let r = row(
-            setup,
-            pc,
-            if dampers {
-                "stable + dampers"
+        let replicates = if dampers { opts.stable_seeds } else { 1 };
+        for replicate in 0..replicates {
+            if replicate > 0 && stop.load(std::sync::atomic::Ordering::Relaxed) {
+                break;
+            }
+            let seed = opts.seed + k as u64 + SEED_STRIDE * replicate as u64;
+            let name = if replicate == 0 {
+                base.clone()
             } else {
-                "stable"
-            },
-            &res.design,
-            Some(&res),
-        )?;
-        let path = dir.join(format!("{name}.robustness.json"));
-        write_text(&path, &to_json(&path, &r.robustness)?)?;
-        log(&format!(
-            "  ρ {}, basin {}/{}, {}/{} cycles; {:.1} s",
-            r.robustness
-                .gait
-                .as_ref()
-                .map_or("none".into(), |g| format!("{:.3}", g.spectral_radius)),
-            r.robustness.returned,
-            r.robustness.starts.len(),
-            r.robustness.long_run_cycles_completed,
-            r.robustness.long_run_cycles,
-            res.wall_time_s
-        ));
-        rows.push(r);
+                format!("{base}_seed{seed}")
+            };
+            let job = OptimizeJob {
+                name: name.clone(),
+                case: opts.case.clone(),
+                ability: pc.ability,
+                start: start_path.to_string_lossy().into_owned(),
+                pins: pc.pins(setup.bw_n),
+                objective: ObjectiveSpec {
+                    rho_max: opts.rho_max,
+                    ..ObjectiveSpec::of(ObjectiveKind::Stable)
+                },
+                dampers,
+                // A warm start: a tenth of each box width.
+                cmaes: CmaesConfig {
+                    max_evals: evals,
+                    seed,
+                    restart: RestartStrategy::Bipop,
+                    initial_sigma: 0.1,
+                    ..OptimizeJob::default().cmaes
+                },
+                stability_cycles: opts.stability_cycles,
+            };
+            let res = job::run(&job, &mut |p| progress(&name, p), stop)?;
+            write_text(
+                &dir.join(format!("{name}.design.json")),
+                &res.design.to_json(),
+            )?;
+            let path = dir.join(format!("{name}.result.json"));
+            write_text(&path, &to_json(&path, &res)?)?;
+            let tag = JobTag {
+                replicate,
+                seed,
+                started_from: start.from.clone(),
+            };
+            let r = row(setup, pc, variant, &res.design, Some((&res, tag)))?;
+            let path = dir.join(format!("{name}.robustness.json"));
+            write_text(&path, &to_json(&path, &r.robustness)?)?;
+            log(&format!(
+                "  seed {seed}: ρ {}, basin {}/{}, {}/{} cycles; {:.1} s",
+                r.robustness
+                    .gait
+                    .as_ref()
+                    .map_or("none".into(), |g| format!("{:.3}", g.spectral_radius)),
+                r.robustness.returned,
+                r.robustness.starts.len(),
+                r.robustness.long_run_cycles_completed,
+                r.robustness.long_run_cycles,
+                res.wall_time_s
+            ));
+            rows.push(r);
+        }
     }
     figures(dir, pc, &rows)?;
     Ok(rows)
@@ -185,7 +314,7 @@ pub(super) fn run_case(
 fn figures(dir: &std::path::Path, pc: &PaperCase, rows: &[LastingRow]) -> Result<()> {
     let sets: Vec<(String, Vec<[f64; 2]>)> = rows
         .iter()
-        .filter(|r| r.variant != "periodic")
+        .filter(|r| r.variant != "periodic" && r.replicate == 0)
         .filter_map(|r| {
             let g = r.robustness.gait.as_ref()?;
             Some((
@@ -201,7 +330,10 @@ fn figures(dir: &std::path::Path, pc: &PaperCase, rows: &[LastingRow]) -> Result
             &sets,
         )?;
     }
-    if let Some(r) = rows.iter().rfind(|r| !r.robustness.starts.is_empty()) {
+    if let Some(r) = rows
+        .iter()
+        .rfind(|r| r.replicate == 0 && !r.robustness.starts.is_empty())
+    {
         let starts: Vec<(bool, Vec<[f64; 3]>)> = r
             .robustness
             .starts

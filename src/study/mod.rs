@@ -40,13 +40,17 @@ mod validation;
 
 pub use validation::{GrfValidation, GrfWindow};
 
-pub use lasting::LastingRow;
+pub use lasting::{LastingRow, SEED_STRIDE, START_DAMPING_N_S_PER_M};
 pub use monte_carlo::{MonteCarlo, SUPPORT_TOLERANCE};
 pub use sensitivity::{SensitivityRow, TABLE3_TOLERANCE};
 pub use table2::OptimizeResultLite;
 
 fn one() -> f64 {
     1.0
+}
+
+fn one_seed() -> usize {
+    1
 }
 
 /// Evaluations per case at `--budget 1`.
@@ -74,6 +78,10 @@ pub struct StudyOptions {
     /// `budget` 1, the default study's; the stable objective costs 20–30 cycles per evaluation).
     #[serde(default = "one")]
     pub stable_budget: f64,
+    /// Seeds of the damped stable job per case (1 = the study's seed alone; more: the
+    /// spread over seeds the report shows, the first seed's optimum being the case's).
+    #[serde(default = "one_seed")]
+    pub stable_seeds: usize,
     /// Gait cycles of the stability check (and of the `_<n>cycles` files and figures).
     pub stability_cycles: usize,
     /// Monte Carlo samples of the sensitivity analysis.
@@ -91,6 +99,7 @@ impl StudyOptions {
         quantity::check_count(Named::Run(RunValue::Cycles), self.periodic_cycles as u64)?;
         quantity::check_admissible(Named::Run(RunValue::RhoMax), self.rho_max)?;
         quantity::check_admissible(Named::Run(RunValue::Budget), self.stable_budget)?;
+        quantity::check_count(Named::Run(RunValue::StableSeeds), self.stable_seeds as u64)?;
         quantity::check_count(
             Named::Run(RunValue::StabilityCycles),
             self.stability_cycles as u64,
@@ -114,6 +123,7 @@ impl Default for StudyOptions {
             stable: true,
             rho_max: pelvic_core::optimize::objective::DEFAULT_RHO_MAX,
             stable_budget: 1.0,
+            stable_seeds: 1,
             stability_cycles: 10,
             monte_carlo_samples: 300,
             case: Case::default(),
