@@ -14,9 +14,14 @@ from conftest import ROOT, STRIDE
 from test_simulation import ROD_KEYS
 
 CYCLES = 10
-STUDY = sorted((ROOT / "docs" / "study").glob("*.design.json"))
 # The snapshot's optima: paper and periodic objectives, and the stable objective without and
-# with dampers.
+# with dampers (the damped job's extra seeds, `*_seed<N>.design.json`, are left to the Rust
+# load test).
+STUDY = sorted(
+    p
+    for p in (ROOT / "docs" / "study").glob("*.design.json")
+    if "_seed" not in p.name and not p.name.endswith(".start.design.json")
+)
 assert len(STUDY) == 20, "the study's twenty optima"
 
 

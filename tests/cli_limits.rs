@@ -200,6 +200,30 @@ fn a_study_with_bad_settings_writes_nothing() {
     ]);
     refused(&o, "`budget` = 1000000000", "[0.0001, 100]");
     assert!(!dir.exists());
+    let o = run(&[
+        "study",
+        "--quiet",
+        "--stable-seeds",
+        "1000",
+        "--out",
+        dir.to_str().unwrap(),
+    ]);
+    refused(&o, "`stable_seeds` = 1000", "[1, 100]");
+    assert!(!dir.exists());
+}
+
+#[test]
+fn a_report_without_or_with_a_broken_study_json_is_refused_and_writes_nothing() {
+    let dir = temp("report");
+    let _ = std::fs::remove_dir_all(&dir);
+    let o = run(&["report", "--study", dir.to_str().unwrap()]);
+    refused(&o, "study.json", "No such file");
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(dir.join("study.json"), "{\"options\": 3}").unwrap();
+    let o = run(&["report", "--study", dir.to_str().unwrap()]);
+    refused(&o, "study.json", "options");
+    assert!(!dir.join("report.md").exists());
+    let _ = std::fs::remove_dir_all(&dir);
 }
 
 #[test]

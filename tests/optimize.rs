@@ -331,6 +331,13 @@ fn a_small_study_writes_every_file_and_improves_on_the_start() {
         report.contains(&format!("{cases_meeting} of 5 cases meet every target")),
         "the report's count differs from {cases_meeting}"
     );
+    // study.json holds everything the report says: written again from it, it is the same.
+    std::fs::remove_file(dir.join("report.md")).unwrap();
+    study::rewrite_report(&dir).unwrap();
+    assert_eq!(
+        std::fs::read_to_string(dir.join("report.md")).unwrap(),
+        report
+    );
     for (c, r) in &res.cases {
         assert!(
             r.objective < r.start_objective,

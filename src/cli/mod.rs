@@ -142,6 +142,13 @@ enum Command {
         #[command(flatten)]
         args: sweep::SweepArgs,
     },
+    /// Write a study's report.md/html again from its study.json (after the report's code
+    /// changed; numbers and figures stay the study's).
+    Report {
+        /// The study's output directory (holding study.json).
+        #[arg(long)]
+        study: PathBuf,
+    },
     /// The paper's study (the main job): every case, figures, report.md/html in --out.
     Study {
         /// Output directory.
@@ -234,6 +241,8 @@ pub fn main() -> ExitCode {
             .and_then(|c| optimize::optimize(args, &c, gait.is_given())),
         Command::Fmu { out } => fmu::package_fmu(&out),
         Command::Sweep { args } => sweep::sweep(args),
+        Command::Report { study } => crate::study::rewrite_report(&study)
+            .map(|()| println!("wrote {}", study.join("report.md").display())),
         Command::Study {
             out,
             budget,

@@ -115,11 +115,31 @@ pub fn section(d: &mut Doc, rows: &[LastingRow], rho_max: f64) {
     let cases = rows.iter().filter(|r| r.variant == "paper").count();
     let mut say = String::new();
     match best("stable") {
-        Some((r, rho)) => say.push_str(&format!(
-            "Without dampers the lowest ρ reached is {rho:.3} ({}), with det DP = {:.3}: springs, masses, gravity and a time-only hip torque dissipate almost nothing, so the cycle map nearly preserves volume and ρ cannot fall far below |det DP|^(1/6). ",
-            r.case,
-            r.robustness.gait.as_ref().map_or(f64::NAN, |g| g.det_dp)
-        )),
+        Some((r, rho)) => {
+            let det = r.robustness.gait.as_ref().map_or(f64::NAN, |g| g.det_dp);
+            let bound = det.abs().powf(1.0 / 6.0);
+            say.push_str(&format!(
+                "Without dampers the lowest ρ reached is {rho:.3} ({}), with det DP = {det:.3}, so ρ ≥ |det DP|^(1/6) = {bound:.3}",
+                r.case
+            ));
+            if rho - bound < 0.01 {
+                say.push_str(
+                    ": every multiplier sits on that circle, the smallest ρ this det DP allows",
+                );
+            }
+            let worst = rows
+                .iter()
+                .filter(|r| r.variant == "stable" && r.replicate == 0)
+                .filter_map(|r| r.rms_on_gait_deg)
+                .map(|v| v.iter().copied().fold(0.0, f64::max))
+                .fold(f64::NAN, f64::max);
+            if worst.is_finite() {
+                say.push_str(&format!(
+                    "; these undamped gaits sit up to {worst:.1}° RMS off the healthy pattern"
+                ));
+            }
+            say.push_str(". ");
+        }
         None => say.push_str("Without dampers no optimum has a periodic gait. "),
     }
     say.push_str(&format!(

@@ -256,6 +256,18 @@ struct Setup<'a> {
     evals: u64,
 }
 
+/// Write `dir/report.md` and `dir/report.html` again from `dir/study.json` (after the report's
+/// code changed: the numbers are the study's, the figures stay as they are).
+pub fn rewrite_report(dir: &std::path::Path) -> Result<()> {
+    let path = dir.join("study.json");
+    let result: StudyResult =
+        serde_json::from_str(&crate::files::read_text(&path)?).map_err(Error::json(&path))?;
+    let bw_n = result.options.case.context(false)?.model.body_weight_n();
+    let doc = study_report(&result, bw_n);
+    write_text(&dir.join("report.md"), &doc.markdown())?;
+    write_text(&dir.join("report.html"), &doc.html())
+}
+
 /// Run the study, writing every file into `opts.out_dir`; `log` receives progress lines.
 pub fn run(
     opts: &StudyOptions,

@@ -39,7 +39,9 @@ pub fn random_design(rng: &mut Rng, body_weight_n: f64) -> Design {
 }
 
 /// The committed study optima (`docs/study/*.design.json`), each with the pelvic ability its
-/// name gives (`ability60_free_stable` → 0.6), sorted by name.
+/// name gives (`ability60_free_stable` → 0.6), sorted by name: every case's paper, periodic,
+/// stable and damped optimum (not the damped job's extra seeds, `*_seed<N>`, nor the jobs'
+/// starts, `*.start`).
 pub fn study_designs() -> Vec<(String, Design, f64)> {
     let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/study");
     let mut out: Vec<(String, Design, f64)> = std::fs::read_dir(&dir)
@@ -48,6 +50,9 @@ pub fn study_designs() -> Vec<(String, Design, f64)> {
         .filter_map(|e| {
             let name = e.file_name().to_string_lossy().into_owned();
             let stem = name.strip_suffix(".design.json")?.to_string();
+            if stem.contains("_seed") || stem.ends_with(".start") {
+                return None;
+            }
             let pct: f64 = stem
                 .strip_prefix("ability")?
                 .split('_')

@@ -528,8 +528,9 @@ mod tests {
             }
         }
         // Ten paper and periodic optima; a snapshot with the section "gaits that last" adds
-        // ten stable-objective ones (with dampers: written with `c_n_s_per_m`).
-        assert!(n == 10 || n == 20, "{n} designs in docs/study");
+        // ten stable-objective ones (with dampers: written with `c_n_s_per_m`) and, run with
+        // `--stable-seeds`, each case's damped optimum at the extra seeds.
+        assert!(n >= 10 && n % 5 == 0, "{n} designs in docs/study");
     }
 
     #[test]
