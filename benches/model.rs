@@ -39,7 +39,7 @@ fn benches(c: &mut Criterion) {
         })
     });
     // The periodic gait of a typical design (the study's 30 % one-cycle optimum, with and
-    // without 30 N·s/m dampers) against one cycle of it: the budget is 20 cycles.
+    // without 30 N·s/m dampers) against one cycle of the same design: the budget is 20 cycles.
     let path = concat!(
         env!("CARGO_MANIFEST_DIR"),
         "/data/designs/ability30_free.design.json"
@@ -55,6 +55,15 @@ fn benches(c: &mut Criterion) {
             sim.run_cycles(1, None).objective
         })
     });
+    c.bench_function(
+        "one gait cycle, 30 % optimum + 30 N·s/m dampers (tabulated)",
+        |b| {
+            b.iter(|| {
+                let mut sim = Simulator::new(ctx.clone(), black_box(&damped), 0.3, 0.0).unwrap();
+                sim.run_cycles(1, None).objective
+            })
+        },
+    );
     c.bench_function("orbit + multipliers, 30 % optimum", |b| {
         b.iter(|| {
             periodic::find(&ctx, black_box(&opt), 0.3)

@@ -221,7 +221,7 @@ fn a_report_without_or_with_a_broken_study_json_is_refused_and_writes_nothing() 
     std::fs::create_dir_all(&dir).unwrap();
     std::fs::write(dir.join("study.json"), "{\"options\": 3}").unwrap();
     let o = run(&["report", "--study", dir.to_str().unwrap()]);
-    refused(&o, "study.json", "options");
+    refused(&o, "study.json", "line 1 column");
     assert!(!dir.join("report.md").exists());
     let _ = std::fs::remove_dir_all(&dir);
 }

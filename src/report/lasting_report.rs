@@ -158,9 +158,9 @@ pub fn section(d: &mut Doc, rows: &[LastingRow], rho_max: f64) {
     d.p(&say);
 }
 
-/// How every seed of a case's damped optimum meets the targets: ρ ≤ ρ_max (the table's ρ),
-/// 62/62 perturbed starts back, 100/100 cycles, and each angle's RMS on the gait within twice
-/// the one-cycle RMS of the case's paper optimum.
+/// Per angle, whether the damped optimum `r` tracks within twice the one-cycle RMS of the
+/// case's `paper` optimum on a gait with ρ ≤ `rho_max` (`None`: no such gait, or no RMS); the
+/// basin and the cycles are checked beside it, in [`targets`].
 fn meets(r: &LastingRow, paper: &LastingRow, rho_max: f64) -> Option<[bool; 3]> {
     let (rms, one) = (r.rms_on_gait_deg?, paper.one_cycle_rms_deg?);
     r.robustness
