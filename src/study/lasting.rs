@@ -147,40 +147,35 @@ struct WarmStart {
     cost: f64,
 }
 
-/// The warm start of a stable job of case `pc` (see the module documentation): of the
-/// `candidates` (labelled optima) and, with `dampers`, each with every coefficient of
+/// The warm start of the stable `job` (its ability, objective, pins and whether it searches
+/// dampers; see the module documentation): of the `candidates` (labelled optima) and, with
+/// dampers, each with every coefficient of
 /// [`START_DAMPING_N_S_PER_M`] on every rod (without, each as it is), the design the stable
 /// objective scores lowest; the first on a tie. A few dozen evaluations, in a fixed order.
 fn warm_start(
     setup: &Setup,
-    pc: &PaperCase,
+    job: &OptimizeJob,
     candidates: &[(&str, &Design)],
-    dampers: bool,
 ) -> Result<Option<WarmStart>> {
-    let spec = ObjectiveSpec {
-        rho_max: setup.opts.rho_max,
-        ..ObjectiveSpec::of(ObjectiveKind::Stable)
+    let coefficients: Vec<Option<f64>> = if job.dampers {
+        START_DAMPING_N_S_PER_M.iter().copied().map(Some).collect()
+    } else {
+        vec![None]
     };
-    let pins = pc.pins(setup.bw_n);
     let mut best: Option<WarmStart> = None;
     for (label, design) in candidates {
-        let coefficients: Vec<Option<f64>> = if dampers {
-            START_DAMPING_N_S_PER_M.iter().copied().map(Some).collect()
-        } else {
-            vec![None]
-        };
-        for c in coefficients {
+        for &c in &coefficients {
             let mut d = (*design).clone();
             if let Some(c) = c {
                 d.rods.iter_mut().for_each(|r| r.c_n_s_per_m = c);
             }
             let problem = DesignProblem::with_dampers(
                 setup.ctx.clone(),
-                pc.ability,
-                spec,
+                job.ability,
+                job.objective,
                 &d,
-                &pins,
-                dampers,
+                &job.pins,
+                job.dampers,
             )?;
             let cost = problem.evaluate(&problem.free_start()).objective;
             if best.as_ref().is_none_or(|b| cost < b.cost) {
@@ -234,7 +229,28 @@ pub(super) fn run_case(
         } else {
             "stable"
         };
-        let Some(start) = warm_start(setup, pc, &candidates, dampers)? else {
+        // The job of every seed but its name, start and seed.
+        let template = OptimizeJob {
+            name: base.clone(),
+            case: opts.case.clone(),
+            ability: pc.ability,
+            start: String::new(),
+            pins: pc.pins(setup.bw_n),
+            objective: ObjectiveSpec {
+                rho_max: opts.rho_max,
+                ..ObjectiveSpec::of(ObjectiveKind::Stable)
+            },
+            dampers,
+            // A warm start: a tenth of each box width.
+            cmaes: CmaesConfig {
+                max_evals: evals,
+                restart: RestartStrategy::Bipop,
+                initial_sigma: 0.1,
+                ..OptimizeJob::default().cmaes
+            },
+            stability_cycles: opts.stability_cycles,
+        };
+        let Some(start) = warm_start(setup, &template, &candidates)? else {
             continue;
         };
         let start_path = dir.join(format!("{base}.start.design.json"));
@@ -254,27 +270,10 @@ pub(super) fn run_case(
             } else {
                 format!("{base}_seed{seed}")
             };
-            let job = OptimizeJob {
-                name: name.clone(),
-                case: opts.case.clone(),
-                ability: pc.ability,
-                start: start_path.to_string_lossy().into_owned(),
-                pins: pc.pins(setup.bw_n),
-                objective: ObjectiveSpec {
-                    rho_max: opts.rho_max,
-                    ..ObjectiveSpec::of(ObjectiveKind::Stable)
-                },
-                dampers,
-                // A warm start: a tenth of each box width.
-                cmaes: CmaesConfig {
-                    max_evals: evals,
-                    seed,
-                    restart: RestartStrategy::Bipop,
-                    initial_sigma: 0.1,
-                    ..OptimizeJob::default().cmaes
-                },
-                stability_cycles: opts.stability_cycles,
-            };
+            let mut job = template.clone();
+            job.name = name.clone();
+            job.start = start_path.to_string_lossy().into_owned();
+            job.cmaes.seed = seed;
             let res = job::run(&job, &mut |p| progress(&name, p), stop)?;
             write_text(
                 &dir.join(format!("{name}.design.json")),
