@@ -179,37 +179,29 @@ fn absurd_job_files_are_refused_naming_the_key() {
 #[test]
 fn a_study_with_bad_settings_writes_nothing() {
     let dir = temp("study");
-    let o = run(&[
-        "study",
-        "--quiet",
-        "--periodic",
-        "--periodic-cycles",
-        "0",
-        "--out",
-        dir.to_str().unwrap(),
-    ]);
-    refused(&o, "`cycles` = 0", "[1, 1000]");
-    assert!(!dir.exists(), "validation comes before any file");
-    let o = run(&[
-        "study",
-        "--quiet",
-        "--budget",
-        "1e9",
-        "--out",
-        dir.to_str().unwrap(),
-    ]);
-    refused(&o, "`budget` = 1000000000", "[0.0001, 100]");
-    assert!(!dir.exists());
-    let o = run(&[
-        "study",
-        "--quiet",
-        "--stable-seeds",
-        "1000",
-        "--out",
-        dir.to_str().unwrap(),
-    ]);
-    refused(&o, "`stable_seeds` = 1000", "[1, 100]");
-    assert!(!dir.exists());
+    let out = dir.to_str().unwrap();
+    for (args, what, range) in [
+        (
+            &["--periodic", "--periodic-cycles", "0"][..],
+            "`cycles` = 0",
+            "[1, 1000]",
+        ),
+        (
+            &["--budget", "1e9"][..],
+            "`budget` = 1000000000",
+            "[0.0001, 100]",
+        ),
+        (
+            &["--stable-seeds", "1000"][..],
+            "`stable_seeds` = 1000",
+            "[1, 100]",
+        ),
+    ] {
+        let mut all = vec!["study", "--quiet", "--out", out];
+        all.extend_from_slice(args);
+        refused(&run(&all), what, range);
+        assert!(!dir.exists(), "validation comes before any file");
+    }
 }
 
 #[test]
