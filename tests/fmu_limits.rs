@@ -5,7 +5,9 @@
 
 mod fmu_support;
 
-use fmi2_glue::{Func, Mode};
+use fmi_glue::fmi2::Func;
+use fmi_glue::mode::Function;
+use fmi_glue::Mode;
 use fmu_support::*;
 use std::time::Duration;
 
@@ -263,7 +265,7 @@ fn docs_list_the_calls_allowed_after_an_error() {
         .collect();
     let allowed: std::collections::BTreeSet<&str> = Func::ALL
         .iter()
-        .filter(|f| f.allowed_in(Mode::Error))
+        .filter(|f| f.allowed_in(Mode::Error, fmi_glue::Interface::CoSimulation))
         .map(|f| f.name())
         .collect();
     assert_eq!(listed, allowed);

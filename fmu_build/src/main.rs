@@ -14,7 +14,7 @@
 //!   (only that FMU is written then: the controller and the SSP need their own build).
 //! * `--binary PLATFORM=PATH` (repeatable): put the shared library at PATH into
 //!   `binaries/PLATFORM/` of PelvicAssist.fmu (PLATFORM one of `linux64`, `win64`,
-//!   `aarch64-linux`, ... — `fmi2_glue::package::PLATFORMS`); this build's own platform gets
+//!   `aarch64-linux`, ... — `fmi_glue::package::PLATFORMS`); this build's own platform gets
 //!   the native build unless it is given too. `scripts/cross-build.sh` builds the linux64
 //!   (glibc ≥ 2.17), win64 and aarch64-linux libraries and passes them here.
 

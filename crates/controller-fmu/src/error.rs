@@ -11,7 +11,7 @@ pub enum ControllerError {
     },
     /// A deserialized state with a value the variable table does not admit.
     #[error("the FMU state is invalid: {0}")]
-    StateValue(fmi2_glue::Error),
+    StateValue(fmi_glue::Error),
     /// A deserialized state whose time is not a number.
     #[error("the FMU state is invalid: its time is not finite")]
     StateTimeNotFinite,

@@ -1,5 +1,5 @@
 //! FMI 2.0 Co-Simulation FMU of a patient's stance-hip controller (`HipController.fmu`),
-//! built on the same generic glue (`fmi2_glue`) as `PelvicAssist.fmu`; see the section
+//! built on the same generic glue (`fmi_glue`) as `PelvicAssist.fmu`; see the section
 //! "Coupling a controller: the SSP system" of `docs/FMU.md`.
 //!
 //! The controller is stateless: at every instant its three outputs are the stance-hip torque
@@ -16,12 +16,12 @@
 //! of the reference gait, all of which the pelvis FMU outputs. It needs no model of its own.
 //!
 //! * [`variables`]: the ordered variable table and where each value lives.
-//! * [`model`]: [`HipController`], the model behind an instance ([`fmi2_glue::FmuModel`]).
+//! * [`model`]: [`HipController`], the model behind an instance ([`fmi_glue::FmuModel`]).
 //! * [`package`]: the `.fmu` archive and its HTML documentation; [`ssp`]: the SSP system
 //!   `PelvicAssistHipControl.ssp` of both FMUs. The binary `hip-controller-package` writes
 //!   both (`fmu_build` runs it): a crate that linked this library and `pelvic-fmu` together
 //!   would hold two definitions of every `fmi2*` symbol.
-//! * [`exports`]: the 34 `fmi2*` C functions of the cdylib (`fmi2_glue::export_fmi2!`), the
+//! * [`exports`]: the 34 `fmi2*` C functions of the cdylib (`fmi_glue::export_fmi2!`), the
 //!   only module allowed `unsafe_code`.
 #![deny(unsafe_code)]
 #![deny(missing_docs)]

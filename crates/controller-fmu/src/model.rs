@@ -6,14 +6,15 @@
 use crate::error::ControllerError;
 use crate::variables::{self, Access, InputId, ParamId, Variable, N_INPUTS};
 use crate::{hip_torque, Gains, Measured};
-use fmi2_glue::{
-    Category, Context, DefaultExperiment, Description, FmuModel, Mode, ModelInfo, Status,
+use fmi_glue::{
+    Category, Context, DefaultExperiment, Description, Experiment, FmuModel, Mode, ModelInfo,
+    Status,
 };
 use serde::{Deserialize, Serialize};
 use std::sync::OnceLock;
 
 /// One FMU instance: the glue's instance around this model.
-pub type Instance = fmi2_glue::Instance<HipController>;
+pub type Instance = fmi_glue::Instance<HipController>;
 
 /// The default experiment's stride time T (s): the pelvis FMU's default `gait.stride_time`.
 pub const STRIDE_TIME_S: f64 = 1.44;
@@ -90,11 +91,12 @@ impl HipController {
 }
 
 /// The enumeration types (TypeDefinitions): none.
-static ENUM_TYPES: [&fmi2_glue::EnumType; 0] = [];
+static ENUM_TYPES: [&fmi_glue::EnumType; 0] = [];
 
 /// The metadata of modelDescription.xml.
 pub fn info() -> ModelInfo {
     ModelInfo {
+        model_exchange: false,
         model_name: crate::MODEL_IDENTIFIER,
         description: "Stance-hip controller of a patient walking on a treadmill: the torque \
                       on the pelvis is the patient's share a·τ_d of the healthy hip torque \
@@ -105,7 +107,7 @@ pub fn info() -> ModelInfo {
         generation_tool: format!("pelvic-assist {}", env!("CARGO_PKG_VERSION")),
         can_handle_variable_communication_step_size: true,
         can_be_instantiated_only_once_per_process: false,
-        units: &fmi2_glue::units::SI,
+        units: &fmi_glue::units::SI,
         enum_types: &ENUM_TYPES,
         log_category_description: Category::generic_description,
         default_experiment: DefaultExperiment {
@@ -156,16 +158,10 @@ impl FmuModel for HipController {
     }
 
     /// The tolerance is not used (the controller has no integrator).
-    fn setup_experiment(
-        &mut self,
-        _ctx: &Context,
-        _tolerance: Option<f64>,
-        start_s: f64,
-        stop_s: Option<f64>,
-    ) -> Result<Status, ControllerError> {
-        self.start_s = start_s;
-        self.stop_s = stop_s;
-        self.time_s = start_s;
+    fn set_experiment(&mut self, _ctx: &Context, e: Experiment) -> Result<Status, ControllerError> {
+        self.start_s = e.start_s;
+        self.stop_s = e.stop_s;
+        self.time_s = e.start_s;
         Ok(Status::Ok)
     }
 
@@ -269,8 +265,8 @@ impl FmuModel for HipController {
 mod tests {
     use super::*;
     use crate::variables::by_name;
-    use fmi2_glue::fmu_state::{deserialize_state, serialize_state};
-    use fmi2_glue::Family;
+    use fmi_glue::fmu_state::{deserialize_state, serialize_state};
+    use fmi_glue::Family;
 
     fn vr(name: &str) -> u32 {
         by_name(name).unwrap().value_reference

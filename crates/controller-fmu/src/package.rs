@@ -3,7 +3,7 @@
 
 use crate::variables::variables;
 use crate::{HipController, MODEL_IDENTIFIER};
-use fmi2_glue::{doc, FmuModel};
+use fmi_glue::{doc, FmuModel};
 use std::io;
 use std::path::Path;
 
@@ -29,12 +29,12 @@ the current inputs (direct feedthrough), `fmi2DoStep` only advances the time. Th
 
 /// File name of the binary inside the FMU (`HipController.so` on Linux).
 pub fn binary_name() -> String {
-    fmi2_glue::package::binary_name(MODEL_IDENTIFIER)
+    fmi_glue::package::binary_name(MODEL_IDENTIFIER)
 }
 
 /// The file name of the shared library cargo builds for [`CDYLIB_PACKAGE`].
 pub fn cdylib_name() -> String {
-    fmi2_glue::package::cdylib_file_name(CDYLIB_LIB_NAME)
+    fmi_glue::package::cdylib_file_name(CDYLIB_LIB_NAME)
 }
 
 /// The GUID (derived from the model description).
@@ -56,10 +56,10 @@ pub fn documentation_html() -> String {
 pub fn build_fmu(out_path: &Path, so_path: &Path) -> io::Result<()> {
     let xml = model_description_xml();
     let html = documentation_html();
-    fmi2_glue::package::write_fmu(
+    fmi_glue::package::write_fmu(
         out_path,
-        &[fmi2_glue::package::Binary::native(so_path)],
-        fmi2_glue::package::Contents {
+        &[fmi_glue::package::Binary::native(so_path)],
+        fmi_glue::package::Contents {
             model_identifier: MODEL_IDENTIFIER,
             model_description: &xml,
             documentation_html: &html,

@@ -5,11 +5,11 @@
 //! `reference.psi_dot`, `hip.torque_needed_x`, …), so every connection of the SSP system
 //! joins two equal names except the torque: `hip.torque_x` → `input.hip_torque_x`.
 
-use fmi2_glue::{Causality, Initial, VarType, Variability};
+use fmi_glue::{Causality, Initial, VarType, Variability};
 use std::sync::OnceLock;
 
 /// A row of this FMU's table.
-pub type Variable = fmi2_glue::Variable<Access>;
+pub type Variable = fmi_glue::Variable<Access>;
 
 /// Angle names, in the order ψ, θ, φ.
 pub const ANGLES: [&str; 3] = ["psi", "theta", "phi"];
@@ -79,11 +79,11 @@ fn row(
     description: String,
     access: Access,
 ) -> Variable {
-    let display_unit = unit.and_then(fmi2_glue::units::display_unit);
+    let display_unit = unit.and_then(fmi_glue::units::display_unit);
     Variable {
         name,
         value_reference: 0,
-        ty: VarType::Real,
+        ty: VarType::Float64,
         causality,
         variability,
         initial: match causality {

@@ -4,7 +4,7 @@
 
 use crate::variables::{PRESET, SIDE};
 use crate::PelvisFmu;
-use fmi2_glue::{Category, DefaultExperiment, EnumType, FmuModel, ModelInfo, UnitDef};
+use fmi_glue::{Category, DefaultExperiment, EnumType, FmuModel, ModelInfo, UnitDef};
 use pelvic_core::model::gait::DEFAULT_STRIDE_TIME_S;
 use pelvic_core::sim::SimConfig;
 
@@ -13,7 +13,7 @@ static ENUM_TYPES: [&EnumType; 2] = [&PRESET, &SIDE];
 
 /// The units the table uses, with their SI decomposition and display units.
 pub fn unit_definitions() -> Vec<UnitDef> {
-    fmi2_glue::variables::used_units(&fmi2_glue::units::SI, <PelvisFmu as FmuModel>::variables())
+    fmi_glue::variables::used_units(&fmi_glue::units::SI, <PelvisFmu as FmuModel>::variables())
 }
 
 /// This FMU's description of each log category.
@@ -35,6 +35,7 @@ pub fn log_category_description(c: Category) -> &'static str {
 /// The metadata of modelDescription.xml.
 pub fn info() -> ModelInfo {
     ModelInfo {
+        model_exchange: false,
         model_name: crate::MODEL_IDENTIFIER,
         description: "Pelvis and passive pelvic assist device during treadmill walking: \
                       Newton–Euler dynamics of the pelvis (ψ, θ, φ) with six spring–mass rods \
@@ -45,7 +46,7 @@ pub fn info() -> ModelInfo {
         generation_tool: format!("pelvic-assist {}", env!("CARGO_PKG_VERSION")),
         can_handle_variable_communication_step_size: true,
         can_be_instantiated_only_once_per_process: false,
-        units: &fmi2_glue::units::SI,
+        units: &fmi_glue::units::SI,
         enum_types: &ENUM_TYPES,
         log_category_description,
         default_experiment: DefaultExperiment {
@@ -77,6 +78,6 @@ mod tests {
         assert!(g.starts_with('{') && g.ends_with('}'));
         assert_eq!(&g[15..16], "8", "version nibble");
         assert!(model_description_xml().contains(g));
-        assert_eq!(fmi2_glue::Description::of::<PelvisFmu>().guid(), g);
+        assert_eq!(fmi_glue::Description::of::<PelvisFmu>().guid(), g);
     }
 }

@@ -1,9 +1,9 @@
 //! [`PelvisError`]: the failures of the pelvis FMU's model ([`crate::PelvisFmu`]'s
-//! [`FmuModel::Error`](fmi2_glue::FmuModel::Error)); the glue logs their `Display` after the
+//! [`FmuModel::Error`](fmi_glue::FmuModel::Error)); the glue logs their `Display` after the
 //! function's name. A [`ModelError`] of the core is carried whole; the ones a host can fix
 //! by a parameter are told in the FMU's words (the FMI names of the variables to change).
 
-use fmi2_glue::Mode;
+use fmi_glue::Mode;
 use pelvic_core::model::ModelError;
 use pelvic_core::quantity::{DesignValue, Named};
 use std::fmt;
@@ -142,7 +142,7 @@ pub enum PelvisError {
     },
     /// A deserialized state with a parameter the table refuses (type, min, max).
     #[error(transparent)]
-    StateParameter(fmi2_glue::Error),
+    StateParameter(fmi_glue::Error),
     /// A deserialized state with a NaN or infinite value.
     #[error("serialized state holds a non-finite {what}")]
     StateNotFinite {
@@ -157,7 +157,7 @@ pub enum PelvisError {
     },
     /// A deserialized state with an input the table refuses (min, max).
     #[error(transparent)]
-    StateInput(fmi2_glue::Error),
+    StateInput(fmi_glue::Error),
     /// A state of an initialized mode without the simulator's snapshot.
     #[error("the FMU state (mode {mode:?}) has no simulator snapshot")]
     StateWithoutSimulator {

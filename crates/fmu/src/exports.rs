@@ -1,5 +1,5 @@
 //! The exports of the FMU's shared library: the 34 FMI 2.0 functions of [`PelvisFmu`], each a
-//! one-line call into the generic glue (`fmi2_glue::abi`), and nothing else.
+//! one-line call into the generic glue (`fmi_glue::abi`), and nothing else.
 //!
 //! `#[no_mangle]` and the forwarding `unsafe` blocks the macro expands to count as unsafe
 //! code: this module is the one place of the crate allowed it (`#[allow(unsafe_code)]` in
@@ -7,4 +7,4 @@
 
 use crate::PelvisFmu;
 
-fmi2_glue::export_fmi2!(PelvisFmu);
+fmi_glue::export_fmi2!(PelvisFmu);

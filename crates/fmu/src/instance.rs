@@ -9,7 +9,7 @@ use crate::step::check_time;
 use crate::variables::{
     variables, Access, OutputId, ParamId, Params, Variable, N_DESIGN, N_INPUTS, N_RODS,
 };
-use fmi2_glue::{Category, Context, Description, FmuModel, Mode, ModelInfo, Status};
+use fmi_glue::{Category, Context, Description, FmuModel, Mode, ModelInfo, Status};
 use nalgebra::Vector3;
 use pelvic_core::case::Case;
 use pelvic_core::model::ModelError;
@@ -17,7 +17,7 @@ use pelvic_core::sim::{Outputs, SimContext, Simulator};
 use std::sync::{Arc, OnceLock};
 
 /// One FMU instance: the glue's instance around this model.
-pub type Instance = fmi2_glue::Instance<PelvisFmu>;
+pub type Instance = fmi_glue::Instance<PelvisFmu>;
 
 /// The simulation context of a case: built by [`Case::context`], as the command line and the
 /// study build theirs.
@@ -186,13 +186,16 @@ impl FmuModel for PelvisFmu {
 
     /// The tolerance is not used: the integrator is a fixed-step RK4 whose step is
     /// `solver.max_step`.
-    fn setup_experiment(
+    fn set_experiment(
         &mut self,
         ctx: &Context,
-        tolerance: Option<f64>,
-        start_s: f64,
-        stop_s: Option<f64>,
+        e: fmi_glue::Experiment,
     ) -> Result<Status, PelvisError> {
+        let fmi_glue::Experiment {
+            tolerance,
+            start_s,
+            stop_s,
+        } = e;
         check_time("startTime", start_s)?;
         if let Some(stop) = stop_s {
             check_time("stopTime", stop)?;
@@ -329,7 +332,8 @@ mod tests {
     use super::*;
     use crate::snapshot::{deserialize_state, serialize_state};
     use crate::variables::{by_name, VarType};
-    use fmi2_glue::{Family, Func, LogSink};
+    use fmi_glue::fmi2::Func;
+    use fmi_glue::{Family, LogSink};
     use std::cell::RefCell;
     use std::rc::Rc;
 
@@ -349,7 +353,7 @@ mod tests {
     fn get(inst: &mut Instance, name: &str) -> f64 {
         let mut x = f64::NAN;
         let fam = match by_name(name).unwrap().ty {
-            VarType::Real => Family::Real,
+            VarType::Float64 => Family::Real,
             VarType::Boolean => Family::Boolean,
             _ => Family::Integer,
         };
@@ -411,7 +415,7 @@ mod tests {
             .unwrap_err();
         assert!(e.to_string().contains("fixed parameter"), "{e}");
         assert!(
-            matches!(&e, fmi2_glue::Error::FixedParameter { name, .. } if name == "subject.mass"),
+            matches!(&e, fmi_glue::Error::FixedParameter { name, .. } if name == "subject.mass"),
             "{e:?}"
         );
         i.set_values(Family::Real, &[vr("device.f_g")], &[600.0])
@@ -474,7 +478,7 @@ mod tests {
             }
             variables()
                 .iter()
-                .filter(|v| v.ty == VarType::Real)
+                .filter(|v| v.ty == VarType::Float64)
                 .map(|v| get(i, &v.name).to_bits())
                 .collect::<Vec<_>>()
         };

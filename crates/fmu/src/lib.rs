@@ -1,17 +1,17 @@
 //! FMI 2.0 Co-Simulation FMU of the model (`PelvicAssist.fmu`); see `docs/FMU.md`. The
 //! generic FMI machinery (state machine, guard, logging, XML writing, FMU-state framing,
-//! the C ABI, packaging) is `fmi2_glue`; this crate is the model's side of it, and its
+//! the C ABI, packaging) is `fmi_glue`; this crate is the model's side of it, and its
 //! cdylib is the FMU's shared library.
 //!
 //! * [`variables`]: the one ordered variable table (rows built in [`table`]); everything
 //!   below is derived from it. [`params`] and [`outputs`] say where each value lives.
 //! * [`description`]: the rest of `modelDescription.xml` (units, enumerations, log
 //!   categories, capabilities) and the GUID.
-//! * [`instance`]: [`PelvisFmu`], the model behind an instance (get/set, [`fmi2_glue::FmuModel`]);
+//! * [`instance`]: [`PelvisFmu`], the model behind an instance (get/set, [`fmi_glue::FmuModel`]);
 //!   [`step`]: `fmi2DoStep`; [`snapshot`]: the FMU state.
 //! * [`package`]: the `.fmu` archive and its HTML documentation.
 //! * [`error`]: [`PelvisError`], the model's failures (the core's `ModelError` carried whole).
-//! * [`exports`]: the 34 `fmi2*` C functions of the cdylib (`fmi2_glue::export_fmi2!`), the
+//! * [`exports`]: the 34 `fmi2*` C functions of the cdylib (`fmi_glue::export_fmi2!`), the
 //!   only module allowed `unsafe_code`.
 #![deny(unsafe_code)]
 #![deny(missing_docs)]

@@ -4,9 +4,9 @@
 
 use crate::variables::variables;
 use crate::{model_description_xml, MODEL_IDENTIFIER};
-use fmi2_glue::doc;
-pub use fmi2_glue::doc::{BEGIN_VARIABLES, END_VARIABLES};
-pub use fmi2_glue::package::{platform, Binary, PLATFORMS};
+use fmi_glue::doc;
+pub use fmi_glue::doc::{BEGIN_VARIABLES, END_VARIABLES};
+pub use fmi_glue::package::{platform, Binary, PLATFORMS};
 use pelvic_core::model::Design;
 use std::io;
 use std::path::Path;
@@ -27,13 +27,13 @@ pub const CDYLIB_LIB_NAME: &str = "pelvic_fmu";
 
 /// File name of the binary inside the FMU (`PelvicAssist.so` on Linux).
 pub fn binary_name() -> String {
-    fmi2_glue::package::binary_name(MODEL_IDENTIFIER)
+    fmi_glue::package::binary_name(MODEL_IDENTIFIER)
 }
 
 /// The file name of the shared library cargo builds for [`CDYLIB_PACKAGE`]
 /// (`libpelvic_fmu.so` on Linux), in `<target>/<profile>/`.
 pub fn cdylib_name() -> String {
-    fmi2_glue::package::cdylib_file_name(CDYLIB_LIB_NAME)
+    fmi_glue::package::cdylib_file_name(CDYLIB_LIB_NAME)
 }
 
 /// The variable table as Markdown (the generated section of `docs/FMU.md`).
@@ -68,10 +68,10 @@ pub fn build_fmu(out_path: &Path, so_path: &Path) -> io::Result<()> {
 pub fn build_fmu_for(out_path: &Path, binaries: &[Binary]) -> io::Result<()> {
     let xml = model_description_xml();
     let html = documentation_html();
-    fmi2_glue::package::write_fmu(
+    fmi_glue::package::write_fmu(
         out_path,
         binaries,
-        fmi2_glue::package::Contents {
+        fmi_glue::package::Contents {
             model_identifier: MODEL_IDENTIFIER,
             model_description: &xml,
             documentation_html: &html,
@@ -96,7 +96,7 @@ pub fn build_fmu_for(out_path: &Path, binaries: &[Binary]) -> io::Result<()> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use fmi2_glue::doc::escape;
+    use fmi_glue::doc::escape;
 
     #[test]
     fn documentation_has_every_variable() {

@@ -6,8 +6,8 @@ use crate::error::{PelvisError, Stage};
 use crate::instance::PelvisFmu;
 use crate::step::check_time;
 use crate::variables::{variables, Access, Params, N_INPUTS};
-use fmi2_glue::instance::time_tolerance;
-use fmi2_glue::{Mode, Status};
+use fmi_glue::instance::time_tolerance;
+use fmi_glue::{Mode, Status};
 use pelvic_core::model::ModelError;
 use pelvic_core::sim::{SimSnapshot, Simulator};
 use serde::{Deserialize, Serialize};
@@ -155,21 +155,21 @@ fn check_sim(sim: &SimSnapshot, time_s: f64) -> Result<(), PelvisError> {
 }
 
 /// The version of [`Snapshot`]'s serialized layout
-/// ([`FmuModel::STATE_VERSION`](fmi2_glue::FmuModel::STATE_VERSION)).
+/// ([`FmuModel::STATE_VERSION`](fmi_glue::FmuModel::STATE_VERSION)).
 pub const STATE_VERSION: u32 = 2;
 
 /// An FMU state of this FMU: the mode and the [`Snapshot`].
-pub type FmuState = fmi2_glue::FmuState<Snapshot>;
+pub type FmuState = fmi_glue::FmuState<Snapshot>;
 
 /// Serialize a state (the glue's header with the magic "PELVFMU\0", then postcard).
 pub fn serialize_state(s: &FmuState) -> Vec<u8> {
-    fmi2_glue::fmu_state::serialize_state::<PelvisFmu>(s)
+    fmi_glue::fmu_state::serialize_state::<PelvisFmu>(s)
 }
 
 /// Read a state written by [`serialize_state`]; every header field is checked, and so is the
-/// snapshot ([`Snapshot::check`], its error in [`fmi2_glue::Error::Model`]).
-pub fn deserialize_state(bytes: &[u8]) -> Result<FmuState, fmi2_glue::Error> {
-    fmi2_glue::fmu_state::deserialize_state::<PelvisFmu>(bytes)
+/// snapshot ([`Snapshot::check`], its error in [`fmi_glue::Error::Model`]).
+pub fn deserialize_state(bytes: &[u8]) -> Result<FmuState, fmi_glue::Error> {
+    fmi_glue::fmu_state::deserialize_state::<PelvisFmu>(bytes)
 }
 
 impl PelvisFmu {

@@ -4,8 +4,8 @@
 
 use crate::error::PelvisError;
 use crate::instance::PelvisFmu;
-use fmi2_glue::instance::time_tolerance;
-use fmi2_glue::{Category, Context, Status};
+use fmi_glue::instance::time_tolerance;
+use fmi_glue::{Category, Context, Status};
 use nalgebra::Vector3;
 use pelvic_core::sim::Status as SimStatus;
 

@@ -7,7 +7,7 @@ use crate::variables::{
     Access, Causality, Initial, VarType, Variability, Variable, ANGLE_NAMES, AXES, GRAVITY_M_S2,
     MAX_SUBJECT_MASS_KG, N_RODS, PRESET, SIDE,
 };
-use fmi2_glue::units::display_unit;
+use fmi_glue::units::display_unit;
 use pelvic_core::model::gait_params::{coefficient_ids, Coefficient};
 use pelvic_core::quantity::{CaseValue, DesignValue, Named, Quantity, RodValue, Unit, ABILITY};
 
@@ -70,7 +70,7 @@ impl Builder {
         id: OutputId,
     ) {
         let variability = match ty {
-            VarType::Real => Variability::Continuous,
+            VarType::Float64 => Variability::Continuous,
             _ => Variability::Discrete,
         };
         self.push(Variable {
@@ -98,7 +98,7 @@ pub(crate) fn build() -> Vec<Variable> {
     b.push(Variable {
         name: "time".into(),
         value_reference: 0,
-        ty: VarType::Real,
+        ty: VarType::Float64,
         causality: Causality::Independent,
         variability: Variability::Continuous,
         initial: None,
@@ -134,7 +134,7 @@ pub(crate) fn build() -> Vec<Variable> {
     // --- Subject, gait, objective and integrator: the case's settings. ---
     b.param(
         ABILITY.structured_name(),
-        VarType::Real,
+        VarType::Float64,
         variability_of(&ABILITY),
         ABILITY.description.into(),
         None,
@@ -157,9 +157,9 @@ pub(crate) fn build() -> Vec<Variable> {
         b.param(
             Named::Case(q, j).structured_name(),
             if whole {
-                VarType::Integer
+                VarType::Int32
             } else {
-                VarType::Real
+                VarType::Float64
             },
             variability_of(def),
             format!("{}{angle}", def.description),
@@ -203,7 +203,7 @@ pub(crate) fn build() -> Vec<Variable> {
         b.push(Variable {
             name: format!("input.hip_torque_{axis}"),
             value_reference: 0,
-            ty: VarType::Real,
+            ty: VarType::Float64,
             causality: Causality::Input,
             variability: Variability::Continuous,
             initial: None,
@@ -223,7 +223,7 @@ pub(crate) fn build() -> Vec<Variable> {
     b.push(Variable {
         name: "input.support_force".into(),
         value_reference: 0,
-        ty: VarType::Real,
+        ty: VarType::Float64,
         causality: Causality::Input,
         variability: Variability::Continuous,
         initial: None,
@@ -243,7 +243,7 @@ pub(crate) fn build() -> Vec<Variable> {
     for o in OutputId::all(N_RODS) {
         let ty = match o {
             OutputId::StanceSide => VarType::Enumeration(&SIDE),
-            _ => VarType::Real,
+            _ => VarType::Float64,
         };
         b.output(o.name(), ty, o.description(), o.unit(), o);
     }
@@ -263,7 +263,7 @@ pub(crate) fn build() -> Vec<Variable> {
         };
         b.param(
             c.structured_name(),
-            VarType::Real,
+            VarType::Float64,
             Variability::Fixed,
             format!(
                 "gait reference {}: {which} ({}) of y(s) = a0 + Σ a_k cos 2πks + b_k sin 2πks, s = t/T from right heel strike (`pelvic-assist gait` writes a trial's)",
@@ -292,7 +292,7 @@ fn design_param(b: &mut Builder, v: DesignValue) {
     match v {
         DesignValue::Rod(rod, rv) => b.param(
             v.structured_name(),
-            VarType::Real,
+            VarType::Float64,
             variability_of(q),
             format!(
                 "rod {} {} ({}): {}",
@@ -312,7 +312,7 @@ fn design_param(b: &mut Builder, v: DesignValue) {
         ),
         DesignValue::SupportForce => b.param(
             v.structured_name(),
-            VarType::Real,
+            VarType::Float64,
             variability_of(q),
             format!(
                 "{} (N); at most the subject's body weight M·g, checked at initialization \

@@ -8,11 +8,11 @@
 //!
 //! Value references are the 0-based positions in the table (one namespace for every type); the
 //! ModelStructure index of a variable is its position + 1. The vocabulary (types, causality,
-//! …) is the glue's ([`fmi2_glue::variables`]); the rows are built in [`crate::table`].
+//! …) is the glue's ([`fmi_glue::variables`]); the rows are built in [`crate::table`].
 
 pub use crate::outputs::OutputId;
 pub use crate::params::{preset_design, ParamId, Params};
-pub use fmi2_glue::variables::{
+pub use fmi_glue::variables::{
     Causality, EnumType, Family, Initial, SetValue, VarType, Variability,
 };
 use pelvic_core::model::device::{Design, DEFAULT_RODS};
@@ -20,7 +20,7 @@ use pelvic_core::quantity::{CaseValue, ABILITY};
 use std::sync::OnceLock;
 
 /// One row of this FMU's variable table.
-pub type Variable = fmi2_glue::Variable<Access>;
+pub type Variable = fmi_glue::Variable<Access>;
 
 /// Number of rods of the FMU's device (the paper's six).
 pub const N_RODS: usize = DEFAULT_RODS;

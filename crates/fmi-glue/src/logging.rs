@@ -5,7 +5,7 @@
 //! of calls that still return `fmi2OK`) only when debug logging is on
 //! (`fmi2Instantiate(…, loggingOn)` or `fmi2SetDebugLogging`) and its category is enabled.
 
-use crate::state::Status;
+use crate::mode::Status;
 
 /// Where log messages go: (status, category, text). The C ABI forwards them to the host's
 /// `fmi2CallbackLogger`.

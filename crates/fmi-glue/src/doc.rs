@@ -139,6 +139,7 @@ fn variables_html<A>(vars: &[Variable<A>]) -> String {
             Causality::Input => "input",
             Causality::Output => "output",
             Causality::Independent => "independent",
+            Causality::Local => "local",
         };
         s.push_str(&format!(
             "<tr class=\"{class}\"><td>{}</td><td><code>{}</code></td><td>{}</td><td>{}</td>\

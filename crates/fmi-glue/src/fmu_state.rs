@@ -8,7 +8,7 @@
 //! is not self-describing, so an older layout would otherwise decode into wrong fields.
 
 use crate::error::Error;
-use crate::state::Mode;
+use crate::mode::Mode;
 use crate::FmuModel;
 use serde::{Deserialize, Serialize};
 

@@ -1,7 +1,8 @@
-//! The vocabulary of an FMI 2.0 variable table: types, causality, variability, initial,
-//! enumeration types, unit definitions, one [`Variable`] row and its value check, and the
-//! value-reference dispatch ([`Family`], [`lookup`]) every `fmi2Get*`/`fmi2Set*` goes
-//! through.
+//! The version-neutral vocabulary of a variable table: types, causality, variability,
+//! initial, enumeration types, unit definitions, one [`Variable`] row and its value check,
+//! and the value-reference dispatch ([`Family`], [`lookup`]) every get/set of either
+//! version goes through. Each version names the types its own way
+//! ([`VarType::fmi2_name`], [`VarType::fmi3_name`]).
 //!
 //! The checks fail with the glue's [`Error`] (variable name, value reference, value, bounds,
 //! unit).
@@ -41,43 +42,53 @@ impl EnumType {
     }
 }
 
-/// FMI base type of a variable.
+/// Type of a variable.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum VarType {
-    /// `fmi2Real`.
-    Real,
-    /// `fmi2Integer`.
-    Integer,
-    /// `fmi2Boolean`.
+    /// A 64-bit float: `fmi2Real`, `fmi3Float64`.
+    Float64,
+    /// A 32-bit integer: `fmi2Integer`, `fmi3Int32`.
+    Int32,
+    /// A Boolean: `fmi2Boolean`, `fmi3Boolean`.
     Boolean,
-    /// An `fmi2Integer` of a declared enumeration type.
+    /// A value of a declared enumeration type (`fmi2Integer`, `fmi3Int64`).
     Enumeration(&'static EnumType),
 }
 
 impl VarType {
-    /// The XML element name.
-    pub fn xml_name(self) -> &'static str {
+    /// The FMI 2.0 XML element name.
+    pub fn fmi2_name(self) -> &'static str {
         match self {
-            VarType::Real => "Real",
-            VarType::Integer => "Integer",
+            VarType::Float64 => "Real",
+            VarType::Int32 => "Integer",
             VarType::Boolean => "Boolean",
             VarType::Enumeration(_) => "Enumeration",
         }
     }
 
-    /// The declared type name of an enumeration, else the XML element name.
+    /// The FMI 3.0 XML element name.
+    pub fn fmi3_name(self) -> &'static str {
+        match self {
+            VarType::Float64 => "Float64",
+            VarType::Int32 => "Int32",
+            VarType::Boolean => "Boolean",
+            VarType::Enumeration(_) => "Enumeration",
+        }
+    }
+
+    /// The declared type name of an enumeration, else the FMI 3.0 element name.
     pub fn type_name(self) -> &'static str {
         match self {
             VarType::Enumeration(e) => e.type_name(),
-            t => t.xml_name(),
+            t => t.fmi3_name(),
         }
     }
 
     /// A value of this type as text (xs:double shortest round trip, integer, `true`/`false`).
     pub fn value_text(self, x: f64) -> String {
         match self {
-            VarType::Real => real(x),
-            VarType::Integer | VarType::Enumeration(_) => format!("{}", x as i64),
+            VarType::Float64 => real(x),
+            VarType::Int32 | VarType::Enumeration(_) => format!("{}", x as i64),
             VarType::Boolean => if x != 0.0 { "true" } else { "false" }.into(),
         }
     }
@@ -99,6 +110,8 @@ pub enum Causality {
     Input,
     /// An output.
     Output,
+    /// A local variable (a state derivative or an event indicator, for Model Exchange).
+    Local,
 }
 
 impl Causality {
@@ -109,6 +122,7 @@ impl Causality {
             Causality::Parameter => "parameter",
             Causality::Input => "input",
             Causality::Output => "output",
+            Causality::Local => "local",
         }
     }
 }
@@ -262,15 +276,19 @@ pub fn used_units<A>(all: &[UnitDef], vars: &[Variable<A>]) -> Vec<UnitDef> {
         .collect()
 }
 
-/// Which `fmi2Set*` / `fmi2Get*` family a call belongs to.
+/// Which get/set family a call belongs to.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Family {
-    /// `fmi2GetReal` / `fmi2SetReal`.
+    /// `fmi2GetReal` / `fmi2SetReal`, `fmi3GetFloat64` / `fmi3SetFloat64`.
     Real,
-    /// `fmi2GetInteger` / `fmi2SetInteger` (Integer and Enumeration variables).
+    /// `fmi2GetInteger` / `fmi2SetInteger` (Int32 and Enumeration variables).
     Integer,
-    /// `fmi2GetBoolean` / `fmi2SetBoolean`.
+    /// `fmi2GetBoolean` / `fmi2SetBoolean`, `fmi3GetBoolean` / `fmi3SetBoolean`.
     Boolean,
+    /// `fmi3GetInt32` / `fmi3SetInt32` (Int32 variables only).
+    Int32,
+    /// `fmi3GetInt64` / `fmi3SetInt64` (FMI 3.0 accesses enumerations as Int64).
+    Int64,
 }
 
 impl Family {
@@ -278,9 +296,11 @@ impl Family {
     pub fn accepts(self, ty: VarType) -> bool {
         matches!(
             (self, ty),
-            (Family::Real, VarType::Real)
-                | (Family::Integer, VarType::Integer)
+            (Family::Real, VarType::Float64)
+                | (Family::Integer, VarType::Int32)
                 | (Family::Integer, VarType::Enumeration(_))
+                | (Family::Int32, VarType::Int32)
+                | (Family::Int64, VarType::Enumeration(_))
                 | (Family::Boolean, VarType::Boolean)
         )
     }
@@ -288,18 +308,30 @@ impl Family {
     /// The family's name in messages.
     pub fn name(self) -> &'static str {
         match self {
-            Family::Real => "Real",
+            Family::Real => "Real (Float64)",
             Family::Integer => "Integer or Enumeration",
             Family::Boolean => "Boolean",
+            Family::Int32 => "Int32",
+            Family::Int64 => "Int64 (Enumeration)",
         }
     }
 
-    /// The family of a variable of type `ty`.
+    /// The FMI 2.0 family of a variable of type `ty`.
     pub fn of(ty: VarType) -> Family {
         match ty {
-            VarType::Real => Family::Real,
+            VarType::Float64 => Family::Real,
             VarType::Boolean => Family::Boolean,
-            VarType::Integer | VarType::Enumeration(_) => Family::Integer,
+            VarType::Int32 | VarType::Enumeration(_) => Family::Integer,
+        }
+    }
+
+    /// The FMI 3.0 family of a variable of type `ty`.
+    pub fn fmi3_of(ty: VarType) -> Family {
+        match ty {
+            VarType::Float64 => Family::Real,
+            VarType::Boolean => Family::Boolean,
+            VarType::Int32 => Family::Int32,
+            VarType::Enumeration(_) => Family::Int64,
         }
     }
 }
@@ -319,6 +351,16 @@ impl SetValue for i32 {
         f64::from(self)
     }
 }
+impl SetValue for i64 {
+    fn as_f64(self) -> f64 {
+        self as f64
+    }
+}
+impl SetValue for bool {
+    fn as_f64(self) -> f64 {
+        f64::from(u8::from(self))
+    }
+}
 
 /// The variable of `vars` with value reference `vr`, if it belongs to `family`.
 pub fn lookup<A>(vars: &[Variable<A>], vr: u32, family: Family) -> Result<&Variable<A>, Error> {
@@ -332,7 +374,7 @@ pub fn lookup<A>(vars: &[Variable<A>], vr: u32, family: Family) -> Result<&Varia
         return Err(Error::WrongType {
             vr,
             name: v.name.clone(),
-            given: v.ty.xml_name(),
+            given: v.ty.type_name(),
             expected: family,
         });
     }
@@ -369,7 +411,7 @@ mod tests {
 
     #[test]
     fn values_are_checked_and_dispatched() {
-        let v = var(VarType::Real);
+        let v = var(VarType::Float64);
         assert!(v.check_value(1.5).is_ok());
         assert!(v
             .check_value(2.5)
@@ -393,7 +435,7 @@ mod tests {
         assert!(lookup(&table, 1, Family::Real)
             .unwrap_err()
             .to_string()
-            .contains("`x`, a Enumeration variable, not Real"));
+            .contains("`x`, a M.Side variable, not Real"));
         assert!(lookup(&table, 7, Family::Real)
             .unwrap_err()
             .to_string()

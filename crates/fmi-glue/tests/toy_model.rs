@@ -1,10 +1,11 @@
 //! The glue with a second, minimal model (a first-order lag y' = (u − y)/τ): its XML, the
 //! value-reference dispatch, the guard and FMU states work without any pelvis code.
 
-use fmi2_glue::fmu_state::{deserialize_state, serialize_state};
-use fmi2_glue::{
-    Category, Causality, Context, DefaultExperiment, Description, Family, FmuModel, Func, Initial,
-    Instance, Mode, ModelInfo, Status, UnitDef, VarType, Variability, Variable,
+use fmi_glue::fmi2::Func;
+use fmi_glue::fmu_state::{deserialize_state, serialize_state};
+use fmi_glue::{
+    Category, Causality, Context, DefaultExperiment, Description, Experiment, Family, FmuModel,
+    Initial, Instance, Mode, ModelInfo, Status, UnitDef, VarType, Variability, Variable,
 };
 use serde::{Deserialize, Serialize};
 use std::convert::Infallible;
@@ -30,7 +31,7 @@ fn var(name: &str, causality: Causality, variability: Variability, access: Key) 
     Variable {
         name: name.into(),
         value_reference: 0,
-        ty: VarType::Real,
+        ty: VarType::Float64,
         causality,
         variability,
         initial: match causality {
@@ -86,6 +87,7 @@ impl FmuModel for Lag {
     }
     fn info() -> ModelInfo {
         ModelInfo {
+            model_exchange: false,
             model_name: "Lag",
             description: "a first-order lag",
             version: "1",
@@ -121,14 +123,8 @@ impl FmuModel for Lag {
         *self = Self::instantiate(ctx);
         Ok(Status::Ok)
     }
-    fn setup_experiment(
-        &mut self,
-        _: &Context,
-        _: Option<f64>,
-        start_s: f64,
-        _: Option<f64>,
-    ) -> Result<Status, Infallible> {
-        self.t = start_s;
+    fn set_experiment(&mut self, _: &Context, e: Experiment) -> Result<Status, Infallible> {
+        self.t = e.start_s;
         Ok(Status::Ok)
     }
     fn enter_initialization_mode(&mut self, _: &Context) -> Result<Status, Infallible> {
@@ -224,14 +220,14 @@ fn dispatch_guard_and_states() {
         .contains("is an output"));
     assert!(matches!(
         i.set_values(Family::Real, &[1], &[0.05]).unwrap_err(),
-        fmi2_glue::Error::BelowMinimum { vr: 1, value, min, unit: Some("s"), .. }
+        fmi_glue::Error::BelowMinimum { vr: 1, value, min, unit: Some("s"), .. }
             if value == 0.05 && min == 0.1
     ));
     assert!(matches!(
         i.get_values(Family::Boolean, &[1], |_, _| {}).unwrap_err(),
-        fmi2_glue::Error::WrongType {
+        fmi_glue::Error::WrongType {
             vr: 1,
-            given: "Real",
+            given: "Float64",
             expected: Family::Boolean,
             ..
         }
@@ -276,7 +272,7 @@ fn dispatch_guard_and_states() {
 /// message; the next call logs again. Withheld messages are never formatted.
 #[test]
 fn messages_per_call_are_capped() {
-    use fmi2_glue::instance::MAX_MESSAGES_PER_CALL;
+    use fmi_glue::instance::MAX_MESSAGES_PER_CALL;
     use std::cell::{Cell, RefCell};
     use std::rc::Rc;
     let log: Rc<RefCell<Vec<(Status, String)>>> = Rc::default();
@@ -296,7 +292,7 @@ fn messages_per_call_are_capped() {
             });
         }
         i.report(Status::Warning, Category::StatusWarning, "a warning");
-        Err(fmi2_glue::Error::NoStepToCancel)
+        Err(fmi_glue::Error::NoStepToCancel)
     });
     assert_eq!(status, Status::Error);
     let cap = MAX_MESSAGES_PER_CALL as usize;

@@ -1,96 +1,18 @@
-//! `modelDescription.xml`, written with quick-xml's [`Writer`] (and its escaping) from a
-//! model's variable table and [`ModelInfo`], and the instantiation token (GUID) derived from
-//! a hash of that text.
+//! FMI 2.0 `modelDescription.xml`, written with quick-xml's [`Writer`] (and its escaping)
+//! from a model's variable table and [`ModelInfo`]: Co-Simulation always, Model Exchange
+//! beside it when the model offers it (its continuous states as `derivative` attributes and
+//! `Derivatives`, its event-indicator count).
 
-use crate::logging::Category;
-use crate::variables::{real, used_units, Causality};
+use crate::description::{flag, to_text, write_log_categories_and_experiment, write_units};
+use crate::variables::{real, Causality};
 use crate::{FmuModel, ModelInfo};
 use quick_xml::events::{BytesDecl, BytesText, Event};
 use quick_xml::Writer;
 use std::io;
 
-/// The GUID placeholder hashed in place of the real token.
-const GUID_PLACEHOLDER: &str = "{00000000-0000-0000-0000-000000000000}";
-
-/// A model's rendered description: the XML text, its GUID and the GUID's 64-bit hash
-/// (written into serialized FMU states).
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub struct Description {
-    xml: String,
-    guid: String,
-    token_hash: u64,
-}
-
-impl Description {
-    /// Render the description of `M` (twice: once with a zero GUID to derive the GUID).
-    pub fn of<M: FmuModel>() -> Self {
-        let info = M::info();
-        let guid = guid_from(fnv1a128(render::<M>(&info, GUID_PLACEHOLDER).as_bytes()));
-        let xml = render::<M>(&info, &guid);
-        let token_hash = fnv1a128(guid.as_bytes()) as u64;
-        Description {
-            xml,
-            guid,
-            token_hash,
-        }
-    }
-
-    /// The complete `modelDescription.xml` text.
-    pub fn xml(&self) -> &str {
-        &self.xml
-    }
-
-    /// The instantiation token: a GUID made from the FNV-1a 128-bit hash of the model
-    /// description (with a zero GUID in its place). Any change of the table changes it.
-    pub fn guid(&self) -> &str {
-        &self.guid
-    }
-
-    /// A 64-bit hash of the instantiation token.
-    pub fn token_hash(&self) -> u64 {
-        self.token_hash
-    }
-}
-
-/// FNV-1a, 128 bits.
-fn fnv1a128(bytes: &[u8]) -> u128 {
-    let mut h: u128 = 0x6c62_272e_07bb_0142_62b8_2175_6295_c58d;
-    for b in bytes {
-        h ^= u128::from(*b);
-        h = h.wrapping_mul(0x0000_0000_0100_0000_0000_0000_0000_013b);
-    }
-    h
-}
-
-/// Format 128 bits as an RFC 9562 version-8 (custom) UUID in braces.
-fn guid_from(h: u128) -> String {
-    let h = (h & !(0xf << 76)) | (0x8 << 76); // version 8
-    let h = (h & !(0x3 << 62)) | (0x2 << 62); // variant 10
-    let hex = format!("{h:032x}");
-    format!(
-        "{{{}-{}-{}-{}-{}}}",
-        &hex[0..8],
-        &hex[8..12],
-        &hex[12..16],
-        &hex[16..20],
-        &hex[20..32]
-    )
-}
-
-fn flag(b: bool) -> &'static str {
-    if b {
-        "true"
-    } else {
-        "false"
-    }
-}
-
-fn render<M: FmuModel>(info: &ModelInfo, guid: &str) -> String {
-    let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
-    write_document::<M>(&mut w, info, guid).expect("writing XML into a Vec cannot fail");
-    let mut bytes = w.into_inner();
-    bytes.push(b'\n');
-    String::from_utf8(bytes).expect("quick-xml writes the UTF-8 it is given")
+/// The FMI 2.0 description of `M` with instantiation token `guid`.
+pub fn render<M: FmuModel>(info: &ModelInfo, guid: &str) -> String {
+    to_text(|w| write_document::<M>(w, info, guid))
 }
 
 fn write_document<M: FmuModel>(
@@ -100,6 +22,12 @@ fn write_document<M: FmuModel>(
 ) -> io::Result<()> {
     w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
     // One attribute per line on the root element.
+    let indicators = if info.model_exchange {
+        M::event_indicators().len()
+    } else {
+        0
+    }
+    .to_string();
     let mut root = w.create_element("fmiModelDescription");
     for attr in [
         ("fmiVersion", "2.0"),
@@ -110,7 +38,7 @@ fn write_document<M: FmuModel>(
         ("license", info.license),
         ("generationTool", info.generation_tool.as_str()),
         ("variableNamingConvention", "structured"),
-        ("numberOfEventIndicators", "0"),
+        ("numberOfEventIndicators", indicators.as_str()),
     ] {
         root = root.new_line().with_attribute(attr);
     }
@@ -120,6 +48,28 @@ fn write_document<M: FmuModel>(
 
 fn write_body<M: FmuModel>(w: &mut Writer<Vec<u8>>, info: &ModelInfo) -> io::Result<()> {
     let vars = M::variables();
+    let states: &[crate::ContinuousState] = if info.model_exchange {
+        M::continuous_states()
+    } else {
+        &[]
+    };
+    if info.model_exchange {
+        w.create_element("ModelExchange")
+            .with_attributes([
+                ("modelIdentifier", M::MODEL_IDENTIFIER),
+                ("needsExecutionTool", "false"),
+                ("completedIntegratorStepNotNeeded", "false"),
+                (
+                    "canBeInstantiatedOnlyOncePerProcess",
+                    flag(info.can_be_instantiated_only_once_per_process),
+                ),
+                ("canNotUseMemoryManagementFunctions", "true"),
+                ("canGetAndSetFMUstate", "true"),
+                ("canSerializeFMUstate", "true"),
+                ("providesDirectionalDerivative", "false"),
+            ])
+            .write_empty()?;
+    }
     w.create_element("CoSimulation")
         .with_attributes([
             ("modelIdentifier", M::MODEL_IDENTIFIER),
@@ -142,32 +92,7 @@ fn write_body<M: FmuModel>(w: &mut Writer<Vec<u8>>, info: &ModelInfo) -> io::Res
         ])
         .write_empty()?;
 
-    w.create_element("UnitDefinitions")
-        .write_inner_content(|w| {
-            for u in used_units(info.units, vars) {
-                w.create_element("Unit")
-                    .with_attribute(("name", u.name))
-                    .write_inner_content(|w| {
-                        let exps: Vec<(&str, String)> = u
-                            .base
-                            .iter()
-                            .filter(|(_, e)| *e != 0)
-                            .map(|(b, e)| (*b, e.to_string()))
-                            .collect();
-                        w.create_element("BaseUnit")
-                            .with_attributes(exps.iter().map(|(b, e)| (*b, e.as_str())))
-                            .write_empty()?;
-                        for (d, factor) in u.display {
-                            w.create_element("DisplayUnit")
-                                .with_attribute(("name", *d))
-                                .with_attribute(("factor", real(*factor).as_str()))
-                                .write_empty()?;
-                        }
-                        Ok(())
-                    })?;
-            }
-            Ok(())
-        })?;
+    write_units(w, info, vars)?;
 
     // FMI 2.0: TypeDefinitions holds one or more SimpleType; a model without enumerations
     // writes none.
@@ -195,22 +120,7 @@ fn write_body<M: FmuModel>(w: &mut Writer<Vec<u8>>, info: &ModelInfo) -> io::Res
             })?;
     }
 
-    w.create_element("LogCategories").write_inner_content(|w| {
-        for c in Category::ALL {
-            w.create_element("Category")
-                .with_attribute(("name", c.name()))
-                .with_attribute(("description", (info.log_category_description)(c)))
-                .write_empty()?;
-        }
-        Ok(())
-    })?;
-
-    let e = info.default_experiment;
-    w.create_element("DefaultExperiment")
-        .with_attribute(("startTime", real(e.start_s).as_str()))
-        .with_attribute(("stopTime", real(e.stop_s).as_str()))
-        .with_attribute(("stepSize", real(e.step_s).as_str()))
-        .write_empty()?;
+    write_log_categories_and_experiment(w, info)?;
 
     w.create_element("ModelVariables")
         .write_inner_content(|w| {
@@ -230,6 +140,10 @@ fn write_body<M: FmuModel>(w: &mut Writer<Vec<u8>>, info: &ModelInfo) -> io::Res
                 }
                 sv.write_inner_content(|w| {
                     let mut attrs: Vec<(&str, String)> = Vec::new();
+                    // A state derivative names its state (by ModelVariables index).
+                    if let Some(s) = states.iter().find(|s| s.derivative_vr == v.value_reference) {
+                        attrs.push(("derivative", (s.state_vr as usize + 1).to_string()));
+                    }
                     if let crate::VarType::Enumeration(e) = v.ty {
                         attrs.push(("declaredType", e.type_name().into()));
                     }
@@ -251,7 +165,7 @@ fn write_body<M: FmuModel>(w: &mut Writer<Vec<u8>>, info: &ModelInfo) -> io::Res
                     if let Some(s) = v.start {
                         attrs.push(("start", v.ty.value_text(s)));
                     }
-                    w.create_element(v.ty.xml_name())
+                    w.create_element(v.ty.fmi2_name())
                         .with_attributes(attrs.iter().map(|(k, x)| (*k, x.as_str())))
                         .write_empty()?;
                     Ok(())
@@ -260,7 +174,10 @@ fn write_body<M: FmuModel>(w: &mut Writer<Vec<u8>>, info: &ModelInfo) -> io::Res
             Ok(())
         })?;
 
-    // ModelStructure: 1-based positions in ModelVariables, never value references.
+    // ModelStructure: 1-based positions in ModelVariables, never value references. With
+    // Model Exchange the continuous states are knowns too: an output that is a state depends
+    // on nothing else, every other output on the states and its inputs.
+    let state_index: Vec<usize> = states.iter().map(|s| s.state_vr as usize + 1).collect();
     let input_index: Vec<usize> = vars
         .iter()
         .filter(|v| v.causality == Causality::Input)
@@ -271,10 +188,17 @@ fn write_body<M: FmuModel>(w: &mut Writer<Vec<u8>>, info: &ModelInfo) -> io::Res
         .write_inner_content(|w| {
             w.create_element("Outputs").write_inner_content(|w| {
                 for v in outputs() {
-                    let deps: Vec<String> = M::output_dependencies(v.access)
-                        .iter()
-                        .map(|k| input_index[*k].to_string())
-                        .collect();
+                    let deps: Vec<String> = if state_index.contains(&v.index()) {
+                        Vec::new()
+                    } else {
+                        let mut d: Vec<usize> = M::output_dependencies(v.access)
+                            .iter()
+                            .map(|k| input_index[*k])
+                            .chain(state_index.iter().copied())
+                            .collect();
+                        d.sort_unstable();
+                        d.iter().map(usize::to_string).collect()
+                    };
                     w.create_element("Unknown")
                         .with_attribute(("index", v.index().to_string().as_str()))
                         .with_attribute(("dependencies", deps.join(" ").as_str()))
@@ -282,11 +206,31 @@ fn write_body<M: FmuModel>(w: &mut Writer<Vec<u8>>, info: &ModelInfo) -> io::Res
                 }
                 Ok(())
             })?;
+            if !states.is_empty() {
+                w.create_element("Derivatives").write_inner_content(|w| {
+                    for s in states {
+                        w.create_element("Unknown")
+                            .with_attribute(("index", (s.derivative_vr + 1).to_string().as_str()))
+                            .write_empty()?;
+                    }
+                    Ok(())
+                })?;
+            }
+            // The outputs, and (Model Exchange) the state derivatives that are not outputs, in
+            // ModelVariables order.
+            let mut initial: Vec<usize> = outputs().map(|v| v.index()).collect();
+            for s in states {
+                let d = s.derivative_vr as usize + 1;
+                if !initial.contains(&d) {
+                    initial.push(d);
+                }
+            }
+            initial.sort_unstable();
             w.create_element("InitialUnknowns")
                 .write_inner_content(|w| {
-                    for v in outputs() {
+                    for index in &initial {
                         w.create_element("Unknown")
-                            .with_attribute(("index", v.index().to_string().as_str()))
+                            .with_attribute(("index", index.to_string().as_str()))
                             .write_empty()?;
                     }
                     Ok(())
@@ -294,19 +238,4 @@ fn write_body<M: FmuModel>(w: &mut Writer<Vec<u8>>, info: &ModelInfo) -> io::Res
             Ok(())
         })?;
     Ok(())
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn guids_are_well_formed() {
-        let g = guid_from(fnv1a128(b"any text"));
-        assert_eq!(g.len(), 38);
-        assert!(g.starts_with('{') && g.ends_with('}'));
-        assert_eq!(&g[15..16], "8", "version nibble");
-        assert_eq!(g, guid_from(fnv1a128(b"any text")));
-        assert_ne!(g, guid_from(fnv1a128(b"any other text")));
-    }
 }

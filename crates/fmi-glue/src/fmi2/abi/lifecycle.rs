@@ -47,9 +47,9 @@ pub unsafe fn fmi2SetDebugLogging<M: FmuModel>(
 // -------------------------------------------------------------------------------------------
 // Creation and destruction.
 
-/// `fmi2Instantiate`: a Co-Simulation instance, or null (with a logged reason) for a null or
-/// empty instance name, `fmi2ModelExchange` (or any other type), a wrong GUID or null
-/// callbacks.
+/// `fmi2Instantiate`: a Co-Simulation or (when the model offers it) Model Exchange
+/// instance, or null (with a logged reason) for a null or empty instance name, another
+/// `fmi2Type`, a wrong GUID or null callbacks.
 ///
 /// # Safety
 /// The strings are null or NUL-terminated; `functions` is null or points to an
@@ -84,8 +84,9 @@ pub unsafe fn fmi2Instantiate<M: FmuModel>(
         if name.is_empty() {
             return refuse("the instance name is NULL or empty".into());
         }
-        match fmuType {
-            FMI2_CO_SIMULATION => {}
+        let interface = match fmuType {
+            FMI2_CO_SIMULATION => Interface::CoSimulation,
+            FMI2_MODEL_EXCHANGE if M::info().model_exchange => Interface::ModelExchange,
             FMI2_MODEL_EXCHANGE => {
                 return refuse(
                     "fmuType = fmi2ModelExchange, but this FMU implements Co-Simulation only"
@@ -93,7 +94,7 @@ pub unsafe fn fmi2Instantiate<M: FmuModel>(
                 )
             }
             other => return refuse(format!("fmuType = {other} is not an fmi2Type")),
-        }
+        };
         // SAFETY: as above.
         match unsafe { text(fmuGUID) } {
             None => {
@@ -110,11 +111,13 @@ pub unsafe fn fmi2Instantiate<M: FmuModel>(
             }
             Some(_) => {}
         }
-        let inst = Instance::<M>::new(&name, log, loggingOn != 0);
+        let inst = Instance::<M>::with_interface(&name, log, loggingOn != 0, interface);
         inst.debug(Category::FmiCall, || {
-            format!(
-                "fmi2Instantiate(instanceName={name}, fmuType=fmi2CoSimulation, loggingOn={loggingOn})"
-            )
+            let ty = match interface {
+                Interface::CoSimulation => "fmi2CoSimulation",
+                Interface::ModelExchange => "fmi2ModelExchange",
+            };
+            format!("fmi2Instantiate(instanceName={name}, fmuType={ty}, loggingOn={loggingOn})")
         });
         Box::into_raw(Box::new(Component {
             magic: magic::<M>(),
@@ -155,7 +158,7 @@ pub unsafe fn fmi2FreeInstance<M: FmuModel>(c: Fmi2Component) {
 // -------------------------------------------------------------------------------------------
 // Initialization, termination, reset.
 
-/// `fmi2SetupExperiment` (the tolerance is ignored: fixed-step RK4).
+/// `fmi2SetupExperiment` (the tolerance goes to the model).
 ///
 /// # Safety
 /// `c` comes from `fmi2Instantiate`.
@@ -196,8 +199,8 @@ pub unsafe fn fmi2EnterInitializationMode<M: FmuModel>(c: Fmi2Component) -> Fmi2
     })
 }
 
-/// `fmi2ExitInitializationMode`: builds the model and checks the design (keep-out,
-/// f_g ≤ body weight).
+/// `fmi2ExitInitializationMode`: the model checks its parameters; Co-Simulation then
+/// steps, Model Exchange is in Event Mode.
 ///
 /// # Safety
 /// `c` comes from `fmi2Instantiate`.

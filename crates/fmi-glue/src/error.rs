@@ -6,7 +6,7 @@
 //! what a host needs to fix the call (variable name and value reference, value, bounds and
 //! unit, expected and given type, ...); the same facts are fields for Rust callers.
 
-use crate::state::{Func, Mode};
+use crate::mode::Mode;
 use crate::variables::{EnumType, Family};
 use std::fmt;
 
@@ -15,15 +15,14 @@ use std::fmt;
 #[non_exhaustive]
 pub enum Error {
     /// The function is not allowed in the instance's current mode.
-    #[error(
-        "illegal call sequence: not allowed in state {mode:?} (allowed in {:?})",
-        .func.allowed_modes()
-    )]
+    #[error("illegal call sequence: not allowed in state {mode:?} (allowed in {allowed:?})")]
     IllegalCall {
-        /// The function called.
-        func: Func,
+        /// The function called (its C name).
+        func: &'static str,
         /// The mode the instance was in.
         mode: Mode,
+        /// The modes it is allowed in (for this instance's interface).
+        allowed: Vec<Mode>,
     },
     /// A C array argument is NULL although its length is not 0.
     #[error("{array} is NULL but nvr = {len}")]
@@ -151,6 +150,42 @@ pub enum Error {
         max: f64,
         /// The variable's unit.
         unit: Option<&'static str>,
+    },
+    /// A tunable parameter set in Continuous-Time Mode (Model Exchange changes parameters at
+    /// events only).
+    #[error(
+        "`{name}` is a tunable parameter: in Model Exchange it can only be changed in Event \
+         Mode, not in Continuous-Time Mode"
+    )]
+    TunableOutsideEventMode {
+        /// The variable's name.
+        name: String,
+        /// Its value reference.
+        vr: u32,
+    },
+    /// An array argument of the wrong length (Model Exchange).
+    #[error("{array} has {given} elements, this FMU has {expected}")]
+    WrongLength {
+        /// The argument, e.g. `x[]`.
+        array: &'static str,
+        /// The length given.
+        given: usize,
+        /// The length expected.
+        expected: usize,
+    },
+    /// A continuous state set to NaN or infinity.
+    #[error("continuous state x[{index}] = {value} is not a finite number")]
+    StateNotFinite {
+        /// Its index in the state vector.
+        index: usize,
+        /// The value given.
+        value: f64,
+    },
+    /// A time set to NaN or infinity.
+    #[error("the time {t_s} s is not a finite number")]
+    TimeNotFinite {
+        /// The time given (s).
+        t_s: f64,
     },
     /// A function of a capability the FMU does not have (its flag is false).
     #[error("not supported: {capability}")]

@@ -1,14 +1,15 @@
-//! One FMU instance in safe Rust: the mode, the logger, the guard every exported function
-//! goes through, and the value-reference dispatch of `fmi2Get*`/`fmi2Set*`; the model's own
-//! behaviour is the [`FmuModel`] it holds. The C ABI ([`crate::abi`]) only converts pointers
-//! and calls these methods through [`Instance::call`].
+//! One FMU instance in safe Rust, for every version and interface: the mode, the logger,
+//! the guard every exported function goes through, the value-reference dispatch of get/set,
+//! the Co-Simulation step checks and the Model Exchange calls; the model's own behaviour is
+//! the [`FmuModel`] it holds. The C ABIs ([`crate::fmi2::abi`], [`crate::fmi3::abi`]) only
+//! convert pointers and calls these methods through [`Instance::call`].
 
 use crate::error::Error;
 use crate::fmu_state::FmuState;
 use crate::logging::{Category, LogSettings, LogSink};
-use crate::state::{Func, Mode, Status};
+use crate::mode::{Function, Interface, Mode, Status};
 use crate::variables::{lookup, Causality, Family, SetValue, Variability, Variable};
-use crate::FmuModel;
+use crate::{EventUpdate, Experiment, FmuModel};
 use std::cell::Cell;
 use std::collections::HashSet;
 use std::panic::{catch_unwind, AssertUnwindSafe};
@@ -32,9 +33,10 @@ pub struct Context {
     name: String,
     sink: LogSink,
     logging: LogSettings,
-    /// `loggingOn` of `fmi2Instantiate` (restored by `fmi2Reset`).
+    /// `loggingOn` of the instantiation (restored by reset).
     logging_on_at_instantiation: bool,
     mode: Mode,
+    interface: Interface,
     /// Messages passed on during the current call.
     sent_this_call: Cell<u32>,
     /// Messages withheld during the current call (beyond [`MAX_MESSAGES_PER_CALL`]), and the
@@ -50,6 +52,10 @@ impl Context {
     /// The current mode.
     pub fn mode(&self) -> Mode {
         self.mode
+    }
+    /// The interface the instance was made for.
+    pub fn interface(&self) -> Interface {
+        self.interface
     }
     /// Pass a message on unconditionally (it explains a non-OK status), within the
     /// [`MAX_MESSAGES_PER_CALL`] cap.
@@ -94,7 +100,7 @@ impl Context {
     }
 
     /// The call ends: say how many messages were withheld, if any.
-    fn end_call(&self, func: Func) {
+    fn end_call(&self, func: impl Function) {
         let (n, category) = self.suppressed_this_call.get();
         if n > 0 {
             (self.sink)(
@@ -149,14 +155,25 @@ impl<M: FmuModel> std::fmt::Debug for Instance<M> {
 }
 
 impl<M: FmuModel> Instance<M> {
-    /// A new instance (`fmi2Instantiate` has checked its arguments).
+    /// A new Co-Simulation instance (instantiation has checked its arguments).
     pub fn new(name: &str, sink: LogSink, logging_on: bool) -> Self {
+        Self::with_interface(name, sink, logging_on, Interface::CoSimulation)
+    }
+
+    /// A new instance of `interface` (instantiation has checked its arguments).
+    pub fn with_interface(
+        name: &str,
+        sink: LogSink,
+        logging_on: bool,
+        interface: Interface,
+    ) -> Self {
         let ctx = Context {
             name: name.to_string(),
             sink,
             logging: LogSettings::new(logging_on),
             logging_on_at_instantiation: logging_on,
             mode: Mode::Instantiated,
+            interface,
             sent_this_call: Cell::new(0),
             suppressed_this_call: Cell::new((0, Category::Events)),
         };
@@ -202,19 +219,21 @@ impl<M: FmuModel> Instance<M> {
     /// logged and moves it to Fatal (only `fmi2FreeInstance` is accepted afterwards). At most
     /// [`MAX_MESSAGES_PER_CALL`] messages of the call reach the logger, then one saying how
     /// many were suppressed, then the error's own message.
-    pub fn call(
+    pub fn call<F: Function>(
         &mut self,
-        func: Func,
+        func: F,
         args: impl FnOnce() -> String,
         body: impl FnOnce(&mut Instance<M>) -> Result<Status, Error>,
     ) -> Status {
         self.ctx.begin_call();
         let outcome = catch_unwind(AssertUnwindSafe(|| {
             self.debug(Category::FmiCall, || format!("{}({})", func.name(), args()));
-            if !func.allowed_in(self.ctx.mode) {
+            let (mode, interface) = (self.ctx.mode, self.ctx.interface);
+            if !func.allowed_in(mode, interface) {
                 return Err(Error::IllegalCall {
-                    func,
-                    mode: self.ctx.mode,
+                    func: func.name(),
+                    mode,
+                    allowed: func.allowed_modes(interface),
                 });
             }
             body(self)
@@ -256,7 +275,7 @@ impl<M: FmuModel> Instance<M> {
     // ---------------------------------------------------------------------------------------
     // Logging, experiment, modes.
 
-    /// `fmi2SetDebugLogging`.
+    /// `fmi2SetDebugLogging` / `fmi3SetDebugLogging`.
     pub fn set_debug_logging(&mut self, on: bool, categories: &[String]) -> Result<Status, Error> {
         let unknown = self.ctx.logging.set(on, categories);
         if unknown.is_empty() {
@@ -267,14 +286,14 @@ impl<M: FmuModel> Instance<M> {
             Status::Warning,
             Category::StatusWarning,
             &format!(
-                "fmi2SetDebugLogging: unknown log categories {unknown:?} ignored (this FMU has \
+                "SetDebugLogging: unknown log categories {unknown:?} ignored (this FMU has \
                  {known:?})"
             ),
         );
         Ok(Status::Warning)
     }
 
-    /// `fmi2SetupExperiment`.
+    /// `fmi2SetupExperiment` (FMI 3.0 passes the same to [`Instance::enter_initialization`]).
     pub fn setup_experiment(
         &mut self,
         tolerance: Option<f64>,
@@ -292,9 +311,27 @@ impl<M: FmuModel> Instance<M> {
                 });
             }
         }
+        let e = Experiment {
+            tolerance,
+            start_s,
+            stop_s,
+        };
         self.model
-            .setup_experiment(&self.ctx, tolerance, start_s, stop_s)
+            .set_experiment(&self.ctx, e)
             .map_err(Error::model)
+    }
+
+    /// `fmi3EnterInitializationMode(tolerance, start, stop)`: the experiment, then
+    /// initialization mode.
+    pub fn enter_initialization(
+        &mut self,
+        tolerance: Option<f64>,
+        start_s: f64,
+        stop_s: Option<f64>,
+    ) -> Result<Status, Error> {
+        let a = self.setup_experiment(tolerance, start_s, stop_s)?;
+        let b = self.enter_initialization_mode()?;
+        Ok(a.max(b))
     }
 
     /// `fmi2EnterInitializationMode`.
@@ -305,13 +342,17 @@ impl<M: FmuModel> Instance<M> {
             .map_err(Error::model)
     }
 
-    /// `fmi2ExitInitializationMode`.
+    /// Exit initialization mode: to StepComplete (Co-Simulation) or Event Mode (Model
+    /// Exchange).
     pub fn exit_initialization_mode(&mut self) -> Result<Status, Error> {
         let status = self
             .model
             .exit_initialization_mode(&self.ctx)
             .map_err(Error::model)?;
-        self.ctx.mode = Mode::StepComplete;
+        self.ctx.mode = match self.ctx.interface {
+            Interface::CoSimulation => Mode::StepComplete,
+            Interface::ModelExchange => Mode::EventMode,
+        };
         Ok(status)
     }
 
@@ -322,7 +363,7 @@ impl<M: FmuModel> Instance<M> {
         Ok(status)
     }
 
-    /// `fmi2Reset`: "the same state as if fmi2Instantiate would have been called": every
+    /// Reset: "the same state as if fmi2Instantiate would have been called": every
     /// start value, the debug logging of `fmi2Instantiate`. The FMU states of the instance
     /// stay valid.
     pub fn reset(&mut self) -> Result<Status, Error> {
@@ -352,16 +393,21 @@ impl<M: FmuModel> Instance<M> {
 
     fn check_settable(&self, v: &Variable<M::Access>) -> Result<(), Error> {
         let (name, vr) = (|| v.name.clone(), v.value_reference);
+        let mode = self.ctx.mode;
         match v.causality {
             Causality::Parameter => {
-                if self.ctx.mode == Mode::StepComplete && v.variability == Variability::Fixed {
+                if mode.running() && v.variability == Variability::Fixed {
                     Err(Error::FixedParameter { name: name(), vr })
+                } else if mode == Mode::ContinuousTimeMode {
+                    Err(Error::TunableOutsideEventMode { name: name(), vr })
                 } else {
                     Ok(())
                 }
             }
             Causality::Input => Ok(()),
-            Causality::Output => Err(Error::OutputNotSettable { name: name(), vr }),
+            Causality::Output | Causality::Local => {
+                Err(Error::OutputNotSettable { name: name(), vr })
+            }
             Causality::Independent => Err(Error::IndependentNotSettable { name: name(), vr }),
         }
     }
@@ -427,6 +473,99 @@ impl<M: FmuModel> Instance<M> {
     /// `fmi2Terminated`.
     pub fn terminated(&self) -> bool {
         self.model.terminated()
+    }
+
+    // ---------------------------------------------------------------------------------------
+    // Model Exchange.
+
+    fn check_length(array: &'static str, given: usize, expected: usize) -> Result<(), Error> {
+        if given == expected {
+            Ok(())
+        } else {
+            Err(Error::WrongLength {
+                array,
+                given,
+                expected,
+            })
+        }
+    }
+
+    /// `fmi2SetTime` / `fmi3SetTime`: a finite time (s).
+    pub fn set_time(&mut self, t_s: f64) -> Result<Status, Error> {
+        if !t_s.is_finite() {
+            return Err(Error::TimeNotFinite { t_s });
+        }
+        self.model.set_time(&self.ctx, t_s).map_err(Error::model)
+    }
+
+    /// `fmi2SetContinuousStates` / `fmi3SetContinuousStates`: `x` has one finite value per
+    /// continuous state.
+    pub fn set_continuous_states(&mut self, x: &[f64]) -> Result<Status, Error> {
+        Self::check_length("x[]", x.len(), M::continuous_states().len())?;
+        if let Some((index, &value)) = x.iter().enumerate().find(|(_, v)| !v.is_finite()) {
+            return Err(Error::StateNotFinite { index, value });
+        }
+        self.model
+            .set_continuous_states(&self.ctx, x)
+            .map_err(Error::model)
+    }
+
+    /// `fmi2GetContinuousStates` / `fmi3GetContinuousStates`.
+    pub fn get_continuous_states(&mut self, x: &mut [f64]) -> Result<Status, Error> {
+        Self::check_length("x[]", x.len(), M::continuous_states().len())?;
+        self.model
+            .get_continuous_states(&self.ctx, x)
+            .map_err(Error::model)
+    }
+
+    /// `fmi2GetDerivatives` / `fmi3GetContinuousStateDerivatives`.
+    pub fn get_derivatives(&mut self, dx: &mut [f64]) -> Result<Status, Error> {
+        Self::check_length("derivatives[]", dx.len(), M::continuous_states().len())?;
+        self.model
+            .get_derivatives(&self.ctx, dx)
+            .map_err(Error::model)
+    }
+
+    /// `fmi2GetEventIndicators` / `fmi3GetEventIndicators`.
+    pub fn get_event_indicators(&mut self, z: &mut [f64]) -> Result<Status, Error> {
+        Self::check_length("eventIndicators[]", z.len(), M::event_indicators().len())?;
+        self.model
+            .get_event_indicators(&self.ctx, z)
+            .map_err(Error::model)
+    }
+
+    /// `fmi2GetNominalsOfContinuousStates` / `fmi3GetNominalsOfContinuousStates`.
+    pub fn get_nominals(&mut self, x: &mut [f64]) -> Result<Status, Error> {
+        Self::check_length("x_nominal[]", x.len(), M::continuous_states().len())?;
+        self.model.get_nominals(x);
+        Ok(Status::Ok)
+    }
+
+    /// `fmi2EnterEventMode` / `fmi3EnterEventMode`.
+    pub fn enter_event_mode(&mut self) -> Result<Status, Error> {
+        self.ctx.mode = Mode::EventMode;
+        self.model.enter_event_mode(&self.ctx).map_err(Error::model)
+    }
+
+    /// `fmi2NewDiscreteStates` / `fmi3UpdateDiscreteStates`: one event iteration.
+    pub fn update_discrete_states(&mut self) -> Result<EventUpdate, Error> {
+        self.model
+            .update_discrete_states(&self.ctx)
+            .map_err(Error::model)
+    }
+
+    /// `fmi2EnterContinuousTimeMode` / `fmi3EnterContinuousTimeMode`.
+    pub fn enter_continuous_time_mode(&mut self) -> Result<Status, Error> {
+        self.ctx.mode = Mode::ContinuousTimeMode;
+        Ok(Status::Ok)
+    }
+
+    /// `fmi2CompletedIntegratorStep` / `fmi3CompletedIntegratorStep`:
+    /// `(enter_event_mode, terminate_simulation)`.
+    pub fn completed_integrator_step(&mut self) -> Result<(bool, bool), Error> {
+        self.model
+            .completed_integrator_step(&self.ctx)
+            .map_err(Error::model)
     }
 
     // ---------------------------------------------------------------------------------------

@@ -1,9 +1,10 @@
-//! The 34 FMI 2.0 functions (25 common, 9 Co-Simulation), with the exact C signatures of
-//! `fmi2FunctionTypes.h`, generic over the model, and [`export_fmi2!`](crate::export_fmi2),
-//! which exports them under their C names from a model's cdylib. This module (with its
-//! files: [`lifecycle`], [`values`], [`states`], [`step`], `export`) and nothing else of an
-//! FMU built on this crate holds `unsafe` code (the macro's expansion is written here too);
-//! every block says why it is sound.
+//! The 44 FMI 2.0 functions (25 common, 10 Model Exchange, 9 Co-Simulation), with the exact
+//! C signatures of `fmi2FunctionTypes.h`, generic over the model, and
+//! [`export_fmi2!`](crate::export_fmi2), which exports them under their C names from a
+//! model's cdylib. This module (with its files: [`lifecycle`], [`values`], [`states`],
+//! [`step`], [`model_exchange`], `export`) and the FMI 3.0 one ([`crate::fmi3::abi`]) are the
+//! only ones of an FMU built on this crate that hold `unsafe` code (the macro's expansion is
+//! written here too); every block says why it is sound.
 //!
 //! Every function that takes an instance goes through one guard, `with_instance`: a null
 //! or foreign instance pointer is refused, then [`Instance::call`] checks the state machine,
@@ -18,11 +19,12 @@
 //! needed.
 #![allow(non_snake_case)]
 
+use super::Func;
 use crate::error::Error;
 use crate::fmu_state::{deserialize_state, serialize_state, FmuState};
 use crate::instance::Instance;
 use crate::logging::{Category, LogSink};
-use crate::state::{Func, Status};
+use crate::mode::{Function, Interface, Status};
 use crate::variables::Family;
 use crate::FmuModel;
 use core::ffi::{c_char, c_int, c_uint, c_void, CStr};
@@ -272,11 +274,13 @@ fn vrs_text(vr: *const Fmi2ValueReference, nvr: usize) -> String {
 
 mod export;
 pub mod lifecycle;
+pub mod model_exchange;
 pub mod states;
 pub mod step;
 pub mod values;
 
 pub use lifecycle::*;
+pub use model_exchange::*;
 pub use states::*;
 pub use step::*;
 pub use values::*;

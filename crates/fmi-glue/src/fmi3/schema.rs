@@ -1,0 +1,204 @@
+//! FMI 3.0 `modelDescription.xml`, written with quick-xml's [`Writer`] (and its escaping)
+//! from the same variable table and [`ModelInfo`] as the FMI 2.0 one: the same names and
+//! value references, FMI 3.0 types (`Float64`, `Int32`, `Boolean`, `Enumeration`), Model
+//! Exchange and Co-Simulation, and a ModelStructure by value reference.
+
+use crate::description::{flag, to_text, write_log_categories_and_experiment, write_units};
+use crate::variables::{Causality, VarType};
+use crate::{FmuModel, ModelInfo};
+use quick_xml::events::{BytesDecl, Event};
+use quick_xml::Writer;
+use std::io;
+
+/// The FMI 3.0 description of `M` with instantiation token `token`.
+pub fn render<M: FmuModel>(info: &ModelInfo, token: &str) -> String {
+    to_text(|w| write_document::<M>(w, info, token))
+}
+
+fn write_document<M: FmuModel>(
+    w: &mut Writer<Vec<u8>>,
+    info: &ModelInfo,
+    token: &str,
+) -> io::Result<()> {
+    w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
+    let mut root = w.create_element("fmiModelDescription");
+    for attr in [
+        ("fmiVersion", "3.0"),
+        ("modelName", info.model_name),
+        ("instantiationToken", token),
+        ("description", info.description),
+        ("version", info.version),
+        ("license", info.license),
+        ("generationTool", info.generation_tool.as_str()),
+        ("variableNamingConvention", "structured"),
+    ] {
+        root = root.new_line().with_attribute(attr);
+    }
+    root.write_inner_content(|w| write_body::<M>(w, info))?;
+    Ok(())
+}
+
+fn write_body<M: FmuModel>(w: &mut Writer<Vec<u8>>, info: &ModelInfo) -> io::Result<()> {
+    let vars = M::variables();
+    let common = [
+        ("modelIdentifier", M::MODEL_IDENTIFIER),
+        ("needsExecutionTool", "false"),
+        (
+            "canBeInstantiatedOnlyOncePerProcess",
+            flag(info.can_be_instantiated_only_once_per_process),
+        ),
+        ("canGetAndSetFMUState", "true"),
+        ("canSerializeFMUState", "true"),
+        ("providesDirectionalDerivatives", "false"),
+        ("providesAdjointDerivatives", "false"),
+    ];
+    let (states, indicators): (&[crate::ContinuousState], &[u32]) = if info.model_exchange {
+        (M::continuous_states(), M::event_indicators())
+    } else {
+        (&[], &[])
+    };
+    if info.model_exchange {
+        w.create_element("ModelExchange")
+            .with_attributes(common)
+            .with_attribute(("needsCompletedIntegratorStep", "true"))
+            .write_empty()?;
+    }
+    w.create_element("CoSimulation")
+        .with_attributes(common)
+        .with_attributes([
+            ("canHandleVariableCommunicationStepSize", "true"),
+            ("maxOutputDerivativeOrder", "0"),
+            ("providesIntermediateUpdate", "false"),
+            ("mightReturnEarlyFromDoStep", "false"),
+            ("canReturnEarlyAfterIntermediateUpdate", "false"),
+            ("hasEventMode", "false"),
+        ])
+        .write_empty()?;
+
+    write_units(w, info, vars)?;
+
+    if !info.enum_types.is_empty() {
+        w.create_element("TypeDefinitions")
+            .write_inner_content(|w| {
+                for e in info.enum_types {
+                    w.create_element("EnumerationType")
+                        .with_attribute(("name", e.type_name()))
+                        .write_inner_content(|w| {
+                            for (name, value, description) in e.items() {
+                                w.create_element("Item")
+                                    .with_attribute(("name", *name))
+                                    .with_attribute(("value", value.to_string().as_str()))
+                                    .with_attribute(("description", *description))
+                                    .write_empty()?;
+                            }
+                            Ok(())
+                        })?;
+                }
+                Ok(())
+            })?;
+    }
+
+    write_log_categories_and_experiment(w, info)?;
+
+    w.create_element("ModelVariables")
+        .write_inner_content(|w| {
+            for v in vars {
+                let mut attrs: Vec<(&str, String)> = vec![
+                    ("name", v.name.clone()),
+                    ("valueReference", v.value_reference.to_string()),
+                    ("description", v.description.clone()),
+                    ("causality", v.causality.xml_name().into()),
+                    ("variability", v.variability.xml_name().into()),
+                ];
+                if let Some(i) = v.initial {
+                    attrs.push(("initial", i.xml_name().into()));
+                }
+                if let VarType::Enumeration(e) = v.ty {
+                    attrs.push(("declaredType", e.type_name().into()));
+                }
+                if v.ty == VarType::Float64 {
+                    if let Some(u) = v.unit {
+                        attrs.push(("unit", u.into()));
+                    }
+                    if let Some(d) = v.display_unit {
+                        attrs.push(("displayUnit", d.into()));
+                    }
+                }
+                if let Some(m) = v.min {
+                    attrs.push(("min", v.ty.value_text(m)));
+                }
+                if let Some(m) = v.max {
+                    attrs.push(("max", v.ty.value_text(m)));
+                }
+                if let (Some(n), VarType::Float64) = (v.nominal, v.ty) {
+                    attrs.push(("nominal", crate::variables::real(n)));
+                }
+                if let Some(s) = v.start {
+                    attrs.push(("start", v.ty.value_text(s)));
+                }
+                // A state derivative names its state (by value reference).
+                if let Some(s) = states.iter().find(|s| s.derivative_vr == v.value_reference) {
+                    attrs.push(("derivative", s.state_vr.to_string()));
+                }
+                w.create_element(v.ty.fmi3_name())
+                    .with_attributes(attrs.iter().map(|(k, x)| (*k, x.as_str())))
+                    .write_empty()?;
+            }
+            Ok(())
+        })?;
+
+    // ModelStructure, by value reference. With Model Exchange the continuous states are
+    // knowns too: an output that is a state depends on nothing else, every other output on
+    // the states and its inputs.
+    let state_vrs: Vec<u32> = states.iter().map(|s| s.state_vr).collect();
+    let input_vrs: Vec<u32> = vars
+        .iter()
+        .filter(|v| v.causality == Causality::Input)
+        .map(|v| v.value_reference)
+        .collect();
+    let outputs = || vars.iter().filter(|v| v.causality == Causality::Output);
+    w.create_element("ModelStructure")
+        .write_inner_content(|w| {
+            for v in outputs() {
+                let deps: Vec<String> = if state_vrs.contains(&v.value_reference) {
+                    Vec::new()
+                } else {
+                    let mut d: Vec<u32> = M::output_dependencies(v.access)
+                        .iter()
+                        .map(|k| input_vrs[*k])
+                        .chain(state_vrs.iter().copied())
+                        .collect();
+                    d.sort_unstable();
+                    d.iter().map(u32::to_string).collect()
+                };
+                w.create_element("Output")
+                    .with_attribute(("valueReference", v.value_reference.to_string().as_str()))
+                    .with_attribute(("dependencies", deps.join(" ").as_str()))
+                    .write_empty()?;
+            }
+            for s in states {
+                w.create_element("ContinuousStateDerivative")
+                    .with_attribute(("valueReference", s.derivative_vr.to_string().as_str()))
+                    .write_empty()?;
+            }
+            let mut initial: Vec<u32> = outputs().map(|v| v.value_reference).collect();
+            for s in states {
+                if !initial.contains(&s.derivative_vr) {
+                    initial.push(s.derivative_vr);
+                }
+            }
+            initial.sort_unstable();
+            for vr in initial {
+                w.create_element("InitialUnknown")
+                    .with_attribute(("valueReference", vr.to_string().as_str()))
+                    .write_empty()?;
+            }
+            for vr in indicators {
+                w.create_element("EventIndicator")
+                    .with_attribute(("valueReference", vr.to_string().as_str()))
+                    .write_empty()?;
+            }
+            Ok(())
+        })?;
+    Ok(())
+}
