@@ -35,7 +35,7 @@ pub fn log_category_description(c: Category) -> &'static str {
 /// The metadata of modelDescription.xml.
 pub fn info() -> ModelInfo {
     ModelInfo {
-        model_exchange: false,
+        model_exchange: true,
         model_name: crate::MODEL_IDENTIFIER,
         description: "Pelvis and passive pelvic assist device during treadmill walking: \
                       Newton–Euler dynamics of the pelvis (ψ, θ, φ) with six spring–mass rods \

@@ -9,7 +9,10 @@ use crate::step::check_time;
 use crate::variables::{
     variables, Access, OutputId, ParamId, Params, Variable, N_DESIGN, N_INPUTS, N_RODS,
 };
-use fmi_glue::{Category, Context, Description, FmuModel, Mode, ModelInfo, Status};
+use fmi_glue::{
+    Category, Context, ContinuousState, Description, EventUpdate, FmuModel, Interface, Mode,
+    ModelInfo, Status,
+};
 use nalgebra::Vector3;
 use pelvic_core::case::Case;
 use pelvic_core::model::ModelError;
@@ -86,7 +89,7 @@ impl PelvisFmu {
         Ok(ctx)
     }
 
-    fn ensure_sim(&mut self) -> Result<&mut Simulator, PelvisError> {
+    pub(crate) fn ensure_sim(&mut self) -> Result<&mut Simulator, PelvisError> {
         if self.sim.is_none() || self.sim_stale {
             let params = self.params.clone();
             let ctx = self.context(&params)?;
@@ -118,6 +121,7 @@ impl PelvisFmu {
         Ok(match v.access {
             Access::Time => self.time_s,
             Access::Param(id) => self.params.get(id),
+            Access::Local(id) => self.read_local(id)?,
             Access::Input(k) => self.inputs[k],
             Access::Output(id) => {
                 // The state itself is read from the simulator; everything else comes from
@@ -224,6 +228,9 @@ impl FmuModel for PelvisFmu {
     fn exit_initialization_mode(&mut self, ctx: &Context) -> Result<Status, PelvisError> {
         self.ensure_sim()?;
         self.run = RunInfo::new(self.time_s);
+        if ctx.interface() == Interface::ModelExchange {
+            self.me_start()?;
+        }
         ctx.debug(Category::Events, || {
             format!(
                 "initialized at t = {} s: {} rods, f_g = {} N, ability {}",
@@ -261,7 +268,7 @@ impl FmuModel for PelvisFmu {
                     }
                 }
                 Access::Input(k) => inputs[k] = x,
-                Access::Time | Access::Output(_) => {
+                Access::Time | Access::Output(_) | Access::Local(_) => {
                     unreachable!("the glue refuses to set outputs and the independent variable")
                 }
             }
@@ -324,6 +331,52 @@ impl FmuModel for PelvisFmu {
 
     fn check_snapshot(s: &Snapshot) -> Result<(), PelvisError> {
         s.check()
+    }
+
+    fn continuous_states() -> &'static [ContinuousState] {
+        crate::model_exchange::continuous_states()
+    }
+
+    fn event_indicators() -> &'static [u32] {
+        crate::model_exchange::event_indicators()
+    }
+
+    fn set_time(&mut self, _ctx: &Context, t_s: f64) -> Result<Status, PelvisError> {
+        self.me_set_time(t_s).map(|()| Status::Ok)
+    }
+
+    fn set_continuous_states(&mut self, _ctx: &Context, x: &[f64]) -> Result<Status, PelvisError> {
+        self.me_set_states(x).map(|()| Status::Ok)
+    }
+
+    fn get_continuous_states(
+        &mut self,
+        _ctx: &Context,
+        x: &mut [f64],
+    ) -> Result<Status, PelvisError> {
+        self.me_states(x).map(|()| Status::Ok)
+    }
+
+    fn get_derivatives(&mut self, _ctx: &Context, dx: &mut [f64]) -> Result<Status, PelvisError> {
+        self.me_derivatives(dx).map(|()| Status::Ok)
+    }
+
+    fn get_event_indicators(
+        &mut self,
+        _ctx: &Context,
+        z: &mut [f64],
+    ) -> Result<Status, PelvisError> {
+        self.me_indicators(z).map(|()| Status::Ok)
+    }
+
+    /// Angles 0.1 rad, rates 1 rad/s, the objective 1e6 (its typical size over a cycle of a
+    /// good design).
+    fn get_nominals(&self, x: &mut [f64]) {
+        x.copy_from_slice(&[0.1, 0.1, 0.1, 1.0, 1.0, 1.0, 1e6]);
+    }
+
+    fn update_discrete_states(&mut self, ctx: &Context) -> Result<EventUpdate, PelvisError> {
+        self.me_event_update(ctx)
     }
 }
 

@@ -8,7 +8,8 @@
 //! * [`description`]: the rest of `modelDescription.xml` (units, enumerations, log
 //!   categories, capabilities) and the GUID.
 //! * [`instance`]: [`PelvisFmu`], the model behind an instance (get/set, [`fmi_glue::FmuModel`]);
-//!   [`step`]: `fmi2DoStep`; [`snapshot`]: the FMU state.
+//!   [`step`]: the Co-Simulation step; [`model_exchange`]: the continuous states, derivatives,
+//!   time and state events; [`snapshot`]: the FMU state.
 //! * [`package`]: the `.fmu` archive and its HTML documentation.
 //! * [`error`]: [`PelvisError`], the model's failures (the core's `ModelError` carried whole).
 //! * [`exports`]: the 34 `fmi2*` C functions of the cdylib (`fmi_glue::export_fmi2!`), the
@@ -21,6 +22,7 @@ pub mod error;
 #[allow(unsafe_code)]
 pub mod exports;
 pub mod instance;
+pub mod model_exchange;
 pub mod outputs;
 pub mod package;
 pub mod params;

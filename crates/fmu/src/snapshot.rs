@@ -41,6 +41,9 @@ pub struct RunInfo {
     pub failure: Option<String>,
     /// The out-of-reach warning was given.
     pub reach_warned: bool,
+    /// Model Exchange: the stance half cycle k of [k·T/2, (k + 1)·T/2) the run is in (its
+    /// discrete state: it changes at the time events only).
+    pub stance_half: i64,
 }
 
 impl RunInfo {
@@ -51,6 +54,7 @@ impl RunInfo {
             terminated: false,
             failure: None,
             reach_warned: false,
+            stance_half: 0,
         }
     }
 }
@@ -156,7 +160,8 @@ fn check_sim(sim: &SimSnapshot, time_s: f64) -> Result<(), PelvisError> {
 
 /// The version of [`Snapshot`]'s serialized layout
 /// ([`FmuModel::STATE_VERSION`](fmi_glue::FmuModel::STATE_VERSION)).
-pub const STATE_VERSION: u32 = 2;
+/// 3 adds the stance half cycle of a Model Exchange run (`RunInfo::stance_half`).
+pub const STATE_VERSION: u32 = 3;
 
 /// An FMU state of this FMU: the mode and the [`Snapshot`].
 pub type FmuState = fmi_glue::FmuState<Snapshot>;

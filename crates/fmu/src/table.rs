@@ -4,8 +4,8 @@
 use crate::outputs::OutputId;
 use crate::params::{ParamId, Params};
 use crate::variables::{
-    Access, Causality, Initial, VarType, Variability, Variable, ANGLE_NAMES, AXES, GRAVITY_M_S2,
-    MAX_SUBJECT_MASS_KG, N_RODS, PRESET, SIDE,
+    Access, Causality, Initial, LocalId, VarType, Variability, Variable, ANGLE_NAMES, AXES,
+    GRAVITY_M_S2, MAX_SUBJECT_MASS_KG, N_RODS, PRESET, SIDE,
 };
 use fmi_glue::units::display_unit;
 use pelvic_core::model::gait_params::{coefficient_ids, Coefficient};
@@ -274,6 +274,55 @@ pub(crate) fn build() -> Vec<Variable> {
             (None, None),
             None,
             ParamId::GaitCoefficient(c),
+        );
+    }
+
+    // --- Appended: the locals of Model Exchange (a state derivative, the event indicators;
+    // crate::model_exchange). ---
+    let mut local = |name: String, description: String, unit: Option<&'static str>, id| {
+        b.push(Variable {
+            name,
+            value_reference: 0,
+            ty: VarType::Float64,
+            causality: Causality::Local,
+            variability: Variability::Continuous,
+            initial: None,
+            description,
+            unit,
+            display_unit: None,
+            start: None,
+            min: None,
+            max: None,
+            nominal: None,
+            access: Access::Local(id),
+        })
+    };
+    local(
+        "objective.rate".into(),
+        "d(objective.value)/dt: the objective's integrand Σ ((q − q_d)/d)^n (the state \
+         derivative of objective.value in Model Exchange)"
+            .into(),
+        None,
+        LocalId::ObjectiveRate,
+    );
+    for (j, angle) in ANGLE_NAMES.iter().enumerate() {
+        local(
+            format!("event.divergence_margin_{angle}"),
+            format!("event indicator: divergence limit − |{angle}| (a run ends when it crosses 0)"),
+            Some("rad"),
+            LocalId::AngleMargin(j),
+        );
+    }
+    for i in 0..N_RODS {
+        local(
+            format!("device.rod[{}].length_margin", i + 1),
+            format!(
+                "event indicator: spring length of rod {} − 1 mm (a run ends when it crosses \
+                 0); 1 m for a rod with neither spring nor damper",
+                i + 1
+            ),
+            Some("m"),
+            LocalId::LengthMargin(i),
         );
     }
     b.vars

@@ -76,6 +76,20 @@ pub enum Access {
     Input(usize),
     /// An output computed by the simulator.
     Output(OutputId),
+    /// A local variable of Model Exchange.
+    Local(LocalId),
+}
+
+/// A local variable of Model Exchange: a state derivative that is no output, or an event
+/// indicator.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum LocalId {
+    /// d(objective.value)/dt: the objective's integrand (1/s).
+    ObjectiveRate,
+    /// Event indicator: divergence limit − |angle j| (rad).
+    AngleMargin(usize),
+    /// Event indicator: spring length of rod i (0-based) − 1 mm (m).
+    LengthMargin(usize),
 }
 
 /// The variable table, in ModelVariables order.

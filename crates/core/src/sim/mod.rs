@@ -12,6 +12,7 @@
 mod config;
 mod context;
 pub mod csv;
+mod model_exchange;
 mod output;
 mod run;
 mod simulator;
@@ -21,6 +22,7 @@ mod table;
 pub use crate::model::dynamics::TimeSample;
 pub use config::{SimConfig, Tunnel};
 pub use context::SimContext;
+pub use model_exchange::{ME_ANGLE_INDICATORS, ME_STATES};
 pub use output::{Output, Outputs};
 pub use run::{CycleStats, RunSummary, Status};
 pub use simulator::{SimSnapshot, Simulator};

@@ -276,7 +276,7 @@ impl Simulator {
     /// The right-hand side at `y`; springs shorter than `min_length_m` (m) end the run (the
     /// 1 mm rule at a point of the solution, 0 at a stage state).
     #[inline]
-    fn deriv(
+    pub(super) fn deriv(
         &self,
         ts: &TimeSample,
         t_actual: f64,
@@ -523,7 +523,7 @@ impl Simulator {
 
     /// End the run with `e` (a divergence or a collapse at its time): the status says so, the
     /// state stays at the last accepted step.
-    fn fail(&mut self, e: ModelError) -> ModelError {
+    pub(super) fn fail(&mut self, e: ModelError) -> ModelError {
         let message = e.to_string();
         self.status = match e {
             ModelError::SpringCollapsed { time_s, .. } => Status::Collapsed { time_s, message },
