@@ -9,6 +9,8 @@
 
 use crate::variables::{ANGLES, AXES};
 use crate::{DEFAULT_ABILITY, DEFAULT_KD, DEFAULT_KP};
+use quick_xml::events::{BytesDecl, BytesText, Event};
+use quick_xml::Writer;
 use std::io::{self, Write};
 use std::path::Path;
 
@@ -24,9 +26,42 @@ pub const SSV_PATH: &str = "resources/PelvicAssistHipControl.ssv";
 /// (written as 28.8, not as the product 20 · 1.44 = 28.799999999999997).
 pub const STOP_TIME_S: f64 = 28.8;
 
-const NS: &str = "xmlns:ssc=\"http://ssp-standard.org/SSP1/SystemStructureCommon\" \
-                  xmlns:ssd=\"http://ssp-standard.org/SSP1/SystemStructureDescription\" \
-                  xmlns:ssv=\"http://ssp-standard.org/SSP1/SystemStructureParameterValues\"";
+/// The SSP 1.0 namespaces, declared on the root of both documents.
+const NAMESPACES: [(&str, &str); 3] = [
+    (
+        "xmlns:ssc",
+        "http://ssp-standard.org/SSP1/SystemStructureCommon",
+    ),
+    (
+        "xmlns:ssd",
+        "http://ssp-standard.org/SSP1/SystemStructureDescription",
+    ),
+    (
+        "xmlns:ssv",
+        "http://ssp-standard.org/SSP1/SystemStructureParameterValues",
+    ),
+];
+/// The namespace of this project's coupling annotation.
+const PA_NAMESPACE: &str = "urn:pelvic-assist:ssp";
+/// The coupling annotation's type.
+pub const COUPLING_ANNOTATION: &str = "org.pelvic-assist.coupling";
+
+/// The units the .ssd names, with their SI base-unit exponents.
+const SSD_UNITS: [(&str, &[(&str, &str)]); 5] = [
+    ("rad", &[("rad", "1")]),
+    ("rad/s", &[("s", "-1"), ("rad", "1")]),
+    ("N.m", &[("kg", "1"), ("m", "2"), ("s", "-2")]),
+    (
+        "N.m/rad",
+        &[("kg", "1"), ("m", "2"), ("s", "-2"), ("rad", "-1")],
+    ),
+    (
+        "N.m.s/rad",
+        &[("kg", "1"), ("m", "2"), ("s", "-1"), ("rad", "-1")],
+    ),
+];
+/// The units the parameter set names.
+const SSV_UNITS: [(&str, &[(&str, &str)]); 2] = [SSD_UNITS[3], SSD_UNITS[4]];
 
 /// One coupled signal: (pelvis connector, controller connector, unit, pelvis → controller).
 fn signals() -> Vec<(String, String, &'static str, bool)> {
@@ -84,125 +119,231 @@ pub fn parameters() -> Vec<(&'static str, String, f64, Option<&'static str>)> {
     p
 }
 
-fn connector(name: &str, kind: &str, unit: Option<&str>) -> String {
-    let ty = match unit {
-        Some(u) => format!("<ssc:Real unit=\"{u}\"/>"),
-        None => "<ssc:Real/>".into(),
-    };
-    format!("          <ssd:Connector name=\"{name}\" kind=\"{kind}\">{ty}</ssd:Connector>\n")
+/// The free texts of the .ssd: the only strings in it that are not names from the variable
+/// tables (a test writes others, with every character XML escapes).
+struct SsdTexts<'a> {
+    generation_tool: &'a str,
+    description: &'a str,
+    stability_limit: &'a str,
+    coupling_note: &'a str,
 }
 
 /// `SystemStructure.ssd`.
-pub fn ssd_xml() -> String {
+pub fn ssd_xml() -> io::Result<String> {
+    let generation_tool = format!("pelvic-assist {} (fmu_build)", env!("CARGO_PKG_VERSION"));
+    let coupling_note = format!(
+        "The patient's ability a is counted once: the controller produces a·τ_d \
+         (controller.subject.ability = {DEFAULT_ABILITY:?}) and the parameter set sets the pelvis \
+         FMU's own pelvis.subject.ability to 0, so the pelvis FMU adds no a·τ_d of its own and \
+         a·τ_d is not counted twice. τ_d and the reference come from the pelvis FMU \
+         (hip.torque_needed_*, reference.*). Use a communication step of at most T/300 \
+         (T = 1.44 s); see docs/FMU.md."
+    );
+    render(|w| {
+        write_ssd(
+            w,
+            &SsdTexts {
+                generation_tool: &generation_tool,
+                description: "The pelvis and the Table 2 device (PelvicAssist.fmu) with a \
+                              patient's stance-hip controller (HipController.fmu): a·τ_d \
+                              feedforward plus PD feedback of the pelvis angles",
+                stability_limit: "between T/300 and T/200 (4.8 ms and 7.2 ms) with the default \
+                                  gains",
+                coupling_note: &coupling_note,
+            },
+        )
+    })
+}
+
+/// A document written by `body` into a fresh indented writer, after the XML declaration.
+fn render(body: impl FnOnce(&mut Writer<Vec<u8>>) -> io::Result<()>) -> io::Result<String> {
+    let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
+    w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
+    body(&mut w)?;
+    let mut bytes = w.into_inner();
+    bytes.push(b'\n');
+    String::from_utf8(bytes).map_err(|e| io::Error::new(io::ErrorKind::InvalidData, e))
+}
+
+fn write_ssd(w: &mut Writer<Vec<u8>>, t: &SsdTexts) -> io::Result<()> {
     let sig = signals();
     let params = parameters();
-    let component = |name: &str, source: &str, pelvis_side: bool| {
-        let mut c = format!(
-            "      <ssd:Component name=\"{name}\" type=\"application/x-fmu-sharedlibrary\" \
-             source=\"resources/{source}.fmu\">\n        <ssd:Connectors>\n"
-        );
-        for (p, k, unit, to_controller) in &sig {
-            let (n, kind) = match (pelvis_side, *to_controller) {
-                (true, true) => (p, "output"),
-                (true, false) => (p, "input"),
-                (false, true) => (k, "input"),
-                (false, false) => (k, "output"),
-            };
-            c.push_str(&connector(n, kind, Some(unit)));
-        }
-        for (comp, var, _, unit) in &params {
-            if *comp == name {
-                c.push_str(&connector(var, "parameter", *unit));
-            }
-        }
-        c.push_str("        </ssd:Connectors>\n      </ssd:Component>\n");
-        c
+    let component = |w: &mut Writer<Vec<u8>>, name: &str, source: &str, pelvis_side: bool| {
+        w.create_element("ssd:Component")
+            .with_attributes([
+                ("name", name),
+                ("type", "application/x-fmu-sharedlibrary"),
+                ("source", source),
+            ])
+            .write_inner_content(|w| {
+                w.create_element("ssd:Connectors")
+                    .write_inner_content(|w| {
+                        for (p, k, unit, to_controller) in &sig {
+                            let (n, kind) = match (pelvis_side, *to_controller) {
+                                (true, true) => (p, "output"),
+                                (true, false) => (p, "input"),
+                                (false, true) => (k, "input"),
+                                (false, false) => (k, "output"),
+                            };
+                            write_connector(w, n, kind, Some(unit))?;
+                        }
+                        for (comp, var, _, unit) in &params {
+                            if *comp == name {
+                                write_connector(w, var, "parameter", *unit)?;
+                            }
+                        }
+                        Ok(())
+                    })?;
+                Ok(())
+            })?;
+        Ok::<_, io::Error>(())
     };
-    let mut connections = String::new();
-    for (p, k, _, to_controller) in &sig {
-        let (se, sc, ee, ec) = if *to_controller {
-            (PELVIS, p, CONTROLLER, k)
-        } else {
-            (CONTROLLER, k, PELVIS, p)
-        };
-        connections.push_str(&format!(
-            "      <ssd:Connection startElement=\"{se}\" startConnector=\"{sc}\" \
-             endElement=\"{ee}\" endConnector=\"{ec}\"/>\n"
-        ));
-    }
-    let units = [
-        ("rad", "rad=\"1\""),
-        ("rad/s", "s=\"-1\" rad=\"1\""),
-        ("N.m", "kg=\"1\" m=\"2\" s=\"-2\""),
-        ("N.m/rad", "kg=\"1\" m=\"2\" s=\"-2\" rad=\"-1\""),
-        ("N.m.s/rad", "kg=\"1\" m=\"2\" s=\"-1\" rad=\"-1\""),
-    ]
-    .iter()
-    .map(|(n, b)| format!("    <ssc:Unit name=\"{n}\"><ssc:BaseUnit {b}/></ssc:Unit>\n"))
-    .collect::<String>();
-    format!(
-        "<?xml version=\"1.0\" encoding=\"UTF-8\"?>
-<ssd:SystemStructureDescription {NS} version=\"1.0\" name=\"{SYSTEM_NAME}\" \
-generationTool=\"pelvic-assist {version} (fmu_build)\" license=\"MIT\">
-  <ssd:System name=\"{SYSTEM_NAME}\" description=\"The pelvis and the Table 2 device \
-(PelvicAssist.fmu) with a patient's stance-hip controller (HipController.fmu): a·τ_d \
-feedforward plus PD feedback of the pelvis angles\">
-    <ssd:ParameterBindings>
-      <ssd:ParameterBinding source=\"{SSV_PATH}\"/>
-    </ssd:ParameterBindings>
-    <ssd:Elements>
-{pelvis}{controller}    </ssd:Elements>
-    <ssd:Connections>
-{connections}    </ssd:Connections>
-  </ssd:System>
-  <ssd:Units>
-{units}  </ssd:Units>
-  <ssd:DefaultExperiment startTime=\"0.0\" stopTime=\"{STOP_TIME_S:?}\"/>
-  <ssd:Annotations>
-    <ssc:Annotation type=\"org.pelvic-assist.coupling\">
-      <pa:Coupling xmlns:pa=\"urn:pelvic-assist:ssp\" communicationStepSize=\"{step:?}\" \
-stabilityLimit=\"between T/300 and T/200 (4.8 ms and 7.2 ms) with the default gains\">The \
-patient's ability a is counted once: the controller produces a·τ_d (controller.subject.ability \
-= {DEFAULT_ABILITY:?}) and the parameter set sets the pelvis FMU's own pelvis.subject.ability \
-to 0, so the pelvis FMU adds no a·τ_d of its own and a·τ_d is not counted twice. τ_d and the \
-reference come from the pelvis FMU (hip.torque_needed_*, reference.*). Use a communication step \
-of at most T/300 (T = 1.44 s); see docs/FMU.md.</pa:Coupling>
-    </ssc:Annotation>
-  </ssd:Annotations>
-</ssd:SystemStructureDescription>
-",
-        version = env!("CARGO_PKG_VERSION"),
-        pelvis = component(PELVIS, "PelvicAssist", true),
-        controller = component(CONTROLLER, "HipController", false),
-        step = crate::model::DEFAULT_STEP_S,
-    )
+    let step = crate::model::DEFAULT_STEP_S.to_string();
+    w.create_element("ssd:SystemStructureDescription")
+        .with_attributes(NAMESPACES)
+        .with_attributes([
+            ("version", "1.0"),
+            ("name", SYSTEM_NAME),
+            ("generationTool", t.generation_tool),
+            ("license", "MIT"),
+        ])
+        .write_inner_content(|w| {
+            w.create_element("ssd:System")
+                .with_attributes([("name", SYSTEM_NAME), ("description", t.description)])
+                .write_inner_content(|w| {
+                    w.create_element("ssd:ParameterBindings")
+                        .write_inner_content(|w| {
+                            w.create_element("ssd:ParameterBinding")
+                                .with_attribute(("source", SSV_PATH))
+                                .write_empty()?;
+                            Ok(())
+                        })?;
+                    w.create_element("ssd:Elements").write_inner_content(|w| {
+                        component(w, PELVIS, "resources/PelvicAssist.fmu", true)?;
+                        component(w, CONTROLLER, "resources/HipController.fmu", false)
+                    })?;
+                    w.create_element("ssd:Connections")
+                        .write_inner_content(|w| {
+                            for (p, k, _, to_controller) in &sig {
+                                let (se, sc, ee, ec) = if *to_controller {
+                                    (PELVIS, p, CONTROLLER, k)
+                                } else {
+                                    (CONTROLLER, k, PELVIS, p)
+                                };
+                                w.create_element("ssd:Connection")
+                                    .with_attributes([
+                                        ("startElement", se),
+                                        ("startConnector", sc.as_str()),
+                                        ("endElement", ee),
+                                        ("endConnector", ec.as_str()),
+                                    ])
+                                    .write_empty()?;
+                            }
+                            Ok(())
+                        })?;
+                    Ok(())
+                })?;
+            write_units(w, "ssd:Units", &SSD_UNITS)?;
+            w.create_element("ssd:DefaultExperiment")
+                .with_attributes([
+                    ("startTime", "0.0"),
+                    ("stopTime", format!("{STOP_TIME_S:?}").as_str()),
+                ])
+                .write_empty()?;
+            w.create_element("ssd:Annotations")
+                .write_inner_content(|w| {
+                    w.create_element("ssc:Annotation")
+                        .with_attribute(("type", COUPLING_ANNOTATION))
+                        .write_inner_content(|w| {
+                            w.create_element("pa:Coupling")
+                                .with_attributes([
+                                    ("xmlns:pa", PA_NAMESPACE),
+                                    ("communicationStepSize", step.as_str()),
+                                    ("stabilityLimit", t.stability_limit),
+                                ])
+                                .write_text_content(BytesText::new(t.coupling_note))?;
+                            Ok(())
+                        })?;
+                    Ok(())
+                })?;
+            Ok(())
+        })?;
+    Ok(())
+}
+
+fn write_connector(
+    w: &mut Writer<Vec<u8>>,
+    name: &str,
+    kind: &str,
+    unit: Option<&str>,
+) -> io::Result<()> {
+    w.create_element("ssd:Connector")
+        .with_attributes([("name", name), ("kind", kind)])
+        .write_inner_content(|w| {
+            let real = w.create_element("ssc:Real");
+            match unit {
+                Some(u) => real.with_attribute(("unit", u)),
+                None => real,
+            }
+            .write_empty()?;
+            Ok(())
+        })?;
+    Ok(())
+}
+
+fn write_units(
+    w: &mut Writer<Vec<u8>>,
+    element: &str,
+    units: &[(&str, &[(&str, &str)])],
+) -> io::Result<()> {
+    w.create_element(element).write_inner_content(|w| {
+        for (name, base) in units {
+            w.create_element("ssc:Unit")
+                .with_attribute(("name", *name))
+                .write_inner_content(|w| {
+                    w.create_element("ssc:BaseUnit")
+                        .with_attributes(base.iter().copied())
+                        .write_empty()?;
+                    Ok(())
+                })?;
+        }
+        Ok(())
+    })?;
+    Ok(())
 }
 
 /// `resources/PelvicAssistHipControl.ssv`: the parameter set (names `<component>.<variable>`).
-pub fn ssv_xml() -> String {
-    let mut s = format!(
-        "<?xml version=\"1.0\" encoding=\"UTF-8\"?>
-<ssv:ParameterSet {NS} version=\"1.0\" name=\"{SYSTEM_NAME}\">
-  <ssv:Parameters>
-"
-    );
-    for (comp, var, value, unit) in parameters() {
-        let unit = unit.map(|u| format!(" unit=\"{u}\"")).unwrap_or_default();
-        s.push_str(&format!(
-            "    <ssv:Parameter name=\"{comp}.{var}\"><ssv:Real value=\"{value:?}\"{unit}/></ssv:Parameter>\n"
-        ));
-    }
-    s.push_str("  </ssv:Parameters>\n  <ssv:Units>\n");
-    for (n, b) in [
-        ("N.m/rad", "kg=\"1\" m=\"2\" s=\"-2\" rad=\"-1\""),
-        ("N.m.s/rad", "kg=\"1\" m=\"2\" s=\"-1\" rad=\"-1\""),
-    ] {
-        s.push_str(&format!(
-            "    <ssc:Unit name=\"{n}\"><ssc:BaseUnit {b}/></ssc:Unit>\n"
-        ));
-    }
-    s.push_str("  </ssv:Units>\n</ssv:ParameterSet>\n");
-    s
+pub fn ssv_xml() -> io::Result<String> {
+    render(|w| {
+        w.create_element("ssv:ParameterSet")
+            .with_attributes(NAMESPACES)
+            .with_attributes([("version", "1.0"), ("name", SYSTEM_NAME)])
+            .write_inner_content(|w| {
+                w.create_element("ssv:Parameters")
+                    .write_inner_content(|w| {
+                        for (comp, var, value, unit) in parameters() {
+                            let name = format!("{comp}.{var}");
+                            let value = format!("{value:?}");
+                            w.create_element("ssv:Parameter")
+                                .with_attribute(("name", name.as_str()))
+                                .write_inner_content(|w| {
+                                    let real = w
+                                        .create_element("ssv:Real")
+                                        .with_attribute(("value", value.as_str()));
+                                    match unit {
+                                        Some(u) => real.with_attribute(("unit", u)),
+                                        None => real,
+                                    }
+                                    .write_empty()?;
+                                    Ok(())
+                                })?;
+                        }
+                        Ok(())
+                    })?;
+                write_units(w, "ssv:Units", &SSV_UNITS)
+            })?;
+        Ok(())
+    })
 }
 
 /// Write the `.ssp` archive to `out_path` with the FMUs at `pelvis_fmu` and `controller_fmu`
@@ -216,10 +357,10 @@ pub fn write_ssp(out_path: &Path, pelvis_fmu: &Path, controller_fmu: &Path) -> i
     let entries = [
         (
             "SystemStructure.ssd".to_string(),
-            ssd_xml().into_bytes(),
+            ssd_xml()?.into_bytes(),
             true,
         ),
-        (SSV_PATH.to_string(), ssv_xml().into_bytes(), true),
+        (SSV_PATH.to_string(), ssv_xml()?.into_bytes(), true),
         (
             "resources/PelvicAssist.fmu".to_string(),
             read(pelvis_fmu)?,
@@ -258,21 +399,169 @@ pub fn write_ssp(out_path: &Path, pelvis_fmu: &Path, controller_fmu: &Path) -> i
 #[cfg(test)]
 mod tests {
     use super::*;
+    use quick_xml::escape::resolve_predefined_entity;
+    use quick_xml::events::BytesStart;
+    use quick_xml::{Reader, XmlVersion};
+    use std::error::Error;
+
+    type TestResult = Result<(), Box<dyn Error>>;
+
+    /// An element read back: its name, attributes (unescaped), text and child elements.
+    #[derive(Debug, Default)]
+    struct Node {
+        name: String,
+        attrs: Vec<(String, String)>,
+        text: String,
+        children: Vec<Node>,
+    }
+
+    impl Node {
+        fn attr(&self, key: &str) -> Option<&str> {
+            self.attrs
+                .iter()
+                .find(|(k, _)| k == key)
+                .map(|(_, v)| v.as_str())
+        }
+        fn named(&self, name: &str) -> impl Iterator<Item = &Node> {
+            let name = name.to_string();
+            self.children.iter().filter(move |c| c.name == name)
+        }
+        fn child(&self, name: &str) -> Result<&Node, String> {
+            self.named(name)
+                .next()
+                .ok_or_else(|| format!("<{}> has no <{name}>", self.name))
+        }
+        fn walk<'a>(&'a self, out: &mut Vec<&'a Node>) {
+            out.push(self);
+            for c in &self.children {
+                c.walk(out);
+            }
+        }
+    }
+
+    fn element(e: &BytesStart) -> Result<Node, Box<dyn Error>> {
+        let mut attrs = Vec::new();
+        for a in e.attributes() {
+            let a = a?;
+            let v = a.normalized_value(XmlVersion::Explicit1_0)?;
+            attrs.push((a.key.as_ref().to_string(), v.into_owned()));
+        }
+        Ok(Node {
+            name: e.name().as_ref().to_string(),
+            attrs,
+            ..Node::default()
+        })
+    }
+
+    /// The root element of `xml`, parsed with quick-xml's reader (entities resolved).
+    fn parse(xml: &str) -> Result<Node, Box<dyn Error>> {
+        let mut r = Reader::from_str(xml);
+        let mut stack = vec![Node::default()];
+        loop {
+            let top = stack.len() - 1;
+            match r.read_event()? {
+                Event::Start(e) => stack.push(element(&e)?),
+                Event::Empty(e) => {
+                    let n = element(&e)?;
+                    stack[top].children.push(n);
+                }
+                Event::End(_) => {
+                    let n = stack.pop().ok_or("unbalanced end tag")?;
+                    stack
+                        .last_mut()
+                        .ok_or("end tag at the top")?
+                        .children
+                        .push(n);
+                }
+                Event::Text(t) => stack[top].text.push_str(&t.xml10_content()),
+                Event::GeneralRef(g) => match g.resolve_char_ref()? {
+                    Some(c) => stack[top].text.push(c),
+                    None => {
+                        let name = g.xml10_content();
+                        let v = resolve_predefined_entity(&name)
+                            .ok_or_else(|| format!("unknown entity &{name};"))?;
+                        stack[top].text.push_str(v);
+                    }
+                },
+                Event::Eof => break,
+                _ => {}
+            }
+        }
+        let mut doc = stack.pop().ok_or("no document")?;
+        if stack.is_empty() && doc.children.len() == 1 {
+            Ok(doc.children.remove(0))
+        } else {
+            Err("not one root element".into())
+        }
+    }
 
     #[test]
-    fn every_connection_joins_declared_connectors() {
-        let ssd = ssd_xml();
-        for (p, k, _, to_controller) in signals() {
-            let (pk, kk) = if to_controller {
-                ("output", "input")
-            } else {
-                ("input", "output")
-            };
-            assert!(ssd.contains(&format!("name=\"{p}\" kind=\"{pk}\"")), "{p}");
-            assert!(ssd.contains(&format!("name=\"{k}\" kind=\"{kk}\"")), "{k}");
+    fn every_connection_joins_declared_connectors() -> TestResult {
+        let ssd = parse(&ssd_xml()?)?;
+        let system = ssd.child("ssd:System")?;
+        let elements = system.child("ssd:Elements")?;
+        let kind_of = |component: &str, connector: &str| -> Option<String> {
+            let c = elements
+                .named("ssd:Component")
+                .find(|c| c.attr("name") == Some(component))?;
+            let k = c
+                .child("ssd:Connectors")
+                .ok()?
+                .named("ssd:Connector")
+                .find(|k| k.attr("name") == Some(connector))?;
+            k.attr("kind").map(str::to_string)
+        };
+        let connections: Vec<_> = system
+            .child("ssd:Connections")?
+            .named("ssd:Connection")
+            .collect();
+        assert_eq!(connections.len(), 18);
+        for c in &connections {
+            let end = |e: &str, k: &str| Some((c.attr(e)?, c.attr(k)?));
+            let (se, sc) = end("startElement", "startConnector").ok_or("start")?;
+            let (ee, ec) = end("endElement", "endConnector").ok_or("end")?;
+            assert_eq!(kind_of(se, sc).as_deref(), Some("output"), "{se}.{sc}");
+            assert_eq!(kind_of(ee, ec).as_deref(), Some("input"), "{ee}.{ec}");
         }
-        assert_eq!(ssd.matches("<ssd:Connection ").count(), 18);
-        assert!(ssv_xml()
-            .contains("<ssv:Parameter name=\"pelvis.subject.ability\"><ssv:Real value=\"0.0\"/>"));
+        assert_eq!(signals().len(), connections.len());
+
+        let ssv = parse(&ssv_xml()?)?;
+        let ability = ssv
+            .child("ssv:Parameters")?
+            .named("ssv:Parameter")
+            .find(|p| p.attr("name") == Some("pelvis.subject.ability"))
+            .ok_or("no pelvis.subject.ability")?;
+        assert_eq!(ability.child("ssv:Real")?.attr("value"), Some("0.0"));
+        Ok(())
+    }
+
+    /// Every free text goes in escaped: written with XML's special characters (and the
+    /// whitespace an attribute value would lose), it reads back unchanged.
+    #[test]
+    fn attributes_and_text_are_escaped() -> TestResult {
+        let nasty = "a<b & c>d \"q\" 'p' &amp; ]]> tab\there\nnew line\r a·τ_d";
+        let xml = render(|w| {
+            write_ssd(
+                w,
+                &SsdTexts {
+                    generation_tool: nasty,
+                    description: nasty,
+                    stability_limit: nasty,
+                    coupling_note: nasty,
+                },
+            )
+        })?;
+        let root = parse(&xml)?;
+        assert_eq!(root.attr("generationTool"), Some(nasty));
+        assert_eq!(root.child("ssd:System")?.attr("description"), Some(nasty));
+        let mut all = Vec::new();
+        root.walk(&mut all);
+        let coupling: Vec<_> = all.iter().filter(|n| n.name == "pa:Coupling").collect();
+        assert_eq!(coupling.len(), 1);
+        assert_eq!(coupling[0].attr("stabilityLimit"), Some(nasty));
+        assert_eq!(coupling[0].text, nasty);
+        // Nothing but entities: the raw text holds none of the characters unescaped.
+        assert!(!xml.contains("a<b") && !xml.contains("& c") && !xml.contains("\"q\""));
+        Ok(())
     }
 }
