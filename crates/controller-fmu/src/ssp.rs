@@ -6,6 +6,12 @@
 //! to the controller's inputs of the same names; the controller's `hip.torque_*` go to the
 //! pelvis FMU's `input.hip_torque_*`. The parameter set sets the pelvis FMU's
 //! `subject.ability` to 0, so the patient's a·τ_d is counted once, in the controller.
+//!
+//! The root system carries two annotations: OMSimulator's (`org.openmodelica`: a fixed-step
+//! master, `oms-ma`, at the communication step [`COMMUNICATION_STEP_S`]), which OMSimulator
+//! needs to know the system's type, and the coupling note (`org.pelvic-assist.coupling`). The
+//! root element holds only what OMSimulator accepts there (System, Units, DefaultExperiment):
+//! it refuses any other child, an `ssd:Annotations` too ("wrong xml schema detected").
 
 use crate::variables::{ANGLES, AXES};
 use crate::{DEFAULT_ABILITY, DEFAULT_KD, DEFAULT_KP};
@@ -41,6 +47,27 @@ const NAMESPACES: [(&str, &str); 3] = [
         "http://ssp-standard.org/SSP1/SystemStructureParameterValues",
     ),
 ];
+/// The system's communication step (s): T/400 = 3.6 ms, the controller FMU's default
+/// experiment step, inside the coupling's stability limit (h ≤ T/300; docs/FMU.md). Written as
+/// the coupling note's `communicationStepSize` and as OMSimulator's master step.
+pub const COMMUNICATION_STEP_S: f64 = crate::model::DEFAULT_STEP_S;
+
+/// OMSimulator's annotation type. OMSimulator takes a system's type from this vendor
+/// annotation on the `ssd:System` (`oms:Annotations/oms:SimulationInformation`); without it the
+/// type is "none" and the import fails (`[NewSystem] internal error`).
+pub const OMS_ANNOTATION: &str = "org.openmodelica";
+/// The namespace OMSimulator declares for its `oms:` elements (its schema `oms.xsd`).
+/// OMSimulator matches the elements by their prefixed names, so the prefix is `oms`.
+pub const OMS_NAMESPACE: &str =
+    "https://raw.githubusercontent.com/OpenModelica/OMSimulator/master/schema/oms.xsd";
+/// OMSimulator's fixed-step master of a weakly coupled (co-simulation) system, as it names it
+/// in `oms:FixedStepMaster description`.
+pub const OMS_MASTER: &str = "oms-ma";
+/// `relativeTolerance` of the fixed-step master (1): OMSimulator's own default. oms.xsd
+/// requires the attribute, but the fixed-step master does not use it (only the variable-step
+/// masters' error control does); it declares no `absoluteTolerance` for this element.
+pub const OMS_RELATIVE_TOLERANCE: f64 = 1e-4;
+
 /// The namespace of this project's coupling annotation.
 const PA_NAMESPACE: &str = "urn:pelvic-assist:ssp";
 /// The coupling annotation's type.
@@ -198,9 +225,9 @@ fn write_ssd(w: &mut Writer<Vec<u8>>, t: &SsdTexts) -> io::Result<()> {
             })?;
         Ok::<_, io::Error>(())
     };
-    let step = crate::model::DEFAULT_STEP_S.to_string();
     w.create_element("ssd:SystemStructureDescription")
         .with_attributes(NAMESPACES)
+        .with_attribute(("xmlns:oms", OMS_NAMESPACE))
         .with_attributes([
             ("version", "1.0"),
             ("name", SYSTEM_NAME),
@@ -241,7 +268,7 @@ fn write_ssd(w: &mut Writer<Vec<u8>>, t: &SsdTexts) -> io::Result<()> {
                             }
                             Ok(())
                         })?;
-                    Ok(())
+                    write_system_annotations(w, t)
                 })?;
             write_units(w, "ssd:Units", &SSD_UNITS)?;
             w.create_element("ssd:DefaultExperiment")
@@ -250,20 +277,50 @@ fn write_ssd(w: &mut Writer<Vec<u8>>, t: &SsdTexts) -> io::Result<()> {
                     ("stopTime", format!("{STOP_TIME_S:?}").as_str()),
                 ])
                 .write_empty()?;
-            w.create_element("ssd:Annotations")
+            Ok(())
+        })?;
+    Ok(())
+}
+
+/// The root system's annotations: OMSimulator's first (it reads only the first
+/// `ssc:Annotation` of a system, and only if its type is [`OMS_ANNOTATION`]), then the coupling
+/// note.
+fn write_system_annotations(w: &mut Writer<Vec<u8>>, t: &SsdTexts) -> io::Result<()> {
+    // Decimal notation (xs:decimal in oms.xsd): Display never writes an exponent.
+    let step = COMMUNICATION_STEP_S.to_string();
+    let rel_tol = OMS_RELATIVE_TOLERANCE.to_string();
+    w.create_element("ssd:Annotations")
+        .write_inner_content(|w| {
+            w.create_element("ssc:Annotation")
+                .with_attribute(("type", OMS_ANNOTATION))
                 .write_inner_content(|w| {
-                    w.create_element("ssc:Annotation")
-                        .with_attribute(("type", COUPLING_ANNOTATION))
+                    w.create_element("oms:Annotations")
                         .write_inner_content(|w| {
-                            w.create_element("pa:Coupling")
-                                .with_attributes([
-                                    ("xmlns:pa", PA_NAMESPACE),
-                                    ("communicationStepSize", step.as_str()),
-                                    ("stabilityLimit", t.stability_limit),
-                                ])
-                                .write_text_content(BytesText::new(t.coupling_note))?;
+                            w.create_element("oms:SimulationInformation")
+                                .write_inner_content(|w| {
+                                    w.create_element("oms:FixedStepMaster")
+                                        .with_attributes([
+                                            ("description", OMS_MASTER),
+                                            ("stepSize", step.as_str()),
+                                            ("relativeTolerance", rel_tol.as_str()),
+                                        ])
+                                        .write_empty()?;
+                                    Ok(())
+                                })?;
                             Ok(())
                         })?;
+                    Ok(())
+                })?;
+            w.create_element("ssc:Annotation")
+                .with_attribute(("type", COUPLING_ANNOTATION))
+                .write_inner_content(|w| {
+                    w.create_element("pa:Coupling")
+                        .with_attributes([
+                            ("xmlns:pa", PA_NAMESPACE),
+                            ("communicationStepSize", step.as_str()),
+                            ("stabilityLimit", t.stability_limit),
+                        ])
+                        .write_text_content(BytesText::new(t.coupling_note))?;
                     Ok(())
                 })?;
             Ok(())
@@ -532,6 +589,50 @@ mod tests {
             .find(|p| p.attr("name") == Some("pelvis.subject.ability"))
             .ok_or("no pelvis.subject.ability")?;
         assert_eq!(ability.child("ssv:Real")?.attr("value"), Some("0.0"));
+        Ok(())
+    }
+
+    /// What OMSimulator needs of the root: no child but System, Units, Enumerations and
+    /// DefaultExperiment, and on the root system, as its first annotation, a fixed-step master
+    /// at the communication step T/400 = 1.44 s / 400.
+    #[test]
+    fn root_is_what_omsimulator_imports() -> TestResult {
+        let root = parse(&ssd_xml()?)?;
+        let names: Vec<&str> = root.children.iter().map(|c| c.name.as_str()).collect();
+        assert_eq!(names, ["ssd:System", "ssd:Units", "ssd:DefaultExperiment"]);
+        assert_eq!(
+            root.attr("xmlns:oms"),
+            Some(
+                "https://raw.githubusercontent.com/OpenModelica/OMSimulator/master/schema/oms.xsd"
+            )
+        );
+        let annotations: Vec<_> = root
+            .child("ssd:System")?
+            .child("ssd:Annotations")?
+            .named("ssc:Annotation")
+            .collect();
+        let types: Vec<_> = annotations.iter().map(|a| a.attr("type")).collect();
+        assert_eq!(
+            types,
+            [Some("org.openmodelica"), Some("org.pelvic-assist.coupling")]
+        );
+        let master = annotations[0]
+            .child("oms:Annotations")?
+            .child("oms:SimulationInformation")?
+            .child("oms:FixedStepMaster")?;
+        assert_eq!(master.attr("description"), Some("oms-ma"));
+        let step: f64 = master.attr("stepSize").ok_or("no stepSize")?.parse()?;
+        assert_eq!(step, 1.44 / 400.0);
+        let rel_tol: f64 = master
+            .attr("relativeTolerance")
+            .ok_or("no tolerance")?
+            .parse()?;
+        assert!(rel_tol > 0.0 && rel_tol < 1e-2, "{rel_tol}");
+        let coupling = annotations[1].child("pa:Coupling")?;
+        assert_eq!(
+            coupling.attr("communicationStepSize"),
+            master.attr("stepSize")
+        );
         Ok(())
     }
 
