@@ -4,10 +4,14 @@ controller, a·τ_d + PD on the pelvis angles) coupled to PelvicAssist.fmu.
 fmpy's `simulate_ssp` runs the system; a loop closed by hand with fmpy's FMU2Slave and the
 control law written out in numpy checks it; the .ssd and its parameter set are validated
 against the SSP 1.0 schemas shipped with fmpy. `simulate_ssp` does not apply the .ssd's
-ParameterBindings, so the parameter set is read with `read_ssd` and applied by hand.
+ParameterBindings, so the parameter set is read with `read_ssd` and applied by hand. The .ssd
+also holds what OMSimulator needs to import it (its fixed-step master annotation on the root
+system, no root children it refuses): checked here against OMSimulator's rules, since
+OMSimulator itself cannot be installed here (docs/FMU.md, "Running the SSP in OMSimulator").
 """
 
 import os
+import re
 import zipfile
 
 import numpy as np
@@ -29,6 +33,10 @@ ANGLES = ["psi", "theta", "phi"]
 AXIS_OF_ANGLE = {"psi": "z", "theta": "y", "phi": "x"}  # ψ about Z, θ ≈ Y, φ ≈ X
 H = STRIDE / 400  # s, the system's communication step (docs/FMU.md: ≤ T/300)
 PELVIS, CONTROLLER = "pelvis", "controller"
+SSD_NS = "http://ssp-standard.org/SSP1/SystemStructureDescription"
+SSC_NS = "http://ssp-standard.org/SSP1/SystemStructureCommon"
+# OMSimulator's namespace for its vendor annotation (what it declares as xmlns:oms, its oms.xsd).
+OMS_NS = "https://raw.githubusercontent.com/OpenModelica/OMSimulator/master/schema/oms.xsd"
 
 
 @pytest.fixture(scope="session")
@@ -139,6 +147,70 @@ def test_ssp_layout_and_schemas(ssp_path, fmu_path, controller_fmu_path):
     read_ssd(ssp_path, validate=True)  # fmpy's own reader validates as well
 
 
+def q(ns, name):
+    return f"{{{ns}}}{name}"
+
+
+def test_root_holds_only_what_omsimulator_accepts(ssp_path):
+    """OMSimulator refuses any child of SystemStructureDescription but System, Units,
+    Enumerations and DefaultExperiment ("wrong xml schema detected"): no top-level Annotations."""
+    root = ssd_tree(ssp_path)
+    allowed = {q(SSD_NS, n) for n in ("System", "Units", "Enumerations", "DefaultExperiment")}
+    children = [c.tag for c in root if isinstance(c.tag, str)]
+    assert children and set(children) <= allowed, children
+    assert children.count(q(SSD_NS, "System")) == 1
+
+
+def system_annotations(ssp_path):
+    system = ssd_tree(ssp_path).find(q(SSD_NS, "System"))
+    return system.findall(f"{q(SSD_NS, 'Annotations')}/{q(SSC_NS, 'Annotation')}")
+
+
+def test_root_system_carries_omsimulators_fixed_step_master(ssp_path):
+    """OMSimulator takes the system type from the first ssc:Annotation of the root system, of
+    type org.openmodelica, and matches its elements by their prefixed names (oms:Annotations/
+    oms:SimulationInformation/oms:FixedStepMaster): a fixed-step master ("oms-ma") stepping at
+    the communication step the runs here use, T/400. The attributes are those oms.xsd declares
+    for FixedStepMaster (stepSize and relativeTolerance as xs:decimal: no exponent)."""
+    annotations = system_annotations(ssp_path)
+    # OpenModelica's first (OMSimulator reads no other), the coupling note second.
+    assert [a.get("type") for a in annotations] == ["org.openmodelica", "org.pelvic-assist.coupling"]
+    first, note = annotations
+    (oms,) = first
+    assert (oms.prefix, oms.tag) == ("oms", q(OMS_NS, "Annotations"))
+    (info,) = oms
+    assert (info.prefix, info.tag) == ("oms", q(OMS_NS, "SimulationInformation"))
+    (master,) = info
+    assert (master.prefix, master.tag) == ("oms", q(OMS_NS, "FixedStepMaster"))
+    assert set(master.attrib) == {"description", "stepSize", "relativeTolerance"}
+    assert master.get("description") == "oms-ma"
+    decimal = re.compile(r"^[+-]?(\d+(\.\d*)?|\.\d+)$")
+    assert decimal.match(master.get("stepSize")) and decimal.match(master.get("relativeTolerance"))
+    assert float(master.get("stepSize")) == H == 1.44 / 400
+    assert 0 < float(master.get("relativeTolerance")) <= 1e-3
+    (coupling,) = note
+    assert float(coupling.get("communicationStepSize")) == H
+
+
+def test_attribute_values_are_escaped(ssp_path):
+    """In the raw .ssd and .ssv every attribute value is escaped: no '<', no '&' but an entity,
+    and no tab, newline or carriage return (a parser would read those back as spaces). The
+    .ssd's texts do hold characters XML escapes (the apostrophe of "patient's")."""
+    entity = re.compile(r"&(lt|gt|amp|quot|apos|#[0-9]+|#x[0-9a-fA-F]+);")
+    with zipfile.ZipFile(ssp_path) as z:
+        docs = [z.read(n).decode("utf-8") for n in ("SystemStructure.ssd", "resources/PelvicAssistHipControl.ssv")]
+    values = []
+    for text in docs:
+        for tag in re.findall(r"<[A-Za-z][^>]*>", text):
+            values += re.findall(r'\s[\w:.-]+="([^"]*)"', tag)
+    assert len(values) > 100
+    for v in values:
+        assert not re.search(r"[<\t\n\r]", v), v
+        assert all(entity.match(v, m.start()) for m in re.finditer("&", v)), v
+    system = ssd_tree(ssp_path).find(q(SSD_NS, "System"))
+    assert "patient's stance-hip controller" in system.get("description")
+
+
 def test_connections_join_outputs_to_inputs_of_equal_unit(ssp_path, model_description, controller_md):
     """Every connection runs from an output to an input of the named FMUs, units equal; every
     controller input and every pelvis hip-torque input is driven exactly once."""
@@ -162,8 +234,10 @@ def test_connections_join_outputs_to_inputs_of_equal_unit(ssp_path, model_descri
     for c in ssd.system.connections:
         if c.endElement == PELVIS:
             assert c.startConnector == "hip.torque_" + c.endConnector[-1]
-    # The annotation says why the pelvis FMU's ability is 0.
-    text = etree.tostring(ssd_tree(ssp_path), encoding="unicode")
+    # The coupling note on the root system says why the pelvis FMU's ability is 0.
+    notes = [a for a in system_annotations(ssp_path) if a.get("type") == "org.pelvic-assist.coupling"]
+    assert len(notes) == 1, "the root system has no coupling note"
+    text = etree.tostring(notes[0], encoding="unicode")
     assert "not counted twice" in text and "pelvis.subject.ability" in text
 
 
