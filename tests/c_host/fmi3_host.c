@@ -185,8 +185,9 @@ static fmi3Status set_torque(fmi3Instance m, double t) {
 
 static double cs_run[STEPS][3];
 
-/* One 1 ms fmi3DoStep from t with the torque at t, and its out-arguments checked. */
-static void cs_step(fmi3Instance c, int k, fmi3Boolean no_set_prior) {
+/* One 1 ms fmi3DoStep from t with the torque at t, and its out-arguments checked; 0 when the
+ * run cannot go on (not fmi3OK, or the FMU asks to terminate). */
+static int cs_step(fmi3Instance c, int k, fmi3Boolean no_set_prior) {
     double t = k * H;
     fmi3Boolean event_handling = fmi3True, terminate = fmi3True, early = fmi3True;
     fmi3Float64 last = -1.0;
@@ -198,6 +199,7 @@ static void cs_step(fmi3Instance c, int k, fmi3Boolean no_set_prior) {
     CHECK(!early, "fmi3DoStep %d returned early (early return not allowed)", k);
     CHECK(absd(last - (t + H)) <= LAST_TIME_TOLERANCE,
           "fmi3DoStep %d: lastSuccessfulTime %.17g s, not t + h = %.17g s", k, last, t + H);
+    return s == fmi3OK && !terminate;
 }
 
 static int co_simulation(const char *token, const char *resources, const char *bare) {
@@ -239,15 +241,21 @@ static int co_simulation(const char *token, const char *resources, const char *b
     CHECK(set_torque(c, 0.0) == fmi3OK, "set torque in initialization mode");
     CHECK(F.ExitInitializationMode(c) == fmi3OK, "CS fmi3ExitInitializationMode");
     fmi3FMUState at_1s = NULL;
-    for (int k = 0; k < STEPS; k++) {
+    int k = 0;
+    for (; k < STEPS; k++) {
         if (k == STEPS / 2) {
             CHECK(F.GetFMUState(c, &at_1s) == fmi3OK && at_1s, "fmi3GetFMUState at 1 s");
         }
         /* The state at 1 s is set again after the run: from then on, a state prior to the
          * current point may be set. */
-        cs_step(c, k, k < STEPS / 2 ? fmi3True : fmi3False);
+        if (!cs_step(c, k, k < STEPS / 2 ? fmi3True : fmi3False)) break;
         CHECK(F.GetFloat64(c, angle_vrs, 3, cs_run[k], 3) == fmi3OK, "CS get angles %d", k);
         CHECK(finite3(cs_run[k]), "CS angles not finite after step %d", k);
+    }
+    if (k < STEPS) {
+        CHECK(0, "the CS run stopped at step %d (t = %g s)", k, k * H);
+        F.FreeInstance(c);
+        return 1;
     }
 
     /* 4. FMU state: serialize, deserialize, set, rerun the second second. */
@@ -259,16 +267,18 @@ static int co_simulation(const char *token, const char *resources, const char *b
     CHECK(F.DeserializeFMUState(c, bytes, size, &restored) == fmi3OK && restored,
           "fmi3DeserializeFMUState");
     CHECK(F.SetFMUState(c, restored) == fmi3OK, "fmi3SetFMUState");
-    for (int k = STEPS / 2; k < STEPS; k++) {
+    for (k = STEPS / 2; k < STEPS; k++) {
         double got[3];
-        cs_step(c, k, fmi3True);
+        if (!cs_step(c, k, fmi3True)) break;
         CHECK(F.GetFloat64(c, angle_vrs, 3, got, 3) == fmi3OK, "CS get angles (rerun) %d", k);
         CHECK(memcmp(got, cs_run[k], sizeof got) == 0, "rerun differs at step %d", k);
     }
     CHECK(F.FreeFMUState(c, &at_1s) == fmi3OK && !at_1s, "fmi3FreeFMUState");
     CHECK(F.FreeFMUState(c, &restored) == fmi3OK && !restored, "fmi3FreeFMUState (restored)");
     free(bytes);
-    CHECK(F.Terminate(c) == fmi3OK, "CS fmi3Terminate");
+    if (k == STEPS) {
+        CHECK(F.Terminate(c) == fmi3OK, "CS fmi3Terminate");
+    }
     F.FreeInstance(c);
     printf("CS: %d steps of %g s, FMU state of %lu bytes\n", STEPS, H, (unsigned long)size);
     return 1;
@@ -461,10 +471,10 @@ static int model_exchange(const char *token, const char *resources) {
             expected += me->reported[i] > 0.0 && me->reported[i] <= STOP + 1e-9 * H;
         }
     }
-    CHECK(me->time_events == expected, "%d time events handled, %d reported in (0, %g] s",
-          me->time_events, expected, STOP);
     CHECK(!me->terminated, "the ME run did not reach %g s", STOP);
     if (!me->terminated) {
+        CHECK(me->time_events == expected, "%d time events handled, %d reported in (0, %g] s",
+              me->time_events, expected, STOP);
         CHECK(F.Terminate(me->m) == fmi3OK, "ME fmi3Terminate");
     }
     F.FreeInstance(me->m);
