@@ -4,7 +4,9 @@ The FMU is $PELVIC_FMU or target/fmu/PelvicAssist.fmu (build it with
 `cargo run --release -p fmu_build`); the command line is $PELVIC_CLI or
 target/release/pelvic-assist (`cargo build --release`). fmu_build also writes the controller
 FMU ($PELVIC_CONTROLLER_FMU or target/fmu/HipController.fmu) and the SSP system of both
-($PELVIC_SSP or target/fmu/PelvicAssistHipControl.ssp).
+($PELVIC_SSP or target/fmu/PelvicAssistHipControl.ssp). The FMI 3.0 FMU (Model Exchange and
+Co-Simulation, python_tests/test_fmi3_platforms.py) is $PELVIC_FMU3 or
+target/fmu/PelvicAssist-fmi3.fmu.
 """
 
 import os
@@ -47,6 +49,12 @@ def controller_fmu_path() -> str:
 @pytest.fixture(scope="session")
 def ssp_path() -> str:
     return _built("PELVIC_SSP", "PelvicAssistHipControl.ssp")
+
+
+@pytest.fixture(scope="session")
+def fmu3_path() -> str:
+    """The FMI 3.0 FMU (Model Exchange and Co-Simulation), like fmu_path for the FMI 2.0 one."""
+    return _built("PELVIC_FMU3", "PelvicAssist-fmi3.fmu")
 
 
 @pytest.fixture(scope="session")
