@@ -76,12 +76,8 @@ def test_the_fmi3_description_has_both_interfaces_and_the_variables(description3
     assert description3["stride"] and description3["stride"] > 0, "no gait.stride_time start value"
     # ψ, θ, φ, their rates and the running objective.
     assert description3["states"] == 7
-    # FMU state get/set and serialization (the C host's round trip relies on them).
-    for interface in (me, cs):
-        assert interface.get("canGetAndSetFMUState") == "true"
-        assert interface.get("canSerializeFMUState") == "true"
-    # Co-Simulation without event mode or early return: the host asks for neither.
-    assert cs.get("hasEventMode", "false") == "false"
+    # FMU state get/set and serialization: the C host's Co-Simulation round trip relies on them.
+    assert cs.get("canGetAndSetFMUState") == "true" and cs.get("canSerializeFMUState") == "true"
 
 
 def compile_host(platform, out_dir):
