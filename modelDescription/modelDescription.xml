@@ -2,13 +2,14 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="PelvicAssist"
-  guid="{70d0e767-299e-84b0-9374-adf4237660f3}"
+  guid="{a15261b9-6e84-84f3-bf32-9e801709c553}"
   description="Pelvis and passive pelvic assist device during treadmill walking: Newton–Euler dynamics of the pelvis (ψ, θ, φ) with six spring–mass rods and body-weight support, prescribed single-support gait (Fukuchi 2018, OpenSim gait2354), fixed-step RK4 landing on every stance switch"
   version="0.2.0"
   license="MIT"
   generationTool="pelvic-assist 0.2.0"
   variableNamingConvention="structured"
-  numberOfEventIndicators="0">
+  numberOfEventIndicators="9">
+  <ModelExchange modelIdentifier="PelvicAssist" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="PelvicAssist" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -388,27 +389,27 @@
     </ScalarVariable>
     <!-- index 80 -->
     <ScalarVariable name="pelvis.psi_dot" valueReference="79" description="rate of psi" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s" displayUnit="deg/s"/>
+      <Real derivative="77" unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 81 -->
     <ScalarVariable name="pelvis.theta_dot" valueReference="80" description="rate of theta" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s" displayUnit="deg/s"/>
+      <Real derivative="78" unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 82 -->
     <ScalarVariable name="pelvis.phi_dot" valueReference="81" description="rate of phi" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s" displayUnit="deg/s"/>
+      <Real derivative="79" unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 83 -->
     <ScalarVariable name="pelvis.psi_ddot" valueReference="82" description="acceleration of psi (forward dynamics at the current state and inputs; 0 after a divergence)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s2" displayUnit="deg/s2"/>
+      <Real derivative="80" unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
     <!-- index 84 -->
     <ScalarVariable name="pelvis.theta_ddot" valueReference="83" description="acceleration of theta (forward dynamics at the current state and inputs; 0 after a divergence)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s2" displayUnit="deg/s2"/>
+      <Real derivative="81" unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
     <!-- index 85 -->
     <ScalarVariable name="pelvis.phi_ddot" valueReference="84" description="acceleration of phi (forward dynamics at the current state and inputs; 0 after a divergence)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s2" displayUnit="deg/s2"/>
+      <Real derivative="82" unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
     <!-- index 86 -->
     <ScalarVariable name="reference.psi" valueReference="85" description="desired psi of the healthy reference gait" causality="output" variability="continuous" initial="calculated">
@@ -2966,6 +2967,46 @@
     <ScalarVariable name="gait.series.left_knee_flexion.b[24]" valueReference="723" description="gait reference left_knee_flexion_rad: sine coefficient b_24 (rad) of y(s) = a0 + Σ a_k cos 2πks + b_k sin 2πks, s = t/T from right heel strike (`pelvic-assist gait` writes a trial&apos;s)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="4.984791543712779e-5"/>
     </ScalarVariable>
+    <!-- index 725 -->
+    <ScalarVariable name="objective.rate" valueReference="724" description="d(objective.value)/dt: the objective&apos;s integrand Σ ((q − q_d)/d)^n (the state derivative of objective.value in Model Exchange)" causality="local" variability="continuous">
+      <Real derivative="95"/>
+    </ScalarVariable>
+    <!-- index 726 -->
+    <ScalarVariable name="event.divergence_margin_psi" valueReference="725" description="event indicator: divergence limit − |psi| (a run ends when it crosses 0)" causality="local" variability="continuous">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 727 -->
+    <ScalarVariable name="event.divergence_margin_theta" valueReference="726" description="event indicator: divergence limit − |theta| (a run ends when it crosses 0)" causality="local" variability="continuous">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 728 -->
+    <ScalarVariable name="event.divergence_margin_phi" valueReference="727" description="event indicator: divergence limit − |phi| (a run ends when it crosses 0)" causality="local" variability="continuous">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 729 -->
+    <ScalarVariable name="device.rod[1].length_margin" valueReference="728" description="event indicator: spring length of rod 1 − 1 mm (a run ends when it crosses 0); 1 m for a rod with neither spring nor damper" causality="local" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 730 -->
+    <ScalarVariable name="device.rod[2].length_margin" valueReference="729" description="event indicator: spring length of rod 2 − 1 mm (a run ends when it crosses 0); 1 m for a rod with neither spring nor damper" causality="local" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 731 -->
+    <ScalarVariable name="device.rod[3].length_margin" valueReference="730" description="event indicator: spring length of rod 3 − 1 mm (a run ends when it crosses 0); 1 m for a rod with neither spring nor damper" causality="local" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 732 -->
+    <ScalarVariable name="device.rod[4].length_margin" valueReference="731" description="event indicator: spring length of rod 4 − 1 mm (a run ends when it crosses 0); 1 m for a rod with neither spring nor damper" causality="local" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 733 -->
+    <ScalarVariable name="device.rod[5].length_margin" valueReference="732" description="event indicator: spring length of rod 5 − 1 mm (a run ends when it crosses 0); 1 m for a rod with neither spring nor damper" causality="local" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 734 -->
+    <ScalarVariable name="device.rod[6].length_margin" valueReference="733" description="event indicator: spring length of rod 6 − 1 mm (a run ends when it crosses 0); 1 m for a rod with neither spring nor damper" causality="local" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -2975,55 +3016,64 @@
       <Unknown index="80" dependencies=""/>
       <Unknown index="81" dependencies=""/>
       <Unknown index="82" dependencies=""/>
-      <Unknown index="83" dependencies="73 74 75 76"/>
-      <Unknown index="84" dependencies="73 74 75 76"/>
-      <Unknown index="85" dependencies="73 74 75 76"/>
-      <Unknown index="86" dependencies=""/>
-      <Unknown index="87" dependencies=""/>
-      <Unknown index="88" dependencies=""/>
-      <Unknown index="89" dependencies=""/>
-      <Unknown index="90" dependencies=""/>
-      <Unknown index="91" dependencies=""/>
-      <Unknown index="92" dependencies=""/>
-      <Unknown index="93" dependencies=""/>
-      <Unknown index="94" dependencies=""/>
+      <Unknown index="83" dependencies="73 74 75 76 77 78 79 80 81 82 95"/>
+      <Unknown index="84" dependencies="73 74 75 76 77 78 79 80 81 82 95"/>
+      <Unknown index="85" dependencies="73 74 75 76 77 78 79 80 81 82 95"/>
+      <Unknown index="86" dependencies="77 78 79 80 81 82 95"/>
+      <Unknown index="87" dependencies="77 78 79 80 81 82 95"/>
+      <Unknown index="88" dependencies="77 78 79 80 81 82 95"/>
+      <Unknown index="89" dependencies="77 78 79 80 81 82 95"/>
+      <Unknown index="90" dependencies="77 78 79 80 81 82 95"/>
+      <Unknown index="91" dependencies="77 78 79 80 81 82 95"/>
+      <Unknown index="92" dependencies="77 78 79 80 81 82 95"/>
+      <Unknown index="93" dependencies="77 78 79 80 81 82 95"/>
+      <Unknown index="94" dependencies="77 78 79 80 81 82 95"/>
       <Unknown index="95" dependencies=""/>
-      <Unknown index="96" dependencies=""/>
-      <Unknown index="97" dependencies="73"/>
-      <Unknown index="98" dependencies="74"/>
-      <Unknown index="99" dependencies="75"/>
-      <Unknown index="100" dependencies=""/>
-      <Unknown index="101" dependencies=""/>
-      <Unknown index="102" dependencies=""/>
-      <Unknown index="103" dependencies="73 74 75 76"/>
-      <Unknown index="104" dependencies="73 74 75 76"/>
-      <Unknown index="105" dependencies="73 74 75 76"/>
-      <Unknown index="106" dependencies=""/>
-      <Unknown index="107" dependencies=""/>
-      <Unknown index="108" dependencies=""/>
-      <Unknown index="109" dependencies=""/>
-      <Unknown index="110" dependencies=""/>
-      <Unknown index="111" dependencies=""/>
-      <Unknown index="112" dependencies=""/>
-      <Unknown index="113" dependencies=""/>
-      <Unknown index="114" dependencies=""/>
-      <Unknown index="115" dependencies=""/>
-      <Unknown index="116" dependencies=""/>
-      <Unknown index="117" dependencies=""/>
-      <Unknown index="118" dependencies=""/>
-      <Unknown index="119" dependencies=""/>
-      <Unknown index="120" dependencies=""/>
-      <Unknown index="121" dependencies="73 74 75 76"/>
-      <Unknown index="122" dependencies="73 74 75 76"/>
-      <Unknown index="123" dependencies="73 74 75 76"/>
-      <Unknown index="124" dependencies=""/>
-      <Unknown index="125" dependencies=""/>
-      <Unknown index="126" dependencies=""/>
-      <Unknown index="127" dependencies=""/>
-      <Unknown index="128" dependencies=""/>
-      <Unknown index="129" dependencies=""/>
-      <Unknown index="130" dependencies=""/>
+      <Unknown index="96" dependencies="77 78 79 80 81 82 95"/>
+      <Unknown index="97" dependencies="73 77 78 79 80 81 82 95"/>
+      <Unknown index="98" dependencies="74 77 78 79 80 81 82 95"/>
+      <Unknown index="99" dependencies="75 77 78 79 80 81 82 95"/>
+      <Unknown index="100" dependencies="77 78 79 80 81 82 95"/>
+      <Unknown index="101" dependencies="77 78 79 80 81 82 95"/>
+      <Unknown index="102" dependencies="77 78 79 80 81 82 95"/>
+      <Unknown index="103" dependencies="73 74 75 76 77 78 79 80 81 82 95"/>
+      <Unknown index="104" dependencies="73 74 75 76 77 78 79 80 81 82 95"/>
+      <Unknown index="105" dependencies="73 74 75 76 77 78 79 80 81 82 95"/>
+      <Unknown index="106" dependencies="77 78 79 80 81 82 95"/>
+      <Unknown index="107" dependencies="77 78 79 80 81 82 95"/>
+      <Unknown index="108" dependencies="77 78 79 80 81 82 95"/>
+      <Unknown index="109" dependencies="77 78 79 80 81 82 95"/>
+      <Unknown index="110" dependencies="77 78 79 80 81 82 95"/>
+      <Unknown index="111" dependencies="77 78 79 80 81 82 95"/>
+      <Unknown index="112" dependencies="77 78 79 80 81 82 95"/>
+      <Unknown index="113" dependencies="77 78 79 80 81 82 95"/>
+      <Unknown index="114" dependencies="77 78 79 80 81 82 95"/>
+      <Unknown index="115" dependencies="77 78 79 80 81 82 95"/>
+      <Unknown index="116" dependencies="77 78 79 80 81 82 95"/>
+      <Unknown index="117" dependencies="77 78 79 80 81 82 95"/>
+      <Unknown index="118" dependencies="77 78 79 80 81 82 95"/>
+      <Unknown index="119" dependencies="77 78 79 80 81 82 95"/>
+      <Unknown index="120" dependencies="77 78 79 80 81 82 95"/>
+      <Unknown index="121" dependencies="73 74 75 76 77 78 79 80 81 82 95"/>
+      <Unknown index="122" dependencies="73 74 75 76 77 78 79 80 81 82 95"/>
+      <Unknown index="123" dependencies="73 74 75 76 77 78 79 80 81 82 95"/>
+      <Unknown index="124" dependencies="77 78 79 80 81 82 95"/>
+      <Unknown index="125" dependencies="77 78 79 80 81 82 95"/>
+      <Unknown index="126" dependencies="77 78 79 80 81 82 95"/>
+      <Unknown index="127" dependencies="77 78 79 80 81 82 95"/>
+      <Unknown index="128" dependencies="77 78 79 80 81 82 95"/>
+      <Unknown index="129" dependencies="77 78 79 80 81 82 95"/>
+      <Unknown index="130" dependencies="77 78 79 80 81 82 95"/>
     </Outputs>
+    <Derivatives>
+      <Unknown index="80"/>
+      <Unknown index="81"/>
+      <Unknown index="82"/>
+      <Unknown index="83"/>
+      <Unknown index="84"/>
+      <Unknown index="85"/>
+      <Unknown index="725"/>
+    </Derivatives>
     <InitialUnknowns>
       <Unknown index="77"/>
       <Unknown index="78"/>
@@ -3079,6 +3129,7 @@
       <Unknown index="128"/>
       <Unknown index="129"/>
       <Unknown index="130"/>
+      <Unknown index="725"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>
