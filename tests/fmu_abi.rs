@@ -353,7 +353,7 @@ fn tunable_parameters_and_inputs_change_the_run() {
 #[test]
 fn illegal_call_sequences_are_errors() {
     let f = fmu();
-    // Wrong GUID, null or empty name, Model Exchange: no instance, a clear message.
+    // Wrong GUID, null or empty name, another fmi2Type: no instance, a clear message.
     for (name, ty, guid, why) in [
         (Some("x"), CO_SIMULATION, Some("{wrong}"), "wrong GUID"),
         (Some("x"), CO_SIMULATION, None, "GUID is NULL"),
@@ -363,12 +363,6 @@ fn illegal_call_sequences_are_errors() {
             CO_SIMULATION,
             Some(f.guid.as_str()),
             "NULL or empty",
-        ),
-        (
-            Some("x"),
-            MODEL_EXCHANGE,
-            Some(f.guid.as_str()),
-            "Co-Simulation only",
         ),
         (Some("x"), 7, Some(f.guid.as_str()), "not an fmi2Type"),
     ] {
@@ -381,6 +375,12 @@ fn illegal_call_sequences_are_errors() {
             "{why}: {log:?}"
         );
     }
+
+    // Model Exchange is offered beside Co-Simulation: an instance.
+    let (c, _log) = instantiate(Some("x"), MODEL_EXCHANGE, Some(f.guid.as_str()), false);
+    assert!(!c.is_null(), "a Model Exchange instance");
+    // SAFETY: `c` is a live instance of this FMU, freed once and not used afterwards.
+    unsafe { (f.api.fmi2FreeInstance)(c) };
 
     let illegal = |inst: &Inst, status: c_int| {
         assert_eq!(status, ERROR);
