@@ -95,10 +95,18 @@ fn exports_and_model_description() {
     assert!(vars[..first_c]
         .iter()
         .all(|v| !v.name.ends_with("].c") && !v.name.starts_with("gait.series.")));
-    assert!(vars[first_c + 6..]
+    // Then the gait coefficients, then the locals of Model Exchange.
+    let tail = &vars[first_c + 6..];
+    let series = tail
         .iter()
-        .all(|v| v.name.starts_with("gait.series.")));
-    // ModelStructure: 1-based indices of the outputs, dependencies on inputs only.
+        .take_while(|v| v.name.starts_with("gait.series."))
+        .count();
+    assert!(series > 0);
+    assert!(tail[series..]
+        .iter()
+        .all(|v| v.causality == fmi_glue::Causality::Local));
+    // ModelStructure: 1-based indices of the outputs; their dependencies are inputs or, with
+    // Model Exchange, continuous states (an output that is a state depends on nothing else).
     let outputs: Vec<usize> = f
         .vars
         .iter()
@@ -106,10 +114,25 @@ fn exports_and_model_description() {
         .map(|v| v.index)
         .collect();
     assert_eq!(f.outputs.iter().map(|o| o.0).collect::<Vec<_>>(), outputs);
-    assert_eq!(f.initial_unknowns, outputs);
-    for (_, deps) in &f.outputs {
+    let states: Vec<usize> = pelvic_fmu::model_exchange::continuous_states()
+        .iter()
+        .map(|s| s.state_vr as usize + 1)
+        .collect();
+    // The initial unknowns: the outputs and the one state derivative that is no output.
+    let mut initial = outputs.clone();
+    initial.push(vr("objective.rate") as usize + 1);
+    initial.sort_unstable();
+    assert_eq!(f.initial_unknowns, initial);
+    for (index, deps) in &f.outputs {
+        if states.contains(index) {
+            assert!(deps.is_empty(), "a state output depends on nothing else");
+        }
         for d in deps {
-            assert_eq!(f.vars[d - 1].causality, "input");
+            assert!(
+                f.vars[d - 1].causality == "input" || states.contains(d),
+                "{}",
+                f.vars[d - 1].name
+            );
         }
     }
     let out_vr = vr("hip.torque_patient_y");
@@ -118,8 +141,13 @@ fn exports_and_model_description() {
         .iter()
         .find(|o| f.vars[o.0 - 1].vr == out_vr)
         .unwrap();
-    assert_eq!(deps, &vec![f.vars[vr("input.hip_torque_y") as usize].index]);
-    // Only the FMI functions are exported.
+    let inputs: Vec<usize> = deps
+        .iter()
+        .copied()
+        .filter(|d| f.vars[d - 1].causality == "input")
+        .collect();
+    assert_eq!(inputs, vec![f.vars[vr("input.hip_torque_y") as usize].index]);
+    // Only the FMI functions are exported: the 44 of FMI 2.0.
     if let Ok(out) = std::process::Command::new("nm")
         .args(["-D", "--defined-only", "--format=posix"])
         .arg(&f.so)
@@ -135,7 +163,11 @@ fn exports_and_model_description() {
             .map(|l| l.split_whitespace().next().unwrap())
             .collect();
         syms.sort();
-        let mut want: Vec<&str> = NAMES.to_vec();
+        // The 44 functions of fmi2Functions.h (the glue's table; the test host loads the 34
+        // it calls by name through NAMES).
+        use fmi_glue::mode::Function;
+        let mut want: Vec<&str> = fmi_glue::fmi2::Func::ALL.iter().map(|f| f.name()).collect();
+        assert!(NAMES.iter().all(|n| want.contains(n)));
         want.sort();
         assert_eq!(syms, want, "exported symbols");
     }

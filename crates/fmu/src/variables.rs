@@ -152,9 +152,16 @@ mod tests {
         assert!(vars[..first_damper]
             .iter()
             .all(|v| !v.name.ends_with("].c") && !v.name.starts_with("gait.series.")));
-        assert!(vars[first_damper + N_RODS..]
+        // Then the gait coefficients, then the locals of Model Exchange.
+        let tail = &vars[first_damper + N_RODS..];
+        let series = tail
             .iter()
-            .all(|v| v.name.starts_with("gait.series.")));
+            .take_while(|v| v.name.starts_with("gait.series."))
+            .count();
+        assert!(series > 0);
+        assert!(tail[series..]
+            .iter()
+            .all(|v| v.causality == Causality::Local));
         assert_eq!(by_name("device.rod[6].c").unwrap().start, Some(0.0));
         assert_eq!(
             by_name("device.f_g").unwrap().start,
