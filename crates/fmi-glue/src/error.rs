@@ -64,16 +64,31 @@ pub enum Error {
         /// The family of the function called.
         expected: Family,
     },
-    /// A value reference given to `fmi2GetString`/`fmi2SetString` (no String variables).
-    #[error("value reference {vr}: this FMU has no String variables")]
-    NoStringVariables {
+    /// A value reference given to a get or set of a type the FMU has no variables of
+    /// (`fmi2GetString`, `fmi3GetFloat32`, ...).
+    #[error("value reference {vr}: this FMU has no {type_name} variables")]
+    NoVariablesOfType {
         /// The first value reference given.
         vr: u32,
+        /// The type (`String`, `Float32`, ...).
+        type_name: &'static str,
+    },
+    /// An FMI 3.0 get or set whose `nValues` differs from `nValueReferences` (every variable
+    /// of this FMU is a scalar: one value per value reference).
+    #[error(
+        "nValues = {n_values} but nValueReferences = {n_value_references}: every variable of \
+         this FMU is a scalar (one value per value reference)"
+    )]
+    ValueCountMismatch {
+        /// `nValueReferences`.
+        n_value_references: usize,
+        /// `nValues`.
+        n_values: usize,
     },
     /// A fixed parameter set after initialization.
     #[error(
-        "`{name}` is a fixed parameter: it can only be set before fmi2ExitInitializationMode \
-         (only tunable parameters change between steps)"
+        "`{name}` is a fixed parameter: it can only be set before initialization mode is \
+         exited (only tunable parameters change between steps)"
     )]
     FixedParameter {
         /// The variable's name.
@@ -234,10 +249,10 @@ pub enum Error {
         /// The FMU's time (s).
         now_s: f64,
     },
-    /// `fmi2DoStep` past the stop time of `fmi2SetupExperiment`.
+    /// A step past the stop time of the experiment.
     #[error(
-        "the step to t = {target_s} s goes past the stop time {stop_s} s set by \
-         fmi2SetupExperiment"
+        "the step to t = {target_s} s goes past the stop time {stop_s} s of the experiment \
+         (fmi2SetupExperiment, fmi3EnterInitializationMode)"
     )]
     PastStopTime {
         /// The end of the step (s).
@@ -253,8 +268,8 @@ pub enum Error {
     NullState,
     /// An `fmi2FMUstate` that this instance did not create, or has freed.
     #[error(
-        "{address:#x} is not an FMU state of this instance (created by fmi2GetFMUstate or \
-         fmi2DeSerializeFMUstate of instance `{instance}` and not freed)"
+        "{address:#x} is not an FMU state of this instance (created by GetFMUState or \
+         DeserializeFMUState of instance `{instance}` and not freed)"
     )]
     ForeignState {
         /// The pointer given.
@@ -264,7 +279,7 @@ pub enum Error {
     },
     /// `fmi2SerializeFMUstate` with a size other than `fmi2SerializedFMUstateSize`'s.
     #[error(
-        "size = {given}, but the serialized state has {actual} bytes (fmi2SerializedFMUstateSize)"
+        "size = {given}, but the serialized state has {actual} bytes (SerializedFMUStateSize)"
     )]
     StateSizeMismatch {
         /// The size given.

@@ -25,9 +25,14 @@
 //! functions (the only `unsafe` code of an FMU built on this crate):
 //! * [`fmi2`]: FMI 2.0 Model Exchange and Co-Simulation ([`export_fmi2!`]);
 //! * [`fmi3`]: FMI 3.0 Model Exchange and Co-Simulation .
+//!
+//! What the two C layers share (the guard that resolves an instance pointer, instantiation's
+//! checks, C strings and arrays, the FMU-state boxes) is one crate-private module.
 #![deny(unsafe_code)]
 #![deny(missing_docs)]
 
+#[allow(unsafe_code)]
+mod abi_common;
 pub mod description;
 pub mod doc;
 pub mod error;

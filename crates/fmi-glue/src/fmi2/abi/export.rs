@@ -5,7 +5,7 @@
 
 /// Exports the 44 FMI 2.0 functions of a model from the cdylib it is invoked in:
 /// `fmi_glue::export_fmi2!(MyModel);` expands to `#[no_mangle] pub extern "C" fn fmi2*`,
-/// each a one-line call of the generic function of [`crate::abi`] for `MyModel`.
+/// each a one-line call of the generic function of [`crate::fmi2::abi`] for `MyModel`.
 ///
 /// `#[no_mangle]` and the forwarding `unsafe` blocks count as unsafe code: invoke the macro
 /// in one module with `#[allow(unsafe_code)]` and nothing else in it.
@@ -24,7 +24,7 @@ macro_rules! export_fmi2 {
             $crate::fmi2::abi::fmi2GetVersion()
         }
 
-        $crate::__export_fmi2_forward! { $model;
+        $crate::__export_forward! { $model; fmi2;
             fmi2SetDebugLogging(c: $crate::fmi2::abi::Fmi2Component, loggingOn: $crate::fmi2::abi::Fmi2Boolean,
                 nCategories: usize, categories: *const $crate::fmi2::abi::Fmi2String)
                 -> $crate::fmi2::abi::Fmi2Status;
@@ -128,23 +128,27 @@ macro_rules! export_fmi2 {
     };
 }
 
-/// The 42 functions of [`export_fmi2!`](crate::export_fmi2) that take pointers: each an
-/// `unsafe extern "C"` function forwarding its arguments to the generic one of the same name.
+/// The functions of [`export_fmi2!`](crate::export_fmi2) and
+/// [`export_fmi3!`](crate::export_fmi3) that take pointers: each an `unsafe extern "C"`
+/// function forwarding its arguments to the generic one of the same name in
+/// `fmi_glue::<version>::abi`.
 #[doc(hidden)]
 #[macro_export]
-macro_rules! __export_fmi2_forward {
-    ($model:ty; $($name:ident($($arg:ident: $t:ty),* $(,)?) -> $ret:ty;)*) => {
+macro_rules! __export_forward {
+    ($model:ty; $version:ident; $($name:ident($($arg:ident: $t:ty),* $(,)?) -> $ret:ty;)*) => {
         $(
-            #[doc = concat!("`", stringify!($name), "`, forwarded to `fmi_glue::fmi2::abi::",
-                stringify!($name), "` for `", stringify!($model), "`.")]
+            #[doc = concat!("`", stringify!($name), "`, forwarded to `fmi_glue::",
+                stringify!($version), "::abi::", stringify!($name), "` for `",
+                stringify!($model), "`.")]
             ///
             /// # Safety
-            /// The FMI 2.0 calling contract of this function (`fmi2FunctionTypes.h`).
+            /// The calling contract of this function in the FMI headers
+            /// (`fmi2FunctionTypes.h`, `fmi3FunctionTypes.h`).
             #[no_mangle]
             pub unsafe extern "C" fn $name($($arg: $t),*) -> $ret {
-                // SAFETY: the host's guarantees under the FMI 2.0 contract are exactly the
+                // SAFETY: the host's guarantees under the FMI contract are exactly the
                 // contract of the generic function, passed on unchanged.
-                unsafe { $crate::fmi2::abi::$name::<$model>($($arg),*) }
+                unsafe { $crate::$version::abi::$name::<$model>($($arg),*) }
             }
         )*
     };

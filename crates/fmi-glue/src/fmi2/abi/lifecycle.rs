@@ -2,6 +2,7 @@
 //! debug logging.
 
 use super::*;
+use std::panic::{catch_unwind, AssertUnwindSafe};
 
 // -------------------------------------------------------------------------------------------
 // Inquire platform and version number of the header files.
@@ -31,15 +32,9 @@ pub unsafe fn fmi2SetDebugLogging<M: FmuModel>(
         c,
         Func::SetDebugLogging,
         || format!("loggingOn={loggingOn}, nCategories={nCategories}"),
-        |inst| {
-            // SAFETY: the caller passes nCategories strings.
-            let cats = unsafe { slice(categories, nCategories, "categories[]") }?;
-            let mut names = Vec::with_capacity(cats.len());
-            for (i, p) in cats.iter().enumerate() {
-                // SAFETY: each entry is a C string or null.
-                names.push(unsafe { text(*p) }.ok_or(Error::NullCategory { index: i })?);
-            }
-            inst.set_debug_logging(loggingOn != 0, &names)
+        // SAFETY: the caller passes nCategories strings.
+        |inst| unsafe {
+            abi_common::set_debug_logging(inst, loggingOn != 0, nCategories, categories)
         },
     )
 }
@@ -73,56 +68,38 @@ pub unsafe fn fmi2Instantiate<M: FmuModel>(
         // SAFETY: the host passes NUL-terminated strings or null.
         let name = unsafe { text(instanceName) }.unwrap_or_default();
         let log = sink(f.logger, f.component_environment, &name);
-        let refuse = |why: String| {
-            log(
-                Status::Error,
-                Category::StatusError,
-                &format!("fmi2Instantiate: {why}"),
-            );
-            std::ptr::null_mut()
+        let checks = || {
+            let interface = match fmuType {
+                FMI2_CO_SIMULATION => Interface::CoSimulation,
+                FMI2_MODEL_EXCHANGE if M::info().model_exchange => Interface::ModelExchange,
+                FMI2_MODEL_EXCHANGE => {
+                    return Err("fmuType = fmi2ModelExchange, but this FMU implements \
+                                Co-Simulation only"
+                        .into())
+                }
+                other => return Err(format!("fmuType = {other} is not an fmi2Type")),
+            };
+            // SAFETY: as above.
+            let guid = unsafe { text(fmuGUID) };
+            abi_common::check_token(guid, M::description().guid(), "GUID", "guid")?;
+            Ok(interface)
         };
-        if name.is_empty() {
-            return refuse("the instance name is NULL or empty".into());
-        }
-        let interface = match fmuType {
-            FMI2_CO_SIMULATION => Interface::CoSimulation,
-            FMI2_MODEL_EXCHANGE if M::info().model_exchange => Interface::ModelExchange,
-            FMI2_MODEL_EXCHANGE => {
-                return refuse(
-                    "fmuType = fmi2ModelExchange, but this FMU implements Co-Simulation only"
-                        .into(),
-                )
-            }
-            other => return refuse(format!("fmuType = {other} is not an fmi2Type")),
-        };
-        // SAFETY: as above.
-        match unsafe { text(fmuGUID) } {
-            None => {
-                return refuse(format!(
-                    "the GUID is NULL (expected {})",
-                    M::description().guid()
-                ))
-            }
-            Some(g) if g != M::description().guid() => {
-                return refuse(format!(
-                    "wrong GUID {g}: this binary belongs to the modelDescription.xml with guid {}",
-                    M::description().guid()
-                ))
-            }
-            Some(_) => {}
-        }
-        let inst = Instance::<M>::with_interface(&name, log, loggingOn != 0, interface);
-        inst.debug(Category::FmiCall, || {
-            let ty = match interface {
-                Interface::CoSimulation => "fmi2CoSimulation",
-                Interface::ModelExchange => "fmi2ModelExchange",
+        let trace = || {
+            let ty = match fmuType {
+                FMI2_MODEL_EXCHANGE => "fmi2ModelExchange",
+                _ => "fmi2CoSimulation",
             };
             format!("fmi2Instantiate(instanceName={name}, fmuType={ty}, loggingOn={loggingOn})")
-        });
-        Box::into_raw(Box::new(Component {
-            magic: magic::<M>(),
-            inst,
-        })) as Fmi2Component
+        };
+        abi_common::new_instance::<M>(
+            FMI2,
+            Func::Instantiate,
+            &name,
+            log,
+            loggingOn != 0,
+            checks,
+            trace,
+        )
     };
     catch_unwind(AssertUnwindSafe(run)).unwrap_or(std::ptr::null_mut())
 }
@@ -132,27 +109,8 @@ pub unsafe fn fmi2Instantiate<M: FmuModel>(
 /// # Safety
 /// `c` is null or comes from `fmi2Instantiate` and is not used afterwards.
 pub unsafe fn fmi2FreeInstance<M: FmuModel>(c: Fmi2Component) {
-    let run = || {
-        if c.is_null() {
-            return;
-        }
-        // SAFETY: see `with_instance`.
-        let comp = unsafe { &mut *(c as *mut Component<M>) };
-        if comp.magic != magic::<M>() {
-            return;
-        }
-        comp.inst
-            .call(Func::FreeInstance, String::new, |_| Ok(Status::Ok));
-        for s in comp.inst.states.drain() {
-            // SAFETY: registered addresses are live boxes this instance allocated.
-            drop(unsafe { Box::from_raw(s as *mut StateBox<M::Snapshot>) });
-        }
-        comp.magic = 0;
-        // SAFETY: `c` was allocated by fmi2Instantiate with Box::into_raw and the host does not
-        // use it after this call.
-        drop(unsafe { Box::from_raw(c as *mut Component<M>) });
-    };
-    let _ = catch_unwind(AssertUnwindSafe(run));
+    // SAFETY: the caller's contract is that of `free_instance`.
+    unsafe { abi_common::free_instance::<M>(c, FMI2, Func::FreeInstance) }
 }
 
 // -------------------------------------------------------------------------------------------

@@ -9,7 +9,9 @@
 //! Every function that takes an instance goes through one guard, `with_instance`: a null
 //! or foreign instance pointer is refused, then [`Instance::call`] checks the state machine,
 //! runs the body under `catch_unwind`, logs and maps the result to an `fmi2Status`. Nothing
-//! panics across the C ABI and nothing aborts the host.
+//! panics across the C ABI and nothing aborts the host. The guard, the instance and FMU-state
+//! boxes, C strings and arrays are shared with FMI 3.0 (`crate::abi_common`); this module
+//! keeps the FMI 2.0 types, the variadic logger and the `fmi2*` functions.
 //!
 //! Enumerations coming from C (`fmi2Type`, `fmi2StatusKind`) are taken as `c_int` so that an
 //! out-of-range value is an error, not undefined behaviour.
@@ -20,16 +22,14 @@
 #![allow(non_snake_case)]
 
 use super::Func;
+use crate::abi_common::{self, c_string, no_variables, slice, slice_mut, text, vrs_text};
 use crate::error::Error;
-use crate::fmu_state::{deserialize_state, serialize_state, FmuState};
 use crate::instance::Instance;
 use crate::logging::{Category, LogSink};
 use crate::mode::{Function, Interface, Status};
 use crate::variables::Family;
 use crate::FmuModel;
-use core::ffi::{c_char, c_int, c_uint, c_void, CStr};
-use std::ffi::CString;
-use std::panic::{catch_unwind, AssertUnwindSafe};
+use core::ffi::{c_char, c_int, c_uint, c_void};
 
 /// `fmi2Component`.
 pub type Fmi2Component = *mut c_void;
@@ -86,30 +86,9 @@ const FMI2_PENDING_STATUS: c_int = 1;
 const FMI2_LAST_SUCCESSFUL_TIME: c_int = 2;
 const FMI2_TERMINATED: c_int = 3;
 
-/// Marks a live [`Component`]; zeroed when it is freed.
-const MAGIC: u64 = 0x464d_4932_494e_5354; // "FMI2INST"
-/// Marks a live [`StateBox`].
-const STATE_MAGIC: u64 = 0x464d_4932_5354_4154; // "FMI2STAT"
-
-/// The magic of a live instance of `M` (distinct per model: a component of another FMU in
-/// the same process is refused).
-const fn magic<M: FmuModel>() -> u64 {
-    MAGIC ^ u64::from_le_bytes(M::STATE_MAGIC)
-}
-
-/// What an `fmi2Component` points to.
-#[repr(C)]
-struct Component<M: FmuModel> {
-    magic: u64,
-    inst: Instance<M>,
-}
-
-/// What an `fmi2FMUstate` points to.
-#[repr(C)]
-struct StateBox<S> {
-    magic: u64,
-    state: FmuState<S>,
-}
+/// The magic number of this version's instances ("FMI2INST"): a pointer from
+/// `fmi3Instantiate*` given to an `fmi2*` function is refused like a foreign one.
+const FMI2: u64 = 0x464d_4932_494e_5354;
 
 /// A logger bound to the host's callback, environment and instance name.
 fn sink(
@@ -139,137 +118,16 @@ fn sink(
     })
 }
 
-/// A C string from Rust text (interior NULs become spaces).
-fn c_string(s: &str) -> CString {
-    CString::new(s.replace('\0', " ")).expect("no interior NUL left")
-}
-
-/// Text of a C string, if not null.
-///
-/// # Safety
-/// `p` is null or points to a NUL-terminated string.
-unsafe fn text(p: Fmi2String) -> Option<String> {
-    if p.is_null() {
-        None
-    } else {
-        // SAFETY: the caller guarantees a NUL-terminated string.
-        Some(unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned())
-    }
-}
-
-/// The guard: resolve `c` to its instance and run `body` through [`Instance::call`]. A null
-/// pointer, or one that does not point to a live instance of this FMU, is `fmi2Error`
-/// (nothing can be logged without an instance). Runs under `catch_unwind` as a whole.
+/// The guard ([`abi_common::with_instance`] for this version): resolve `c` to its instance
+/// and run `body` through [`Instance::call`]. A null pointer, or one that does not point to a
+/// live FMI 2.0 instance of this FMU, is `fmi2Error`.
 fn with_instance<M: FmuModel>(
     c: Fmi2Component,
     func: Func,
     args: impl FnOnce() -> String,
     body: impl FnOnce(&mut Instance<M>) -> Result<Status, Error>,
 ) -> Fmi2Status {
-    let run = || {
-        if c.is_null() {
-            return Status::Error;
-        }
-        // SAFETY: per the FMI contract a non-null fmi2Component passed to the FMU is one that
-        // fmi2Instantiate returned and fmi2FreeInstance has not freed, i.e. a live, aligned
-        // `Component`, used by one thread at a time. The magic number (zeroed at free) is a
-        // defence in depth against stale or foreign pointers, not a proof.
-        let comp = unsafe { &mut *(c as *mut Component<M>) };
-        if comp.magic != magic::<M>() {
-            return Status::Error;
-        }
-        comp.inst.call(func, args, body)
-    };
-    catch_unwind(AssertUnwindSafe(run)).unwrap_or(Status::Fatal) as Fmi2Status
-}
-
-/// A slice from a C array; null is allowed for an empty array and an error otherwise.
-///
-/// # Safety
-/// When not null, `p` points to `n` initialized values valid for the call.
-unsafe fn slice<'a, T>(p: *const T, n: usize, what: &'static str) -> Result<&'a [T], Error> {
-    if n == 0 {
-        return Ok(&[]);
-    }
-    if p.is_null() {
-        return Err(Error::NullArray {
-            array: what,
-            len: n,
-        });
-    }
-    // SAFETY: non-null, and the caller guarantees n valid elements.
-    Ok(unsafe { std::slice::from_raw_parts(p, n) })
-}
-
-/// A mutable slice from a C array (see [`slice`]).
-///
-/// # Safety
-/// When not null, `p` points to `n` writable values valid for the call, not aliased.
-unsafe fn slice_mut<'a, T>(p: *mut T, n: usize, what: &'static str) -> Result<&'a mut [T], Error> {
-    if n == 0 {
-        return Ok(&mut []);
-    }
-    if p.is_null() {
-        return Err(Error::NullArray {
-            array: what,
-            len: n,
-        });
-    }
-    // SAFETY: non-null, and the caller guarantees n writable, unaliased elements.
-    Ok(unsafe { std::slice::from_raw_parts_mut(p, n) })
-}
-
-/// The state `s` if this instance created it and has not freed it.
-fn own_state<'a, M: FmuModel>(
-    inst: &Instance<M>,
-    s: Fmi2FmuState,
-) -> Result<&'a mut StateBox<M::Snapshot>, Error> {
-    if s.is_null() {
-        return Err(Error::NullState);
-    }
-    if !inst.states.contains(&(s as usize)) {
-        return Err(Error::ForeignState {
-            address: s as usize,
-            instance: inst.name().to_string(),
-        });
-    }
-    // SAFETY: the address is in the instance's registry, so it is a live `StateBox` that this
-    // instance allocated with Box::into_raw and has not freed; the FMI contract gives the
-    // calling thread exclusive use of the instance and its states during the call.
-    let b = unsafe { &mut *(s as *mut StateBox<M::Snapshot>) };
-    debug_assert_eq!(b.magic, STATE_MAGIC);
-    Ok(b)
-}
-
-/// Store `state` in `*slot`: overwrite the state there if it is one of ours, else allocate a
-/// new one and register it.
-///
-/// # Safety
-/// `slot` is not null and points to a writable `fmi2FMUstate`.
-unsafe fn put_state<M: FmuModel>(
-    inst: &mut Instance<M>,
-    slot: *mut Fmi2FmuState,
-    state: FmuState<M::Snapshot>,
-) -> Result<(), Error> {
-    // SAFETY: the caller guarantees a valid, writable slot.
-    let current = unsafe { *slot };
-    if current.is_null() {
-        let b = Box::into_raw(Box::new(StateBox {
-            magic: STATE_MAGIC,
-            state,
-        }));
-        inst.states.insert(b as usize);
-        // SAFETY: as above.
-        unsafe { *slot = b as Fmi2FmuState };
-    } else {
-        own_state(inst, current)?.state = state;
-    }
-    Ok(())
-}
-
-/// The arguments of a call with value references, for the call log.
-fn vrs_text(vr: *const Fmi2ValueReference, nvr: usize) -> String {
-    format!("vr={vr:p}, nvr={nvr}")
+    abi_common::with_instance(c, FMI2, func, args, body) as Fmi2Status
 }
 
 mod export;

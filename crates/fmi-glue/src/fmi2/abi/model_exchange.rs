@@ -148,48 +148,15 @@ pub unsafe fn fmi2SetContinuousStates<M: FmuModel>(
     )
 }
 
-/// A getter of a vector of the model equations (`fmi2GetDerivatives` and its kin).
-macro_rules! vector_getter {
-    ($(#[$doc:meta])* $name:ident, $func:expr, $array:literal, $n:ident, $method:ident) => {
-        $(#[$doc])*
-        ///
-        /// # Safety
-        #[doc = concat!("`c` comes from `fmi2Instantiate`; the array holds `", stringify!($n),
-            "` writable values (or is null when it is 0).")]
-        pub unsafe fn $name<M: FmuModel>(
-            c: Fmi2Component,
-            values: *mut Fmi2Real,
-            $n: usize,
-        ) -> Fmi2Status {
-            with_instance::<M>(
-                c,
-                $func,
-                || format!("{}={values:p}, {}={}", $array, stringify!($n), $n),
-                |inst| {
-                    // SAFETY: the caller passes n writable values.
-                    let out = unsafe { slice_mut(values, $n, $array) }?;
-                    inst.$method(out)
-                },
-            )
-        }
-    };
-}
-
-vector_getter!(
+abi_common::vector_getters! { Fmi2Component, Fmi2Status, "fmi2Instantiate";
     /// `fmi2GetDerivatives`: the state derivatives at the time and states set.
-    fmi2GetDerivatives, Func::GetDerivatives, "derivatives[]", nx, get_derivatives
-);
-vector_getter!(
+    fmi2GetDerivatives, Func::GetDerivatives, "derivatives[]", nx, get_derivatives;
     /// `fmi2GetEventIndicators`.
     fmi2GetEventIndicators, Func::GetEventIndicators, "eventIndicators[]", ni,
-    get_event_indicators
-);
-vector_getter!(
+    get_event_indicators;
     /// `fmi2GetContinuousStates`.
-    fmi2GetContinuousStates, Func::GetContinuousStates, "x[]", nx, get_continuous_states
-);
-vector_getter!(
+    fmi2GetContinuousStates, Func::GetContinuousStates, "x[]", nx, get_continuous_states;
     /// `fmi2GetNominalsOfContinuousStates`.
     fmi2GetNominalsOfContinuousStates, Func::GetNominalsOfContinuousStates, "x_nominal[]", nx,
-    get_nominals
-);
+    get_nominals;
+}

@@ -19,17 +19,8 @@ pub unsafe fn fmi2GetFMUstate<M: FmuModel>(
         c,
         Func::GetFmuState,
         || format!("FMUstate={FMUstate:p}"),
-        |inst| {
-            if FMUstate.is_null() {
-                return Err(Error::NullArgument {
-                    argument: "FMUstate",
-                });
-            }
-            let state = inst.capture_state();
-            // SAFETY: non-null, and the host passes a writable slot.
-            unsafe { put_state(inst, FMUstate, state) }?;
-            Ok(Status::Ok)
-        },
+        // SAFETY: the host passes null or a writable slot.
+        |inst| unsafe { abi_common::get_state(inst, FMUstate) },
     )
 }
 
@@ -42,10 +33,7 @@ pub unsafe fn fmi2SetFMUstate<M: FmuModel>(c: Fmi2Component, FMUstate: Fmi2FmuSt
         c,
         Func::SetFmuState,
         || format!("FMUstate={FMUstate:p}"),
-        |inst| {
-            let state = own_state(inst, FMUstate)?.state.clone();
-            inst.restore_state(&state)
-        },
+        |inst| abi_common::set_state(inst, FMUstate),
     )
 }
 
@@ -61,24 +49,8 @@ pub unsafe fn fmi2FreeFMUstate<M: FmuModel>(
         c,
         Func::FreeFmuState,
         || format!("FMUstate={FMUstate:p}"),
-        |inst| {
-            if FMUstate.is_null() {
-                return Ok(Status::Ok);
-            }
-            // SAFETY: non-null, and the host passes a valid slot.
-            let s = unsafe { *FMUstate };
-            if s.is_null() {
-                return Ok(Status::Ok);
-            }
-            own_state(inst, s)?;
-            inst.states.remove(&(s as usize));
-            // SAFETY: `s` was registered, so it is a live box of ours; it is unregistered now and
-            // the slot is cleared, so it cannot be freed twice through this instance.
-            drop(unsafe { Box::from_raw(s as *mut StateBox<M::Snapshot>) });
-            // SAFETY: as above.
-            unsafe { *FMUstate = std::ptr::null_mut() };
-            Ok(Status::Ok)
-        },
+        // SAFETY: the host passes null or a valid slot.
+        |inst| unsafe { abi_common::free_state(inst, FMUstate) },
     )
 }
 
@@ -95,16 +67,8 @@ pub unsafe fn fmi2SerializedFMUstateSize<M: FmuModel>(
         c,
         Func::SerializedFmuStateSize,
         || format!("FMUstate={FMUstate:p}"),
-        |inst| {
-            let b = own_state(inst, FMUstate)?;
-            if size.is_null() {
-                return Err(Error::NullArgument { argument: "size" });
-            }
-            let n = serialize_state::<M>(&b.state).len();
-            // SAFETY: non-null, and the host passes a writable size_t.
-            unsafe { *size = n };
-            Ok(Status::Ok)
-        },
+        // SAFETY: the host passes null or a writable size_t.
+        |inst| unsafe { abi_common::state_size(inst, FMUstate, size) },
     )
 }
 
@@ -122,20 +86,8 @@ pub unsafe fn fmi2SerializeFMUstate<M: FmuModel>(
         c,
         Func::SerializeFmuState,
         || format!("FMUstate={FMUstate:p}, size={size}"),
-        |inst| {
-            let b = own_state(inst, FMUstate)?;
-            let bytes = serialize_state::<M>(&b.state);
-            if size != bytes.len() {
-                return Err(Error::StateSizeMismatch {
-                    given: size,
-                    actual: bytes.len(),
-                });
-            }
-            // SAFETY: the host passes `size` writable bytes.
-            let out = unsafe { slice_mut(serializedState.cast::<u8>(), size, "serializedState") }?;
-            out.copy_from_slice(&bytes);
-            Ok(Status::Ok)
-        },
+        // SAFETY: the host passes `size` writable bytes.
+        |inst| unsafe { abi_common::serialize(inst, FMUstate, serializedState.cast(), size) },
     )
 }
 
@@ -155,18 +107,7 @@ pub unsafe fn fmi2DeSerializeFMUstate<M: FmuModel>(
         c,
         Func::DeSerializeFmuState,
         || format!("size={size}, FMUstate={FMUstate:p}"),
-        |inst| {
-            if FMUstate.is_null() {
-                return Err(Error::NullArgument {
-                    argument: "FMUstate",
-                });
-            }
-            // SAFETY: the host passes `size` readable bytes.
-            let bytes = unsafe { slice(serializedState.cast::<u8>(), size, "serializedState") }?;
-            let state = deserialize_state::<M>(bytes)?;
-            // SAFETY: non-null, and the host passes a writable slot.
-            unsafe { put_state(inst, FMUstate, state) }?;
-            Ok(Status::Ok)
-        },
+        // SAFETY: the host passes `size` readable bytes and null or a writable slot.
+        |inst| unsafe { abi_common::deserialize(inst, serializedState.cast(), size, FMUstate) },
     )
 }

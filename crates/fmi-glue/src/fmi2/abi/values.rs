@@ -81,15 +81,6 @@ setter!(
     fmi2SetBoolean, Func::SetBoolean, Family::Boolean, Fmi2Boolean
 );
 
-/// The answer of `fmi2GetString`/`fmi2SetString`: fine for no value reference, an error
-/// naming the first one otherwise (the FMU has no String variables).
-fn no_string_variables(vrs: &[Fmi2ValueReference]) -> Result<Status, Error> {
-    match vrs.first() {
-        None => Ok(Status::Ok),
-        Some(&vr) => Err(Error::NoStringVariables { vr }),
-    }
-}
-
 /// `fmi2GetString`: the FMU has no String variables, so any value reference is an error.
 ///
 /// # Safety
@@ -109,7 +100,7 @@ pub unsafe fn fmi2GetString<M: FmuModel>(
             let vrs = unsafe { slice(vr, nvr, "vr[]") }?;
             // SAFETY: as above.
             unsafe { slice_mut(value, nvr, "value[]") }?;
-            no_string_variables(vrs)
+            no_variables(vrs, "String")
         },
     )
 }
@@ -133,7 +124,7 @@ pub unsafe fn fmi2SetString<M: FmuModel>(
             let vrs = unsafe { slice(vr, nvr, "vr[]") }?;
             // SAFETY: as above.
             unsafe { slice(value, nvr, "value[]") }?;
-            no_string_variables(vrs)
+            no_variables(vrs, "String")
         },
     )
 }
