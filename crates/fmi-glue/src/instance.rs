@@ -560,6 +560,13 @@ impl<M: FmuModel> Instance<M> {
         Ok(Status::Ok)
     }
 
+    /// `fmi3EnterStepMode`: from Event Mode to Step Mode (Co-Simulation with
+    /// `eventModeUsed`, which this glue's instantiation refuses: never reached in practice).
+    pub fn enter_step_mode(&mut self) -> Result<Status, Error> {
+        self.ctx.mode = Mode::StepComplete;
+        Ok(Status::Ok)
+    }
+
     /// `fmi2CompletedIntegratorStep` / `fmi3CompletedIntegratorStep`:
     /// `(enter_event_mode, terminate_simulation)`.
     pub fn completed_integrator_step(&mut self) -> Result<(bool, bool), Error> {

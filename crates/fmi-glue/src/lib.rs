@@ -24,7 +24,7 @@
 //! The versions, each its function table, its `modelDescription.xml` writer and its C
 //! functions (the only `unsafe` code of an FMU built on this crate):
 //! * [`fmi2`]: FMI 2.0 Model Exchange and Co-Simulation ([`export_fmi2!`]);
-//! * [`fmi3`]: FMI 3.0 Model Exchange and Co-Simulation .
+//! * [`fmi3`]: FMI 3.0 Model Exchange and Co-Simulation ([`export_fmi3!`]).
 //!
 //! What the two C layers share (the guard that resolves an instance pointer, instantiation's
 //! checks, C strings and arrays, the FMU-state boxes) is one crate-private module.
