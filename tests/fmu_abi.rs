@@ -119,7 +119,8 @@ fn exports_and_model_description() {
         .find(|o| f.vars[o.0 - 1].vr == out_vr)
         .unwrap();
     assert_eq!(deps, &vec![f.vars[vr("input.hip_torque_y") as usize].index]);
-    // Only the FMI functions are exported.
+    // Only the FMI functions are exported: every one of FMI 2.0 and of FMI 3.0 (one library
+    // serves both archives).
     if let Ok(out) = std::process::Command::new("nm")
         .args(["-D", "--defined-only", "--format=posix"])
         .arg(&f.so)
@@ -135,8 +136,12 @@ fn exports_and_model_description() {
             .map(|l| l.split_whitespace().next().unwrap())
             .collect();
         syms.sort();
-        let mut want: Vec<&str> = NAMES.to_vec();
+        use fmi_glue::mode::Function;
+        let mut want: Vec<&str> = (fmi_glue::fmi2::Func::ALL.iter().map(|f| f.name()))
+            .chain(fmi_glue::fmi3::Func::ALL.iter().map(|f| f.name()))
+            .collect();
         want.sort();
+        assert!(NAMES.iter().all(|n| want.contains(n)));
         assert_eq!(syms, want, "exported symbols");
     }
 }

@@ -21,7 +21,8 @@
 //!   `PelvicAssistHipControl.ssp` of both FMUs. The binary `hip-controller-package` writes
 //!   both (`fmu_build` runs it): a crate that linked this library and `pelvic-fmu` together
 //!   would hold two definitions of every `fmi2*` symbol.
-//! * [`exports`]: the 34 `fmi2*` C functions of the cdylib (`fmi_glue::export_fmi2!`), the
+//! * [`exports`]: the 44 `fmi2*` and 75 `fmi3*` C functions of the cdylib
+//!   (`fmi_glue::export_fmi2!`, `fmi_glue::export_fmi3!`), the
 //!   only module allowed `unsafe_code`.
 #![deny(unsafe_code)]
 #![deny(missing_docs)]

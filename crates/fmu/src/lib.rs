@@ -12,7 +12,8 @@
 //!   time and state events; [`snapshot`]: the FMU state.
 //! * [`package`]: the `.fmu` archive and its HTML documentation.
 //! * [`error`]: [`PelvisError`], the model's failures (the core's `ModelError` carried whole).
-//! * [`exports`]: the 34 `fmi2*` C functions of the cdylib (`fmi_glue::export_fmi2!`), the
+//! * [`exports`]: the 44 `fmi2*` and 75 `fmi3*` C functions of the cdylib
+//!   (`fmi_glue::export_fmi2!`, `fmi_glue::export_fmi3!`), the
 //!   only module allowed `unsafe_code`.
 #![deny(unsafe_code)]
 #![deny(missing_docs)]
