@@ -1,6 +1,9 @@
 #!/usr/bin/env bash
-# Builds the shared library of PelvicAssist.fmu for every platform of the one multi-platform
-# FMU and packages them (fmu_build --binary):
+# Builds the shared library of PelvicAssist.fmu for every platform of the multi-platform FMUs
+# and packages them (fmu_build --binary): the same three libraries (each exports the FMI 2.0
+# and the FMI 3.0 functions) go into PelvicAssist.fmu (FMI 2.0 folders, below) and into
+# PelvicAssist-fmi3.fmu (FMI 3.0 platform tuples: x86_64-linux, x86_64-windows, aarch64-linux);
+# no second build.
 #   binaries/linux64        x86_64 Linux, glibc >= 2.17 (cargo-zigbuild + ziglang, target
 #                           x86_64-unknown-linux-gnu.2.17)
 #   binaries/win64          x86_64 Windows DLL (x86_64-pc-windows-gnu, MinGW-w64 linker; only
@@ -9,7 +12,7 @@
 #                           aarch64-unknown-linux-gnu.2.17): FMI 2.0.5 names no folder for ARM
 #                           and prescribes the FMI 3.0 platform tuple (docs/FMU.md)
 # Each library is the cdylib built alone (`cargo rustc --crate-type cdylib`), without debug
-# information or symbol table (the exported fmi2* functions stay). First installs what is
+# information or symbol table (the exported fmi2* and fmi3* functions stay). First installs what is
 # missing, quietly and idempotently: Debian packages (MinGW-w64, the aarch64 cross compiler
 # and libc, qemu-user, wine, libclang-dev), the rustup targets, ziglang (PyPI, into $VENV) and
 # cargo-zigbuild (crates.io). A missing tool fails the script.
@@ -71,4 +74,20 @@ cargo run --release --locked --quiet -p fmu_build -- \
 for f in "$linux64" "$win64" "$aarch64"; do
   printf 'cross-build: %9d bytes  %s\n' "$(stat -c %s "$f")" "${f#"$TARGET_DIR"/}"
 done
+# Both archives carry the three libraries, each in its version's folder.
+"$VENV/bin/python" - "$TARGET_DIR/fmu" <<'PY'
+import sys, zipfile
+want = {
+    "PelvicAssist.fmu": ["linux64/PelvicAssist.so", "win64/PelvicAssist.dll",
+                         "aarch64-linux/PelvicAssist.so"],
+    "PelvicAssist-fmi3.fmu": ["x86_64-linux/PelvicAssist.so", "x86_64-windows/PelvicAssist.dll",
+                              "aarch64-linux/PelvicAssist.so"],
+}
+for fmu, libs in want.items():
+    names = set(zipfile.ZipFile(f"{sys.argv[1]}/{fmu}").namelist())
+    missing = [l for l in libs if f"binaries/{l}" not in names]
+    if missing:
+        sys.exit(f"cross-build: {fmu} lacks {missing}")
+    print(f"cross-build: {fmu}: binaries/{{{', '.join(l.split('/')[0] for l in libs)}}}")
+PY
 echo "cross-build: done ($(elapsed))"

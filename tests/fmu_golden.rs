@@ -1,19 +1,20 @@
-//! The committed `modelDescription/modelDescription.xml` and the variable table of
-//! `docs/FMU.md` are what the library generates (regenerate both with
+//! The committed `modelDescription/modelDescription.xml` (FMI 2.0),
+//! `modelDescription/fmi3/modelDescription.xml` (FMI 3.0) and the variable table of
+//! `docs/FMU.md` are what the library generates (regenerate them with
 //! `cargo run -p fmu_build -- --write-golden`).
 
 use pelvic_fmu::package::{with_current_variables, FMU_MD};
-use pelvic_fmu::{guid, model_description_xml};
+use pelvic_fmu::{fmi3_model_description_xml, fmi3_token, guid, model_description_xml};
 use std::path::Path;
 
 const REGENERATE: &str = "regenerate with `cargo run -p fmu_build -- --write-golden`";
 
-#[test]
-fn golden_model_description_is_current() {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("modelDescription/modelDescription.xml");
+/// The golden file at `rel` (from the workspace root) equals `generated`; the panic names
+/// the first line that differs.
+fn check_golden(rel: &str, generated: &str) -> String {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join(rel);
     let golden = std::fs::read_to_string(&path)
         .unwrap_or_else(|e| panic!("{}: {e}; {REGENERATE}", path.display()));
-    let generated = model_description_xml();
     if golden != generated {
         let line = golden
             .lines()
@@ -28,7 +29,31 @@ fn golden_model_description_is_current() {
             generated.lines().nth(line),
         );
     }
+    golden
+}
+
+#[test]
+fn golden_model_description_is_current() {
+    let golden = check_golden(
+        "modelDescription/modelDescription.xml",
+        &model_description_xml(),
+    );
     assert!(golden.contains(guid()));
+}
+
+#[test]
+fn golden_fmi3_model_description_is_current() {
+    let golden = check_golden(
+        "modelDescription/fmi3/modelDescription.xml",
+        &fmi3_model_description_xml(),
+    );
+    assert!(golden.contains("fmiVersion=\"3.0\""));
+    assert!(golden.contains(&format!("instantiationToken=\"{}\"", fmi3_token())));
+    assert_ne!(
+        fmi3_token(),
+        guid(),
+        "each version's token is its own text's"
+    );
 }
 
 #[test]

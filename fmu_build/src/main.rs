@@ -1,29 +1,38 @@
 //! Builds the FMUs and the SSP system: `cargo run --release -p fmu_build`.
 //!
 //! Runs `cargo build --release -p pelvic-fmu -p hip-controller-fmu --lib` (honouring
-//! `CARGO_TARGET_DIR`) and packages those cdylibs as `<target dir>/fmu/PelvicAssist.fmu` and
-//! `<target dir>/fmu/HipController.fmu`, then both into `<target dir>/fmu/PelvicAssistHipControl.ssp`
-//! (by running the controller crate's `hip-controller-package`: linking that crate here too
-//! would give this binary every `fmi2*` symbol twice).
+//! `CARGO_TARGET_DIR`) and packages those cdylibs, which export both FMI versions, as
+//! `<target dir>/fmu/PelvicAssist.fmu` (FMI 2.0) and `PelvicAssist-fmi3.fmu` (FMI 3.0: its
+//! modelDescription.xml, the binaries in the FMI 3.0 platform folders, the same resources and
+//! documentation), `HipController.fmu` and `HipController-fmi3.fmu`, then the FMI 2.0 pair into
+//! `<target dir>/fmu/PelvicAssistHipControl.ssp` (by running the controller crate's
+//! `hip-controller-package`: linking that crate here too would give this binary every `fmi2*`
+//! symbol twice).
 //!
 //! Options:
-//! * `--write-golden`: rewrite `modelDescription/modelDescription.xml` and the generated
-//!   variable table of `docs/FMU.md` from the variable table, then stop (no build).
-//! * `--out PATH`: write PelvicAssist.fmu there instead.
-//! * `--so PATH`: package this shared library as PelvicAssist.fmu instead of building one
-//!   (only that FMU is written then: the controller and the SSP need their own build).
-//! * `--binary PLATFORM=PATH` (repeatable): put the shared library at PATH into
-//!   `binaries/PLATFORM/` of PelvicAssist.fmu (PLATFORM one of `linux64`, `win64`,
-//!   `aarch64-linux`, ... — `fmi_glue::package::PLATFORMS`); this build's own platform gets
-//!   the native build unless it is given too. `scripts/cross-build.sh` builds the linux64
-//!   (glibc ≥ 2.17), win64 and aarch64-linux libraries and passes them here.
+//! * `--write-golden`: rewrite `modelDescription/modelDescription.xml`,
+//!   `modelDescription/fmi3/modelDescription.xml` and the generated variable table of
+//!   `docs/FMU.md` from the variable table, then stop (no build).
+//! * `--out PATH`: write PelvicAssist.fmu there instead (and the FMI 3.0 archive beside it,
+//!   `<stem>-fmi3.fmu`, and so the controller's FMUs and the SSP system).
+//! * `--so PATH`: package this shared library as PelvicAssist.fmu and PelvicAssist-fmi3.fmu
+//!   instead of building one (only those are written then: the controller and the SSP need
+//!   their own build).
+//! * `--binary PLATFORM=PATH` (repeatable): put the shared library at PATH into the
+//!   platform's folder of both archives (PLATFORM in either naming: `linux64` or
+//!   `x86_64-linux`, `win64` or `x86_64-windows`, `aarch64-linux`, ... —
+//!   `fmi_glue::package::PLATFORMS`; the FMI 2.0 archive gets `binaries/linux64`, the FMI 3.0
+//!   one `binaries/x86_64-linux`); this build's own platform gets the native build unless it
+//!   is given too. `scripts/cross-build.sh` builds the linux64 (glibc ≥ 2.17), win64 and
+//!   aarch64-linux libraries once and passes them here.
 
 #![deny(missing_docs)]
 
 use pelvic_fmu::package::{
-    build_fmu_for, cdylib_name, platform, with_current_variables, Binary, CDYLIB_PACKAGE, PLATFORMS,
+    build_fmu_for, cdylib_name, fmi3_path, platform_names, with_current_variables, Binary,
+    Platform, Version, CDYLIB_PACKAGE,
 };
-use pelvic_fmu::{guid, model_description_xml};
+use pelvic_fmu::{fmi3_model_description_xml, fmi3_token, guid, model_description_xml};
 use std::io;
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode, ExitStatus};
@@ -78,14 +87,14 @@ enum BuildError {
     /// A `--binary` value that is not `PLATFORM=PATH` with a known platform folder.
     #[error(
         "--binary {value}: expected PLATFORM=PATH with PLATFORM one of {}",
-        PLATFORMS.iter().map(|(p, _)| *p).collect::<Vec<_>>().join(", ")
+        platform_names()
     )]
     BadBinary {
         /// The value given.
         value: String,
     },
-    /// A platform folder given twice.
-    #[error("--binary: platform folder {platform} given twice")]
+    /// A platform given twice (in either naming).
+    #[error("--binary: platform {platform} given twice")]
     DuplicatePlatform {
         /// The folder.
         platform: String,
@@ -129,13 +138,32 @@ fn target_dir() -> PathBuf {
     }
 }
 
+/// The golden model descriptions, relative to the workspace root: FMI 2.0, FMI 3.0.
+const GOLDEN_XML: [&str; 2] = [
+    "modelDescription/modelDescription.xml",
+    "modelDescription/fmi3/modelDescription.xml",
+];
+
 fn write_golden() -> Result<(), BuildError> {
     let root = manifest_dir();
-    let xml_path = root.join("modelDescription").join("modelDescription.xml");
-    let xml_dir = xml_path.parent().expect("has a parent");
-    std::fs::create_dir_all(xml_dir).map_err(at(xml_dir))?;
-    std::fs::write(&xml_path, model_description_xml()).map_err(at(&xml_path))?;
-    println!("wrote {} (guid {})", xml_path.display(), guid());
+    for (rel, xml, token) in [
+        (
+            GOLDEN_XML[0],
+            model_description_xml(),
+            format!("guid {}", guid()),
+        ),
+        (
+            GOLDEN_XML[1],
+            fmi3_model_description_xml(),
+            format!("instantiationToken {}", fmi3_token()),
+        ),
+    ] {
+        let xml_path = root.join(rel);
+        let xml_dir = xml_path.parent().expect("has a parent");
+        std::fs::create_dir_all(xml_dir).map_err(at(xml_dir))?;
+        std::fs::write(&xml_path, xml).map_err(at(&xml_path))?;
+        println!("wrote {} ({token})", xml_path.display());
+    }
     let md_path = root.join("docs").join("FMU.md");
     let md = std::fs::read_to_string(&md_path).map_err(at(&md_path))?;
     let new = with_current_variables(&md).ok_or_else(|| BuildError::NoTableMarkers {
@@ -199,7 +227,9 @@ fn run(args: &[String]) -> Result<(), BuildError> {
             "--so" => so = Some(it.next().ok_or(BuildError::Usage)?.into()),
             "--binary" => {
                 let b = parse_binary(it.next().ok_or(BuildError::Usage)?)?;
-                if binaries.iter().any(|o| o.platform == b.platform) {
+                let same =
+                    |o: &Binary| Platform::named(&o.platform) == Platform::named(&b.platform);
+                if binaries.iter().any(same) {
                     return Err(BuildError::DuplicatePlatform {
                         platform: b.platform,
                     });
@@ -217,24 +247,19 @@ fn run(args: &[String]) -> Result<(), BuildError> {
             }
         }
     }
-    let dir = target_dir().join("fmu");
-    let out = out.unwrap_or_else(|| dir.join("PelvicAssist.fmu"));
+    let out = out.unwrap_or_else(|| target_dir().join("fmu").join("PelvicAssist.fmu"));
+    // The controller's FMUs and the SSP go beside the pelvis FMU.
+    let dir = out
+        .parent()
+        .filter(|d| !d.as_os_str().is_empty())
+        .map_or_else(|| PathBuf::from("."), Path::to_path_buf);
     if let Some(so) = so {
         with_native(&mut binaries, &so);
-        build_fmu_for(&out, &binaries).map_err(BuildError::Package)?;
-        println!("wrote {} (guid {})", out.display(), guid());
-        return Ok(());
+        return write_both(&out, &binaries);
     }
     let (so, controller_so) = build_cdylibs()?;
     with_native(&mut binaries, &so);
-    build_fmu_for(&out, &binaries).map_err(BuildError::Package)?;
-    let folders: Vec<&str> = binaries.iter().map(|b| b.platform.as_str()).collect();
-    println!(
-        "wrote {} (guid {}; binaries: {})",
-        out.display(),
-        guid(),
-        folders.join(", ")
-    );
+    write_both(&out, &binaries)?;
     let packager = target_dir().join("release").join(format!(
         "{CONTROLLER_PACKAGER}{}",
         std::env::consts::EXE_SUFFIX
@@ -256,13 +281,38 @@ fn run(args: &[String]) -> Result<(), BuildError> {
     Ok(())
 }
 
+/// Both archives of the pelvis from the same libraries: FMI 2.0 at `out`, FMI 3.0 beside it.
+fn write_both(out: &Path, binaries: &[Binary]) -> Result<(), BuildError> {
+    for (path, version, token) in [
+        (out.to_path_buf(), Version::Fmi2, format!("guid {}", guid())),
+        (
+            fmi3_path(out),
+            Version::Fmi3,
+            format!("instantiationToken {}", fmi3_token()),
+        ),
+    ] {
+        build_fmu_for(&path, version, binaries).map_err(BuildError::Package)?;
+        let folders: Vec<&str> = binaries
+            .iter()
+            .filter_map(|b| Platform::named(&b.platform))
+            .map(|p| p.folder(version))
+            .collect();
+        println!(
+            "wrote {} ({token}; binaries: {})",
+            path.display(),
+            folders.join(", ")
+        );
+    }
+    Ok(())
+}
+
 /// `PLATFORM=PATH` of `--binary`.
 fn parse_binary(value: &str) -> Result<Binary, BuildError> {
     let bad = || BuildError::BadBinary {
         value: value.to_string(),
     };
     let (platform, path) = value.split_once('=').ok_or_else(bad)?;
-    if path.is_empty() || !PLATFORMS.iter().any(|(p, _)| *p == platform) {
+    if path.is_empty() || Platform::named(platform).is_none() {
         return Err(bad());
     }
     Ok(Binary {
@@ -271,9 +321,14 @@ fn parse_binary(value: &str) -> Result<Binary, BuildError> {
     })
 }
 
-/// Add this build's library for this build's platform folder unless one was given.
+/// Add this build's library for this build's platform unless one was given (in either
+/// naming).
 fn with_native(binaries: &mut Vec<Binary>, so: &Path) {
-    if !binaries.iter().any(|b| b.platform == platform()) {
+    let native = Platform::native();
+    if !binaries
+        .iter()
+        .any(|b| Platform::named(&b.platform) == native)
+    {
         binaries.insert(0, Binary::native(so));
     }
 }

@@ -1,8 +1,9 @@
-//! Packaging of this FMU: the `.fmu` archive (the glue's layout, no resources) and its HTML
-//! documentation with the generated variable table.
+//! Packaging of this FMU: the `.fmu` archives of FMI 2.0 and FMI 3.0 (the glue's layout, no
+//! resources) and their HTML documentation with the generated variable table.
 
 use crate::variables::variables;
 use crate::{HipController, MODEL_IDENTIFIER};
+pub use fmi_glue::package::{fmi3_path, Version};
 use fmi_glue::{doc, FmuModel};
 use std::io;
 use std::path::Path;
@@ -42,9 +43,19 @@ pub fn guid() -> &'static str {
     HipController::description().guid()
 }
 
-/// The complete `modelDescription.xml` text.
+/// The complete `modelDescription.xml` text (FMI 2.0).
 pub fn model_description_xml() -> String {
     HipController::description().xml().to_string()
+}
+
+/// The FMI 3.0 `instantiationToken`.
+pub fn fmi3_token() -> &'static str {
+    HipController::description().fmi3_token()
+}
+
+/// The complete FMI 3.0 `modelDescription.xml` text.
+pub fn fmi3_model_description_xml() -> String {
+    HipController::description().fmi3_xml().to_string()
 }
 
 /// `documentation/index.html`.
@@ -52,12 +63,17 @@ pub fn documentation_html() -> String {
     doc::documentation_html(DOC_MD, MODEL_IDENTIFIER, variables())
 }
 
-/// Write the FMU archive to `out_path` from the shared library at `so_path`.
-pub fn build_fmu(out_path: &Path, so_path: &Path) -> io::Result<()> {
-    let xml = model_description_xml();
+/// Write the FMU archive of `version` to `out_path` from the shared library at `so_path`
+/// (this build's platform; the library exports both versions).
+pub fn build_fmu(out_path: &Path, version: Version, so_path: &Path) -> io::Result<()> {
+    let xml = match version {
+        Version::Fmi2 => model_description_xml(),
+        Version::Fmi3 => fmi3_model_description_xml(),
+    };
     let html = documentation_html();
     fmi_glue::package::write_fmu(
         out_path,
+        version,
         &[fmi_glue::package::Binary::native(so_path)],
         fmi_glue::package::Contents {
             model_identifier: MODEL_IDENTIFIER,
@@ -82,5 +98,10 @@ mod tests {
             assert!(html.contains(&*doc::escape(&v.name)), "{}", v.name);
         }
         assert!(xml.contains(guid()));
+        let xml3 = fmi3_model_description_xml();
+        for v in variables() {
+            assert!(xml3.contains(&format!("name=\"{}\"", v.name)), "{}", v.name);
+        }
+        assert!(xml3.contains(&format!("instantiationToken=\"{}\"", fmi3_token())));
     }
 }

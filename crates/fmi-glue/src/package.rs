@@ -1,50 +1,125 @@
-//! The `.fmu` archive: `modelDescription.xml`, `binaries/<platform>/<modelIdentifier>.<ext>`,
-//! `documentation/index.html` and any resources, deflate-compressed, forward slashes, fixed
-//! timestamps (the archive is reproducible).
+//! The `.fmu` archive of either FMI version: `modelDescription.xml`,
+//! `binaries/<platform>/<modelIdentifier>.<ext>`, `documentation/index.html` and any
+//! resources, deflate-compressed, forward slashes, fixed timestamps (the archive is
+//! reproducible). One list of binaries gives both versions' archives: [`PLATFORMS`] maps each
+//! platform to its folder in each version.
 
 use std::io::{self, Write};
 use std::path::Path;
 
-/// The platform folders this glue packages, with the file extension of the shared library
-/// in each. FMI 2.0.5 §2.3 standardizes `win32`, `win64`, `linux32`, `linux64`, `darwin32` and
-/// `darwin64` for 32- and 64-bit **x86**, and for any other platform the FMI 3.0 platform
-/// tuples (`<arch>-<os>`, FMI 3.0 §2.5.1.4.1), e.g. `aarch64-linux` for 64-bit ARM Linux.
-pub const PLATFORMS: &[(&str, &str)] = &[
-    ("win32", "dll"),
-    ("win64", "dll"),
-    ("linux32", "so"),
-    ("linux64", "so"),
-    ("darwin32", "dylib"),
-    ("darwin64", "dylib"),
-    ("aarch64-linux", "so"),
-    ("aarch64-darwin", "dylib"),
-    ("aarch64-windows", "dll"),
-];
+/// The FMI version an archive is for: it chooses the modelDescription.xml and the names of
+/// the platform folders.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Version {
+    /// FMI 2.0: `binaries/linux64`, ...
+    Fmi2,
+    /// FMI 3.0: `binaries/x86_64-linux`, ...
+    Fmi3,
+}
 
-/// The FMI platform folder of this build (`binaries/<platform>`), see [`PLATFORMS`];
-/// `unknown` for a platform FMI names no folder for.
-pub fn platform() -> &'static str {
-    let (arch, os) = (std::env::consts::ARCH, std::env::consts::OS);
-    match (arch, os) {
-        ("x86_64", "linux") => "linux64",
-        ("x86", "linux") => "linux32",
-        ("x86_64", "windows") => "win64",
-        ("x86", "windows") => "win32",
-        ("x86_64", "macos") => "darwin64",
-        ("aarch64", "linux") => "aarch64-linux",
-        ("aarch64", "macos") => "aarch64-darwin",
-        ("aarch64", "windows") => "aarch64-windows",
-        _ => "unknown",
+/// A platform this glue packages: its folder under `binaries/` in each version, the Rust
+/// target it is (`std::env::consts::ARCH`, `OS`) and the extension of the shared library.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Platform {
+    /// The FMI 2.0 folder.
+    pub fmi2: &'static str,
+    /// The FMI 3.0 platform tuple `<arch>-<sys>` (FMI 3.0 §2.5.1.4.1).
+    pub fmi3: &'static str,
+    /// `std::env::consts::ARCH` of the platform.
+    pub arch: &'static str,
+    /// `std::env::consts::OS` of the platform.
+    pub os: &'static str,
+    /// The file extension of a shared library there (`so`, `dll`, `dylib`).
+    pub extension: &'static str,
+}
+
+impl Platform {
+    /// The platform's folder in archives of `version`.
+    pub fn folder(&self, version: Version) -> &'static str {
+        match version {
+            Version::Fmi2 => self.fmi2,
+            Version::Fmi3 => self.fmi3,
+        }
+    }
+
+    /// The platform whose folder is `name` in either version (`linux64` or `x86_64-linux`).
+    pub fn named(name: &str) -> Option<&'static Platform> {
+        PLATFORMS.iter().find(|p| p.fmi2 == name || p.fmi3 == name)
+    }
+
+    /// This build's platform, if FMI names a folder for it.
+    pub fn native() -> Option<&'static Platform> {
+        let (arch, os) = (std::env::consts::ARCH, std::env::consts::OS);
+        PLATFORMS.iter().find(|p| p.arch == arch && p.os == os)
     }
 }
 
+/// The platforms this glue packages, each with its folder in both versions: FMI 2.0.5 §2.3
+/// standardizes `win32`, `win64`, `linux32`, `linux64`, `darwin32` and `darwin64` for 32- and
+/// 64-bit **x86**, and for any other platform the FMI 3.0 platform tuples (`<arch>-<sys>`,
+/// FMI 3.0 §2.5.1.4.1), e.g. `aarch64-linux` for 64-bit ARM Linux; FMI 3.0 names every
+/// platform by its tuple.
+pub const PLATFORMS: &[Platform] = &[
+    platform_row("win32", "x86-windows", "x86", "windows", "dll"),
+    platform_row("win64", "x86_64-windows", "x86_64", "windows", "dll"),
+    platform_row("linux32", "x86-linux", "x86", "linux", "so"),
+    platform_row("linux64", "x86_64-linux", "x86_64", "linux", "so"),
+    platform_row("darwin32", "x86-darwin", "x86", "macos", "dylib"),
+    platform_row("darwin64", "x86_64-darwin", "x86_64", "macos", "dylib"),
+    platform_row("aarch64-linux", "aarch64-linux", "aarch64", "linux", "so"),
+    platform_row(
+        "aarch64-darwin",
+        "aarch64-darwin",
+        "aarch64",
+        "macos",
+        "dylib",
+    ),
+    platform_row(
+        "aarch64-windows",
+        "aarch64-windows",
+        "aarch64",
+        "windows",
+        "dll",
+    ),
+];
+
+const fn platform_row(
+    fmi2: &'static str,
+    fmi3: &'static str,
+    arch: &'static str,
+    os: &'static str,
+    extension: &'static str,
+) -> Platform {
+    Platform {
+        fmi2,
+        fmi3,
+        arch,
+        os,
+        extension,
+    }
+}
+
+/// Every folder name [`Platform::named`] accepts, for messages.
+pub fn platform_names() -> String {
+    let mut names: Vec<&str> = Vec::new();
+    for n in PLATFORMS.iter().flat_map(|p| [p.fmi2, p.fmi3]) {
+        if !names.contains(&n) {
+            names.push(n);
+        }
+    }
+    names.join(", ")
+}
+
+/// The FMI 2.0 platform folder of this build (`binaries/<platform>`), see [`PLATFORMS`];
+/// `unknown` for a platform FMI names no folder for.
+pub fn platform() -> &'static str {
+    Platform::native().map_or("unknown", |p| p.fmi2)
+}
+
 /// The extension of the shared library in the platform folder `platform` (`so`, `dll`,
-/// `dylib`), `None` for a folder not in [`PLATFORMS`].
+/// `dylib`; either version's name), `None` for a folder not in [`PLATFORMS`].
 pub fn binary_extension(platform: &str) -> Option<&'static str> {
-    PLATFORMS
-        .iter()
-        .find(|(p, _)| *p == platform)
-        .map(|(_, ext)| *ext)
+    Platform::named(platform).map(|p| p.extension)
 }
 
 /// File name of the binary inside the FMU for this build (`<modelIdentifier>.so` on Linux).
@@ -53,10 +128,11 @@ pub fn binary_name(model_identifier: &str) -> String {
     format!("{model_identifier}.{ext}")
 }
 
-/// One binary of an FMU: the platform folder and the shared library to put there.
+/// One binary of an FMU: the platform and the shared library to put there.
 #[derive(Clone, Debug)]
 pub struct Binary {
-    /// The platform folder (one of [`PLATFORMS`]).
+    /// The platform's folder in either version (`linux64` or `x86_64-linux`, see
+    /// [`PLATFORMS`]): the archive of each version puts the library in its own folder.
     pub platform: String,
     /// The shared library built for it.
     pub path: std::path::PathBuf,
@@ -82,6 +158,15 @@ pub fn cdylib_file_name(lib_name: &str) -> String {
     )
 }
 
+/// Where the FMI 3.0 archive goes beside the FMI 2.0 one at `fmi2_path`: the same folder,
+/// `<stem>-fmi3.fmu` (`PelvicAssist.fmu` → `PelvicAssist-fmi3.fmu`).
+pub fn fmi3_path(fmi2_path: &Path) -> std::path::PathBuf {
+    let stem = fmi2_path
+        .file_stem()
+        .map_or_else(|| "fmu".into(), |s| s.to_string_lossy().into_owned());
+    fmi2_path.with_file_name(format!("{stem}-fmi3.fmu"))
+}
+
 /// What goes into an archive besides the binaries.
 #[derive(Clone, Debug)]
 pub struct Contents<'a> {
@@ -98,12 +183,18 @@ pub struct Contents<'a> {
     pub documentation: Vec<(String, Vec<u8>)>,
 }
 
-/// Write the FMU archive to `out_path` with one shared library per platform folder:
-/// `modelDescription.xml`, `binaries/<platform>/<modelIdentifier>.<ext>` for each of
-/// `binaries`, `documentation/index.html` and the further documentation, then the resources.
-/// An unknown platform folder, one given twice, or no binary at all is refused
-/// (`InvalidInput`) before anything is written. Written to a temporary file first and renamed.
-pub fn write_fmu(out_path: &Path, binaries: &[Binary], contents: Contents<'_>) -> io::Result<()> {
+/// Write the FMU archive of `version` to `out_path` with one shared library per platform:
+/// `modelDescription.xml`, `binaries/<folder>/<modelIdentifier>.<ext>` for each of `binaries`
+/// (the platform's folder in `version`), `documentation/index.html` and the further
+/// documentation, then the resources. An unknown platform, one given twice (in either
+/// naming), or no binary at all is refused (`InvalidInput`) before anything is written.
+/// Written to a temporary file first and renamed.
+pub fn write_fmu(
+    out_path: &Path,
+    version: Version,
+    binaries: &[Binary],
+    contents: Contents<'_>,
+) -> io::Result<()> {
     use zip::write::SimpleFileOptions;
     let invalid = |m: String| io::Error::new(io::ErrorKind::InvalidInput, m);
     if binaries.is_empty() {
@@ -114,24 +205,22 @@ pub fn write_fmu(out_path: &Path, binaries: &[Binary], contents: Contents<'_>) -
         contents.model_description.as_bytes().to_vec(),
         0o644,
     )];
-    for (i, b) in binaries.iter().enumerate() {
-        let ext = binary_extension(&b.platform).ok_or_else(|| {
+    let mut seen: Vec<&Platform> = Vec::new();
+    for b in binaries {
+        let platform = Platform::named(&b.platform).ok_or_else(|| {
             invalid(format!(
                 "unknown platform folder `{}` (known: {})",
                 b.platform,
-                PLATFORMS
-                    .iter()
-                    .map(|(p, _)| *p)
-                    .collect::<Vec<_>>()
-                    .join(", ")
+                platform_names()
             ))
         })?;
-        if binaries[..i].iter().any(|o| o.platform == b.platform) {
+        if seen.contains(&platform) {
             return Err(invalid(format!(
-                "platform folder `{}` given twice",
-                b.platform
+                "platform `{}` given twice ({} / {})",
+                b.platform, platform.fmi2, platform.fmi3
             )));
         }
+        seen.push(platform);
         let binary = std::fs::read(&b.path).map_err(|e| {
             io::Error::new(
                 e.kind(),
@@ -140,8 +229,10 @@ pub fn write_fmu(out_path: &Path, binaries: &[Binary], contents: Contents<'_>) -
         })?;
         entries.push((
             format!(
-                "binaries/{}/{}.{ext}",
-                b.platform, contents.model_identifier
+                "binaries/{}/{}.{}",
+                platform.folder(version),
+                contents.model_identifier,
+                platform.extension
             ),
             binary,
             0o755,
@@ -194,7 +285,7 @@ mod tests {
 
     #[test]
     fn one_archive_holds_a_binary_per_platform_and_refuses_bad_folders() {
-        let dir = std::env::temp_dir().join(format!("fmi2-package-test.{}", std::process::id()));
+        let dir = std::env::temp_dir().join(format!("fmi-package-test.{}", std::process::id()));
         std::fs::create_dir_all(&dir).unwrap();
         let (so, dll) = (dir.join("a.so"), dir.join("b.dll"));
         std::fs::write(&so, b"so").unwrap();
@@ -203,30 +294,52 @@ mod tests {
             platform: p.into(),
             path: path.to_path_buf(),
         };
-        let out = dir.join("M.fmu");
-        write_fmu(
-            &out,
-            &[
-                bin("linux64", &so),
-                bin("win64", &dll),
-                bin("aarch64-linux", &so),
-            ],
-            contents(),
-        )
-        .unwrap();
-        let mut z = zip::ZipArchive::new(std::fs::File::open(&out).unwrap()).unwrap();
-        let names: Vec<String> = z.file_names().map(|n| n.unwrap().into_owned()).collect();
-        for n in [
-            "binaries/linux64/M.so",
-            "binaries/win64/M.dll",
-            "binaries/aarch64-linux/M.so",
-            "documentation/licenses/license.txt",
+        // The same list, in both namings mixed, for both versions.
+        let binaries = [
+            bin("linux64", &so),
+            bin("x86_64-windows", &dll),
+            bin("aarch64-linux", &so),
+        ];
+        let names = |out: &Path| {
+            let z = zip::ZipArchive::new(std::fs::File::open(out).unwrap()).unwrap();
+            z.file_names()
+                .map(|n| n.unwrap().into_owned())
+                .collect::<Vec<String>>()
+        };
+        let fmi2 = dir.join("M.fmu");
+        write_fmu(&fmi2, Version::Fmi2, &binaries, contents()).unwrap();
+        let fmi3 = dir.join("M-fmi3.fmu");
+        write_fmu(&fmi3, Version::Fmi3, &binaries, contents()).unwrap();
+        for (out, want, not) in [
+            (
+                &fmi2,
+                [
+                    "binaries/linux64/M.so",
+                    "binaries/win64/M.dll",
+                    "binaries/aarch64-linux/M.so",
+                ],
+                "binaries/x86_64-linux/M.so",
+            ),
+            (
+                &fmi3,
+                [
+                    "binaries/x86_64-linux/M.so",
+                    "binaries/x86_64-windows/M.dll",
+                    "binaries/aarch64-linux/M.so",
+                ],
+                "binaries/linux64/M.so",
+            ),
         ] {
-            assert!(names.iter().any(|x| x == n), "{n} in {names:?}");
+            let names = names(out);
+            for n in want.iter().chain(&["documentation/licenses/license.txt"]) {
+                assert!(names.iter().any(|x| x == n), "{n} in {names:?}");
+            }
+            assert!(!names.iter().any(|x| x == not), "{not} in {names:?}");
         }
+        let mut z = zip::ZipArchive::new(std::fs::File::open(&fmi3).unwrap()).unwrap();
         let mut dll_bytes = Vec::new();
         io::Read::read_to_end(
-            &mut z.by_name("binaries/win64/M.dll").unwrap(),
+            &mut z.by_name("binaries/x86_64-windows/M.dll").unwrap(),
             &mut dll_bytes,
         )
         .unwrap();
@@ -235,10 +348,13 @@ mod tests {
             vec![],
             vec![bin("linux-x86_64", &so)],
             vec![bin("win64", &dll), bin("win64", &dll)],
+            vec![bin("linux64", &so), bin("x86_64-linux", &so)],
         ] {
-            let e = write_fmu(&dir.join("bad.fmu"), &bad, contents()).unwrap_err();
-            assert_eq!(e.kind(), io::ErrorKind::InvalidInput, "{e}");
-            assert!(!dir.join("bad.fmu").exists());
+            for version in [Version::Fmi2, Version::Fmi3] {
+                let e = write_fmu(&dir.join("bad.fmu"), version, &bad, contents()).unwrap_err();
+                assert_eq!(e.kind(), io::ErrorKind::InvalidInput, "{e}");
+                assert!(!dir.join("bad.fmu").exists());
+            }
         }
         std::fs::remove_dir_all(&dir).unwrap();
     }
@@ -247,6 +363,21 @@ mod tests {
     fn this_build_has_a_standard_platform_folder() {
         assert!(binary_extension(platform()).is_some(), "{}", platform());
         assert_eq!(binary_extension("win64"), Some("dll"));
+        assert_eq!(binary_extension("x86_64-windows"), Some("dll"));
+        assert_eq!(
+            fmi3_path(Path::new("a/b/PelvicAssist.fmu")),
+            Path::new("a/b/PelvicAssist-fmi3.fmu")
+        );
         assert_eq!(binary_extension("aarch64-linux"), Some("so"));
+        let native = Platform::native().expect("a platform FMI names");
+        assert_eq!(native.fmi2, platform());
+        // Every tuple is <arch>-<sys> of FMI 3.0.
+        for p in PLATFORMS {
+            let (arch, sys) = p.fmi3.split_once('-').unwrap();
+            assert!(["x86", "x86_64", "aarch64"].contains(&arch), "{}", p.fmi3);
+            assert!(["linux", "windows", "darwin"].contains(&sys), "{}", p.fmi3);
+            assert_eq!(Platform::named(p.fmi2), Some(p));
+            assert_eq!(Platform::named(p.fmi3), Some(p));
+        }
     }
 }

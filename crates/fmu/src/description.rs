@@ -62,9 +62,19 @@ pub fn guid() -> &'static str {
     PelvisFmu::description().guid()
 }
 
-/// The complete `modelDescription.xml` text.
+/// The complete `modelDescription.xml` text (FMI 2.0).
 pub fn model_description_xml() -> String {
     PelvisFmu::description().xml().to_string()
+}
+
+/// The FMI 3.0 `instantiationToken`, derived from the FMI 3.0 model description.
+pub fn fmi3_token() -> &'static str {
+    PelvisFmu::description().fmi3_token()
+}
+
+/// The complete FMI 3.0 `modelDescription.xml` text.
+pub fn fmi3_model_description_xml() -> String {
+    PelvisFmu::description().fmi3_xml().to_string()
 }
 
 #[cfg(test)]

@@ -32,7 +32,7 @@ pub mod step;
 pub mod table;
 pub mod variables;
 
-pub use description::{guid, model_description_xml};
+pub use description::{fmi3_model_description_xml, fmi3_token, guid, model_description_xml};
 pub use error::{PelvisError, Stage};
 pub use instance::PelvisFmu;
 

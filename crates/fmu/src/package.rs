@@ -1,12 +1,14 @@
-//! Packaging of this FMU: the `.fmu` archive (the glue's layout plus
+//! Packaging of this FMU: the `.fmu` archives of FMI 2.0 and FMI 3.0 (the glue's layout plus
 //! `resources/design_table2.json`), its HTML documentation from `docs/FMU.md`, and the
 //! generated variable table of `docs/FMU.md`.
 
 use crate::variables::variables;
-use crate::{model_description_xml, MODEL_IDENTIFIER};
+use crate::{fmi3_model_description_xml, model_description_xml, MODEL_IDENTIFIER};
 use fmi_glue::doc;
 pub use fmi_glue::doc::{BEGIN_VARIABLES, END_VARIABLES};
-pub use fmi_glue::package::{platform, Binary, PLATFORMS};
+pub use fmi_glue::package::{
+    fmi3_path, platform, platform_names, Binary, Platform, Version, PLATFORMS,
+};
 use pelvic_core::model::Design;
 use std::io;
 use std::path::Path;
@@ -53,23 +55,28 @@ pub fn documentation_html() -> String {
     doc::documentation_html(FMU_MD, MODEL_IDENTIFIER, variables())
 }
 
-/// Write the FMU archive to `out_path` from the shared library at `so_path`, for this build's
-/// platform only; see [`build_fmu_for`].
+/// Write the FMI 2.0 FMU archive to `out_path` from the shared library at `so_path`, for
+/// this build's platform only; see [`build_fmu_for`].
 pub fn build_fmu(out_path: &Path, so_path: &Path) -> io::Result<()> {
-    build_fmu_for(out_path, &[Binary::native(so_path)])
+    build_fmu_for(out_path, Version::Fmi2, &[Binary::native(so_path)])
 }
 
-/// Write the FMU archive to `out_path` with one shared library per platform folder:
-/// `modelDescription.xml`, `binaries/<platform>/PelvicAssist.<ext>` for each of `binaries`,
+/// Write the FMU archive of `version` to `out_path` with one shared library per platform
+/// (its folder in `version`): `modelDescription.xml` of that version,
+/// `binaries/<platform>/PelvicAssist.<ext>` for each of `binaries`,
 /// `documentation/index.html`, `documentation/licenses/` (the entry point `license.txt` and
 /// the project's licence) and `resources/design_table2.json`, deflate-compressed, forward
 /// slashes, fixed timestamps (the archive is reproducible). Written to a temporary file
-/// first and renamed.
-pub fn build_fmu_for(out_path: &Path, binaries: &[Binary]) -> io::Result<()> {
-    let xml = model_description_xml();
+/// first and renamed. The same libraries serve both versions (they export both).
+pub fn build_fmu_for(out_path: &Path, version: Version, binaries: &[Binary]) -> io::Result<()> {
+    let xml = match version {
+        Version::Fmi2 => model_description_xml(),
+        Version::Fmi3 => fmi3_model_description_xml(),
+    };
     let html = documentation_html();
     fmi_glue::package::write_fmu(
         out_path,
+        version,
         binaries,
         fmi_glue::package::Contents {
             model_identifier: MODEL_IDENTIFIER,

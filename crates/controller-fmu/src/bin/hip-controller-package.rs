@@ -1,4 +1,5 @@
-//! Packages `HipController.fmu` and the SSP system `PelvicAssistHipControl.ssp`:
+//! Packages `HipController.fmu` (FMI 2.0), `HipController-fmi3.fmu` (FMI 3.0, beside it, from
+//! the same library) and the SSP system `PelvicAssistHipControl.ssp` (of the FMI 2.0 FMUs):
 //!
 //! ```text
 //! hip-controller-package --so LIB --out HipController.fmu [--pelvis-fmu PelvicAssist.fmu --ssp OUT.ssp]
@@ -8,7 +9,7 @@
 //! `pelvic-fmu` it would hold every `fmi2*` symbol twice).
 #![deny(missing_docs)]
 
-use hip_controller_fmu::package::{build_fmu, guid};
+use hip_controller_fmu::package::{build_fmu, fmi3_path, fmi3_token, guid, Version};
 use hip_controller_fmu::ssp::write_ssp;
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -33,8 +34,15 @@ fn run(args: &[String]) -> Result<(), String> {
         *slot = Some(PathBuf::from(it.next().ok_or(USAGE)?));
     }
     let (so, out) = so.zip(out).ok_or(USAGE)?;
-    build_fmu(&out, &so).map_err(|e| e.to_string())?;
+    build_fmu(&out, Version::Fmi2, &so).map_err(|e| e.to_string())?;
     println!("wrote {} (guid {})", out.display(), guid());
+    let out3 = fmi3_path(&out);
+    build_fmu(&out3, Version::Fmi3, &so).map_err(|e| e.to_string())?;
+    println!(
+        "wrote {} (instantiationToken {})",
+        out3.display(),
+        fmi3_token()
+    );
     match (pelvis, ssp) {
         (Some(pelvis), Some(ssp)) => {
             write_ssp(&ssp, &pelvis, &out).map_err(|e| e.to_string())?;
