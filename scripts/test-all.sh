@@ -76,5 +76,7 @@ step "Python tests"
 export PELVIC_FMU="$TARGET_DIR/fmu/PelvicAssist.fmu"
 export PELVIC_CLI="$TARGET_DIR/release/pelvic-assist"
 export PELVIC_CONTROLLER_FMU="$TARGET_DIR/fmu/HipController.fmu"
+export PELVIC_FMU3="$TARGET_DIR/fmu/PelvicAssist-fmi3.fmu"
+export PELVIC_CONTROLLER_FMU3="$TARGET_DIR/fmu/HipController-fmi3.fmu"
 export PELVIC_SSP="$TARGET_DIR/fmu/PelvicAssistHipControl.ssp"
 "$VENV/bin/python" -m pytest -q python_tests
