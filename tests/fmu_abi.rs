@@ -147,7 +147,8 @@ fn exports_and_model_description() {
         .filter(|d| f.vars[d - 1].causality == "input")
         .collect();
     assert_eq!(inputs, vec![f.vars[vr("input.hip_torque_y") as usize].index]);
-    // Only the FMI functions are exported: the 44 of FMI 2.0.
+    // Only the FMI functions are exported: every one of FMI 2.0 and of FMI 3.0 (one library
+    // serves both archives; the test host loads the 34 it calls by name through NAMES).
     if let Ok(out) = std::process::Command::new("nm")
         .args(["-D", "--defined-only", "--format=posix"])
         .arg(&f.so)
@@ -163,12 +164,12 @@ fn exports_and_model_description() {
             .map(|l| l.split_whitespace().next().unwrap())
             .collect();
         syms.sort();
-        // The 44 functions of fmi2Functions.h (the glue's table; the test host loads the 34
-        // it calls by name through NAMES).
         use fmi_glue::mode::Function;
-        let mut want: Vec<&str> = fmi_glue::fmi2::Func::ALL.iter().map(|f| f.name()).collect();
-        assert!(NAMES.iter().all(|n| want.contains(n)));
+        let mut want: Vec<&str> = (fmi_glue::fmi2::Func::ALL.iter().map(|f| f.name()))
+            .chain(fmi_glue::fmi3::Func::ALL.iter().map(|f| f.name()))
+            .collect();
         want.sort();
+        assert!(NAMES.iter().all(|n| want.contains(n)));
         assert_eq!(syms, want, "exported symbols");
     }
 }
