@@ -85,16 +85,17 @@ def test_the_stance_switches_are_time_events(fmu_path):
     assert after == [2, 1, 2, 1]
 
 
-def test_a_divergence_ends_the_run_with_terminate_simulation(fmu_path):
+def test_a_divergence_ends_the_run_with_terminate_simulation(fmu_path, capfd):
     """No device and no ability: the pelvis falls over; the divergence indicator crosses zero,
-    CVode locates it, the event update ends the run and says why."""
-    messages = []
+    CVode locates it, the event update ends the run and says why (fmpy's own logger prints
+    the message: a Python logger callback would outlive its run inside fmpy's logging
+    library and crash the next simulation of the process)."""
     res = simulate_fmu(fmu_path, fmi_type="ModelExchange", stop_time=CYCLES * STRIDE, start_values={"device.preset": 1},
-                       output=ANGLES, logger=lambda *args: messages.append(args[-1].decode() if isinstance(args[-1], bytes) else str(args[-1])),
-                       debug_logging=False)
+                       output=ANGLES)
     end = res["time"][-1]
     assert end < CYCLES * STRIDE
     limit = np.radians(60)
     worst = max(np.abs(res[a][-1]) for a in ANGLES)
     assert worst == pytest.approx(limit, abs=1e-6), (end, worst)
-    assert any("terminateSimulation" in m and "limit" in m for m in messages), messages[-3:]
+    printed = capfd.readouterr().out
+    assert "terminateSimulation" in printed and "limit" in printed, printed[-500:]

@@ -25,7 +25,7 @@ def test_archive_layout(fmu_path):
 def test_model_description(model_description):
     md = model_description
     cs = md.coSimulation
-    assert md.fmiVersion == "2.0" and md.modelExchange is None
+    assert md.fmiVersion == "2.0" and md.modelExchange.modelIdentifier == "PelvicAssist"
     assert cs.modelIdentifier == "PelvicAssist"
     assert cs.canHandleVariableCommunicationStepSize
     assert cs.canGetAndSetFMUstate and cs.canSerializeFMUstate

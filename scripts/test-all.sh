@@ -4,7 +4,8 @@
 #   2. the multi-platform FMU (scripts/cross-build.sh: installs the cross tools if missing,
 #      builds linux64 for glibc >= 2.17, win64 and aarch64-linux, packages one FMU);
 #      then the FMU's Rust C-ABI tests (fmu_abi, fmu_strict) on aarch64 under qemu and on win64
-#      under Wine, and a second Rust host (the fmi crate) over 10 cycles;
+#      under Wine, and a second Rust host (the fmi crate) over 10 cycles of the FMI 2.0 and the
+#      FMI 3.0 FMU;
 #   3. Python: a venv with fmpy, pytest and fmutool (python_tests/requirements.txt), then pytest
 #      against that FMU and the command line, including each binary run where it runs (the C
 #      host natively, under Wine and under qemu-aarch64: python_tests/test_platforms.py).
@@ -62,10 +63,13 @@ CARGO_TARGET_X86_64_PC_WINDOWS_GNU_LINKER=x86_64-w64-mingw32-gcc \
   PELVIC_FMU="$TARGET_DIR/fmu/PelvicAssist.fmu" \
   cargo test --release --locked --target x86_64-pc-windows-gnu --test fmu_abi --test fmu_strict
 
-step "a second Rust host: the fmi crate (crates.io) runs the FMU over 10 cycles, fmi2OK only"
+step "a second Rust host: the fmi crate (crates.io) runs both FMUs' Co-Simulation over 10 cycles, OK only"
 # (bindgen in fmi-sys needs libclang at build time: scripts/cross-build.sh installs it.)
+cargo clippy --release --locked --quiet --manifest-path tools/fmi_crate_host/Cargo.toml -- -D warnings
 cargo run --release --locked --quiet --manifest-path tools/fmi_crate_host/Cargo.toml -- \
   "$TARGET_DIR/fmu/PelvicAssist.fmu" 10
+cargo run --release --locked --quiet --manifest-path tools/fmi_crate_host/Cargo.toml -- \
+  "$TARGET_DIR/fmu/PelvicAssist-fmi3.fmu" 10 --fmi3
 
 step "Python venv (fmpy, pytest, fmutool)"
 [ -x "$VENV/bin/python" ] || "$PY" -m venv "$VENV"

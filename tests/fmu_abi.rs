@@ -146,7 +146,10 @@ fn exports_and_model_description() {
         .copied()
         .filter(|d| f.vars[d - 1].causality == "input")
         .collect();
-    assert_eq!(inputs, vec![f.vars[vr("input.hip_torque_y") as usize].index]);
+    assert_eq!(
+        inputs,
+        vec![f.vars[vr("input.hip_torque_y") as usize].index]
+    );
     // Only the FMI functions are exported: every one of FMI 2.0 and of FMI 3.0 (one library
     // serves both archives; the test host loads the 34 it calls by name through NAMES).
     if let Ok(out) = std::process::Command::new("nm")

@@ -228,15 +228,16 @@ fn a_state_of_another_version_is_refused_naming_both() {
     let (_i, bytes) = stepped_state("versions");
     let j = Inst::new("reader");
     let mut s: State = std::ptr::null_mut();
-    // Snapshot version (bytes 12..16) newer, then older, than this FMU's 2.
-    for (v, word) in [(3u32, "newer"), (1, "older")] {
+    // Snapshot version (bytes 12..16) newer, then older, than this FMU's.
+    let ours = pelvic_fmu::snapshot::STATE_VERSION;
+    for (v, word) in [(ours + 1, "newer"), (ours - 1, "older")] {
         let mut b = bytes.clone();
         b[12..16].copy_from_slice(&v.to_le_bytes());
         assert_eq!(j.deserialize(&b, &mut s), ERROR);
         let e = last_error(&j);
         assert!(
             e.contains(&format!(
-                "serialized state version {v} is {word} than this FMU's state version 2"
+                "serialized state version {v} is {word} than this FMU's state version {ours}"
             )),
             "{e}"
         );
