@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="PelvicAssist"
-  guid="{a15261b9-6e84-84f3-bf32-9e801709c553}"
+  guid="{99bad356-33ac-832e-8c4e-533dbc595e50}"
   description="Pelvis and passive pelvic assist device during treadmill walking: Newton–Euler dynamics of the pelvis (ψ, θ, φ) with six spring–mass rods and body-weight support, prescribed single-support gait (Fukuchi 2018, OpenSim gait2354), fixed-step RK4 landing on every stance switch"
   version="0.2.0"
   license="MIT"
@@ -67,7 +67,7 @@
     <Category name="logStatusError" description="errors: illegal call sequences, invalid arguments or parameter values, failed initialization (always reported)"/>
     <Category name="logStatusWarning" description="warnings: unknown log categories, the stance leg out of reach"/>
     <Category name="logFmiCall" description="every FMI function call with its arguments"/>
-    <Category name="logEvents" description="simulation events: stance switches, divergence (fmi2Discard, always reported), tunable parameter changes"/>
+    <Category name="logEvents" description="simulation events: stance switches, divergence (Discard in Co-Simulation, terminateSimulation in Model Exchange; always reported), tunable parameter changes"/>
   </LogCategories>
   <DefaultExperiment startTime="0.0" stopTime="2.88" stepSize="0.0072"/>
   <ModelVariables>

@@ -62,9 +62,15 @@ def test_same_variables_and_value_references_types_mapped(pairs):
             assert TYPES[a.type] == b.type, (a.name, a.type, b.type)
             assert (a.causality, a.variability, a.initial) == (b.causality, b.variability, b.initial), a.name
             assert a.start == b.start, a.name
-            assert (a.unit, a.min, a.max) == (b.unit, b.min, b.max), a.name
+            assert (a.min, a.max) == (b.min, b.max), a.name
             if a.type == "Enumeration":
                 assert a.declaredType.name == b.declaredType.name, a.name
+            elif b.type == "Float64":
+                # FMI 3.0 gives the unit, display unit and nominal on a declared Float64Type
+                # (the fmi crate refuses them on a variable); FMI 2.0 on the variable.
+                t = b.declaredType
+                assert b.unit is None and b.displayUnit is None and b.nominal is None, b.name
+                assert (a.unit, a.displayUnit, a.nominal) == ((t.unit, t.displayUnit, t.nominal) if t else (None, None, None)), a.name
         types2 = {v.type for v in v2}
         assert "Real" in types2 and "Float64" in {v.type for v in v3}
         # The same outputs, by value reference.

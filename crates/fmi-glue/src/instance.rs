@@ -39,6 +39,8 @@ pub struct Context {
     interface: Interface,
     /// Messages passed on during the current call.
     sent_this_call: Cell<u32>,
+    /// The C name of the function being called (`fmi2DoStep`, `fmi3DoStep`), for messages.
+    function: Cell<&'static str>,
     /// Messages withheld during the current call (beyond [`MAX_MESSAGES_PER_CALL`]), and the
     /// category of the last one.
     suppressed_this_call: Cell<(u64, Category)>,
@@ -56,6 +58,11 @@ impl Context {
     /// The interface the instance was made for.
     pub fn interface(&self) -> Interface {
         self.interface
+    }
+    /// The C name of the function being called (`fmi2DoStep`, `fmi3DoStep`; empty outside a
+    /// call): a model's messages name it, whatever the version.
+    pub fn function(&self) -> &'static str {
+        self.function.get()
     }
     /// Pass a message on unconditionally (it explains a non-OK status), within the
     /// [`MAX_MESSAGES_PER_CALL`] cap.
@@ -175,6 +182,7 @@ impl<M: FmuModel> Instance<M> {
             mode: Mode::Instantiated,
             interface,
             sent_this_call: Cell::new(0),
+            function: Cell::new(""),
             suppressed_this_call: Cell::new((0, Category::Events)),
         };
         let model = M::instantiate(&ctx);
@@ -226,6 +234,7 @@ impl<M: FmuModel> Instance<M> {
         body: impl FnOnce(&mut Instance<M>) -> Result<Status, Error>,
     ) -> Status {
         self.ctx.begin_call();
+        self.ctx.function.set(func.name());
         let outcome = catch_unwind(AssertUnwindSafe(|| {
             self.debug(Category::FmiCall, || format!("{}({})", func.name(), args()));
             let (mode, interface) = (self.ctx.mode, self.ctx.interface);

@@ -26,7 +26,7 @@ pub fn log_category_description(c: Category) -> &'static str {
         Category::StatusWarning => "warnings: unknown log categories, the stance leg out of reach",
         Category::FmiCall => "every FMI function call with its arguments",
         Category::Events => {
-            "simulation events: stance switches, divergence (fmi2Discard, always reported), \
+            "simulation events: stance switches, divergence (Discard in Co-Simulation, terminateSimulation in Model Exchange; always reported), \
              tunable parameter changes"
         }
     }

@@ -56,7 +56,7 @@ pub enum PelvisError {
     /// work.
     #[error(
         "communicationStepSize = {h_s} s needs about {steps:.3e} RK4 steps of solver.max_step \
-         = {max_step_s} s, more than the {} allowed per fmi2DoStep: the allowed step sizes \
+         = {max_step_s} s, more than the {} allowed per Co-Simulation step: the allowed step sizes \
          are (0, {h_max_s:.6e}] s (split the step or increase solver.max_step)",
         crate::step::MAX_STEPS_PER_DO_STEP
     )]
@@ -73,7 +73,7 @@ pub enum PelvisError {
     /// A rod's anchor inside the keep-out circle: both anchor parameters are named.
     #[error(
         "{stage}{source} (parameters device.rod[{rod}].x_o and device.rod[{rod}].y_o; set \
-         both in one fmi2SetReal call when moving an anchor across the keep-out circle)"
+         both in one set call when moving an anchor across the keep-out circle)"
     )]
     KeepOut {
         /// What was being built.

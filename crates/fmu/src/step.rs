@@ -99,9 +99,10 @@ impl PelvisFmu {
                         Status::Discard,
                         Category::Events,
                         &format!(
-                            "fmi2DoStep: {message}; the step from {t} s to {target} s is \
+                            "{}: {message}; the step from {t} s to {target} s is \
                              discarded, last successful time {last} s (failure found at \
-                             {time_s} s); the outputs hold that last good state"
+                             {time_s} s); the outputs hold that last good state",
+                            ctx.function()
                         ),
                     );
                     Ok(Status::Discard)
@@ -153,10 +154,11 @@ impl PelvisFmu {
             Status::Ok,
             Category::StatusWarning,
             &format!(
-                "fmi2DoStep: at t = {t} s the stance leg cannot reach the belt (hip–ankle \
+                "{}: at t = {t} s the stance leg cannot reach the belt (hip–ankle \
                  distance {:.4} × leg length): the knee is reported straight \
                  (stance.reach_ratio shows it); the pelvis motion is unaffected; logged once \
                  per run",
+                ctx.function(),
                 ratio
             ),
         );

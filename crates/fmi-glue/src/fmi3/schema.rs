@@ -4,11 +4,56 @@
 //! Exchange and Co-Simulation, and a ModelStructure by value reference.
 
 use crate::description::{flag, to_text, write_log_categories_and_experiment, write_units};
-use crate::variables::{Causality, VarType};
+use crate::variables::{Causality, VarType, Variable};
 use crate::{FmuModel, ModelInfo};
 use quick_xml::events::{BytesDecl, Event};
 use quick_xml::Writer;
 use std::io;
+
+/// A `Float64Type` of the description: a unit, display unit and nominal value that
+/// Float64 variables share.
+struct FloatType {
+    name: String,
+    unit: Option<&'static str>,
+    display_unit: Option<&'static str>,
+    nominal: Option<f64>,
+}
+
+impl FloatType {
+    /// Whether `v` is of this type.
+    fn of<A>(&self, v: &Variable<A>) -> bool {
+        v.ty == VarType::Float64
+            && (v.unit, v.display_unit, v.nominal) == (self.unit, self.display_unit, self.nominal)
+    }
+}
+
+/// The Float64Types of `vars`, in order of first use: one per (unit, display unit, nominal)
+/// of a Float64 variable that has any of them, named after them (`rad`, `rad in deg`,
+/// `N.m, nominal 10.0`).
+fn float_types<A>(vars: &[Variable<A>]) -> Vec<FloatType> {
+    let mut types: Vec<FloatType> = Vec::new();
+    for v in vars.iter().filter(|v| v.ty == VarType::Float64) {
+        if (v.unit, v.display_unit, v.nominal) == (None, None, None)
+            || types.iter().any(|t| t.of(v))
+        {
+            continue;
+        }
+        let mut name = v.unit.unwrap_or("1").to_string();
+        if let Some(d) = v.display_unit {
+            name.push_str(&format!(" in {d}"));
+        }
+        if let Some(n) = v.nominal {
+            name.push_str(&format!(", nominal {}", crate::variables::real(n)));
+        }
+        types.push(FloatType {
+            name,
+            unit: v.unit,
+            display_unit: v.display_unit,
+            nominal: v.nominal,
+        });
+    }
+    types
+}
 
 /// The FMI 3.0 description of `M` with instantiation token `token`.
 pub fn render<M: FmuModel>(info: &ModelInfo, token: &str) -> String {
@@ -77,9 +122,29 @@ fn write_body<M: FmuModel>(w: &mut Writer<Vec<u8>>, info: &ModelInfo) -> io::Res
 
     write_units(w, info, vars)?;
 
-    if !info.enum_types.is_empty() {
+    // A Float64 variable's unit, display unit and nominal value are those of its declared
+    // type: one Float64Type per combination the table uses. The standard allows them on the
+    // variable too, but importers differ: the `fmi` crate (0.8) refuses those attributes on
+    // a variable and reads them on a type, as every FMI 3.0 importer does.
+    let float_types = float_types(vars);
+    if !info.enum_types.is_empty() || !float_types.is_empty() {
         w.create_element("TypeDefinitions")
             .write_inner_content(|w| {
+                for t in &float_types {
+                    let mut e = w
+                        .create_element("Float64Type")
+                        .with_attribute(("name", t.name.as_str()));
+                    if let Some(u) = t.unit {
+                        e = e.with_attribute(("unit", u));
+                    }
+                    if let Some(d) = t.display_unit {
+                        e = e.with_attribute(("displayUnit", d));
+                    }
+                    if let Some(n) = t.nominal {
+                        e = e.with_attribute(("nominal", crate::variables::real(n).as_str()));
+                    }
+                    e.write_empty()?;
+                }
                 for e in info.enum_types {
                     w.create_element("EnumerationType")
                         .with_attribute(("name", e.type_name()))
@@ -116,22 +181,14 @@ fn write_body<M: FmuModel>(w: &mut Writer<Vec<u8>>, info: &ModelInfo) -> io::Res
                 if let VarType::Enumeration(e) = v.ty {
                     attrs.push(("declaredType", e.type_name().into()));
                 }
-                if v.ty == VarType::Float64 {
-                    if let Some(u) = v.unit {
-                        attrs.push(("unit", u.into()));
-                    }
-                    if let Some(d) = v.display_unit {
-                        attrs.push(("displayUnit", d.into()));
-                    }
+                if let Some(t) = float_types.iter().find(|t| t.of(v)) {
+                    attrs.push(("declaredType", t.name.clone()));
                 }
                 if let Some(m) = v.min {
                     attrs.push(("min", v.ty.value_text(m)));
                 }
                 if let Some(m) = v.max {
                     attrs.push(("max", v.ty.value_text(m)));
-                }
-                if let (Some(n), VarType::Float64) = (v.nominal, v.ty) {
-                    attrs.push(("nominal", crate::variables::real(n)));
                 }
                 if let Some(s) = v.start {
                     attrs.push(("start", v.ty.value_text(s)));
