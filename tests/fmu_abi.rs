@@ -146,7 +146,10 @@ fn exports_and_model_description() {
         .copied()
         .filter(|d| f.vars[d - 1].causality == "input")
         .collect();
-    assert_eq!(inputs, vec![f.vars[vr("input.hip_torque_y") as usize].index]);
+    assert_eq!(
+        inputs,
+        vec![f.vars[vr("input.hip_torque_y") as usize].index]
+    );
     // Only the FMI functions are exported: the 44 of FMI 2.0.
     if let Ok(out) = std::process::Command::new("nm")
         .args(["-D", "--defined-only", "--format=posix"])
