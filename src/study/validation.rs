@@ -2,9 +2,9 @@
 //! ground reaction along the trial's own reference (no device, the healthy hip torque, no
 //! support) against the trial's measured one over the single-support phases.
 
+use pelvic_core::model::measured_grf::MeasuredGrf;
 use pelvic_core::model::Design;
 use pelvic_core::sim::SimContext;
-use pelvic_core::trial::grf::MeasuredGrf;
 use serde::{Deserialize, Serialize};
 use std::sync::Arc;
 

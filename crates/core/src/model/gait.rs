@@ -5,6 +5,7 @@
 //! signal); the library embeds that file, so nothing is read from disk at run time.
 
 use super::fourier::{FourierSeries, Harmonics, Pva};
+use super::measured_grf::MeasuredGrf;
 use crate::model::error::ModelError;
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
@@ -113,7 +114,7 @@ pub struct TrialSource {
     /// The trial's measured ground reaction over the stride, when its force data were given
     /// (for validating the model's stance-leg ground reaction).
     #[serde(default)]
-    pub measured_grf: Option<crate::trial::grf::MeasuredGrf>,
+    pub measured_grf: Option<MeasuredGrf>,
 }
 
 /// Names of the signals the model needs, in the order of [`GaitReference`]'s fields.

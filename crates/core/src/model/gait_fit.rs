@@ -1,6 +1,6 @@
 //! Fitting the gait reference's Fourier series to sampled curves over one stride: shared by
 //! `tools/fit_gait` (the embedded reference, from `data/raw/gait-data/`) and the run-time fit
-//! of a measured trial (`crate::trial`).
+//! of a measured trial (the `trial` module, which imports this one).
 
 use super::fourier::FourierSeries;
 use super::gait::{Residual, StoredSignal};

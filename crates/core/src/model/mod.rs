@@ -7,6 +7,7 @@ pub mod fourier;
 pub mod gait;
 pub mod gait_fit;
 pub mod gait_params;
+pub mod measured_grf;
 
 pub use error::ModelError;
 pub mod device;

@@ -3,28 +3,15 @@
 //! of the right stride, the left over the second) at the 100 phases, in the model's N axes
 //! (X right = OpenSim Z, Y forward = X, Z up = Y), averaged over the strides; where only the
 //! stance foot touches the ground (single support); and the body weight the force plates
-//! imply (the mean total vertical force over whole strides).
+//! imply (the mean total vertical force over whole strides). The result is the model's plain
+//! data type `model::measured_grf::MeasuredGrf`: the import depends on the model, never the
+//! other way round.
 
 use super::events::{find_column, FootEvents};
 use super::storage::Storage;
 use super::{checked_column, checked_time, TrialError};
 use crate::model::gait_fit::{mean, SAMPLES_PER_STRIDE};
-use serde::{Deserialize, Serialize};
-
-/// The measured ground reaction over the reference stride.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct MeasuredGrf {
-    /// Force of the ground on the stance foot, N axes X, Y, Z (N), at phases i/100.
-    pub stance_n: [Vec<f64>; 3],
-    /// Whether the other foot's vertical force is below the heel-strike threshold there.
-    pub single_support: Vec<bool>,
-    /// Mean total vertical force over the strides (N): the subject's weight if the trial is
-    /// steady walking.
-    pub mean_total_vertical_n: f64,
-    /// The heel-strike threshold used (N).
-    pub threshold_n: f64,
-}
+use crate::model::measured_grf::MeasuredGrf;
 
 /// Interpolate `v` over strictly increasing `t` at `x` inside [t0, t_last].
 fn at(t: &[f64], v: &[f64], x: f64) -> f64 {
