@@ -4,12 +4,16 @@
 //! Modules, and what each may import:
 //!
 //! * [`cli`]: the command line (`src/main.rs` only calls [`cli::main`]); may import everything.
-//! * [`study`]: the paper's study; imports [`report`], [`error`], [`files`], `pelvic_core`
-//!   (never the FMU: the start values it writes are the design's structured names).
+//! * [`study`]: the paper's study (the computations); imports [`results`], [`report`],
+//!   [`error`], [`files`], `pelvic_core` (never the FMU: the start values it writes are the
+//!   design's structured names).
+//! * [`results`]: what the study finds, as data (its options, the paper's cases, every type of
+//!   `study.json`); imports `pelvic_core` and [`error`] only, so [`study`] and [`report`] both
+//!   import it and [`report`] needs nothing of [`study`].
 //! * [`sweep`]: grids of optimizations on rayon or Dask, resumable; imports [`report`],
-//!   [`study`] (the paper's cases), [`error`], [`files`], `pelvic_core`.
+//!   [`results`] (the paper's cases), [`error`], [`files`], `pelvic_core`.
 //! * [`report`]: figures and report documents; imports `pelvic_core`, [`files`] and
-//!   [`study`]'s result types (for the study's report), never [`cli`].
+//!   [`results`] (for the study's report), never [`study`] or [`cli`].
 //! * [`files`]: reading and writing files with errors that name them; imports [`error`].
 //! * [`error`]: the application's [`Error`]; imports the error types of [`report::plot`] and
 //!   `pelvic_core`.
@@ -24,6 +28,7 @@ pub mod cli;
 pub mod error;
 pub mod files;
 pub mod report;
+pub mod results;
 pub mod study;
 pub mod sweep;
 

@@ -1,7 +1,8 @@
 //! The design optimizer on the pelvic problem, and a small end-to-end study.
 
 use bipop_cmaes::CmaesConfig;
-use pelvic_assist::study::{self, StudyOptions};
+use pelvic_assist::results::{self, StudyOptions};
+use pelvic_assist::study;
 use pelvic_core::model::Design;
 use pelvic_core::optimize::job::{self, OptimizeJob};
 use pelvic_core::optimize::problem::{DesignProblem, ObjectiveKind, ObjectiveSpec};
@@ -273,7 +274,7 @@ fn a_small_study_writes_every_file_and_improves_on_the_start() {
         let k = k as u64;
         assert_eq!(
             seeds,
-            [opts.seed + k, opts.seed + k + study::SEED_STRIDE],
+            [opts.seed + k, opts.seed + k + results::SEED_STRIDE],
             "{}",
             c.name
         );
@@ -292,7 +293,7 @@ fn a_small_study_writes_every_file_and_improves_on_the_start() {
         let start = Design::load(start_file.to_str().unwrap()).unwrap();
         let start_cost = cost(&start);
         for candidate in [&paper.design, &periodic.design] {
-            for damping in study::START_DAMPING_N_S_PER_M {
+            for damping in results::START_DAMPING_N_S_PER_M {
                 let mut d = candidate.clone();
                 d.rods.iter_mut().for_each(|r| r.c_n_s_per_m = damping);
                 assert!(

@@ -8,7 +8,7 @@ use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
 
-use crate::study::StudyOptions;
+use crate::results::StudyOptions;
 use case_args::CaseArgs;
 use gait_args::GaitArgs;
 use optimize::OptimizeArgs;

@@ -6,7 +6,8 @@ use indicatif::ProgressBar;
 
 use super::progress::{progress_bar, show, stop_flag};
 use crate::error::{Error, Result};
-use crate::study::{self, StudyOptions};
+use crate::results::StudyOptions;
+use crate::study;
 
 /// Run the study of `opts`, logging its lines and, unless `quiet`, one progress bar per case.
 pub(super) fn run_study(opts: &StudyOptions, quiet: bool) -> Result<()> {

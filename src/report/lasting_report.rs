@@ -3,7 +3,7 @@
 //! their periodic gaits do, and what the numbers say.
 
 use super::document::Doc;
-use crate::study::LastingRow;
+use crate::results::LastingRow;
 
 fn f3(v: [f64; 3]) -> String {
     format!("{:.2} / {:.2} / {:.2}", v[0], v[1], v[2])

@@ -10,9 +10,10 @@
 //! * [`sweep_report`]: a sweep's report, built from its plan and results.
 //!
 //! What it may import: `pelvic_core`, the plotting crates and, for [`study_report`],
-//! [`lasting_report`] and [`sweep_report`] only, [`crate::study`]'s and [`crate::sweep`]'s
-//! result types; never [`crate::cli`]. [`plot`] and [`document`] import
-//! nothing of this crate.
+//! [`lasting_report`] and [`sweep_report`] only, the result types: the study's from
+//! [`crate::results`] (never the study's own module, which imports this one), the sweep's from
+//! [`crate::sweep`]; never [`crate::cli`]. [`plot`] and [`document`] import nothing of this
+//! crate.
 
 pub mod document;
 pub mod lasting_report;

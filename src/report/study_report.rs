@@ -1,12 +1,12 @@
-//! The study's report document (`report.md`, `report.html`): what [`crate::study::run`] found, as
-//! tables and figures.
+//! The study's report document (`report.md`, `report.html`): what the study found, as tables
+//! and figures, from its [`StudyResult`] alone (so `study.json` can be rendered again).
 
 use pelvic_core::analysis::fabrication;
 use pelvic_core::optimize::job::OptimizeResult;
 use pelvic_core::quantity::RodValue;
 
 use super::document::Doc;
-use crate::study::{PaperCase, StudyResult, SUPPORT_TOLERANCE};
+use crate::results::{PaperCase, StudyResult, SUPPORT_TOLERANCE};
 
 /// Three angles (deg) as `a / b / c` with two decimals.
 fn f3(v: [f64; 3]) -> String {

@@ -9,10 +9,11 @@ use pelvic_core::quantity::ABILITY;
 use pelvic_core::sim::csv::trajectory_csv;
 
 use super::recording::{first_cycle, record_cycles, tracking_figure};
-use super::{PaperCase, Setup};
+use super::Setup;
 use crate::error::Result;
 use crate::files::{to_json, write_text};
 use crate::report::plot;
+use crate::results::PaperCase;
 
 /// Optimize paper case `pc` (the `k`-th, seeded `seed + k`) with objective `spec` (`periodic`:
 /// the periodic variant, `_periodic` added to its name), then write into the output folder

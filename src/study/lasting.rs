@@ -12,67 +12,21 @@ use std::sync::atomic::AtomicBool;
 
 use bipop_cmaes::{CmaesConfig, RestartStrategy};
 use pelvic_core::analysis::fabrication;
-use pelvic_core::analysis::robustness::{self, Robustness, RobustnessSpec};
+use pelvic_core::analysis::robustness::{self, RobustnessSpec};
 use pelvic_core::model::Design;
 use pelvic_core::optimize::job::{self, JobProgress, OptimizeJob, OptimizeResult};
 use pelvic_core::optimize::problem::{DesignProblem, ObjectiveKind, ObjectiveSpec};
 use pelvic_core::sim::Simulator;
-use serde::{Deserialize, Serialize};
 
-use super::{PaperCase, Setup};
+use super::Setup;
 use crate::error::Result;
 use crate::files::{to_json, write_text};
 use crate::report::plot;
+use crate::results::{LastingRow, PaperCase, SEED_STRIDE, START_DAMPING_N_S_PER_M};
 
 /// Evaluations of each stable-objective job at `--budget 1` (the stable objective costs about
 /// 20–30 cycles per evaluation, the paper's one).
 pub const STABLE_EVALS_PER_CASE: u64 = 3_000;
-
-/// The damper coefficients c (N·s/m, the same on every rod) tried on each candidate start of a
-/// damped stable job: 0 (the optimum as found) up to half the bound, where over-damping already
-/// slows the slowest mode (MODEL.md §9.1).
-pub const START_DAMPING_N_S_PER_M: [f64; 7] = [0.0, 5.0, 10.0, 20.0, 30.0, 50.0, 100.0];
-
-/// Seed offset between the replicates of a damped stable job: replicate r of case k uses
-/// `seed + k + SEED_STRIDE·r`, so no two jobs of one study share a seed.
-pub const SEED_STRIDE: u64 = 100;
-
-/// One design of the section: its objective's variant and what its periodic gait does.
-#[derive(Clone, Debug, Serialize, Deserialize)]
-pub struct LastingRow {
-    /// The paper case.
-    pub case: String,
-    /// `paper`, `periodic`, `stable` or `stable + dampers`.
-    pub variant: String,
-    /// Which run of the variant: 0 for the study's own seed, r ≥ 1 for the extra seeds of the
-    /// damped job (`--stable-seeds`).
-    #[serde(default)]
-    pub replicate: usize,
-    /// The optimizer's seed of the stable job (0 for the designs it starts from).
-    #[serde(default)]
-    pub seed: u64,
-    /// Where the stable job started (`paper optimum, c = 10 N·s/m`; empty for the others).
-    #[serde(default)]
-    pub started_from: String,
-    /// RMS error per angle over one cycle from the reference start, the paper's measure
-    /// (degrees; `None` when that cycle fails).
-    #[serde(default)]
-    pub one_cycle_rms_deg: Option<[f64; 3]>,
-    /// The design.
-    pub design: Design,
-    /// Support f_g as a fraction of the body weight.
-    pub support_fraction_bw: f64,
-    /// RMS error per angle over one cycle on the periodic gait (degrees); `None` without one.
-    pub rms_on_gait_deg: Option<[f64; 3]>,
-    /// Total mean power the dampers dissipate over one cycle on the periodic gait (W).
-    pub damper_power_w: f64,
-    /// The robustness check.
-    pub robustness: Robustness,
-    /// Evaluations of the stable-objective job (0 for the designs it starts from).
-    pub evaluations: u64,
-    /// Wall time of the job (s).
-    pub wall_time_s: f64,
-}
 
 /// RMS over one cycle from the reference start (degrees), or `None` when it fails.
 fn one_cycle(setup: &Setup, design: &Design, ability: f64) -> Option<[f64; 3]> {

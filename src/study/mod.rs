@@ -2,33 +2,34 @@
 //! (support free), 60 % with support fixed at 30 % BW, 0 % (the paper's Table 2 case), the
 //! paper's own Table 2 design through our model, sensitivity to manufacturing errors, and the
 //! stability of every optimum over many cycles (optionally with a periodic objective too).
-
 //!
-//! This file holds the options, the paper's cases and the orchestration; each step is its own
-//! file: `case_run` (one case: optimize, record, files, figures), `table2` (the paper's design
-//! through this model), `sensitivity` (one at a time), `monte_carlo`, and `recording` (the
-//! recorded runs the trajectory files and tracking figures are made from). The report document
-//! is built by [`crate::report::study_report`].
+//! This file holds the orchestration; each step is its own file: `case_run` (one case:
+//! optimize, record, files, figures), `lasting` (the section "gaits that last"), `table2` (the
+//! paper's design through this model), `sensitivity` (one at a time), `monte_carlo`,
+//! `validation` (the ground reaction against a trial's) and `recording` (the recorded runs the
+//! trajectory files and tracking figures are made from). The options, the paper's cases and
+//! every result type it writes to `study.json` are [`crate::results`]'s; the report document is
+//! built from them by [`crate::report::study_report`].
 //!
-//! What it may import: `pelvic_core`, [`crate::report`],
+//! What it may import: `pelvic_core`, [`crate::results`], [`crate::report`],
 //! [`crate::error`] and [`crate::files`]; never [`crate::cli`].
 
-use pelvic_core::quantity::{self, Named, RunValue};
-use std::path::PathBuf;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::Arc;
 use std::time::Instant;
 
-use pelvic_core::case::Case;
 use pelvic_core::optimize::job::{JobProgress, OptimizeResult};
 use pelvic_core::optimize::problem::{ObjectiveKind, ObjectiveSpec};
 use pelvic_core::sim::SimContext;
-use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, Result};
 use crate::files::{to_json, write_text};
 use crate::report::plot::Band;
 use crate::report::study_report::study_report;
+use crate::results::{
+    paper_cases, MonteCarlo, OptimizeResultLite, PaperCase, SensitivityRow, StudyOptions,
+    StudyResult, DEFAULT_EVALS_PER_CASE,
+};
 
 mod case_run;
 mod lasting;
@@ -37,141 +38,6 @@ mod recording;
 mod sensitivity;
 mod table2;
 mod validation;
-
-pub use validation::{GrfValidation, GrfWindow};
-
-pub use lasting::{LastingRow, SEED_STRIDE, START_DAMPING_N_S_PER_M};
-pub use monte_carlo::{MonteCarlo, SUPPORT_TOLERANCE};
-pub use sensitivity::{SensitivityRow, TABLE3_TOLERANCE};
-pub use table2::OptimizeResultLite;
-
-fn one() -> f64 {
-    1.0
-}
-
-fn one_seed() -> usize {
-    1
-}
-
-/// Evaluations per case at `--budget 1`.
-pub const DEFAULT_EVALS_PER_CASE: u64 = 100_000;
-
-/// Settings of the study.
-#[derive(Clone, Debug, Serialize, Deserialize)]
-pub struct StudyOptions {
-    /// Output directory (created if missing).
-    pub out_dir: PathBuf,
-    /// Scales the evaluation budget of every case (1 = [`DEFAULT_EVALS_PER_CASE`]); > 0.
-    pub budget: f64,
-    /// Seed of the first case (each case adds its index).
-    pub seed: u64,
-    /// Also run every case with the periodic objective over `periodic_cycles` cycles.
-    pub periodic: bool,
-    /// Gait cycles of the periodic objective.
-    pub periodic_cycles: usize,
-    /// Run the section "gaits that last": every case with the stable objective, without and
-    /// with dampers, and the robustness check of every optimum.
-    pub stable: bool,
-    /// The stable objective's margin on the Floquet radius.
-    pub rho_max: f64,
-    /// Scales the stable section's budget on top of `budget` (1 = 3 000 evaluations per job at
-    /// `budget` 1, the default study's; the stable objective costs 20–30 cycles per evaluation).
-    #[serde(default = "one")]
-    pub stable_budget: f64,
-    /// Seeds of the damped stable job per case (1 = the study's seed alone; more: the
-    /// spread over seeds the report shows, the first seed's optimum being the case's).
-    #[serde(default = "one_seed")]
-    pub stable_seeds: usize,
-    /// Gait cycles of the stability check (and of the `_<n>cycles` files and figures).
-    pub stability_cycles: usize,
-    /// Monte Carlo samples of the sensitivity analysis.
-    pub monte_carlo_samples: usize,
-    /// Subject, gait and integrator (SI units, see [`Case`]).
-    pub case: Case,
-}
-
-impl StudyOptions {
-    /// Check every setting against its admissible range, before any work or file: the case,
-    /// the budget scale, the periodic and stability cycles, the Monte Carlo samples.
-    pub fn validate(&self) -> Result<()> {
-        self.case.validate()?;
-        quantity::check_admissible(Named::Run(RunValue::Budget), self.budget)?;
-        quantity::check_count(Named::Run(RunValue::Cycles), self.periodic_cycles as u64)?;
-        quantity::check_admissible(Named::Run(RunValue::RhoMax), self.rho_max)?;
-        quantity::check_admissible(Named::Run(RunValue::Budget), self.stable_budget)?;
-        quantity::check_count(Named::Run(RunValue::StableSeeds), self.stable_seeds as u64)?;
-        quantity::check_count(
-            Named::Run(RunValue::StabilityCycles),
-            self.stability_cycles as u64,
-        )?;
-        quantity::check_count(
-            Named::Run(RunValue::MonteCarloSamples),
-            self.monte_carlo_samples as u64,
-        )?;
-        Ok(())
-    }
-}
-
-impl Default for StudyOptions {
-    fn default() -> Self {
-        StudyOptions {
-            out_dir: PathBuf::from("results"),
-            budget: 1.0,
-            seed: 1,
-            periodic: false,
-            periodic_cycles: 5,
-            stable: true,
-            rho_max: pelvic_core::optimize::objective::DEFAULT_RHO_MAX,
-            stable_budget: 1.0,
-            stable_seeds: 1,
-            stability_cycles: 10,
-            monte_carlo_samples: 300,
-            case: Case::default(),
-        }
-    }
-}
-
-/// One paper case: a pelvic ability, with the support force free or pinned.
-#[derive(Clone, Debug, Serialize, Deserialize)]
-pub struct PaperCase {
-    /// File-name label (`ability60_support30`, …).
-    pub name: String,
-    /// Pelvic ability a ∈ [0, 1] (fraction of the desired hip torque the patient provides).
-    pub ability: f64,
-    /// Body-weight support f_g pinned as a fraction of the body weight (None: optimized).
-    pub support_fixed_bw: Option<f64>,
-    /// The paper's support found for this case, as a fraction of the body weight (None: not
-    /// reported).
-    pub paper_support_bw: Option<f64>,
-}
-
-impl PaperCase {
-    /// The case's pinned design values: the support force f_g (N) when it is fixed, as a
-    /// fraction `support_fixed_bw` of the body weight `body_weight_n` (N).
-    pub fn pins(&self, body_weight_n: f64) -> std::collections::BTreeMap<String, f64> {
-        self.support_fixed_bw
-            .map(|f| ("f_g".to_string(), f * body_weight_n))
-            .into_iter()
-            .collect()
-    }
-}
-
-/// The paper's cases, in its order.
-pub fn paper_cases() -> Vec<PaperCase> {
-    let c = |name: &str, a: f64, fixed: Option<f64>, paper: Option<f64>| PaperCase {
-        name: name.into(),
-        ability: a,
-        support_fixed_bw: fixed,
-        paper_support_bw: paper,
-    };
-    vec![
-        c("ability30_free", 0.3, None, Some(0.76)),
-        c("ability60_free", 0.6, None, Some(0.52)),
-        c("ability90_free", 0.9, None, Some(0.14)),
-        c("ability60_support30", 0.6, Some(0.30), Some(0.30)),
-        c("ability0_free", 0.0, None, Some(0.98)),
-    ]
-}
 
 /// The analyses after the cases: the paper's Table 2 design in this model, and the
 /// sensitivity (one at a time, Monte Carlo) of the ability-0 optimum.
@@ -208,36 +74,6 @@ fn analyses(
         dir,
     )?;
     Ok((table2, sensitivity, monte_carlo))
-}
-
-/// Everything the study found.
-#[derive(Clone, Debug, Serialize, Deserialize)]
-pub struct StudyResult {
-    /// Options used.
-    pub options: StudyOptions,
-    /// Per case (paper objective), and with the periodic objective when asked.
-    pub cases: Vec<(PaperCase, OptimizeResult)>,
-    /// The periodic-objective optima (same order), when asked.
-    pub periodic_cases: Vec<(PaperCase, OptimizeResult)>,
-    /// The section "gaits that last": per case, its paper (and periodic) optimum and the
-    /// stable-objective optima without and with dampers, each with its robustness check.
-    #[serde(default)]
-    pub lasting: Vec<LastingRow>,
-    /// The paper's Table 2 design in our model at ability 0: one cycle's statistics, stability
-    /// and springs (`None` when the study was interrupted before it).
-    pub table2: Option<OptimizeResultLite>,
-    /// Sensitivity of the 0 % optimum to rod 1's tolerances (`None` when interrupted before).
-    pub sensitivity: Option<Vec<SensitivityRow>>,
-    /// Monte Carlo over every design value (`None` when interrupted before).
-    pub monte_carlo: Option<MonteCarlo>,
-    /// What Ctrl-C left undone: the parts not run, in order (`None`: the study ran whole).
-    pub interrupted: Option<Vec<String>>,
-    /// The model's stance ground reaction against the trial's measured one (a trial with
-    /// force data only).
-    #[serde(default)]
-    pub grf_validation: Option<GrfValidation>,
-    /// Total wall time (s).
-    pub wall_time_s: f64,
 }
 
 /// What every step of one study shares.

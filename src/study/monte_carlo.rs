@@ -8,27 +8,11 @@ use pelvic_core::analysis::tolerance;
 use pelvic_core::model::device::Design;
 use pelvic_core::sim::SimContext;
 use rayon::prelude::*;
-use serde::{Deserialize, Serialize};
 
 use super::sensitivity::{perturbed, rms_of};
 use crate::error::Result;
 use crate::report::plot;
-pub use pelvic_core::analysis::tolerance::SUPPORT_TOLERANCE;
-
-/// Monte Carlo over all design values with the Table 3 tolerances (uniform within ± each).
-#[derive(Clone, Debug, Serialize, Deserialize)]
-pub struct MonteCarlo {
-    /// Samples drawn.
-    pub samples: usize,
-    /// Samples that diverged within the cycle.
-    pub diverged: usize,
-    /// Percentiles (5, 50, 95) of the RMS error per angle (deg).
-    pub rms_percentiles_deg: [[f64; 3]; 3],
-    /// Largest RMS error per angle (deg).
-    pub rms_max_deg: [f64; 3],
-    /// The nominal design's RMS errors (deg).
-    pub nominal_rms_deg: [f64; 3],
-}
+use crate::results::MonteCarlo;
 
 /// The `p` quantile (0..=1) of `sorted` by nearest rank; NaN when empty.
 fn percentile(sorted: &[f64], p: f64) -> f64 {

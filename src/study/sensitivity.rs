@@ -6,24 +6,9 @@ use std::sync::Arc;
 use pelvic_core::model::device::Design;
 use pelvic_core::quantity::{DesignValue, RodValue};
 use pelvic_core::sim::{SimContext, Simulator};
-use serde::{Deserialize, Serialize};
 
+use crate::results::SensitivityRow;
 pub use pelvic_core::analysis::tolerance::{perturbed, TABLE3_TOLERANCE};
-
-/// One sensitivity row: rod 1's parameter perturbed by ±tolerance.
-#[derive(Clone, Debug, Serialize, Deserialize)]
-pub struct SensitivityRow {
-    /// Parameter (`rod1.beta`, …).
-    pub parameter: String,
-    /// Tolerance (fraction of the value).
-    pub tolerance: f64,
-    /// RMS errors ψ, θ, φ (deg) with +tolerance.
-    pub plus_rms_deg: [f64; 3],
-    /// With −tolerance.
-    pub minus_rms_deg: [f64; 3],
-    /// Whether each run (+, −) diverged.
-    pub diverged: [bool; 2],
-}
 
 /// One cycle of `design` at pelvic `ability`: the RMS errors ψ, θ, φ (deg) and whether it failed
 /// (NaN errors when the simulator rejects the design).

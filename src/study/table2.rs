@@ -4,30 +4,17 @@
 use std::path::Path;
 use std::sync::Arc;
 
-use pelvic_core::analysis::fabrication::{self, SpringSpec};
-use pelvic_core::analysis::stability::{self, Stability};
+use pelvic_core::analysis::fabrication;
+use pelvic_core::analysis::stability;
 use pelvic_core::model::device::Design;
 use pelvic_core::sim::csv::trajectory_csv;
 use pelvic_core::sim::{CycleStats, SimContext};
-use serde::{Deserialize, Serialize};
 
 use super::recording::{record_cycles, tracking_figure};
 use crate::error::Result;
 use crate::files::write_text;
 use crate::report::plot::Band;
-
-/// A design evaluated without optimizing (the paper's Table 2 design).
-#[derive(Clone, Debug, Serialize, Deserialize)]
-pub struct OptimizeResultLite {
-    /// One cycle from the reference start: objective, RMS and largest errors (deg).
-    pub one_cycle: CycleStats,
-    /// Stability over the study's stability cycles.
-    pub stability: Stability,
-    /// The springs to build (one per rod with a spring; SI units).
-    pub springs: Vec<SpringSpec>,
-    /// Fraction (0..=1) of the cycle's samples in which the stance leg cannot reach the ankle.
-    pub unreachable_fraction: f64,
-}
+use crate::results::OptimizeResultLite;
 
 /// Evaluate Table 2's design at ability 0 (stability over `stability_cycles` cycles, period
 /// `period_s`) and write `table2_paper.trajectory.csv` and `table2_paper_tracking.{svg,png}`

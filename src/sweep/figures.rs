@@ -6,7 +6,7 @@ use std::path::Path;
 
 use crate::error::Result;
 use crate::report::plot::{plot_vs_ability, AbilityPanel};
-use crate::study::paper_cases;
+use crate::results::paper_cases;
 
 use super::summary::{ability_stats, best_seeds, rho, Done};
 use super::Plan;

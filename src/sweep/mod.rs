@@ -10,7 +10,7 @@
 //! JSON, SHA-256), `store` (the folder), `local` and `dask` (the engines), `summary` (the CSV
 //! and the statistics), `figures`, `error`.
 //!
-//! What it may import: `pelvic_core`, [`crate::report`], [`crate::study`] (the paper's cases),
+//! What it may import: `pelvic_core`, [`crate::report`], [`crate::results`] (the paper's cases),
 //! [`crate::error`] and [`crate::files`]; never [`crate::cli`].
 
 use std::collections::HashMap;

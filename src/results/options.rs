@@ -1,0 +1,94 @@
+//! The study's settings ([`StudyOptions`]), kept in `study.json` beside what they produced.
+
+use pelvic_core::case::Case;
+use pelvic_core::quantity::{self, Named, RunValue};
+use serde::{Deserialize, Serialize};
+use std::path::PathBuf;
+
+use crate::error::Result;
+
+fn one() -> f64 {
+    1.0
+}
+
+fn one_seed() -> usize {
+    1
+}
+
+/// Evaluations per case at `--budget 1`.
+pub const DEFAULT_EVALS_PER_CASE: u64 = 100_000;
+
+/// Settings of the study.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct StudyOptions {
+    /// Output directory (created if missing).
+    pub out_dir: PathBuf,
+    /// Scales the evaluation budget of every case (1 = [`DEFAULT_EVALS_PER_CASE`]); > 0.
+    pub budget: f64,
+    /// Seed of the first case (each case adds its index).
+    pub seed: u64,
+    /// Also run every case with the periodic objective over `periodic_cycles` cycles.
+    pub periodic: bool,
+    /// Gait cycles of the periodic objective.
+    pub periodic_cycles: usize,
+    /// Run the section "gaits that last": every case with the stable objective, without and
+    /// with dampers, and the robustness check of every optimum.
+    pub stable: bool,
+    /// The stable objective's margin on the Floquet radius.
+    pub rho_max: f64,
+    /// Scales the stable section's budget on top of `budget` (1 = 3 000 evaluations per job at
+    /// `budget` 1, the default study's; the stable objective costs 20–30 cycles per evaluation).
+    #[serde(default = "one")]
+    pub stable_budget: f64,
+    /// Seeds of the damped stable job per case (1 = the study's seed alone; more: the
+    /// spread over seeds the report shows, the first seed's optimum being the case's).
+    #[serde(default = "one_seed")]
+    pub stable_seeds: usize,
+    /// Gait cycles of the stability check (and of the `_<n>cycles` files and figures).
+    pub stability_cycles: usize,
+    /// Monte Carlo samples of the sensitivity analysis.
+    pub monte_carlo_samples: usize,
+    /// Subject, gait and integrator (SI units, see [`Case`]).
+    pub case: Case,
+}
+
+impl StudyOptions {
+    /// Check every setting against its admissible range, before any work or file: the case,
+    /// the budget scale, the periodic and stability cycles, the Monte Carlo samples.
+    pub fn validate(&self) -> Result<()> {
+        self.case.validate()?;
+        quantity::check_admissible(Named::Run(RunValue::Budget), self.budget)?;
+        quantity::check_count(Named::Run(RunValue::Cycles), self.periodic_cycles as u64)?;
+        quantity::check_admissible(Named::Run(RunValue::RhoMax), self.rho_max)?;
+        quantity::check_admissible(Named::Run(RunValue::Budget), self.stable_budget)?;
+        quantity::check_count(Named::Run(RunValue::StableSeeds), self.stable_seeds as u64)?;
+        quantity::check_count(
+            Named::Run(RunValue::StabilityCycles),
+            self.stability_cycles as u64,
+        )?;
+        quantity::check_count(
+            Named::Run(RunValue::MonteCarloSamples),
+            self.monte_carlo_samples as u64,
+        )?;
+        Ok(())
+    }
+}
+
+impl Default for StudyOptions {
+    fn default() -> Self {
+        StudyOptions {
+            out_dir: PathBuf::from("results"),
+            budget: 1.0,
+            seed: 1,
+            periodic: false,
+            periodic_cycles: 5,
+            stable: true,
+            rho_max: pelvic_core::optimize::objective::DEFAULT_RHO_MAX,
+            stable_budget: 1.0,
+            stable_seeds: 1,
+            stability_cycles: 10,
+            monte_carlo_samples: 300,
+            case: Case::default(),
+        }
+    }
+}
