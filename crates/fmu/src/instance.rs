@@ -1,6 +1,7 @@
 //! One instance of this FMU's model in safe Rust: the parameters, inputs, the simulator and
 //! its outputs, get/set, and [`FmuModel`] for the glue (which owns the mode, the guard and
-//! the logger). Stepping is in [`crate::step`], the FMU state in [`crate::snapshot`].
+//! the logger). Stepping is in [`crate::step`]; the FMU state's data in [`crate::snapshot`],
+//! its capture, restore and byte form in [`crate::state_io`].
 
 use crate::description;
 use crate::error::{PelvisError, Stage};
@@ -383,7 +384,7 @@ impl FmuModel for PelvisFmu {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::snapshot::{deserialize_state, serialize_state};
+    use crate::state_io::{deserialize_state, serialize_state};
     use crate::variables::{by_name, VarType};
     use fmi_glue::fmi2::Func;
     use fmi_glue::{Family, LogSink};

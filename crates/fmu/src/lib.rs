@@ -9,7 +9,8 @@
 //!   categories, capabilities) and the GUID.
 //! * [`instance`]: [`PelvisFmu`], the model behind an instance (get/set, [`fmi_glue::FmuModel`]);
 //!   [`step`]: the Co-Simulation step; [`model_exchange`]: the continuous states, derivatives,
-//!   time and state events; [`snapshot`]: the FMU state.
+//!   time and state events; [`snapshot`]: the FMU state's data and checks (no import of
+//!   [`instance`]); [`state_io`]: its capture, restore and byte form (imports both).
 //! * [`package`]: the `.fmu` archive and its HTML documentation.
 //! * [`error`]: [`PelvisError`], the model's failures (the core's `ModelError` carried whole).
 //! * [`exports`]: the 34 `fmi2*` C functions of the cdylib (`fmi_glue::export_fmi2!`), the
@@ -27,6 +28,7 @@ pub mod outputs;
 pub mod package;
 pub mod params;
 pub mod snapshot;
+pub mod state_io;
 pub mod step;
 pub mod table;
 pub mod variables;

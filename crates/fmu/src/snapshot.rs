@@ -1,15 +1,15 @@
-//! The FMU state of this model: what an `fmi2FMUstate` holds besides the mode (the glue
-//! keeps that), how it is captured and restored, and its serialized form (the glue's framing
-//! with this model's magic number and checks).
+//! The FMU state of this model as data: what an `fmi2FMUstate` holds besides the mode (the
+//! glue keeps that), the check of a state that did not come through `fmi2Set*`, and its
+//! serde layout ([`STATE_VERSION`]). How an instance captures and restores it, and its byte
+//! form (the glue's framing with this model's magic number), are [`crate::state_io`]'s: this
+//! file imports nothing of the instance.
 
-use crate::error::{PelvisError, Stage};
-use crate::instance::PelvisFmu;
+use crate::error::PelvisError;
 use crate::step::check_time;
 use crate::variables::{variables, Access, Params, N_INPUTS};
 use fmi_glue::instance::time_tolerance;
-use fmi_glue::{Mode, Status};
 use pelvic_core::model::ModelError;
-use pelvic_core::sim::{SimSnapshot, Simulator};
+use pelvic_core::sim::SimSnapshot;
 use serde::{Deserialize, Serialize};
 
 /// `fmi2SetupExperiment` values.
@@ -63,12 +63,18 @@ impl RunInfo {
 /// experiment, the time and the simulator's snapshot. Field order is the serialized layout.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Snapshot {
-    params: Params,
-    inputs: [f64; N_INPUTS],
-    experiment: Experiment,
-    time_s: f64,
-    sim: Option<SimSnapshot>,
-    run: RunInfo,
+    /// The parameters (SI units, as the variable table says).
+    pub(crate) params: Params,
+    /// The inputs: hip torque x, y, z (N·m) and the support force (N).
+    pub(crate) inputs: [f64; N_INPUTS],
+    /// The `fmi2SetupExperiment` values.
+    pub(crate) experiment: Experiment,
+    /// The communication time (s).
+    pub(crate) time_s: f64,
+    /// The simulator's snapshot (`None` before initialization or while parameters changed).
+    pub(crate) sim: Option<SimSnapshot>,
+    /// The run's bookkeeping.
+    pub(crate) run: RunInfo,
 }
 
 impl Snapshot {
@@ -165,70 +171,3 @@ pub const STATE_VERSION: u32 = 3;
 
 /// An FMU state of this FMU: the mode and the [`Snapshot`].
 pub type FmuState = fmi_glue::FmuState<Snapshot>;
-
-/// Serialize a state (the glue's header with the magic "PELVFMU\0", then postcard).
-pub fn serialize_state(s: &FmuState) -> Vec<u8> {
-    fmi_glue::fmu_state::serialize_state::<PelvisFmu>(s)
-}
-
-/// Read a state written by [`serialize_state`]; every header field is checked, and so is the
-/// snapshot ([`Snapshot::check`], its error in [`fmi_glue::Error::Model`]).
-pub fn deserialize_state(bytes: &[u8]) -> Result<FmuState, fmi_glue::Error> {
-    fmi_glue::fmu_state::deserialize_state::<PelvisFmu>(bytes)
-}
-
-impl PelvisFmu {
-    /// `fmi2GetFMUstate`: a copy of the model's state.
-    pub(crate) fn capture(&self) -> Snapshot {
-        Snapshot {
-            params: self.params.clone(),
-            inputs: self.inputs,
-            experiment: self.experiment,
-            time_s: self.time_s,
-            sim: if self.sim_stale {
-                None
-            } else {
-                self.sim.as_ref().map(Simulator::snapshot)
-            },
-            run: self.run.clone(),
-        }
-    }
-
-    /// `fmi2SetFMUstate`: continue from `s`, entering `mode`. The simulator is rebuilt from
-    /// the state's parameters and restored from its snapshot, bit for bit.
-    pub(crate) fn restore_from(&mut self, mode: Mode, s: &Snapshot) -> Result<Status, PelvisError> {
-        s.params.validate()?;
-        let sim = match &s.sim {
-            Some(snap) => {
-                let ctx = self.context(&s.params)?;
-                let mut sim = Simulator::new(
-                    ctx,
-                    &s.params.design(),
-                    s.params.ability,
-                    s.experiment.start_s,
-                )
-                .map_err(PelvisError::while_building(Stage::StateDevice))?;
-                sim.restore(snap)?;
-                Some(sim)
-            }
-            None => None,
-        };
-        if sim.is_none()
-            && !matches!(
-                mode,
-                Mode::Instantiated | Mode::InitializationMode | Mode::Error
-            )
-        {
-            return Err(PelvisError::StateWithoutSimulator { mode });
-        }
-        self.params = s.params.clone();
-        self.inputs = s.inputs;
-        self.experiment = s.experiment;
-        self.time_s = s.time_s;
-        self.sim_stale = sim.is_none();
-        self.sim = sim;
-        self.outputs = None;
-        self.run = s.run.clone();
-        Ok(Status::Ok)
-    }
-}
