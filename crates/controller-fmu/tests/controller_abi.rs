@@ -1,15 +1,14 @@
 //! HipController.fmu through its C ABI only (unzipped, dlopened, its modelDescription.xml
-//! parsed): the exports, the control law against its closed form, illegal call sequences,
-//! bounds, null pointers and FMU states — what `fmu_abi.rs` checks for the pelvis FMU, for a
-//! second model on the same glue.
+//! parsed, by the workspace's FMU test host): the exports, the control law against its closed
+//! form, illegal call sequences, bounds, null pointers and FMU states — what
+//! `crates/fmu/tests/fmu_abi.rs` checks for the pelvis FMU, for a second model on the same
+//! glue.
 
-mod controller_support;
-mod fmu_support;
+mod support;
 
-use controller_support::{fmu, instantiate, Inst};
-use fmu_support::{State, CO_SIMULATION, ERROR, MODEL_EXCHANGE, OK};
 use std::ffi::CStr;
 use std::ptr::null_mut;
+use support::{fmu, instance, missing_exports, State, CO_SIMULATION, ERROR, MODEL_EXCHANGE, OK};
 
 const ANGLES: [&str; 3] = ["psi", "theta", "phi"];
 /// ψ is fed back on z, θ on y, φ on x.
@@ -29,14 +28,15 @@ fn strs(v: &[String]) -> Vec<&str> {
 #[test]
 fn exports_and_model_description() {
     let f = fmu();
-    assert!(f.missing.is_empty(), "not exported: {:?}", f.missing);
+    let missing = missing_exports(&f.so);
+    assert!(missing.is_empty(), "not exported: {missing:?}");
     // SAFETY: returns a static C string.
     let v = unsafe { CStr::from_ptr((f.api.fmi2GetVersion)()) };
     assert_eq!(v.to_str().unwrap(), "2.0");
-    for (i, (name, vr, _, _)) in f.vars.iter().enumerate() {
-        assert_eq!(*vr as usize, i, "{name}: value reference = position");
+    for (i, v) in f.vars.iter().enumerate() {
+        assert_eq!(v.vr as usize, i, "{}: value reference = position", v.name);
     }
-    let causality = |n: &str| f.vars[f.by_name[n]].2.clone();
+    let causality = |n: &str| f.vars[f.by_name[n]].causality.clone();
     for n in names("pelvis.", "")
         .iter()
         .chain(&names("reference.", "_dot"))
@@ -52,8 +52,8 @@ fn exports_and_model_description() {
 
 #[test]
 fn outputs_are_the_control_law() {
-    let i = Inst::new();
-    assert_eq!(i.init(None), OK);
+    let i = instance();
+    i.init(0.0, None);
     let (a, kp, kd) = (0.4, [1200.0, 2300.0, 3400.0], [45.0, 56.0, 67.0]);
     let mut p = vec![("subject.ability".to_string(), a)];
     for j in 0..3 {
@@ -63,7 +63,7 @@ fn outputs_are_the_control_law() {
     let pn: Vec<&str> = p.iter().map(|x| x.0.as_str()).collect();
     let pv: Vec<f64> = p.iter().map(|x| x.1).collect();
     assert_eq!(
-        i.set(&pn, &pv),
+        i.set_reals_by(&pn, &pv),
         OK,
         "gains are tunable after initialization"
     );
@@ -88,10 +88,10 @@ fn outputs_are_the_control_law() {
     for k in 0..20 {
         let x: Vec<[f64; 3]> = (0..5).map(|_| [next(), next(), next()]).collect();
         for (set, vals) in [&q, &qd, &r, &rd, &tau_d].iter().zip(&x) {
-            assert_eq!(i.set(&strs(set), vals), OK);
+            assert_eq!(i.set_reals_by(&strs(set), vals), OK);
         }
         assert_eq!(i.do_step(k as f64 * 0.01, 0.01), OK);
-        let (s, tau) = i.get(&strs(&out));
+        let (s, tau) = i.get_reals_by(&strs(&out));
         assert_eq!(s, OK);
         for j in 0..3 {
             let want = a * x[4][j] + (kp[j] * (x[2][j] - x[0][j]) + kd[j] * (x[3][j] - x[1][j]));
@@ -114,44 +114,45 @@ fn illegal_calls_and_values_are_errors() {
         (CO_SIMULATION, None),
         (MODEL_EXCHANGE, Some(f.guid.as_str())),
     ] {
-        let (c, log) = instantiate(ty, guid);
-        assert!(c.is_null());
+        let Err(log) = f.instantiate(Some("ctrl"), ty, guid, false) else {
+            panic!("an instance of fmuType {ty} with GUID {guid:?}");
+        };
         assert!(!log.lock().unwrap().is_empty(), "a message says why");
     }
-    let i = Inst::new();
+    let i = instance();
     assert_eq!(i.do_step(0.0, 0.1), ERROR);
     assert!(i.logged("illegal call sequence"));
     assert_eq!(i.reset(), OK);
-    assert_eq!(i.init(Some(1.0)), OK);
-    assert_eq!(i.set(&["hip.torque_x"], &[1.0]), ERROR);
+    i.init(0.0, Some(1.0));
+    assert_eq!(i.set_reals_by(&["hip.torque_x"], &[1.0]), ERROR);
     assert!(i.logged("is an output"));
     assert_eq!(i.reset(), OK);
-    assert_eq!(i.init(Some(1.0)), OK);
+    i.init(0.0, Some(1.0));
     // Bounds: the whole call is refused, nothing changes.
     let before = i.real("gain.kp_phi");
     assert_eq!(
-        i.set(&["gain.kp_phi", "subject.ability"], &[1.0, 1.5]),
+        i.set_reals_by(&["gain.kp_phi", "subject.ability"], &[1.0, 1.5]),
         ERROR
     );
     assert!(i.logged("above its maximum 1"));
     assert_eq!(i.reset(), OK);
-    assert_eq!(i.init(Some(1.0)), OK);
+    i.init(0.0, Some(1.0));
     assert_eq!(i.real("gain.kp_phi"), before);
-    assert_eq!(i.set(&["gain.kd_psi"], &[-1.0]), ERROR);
+    assert_eq!(i.set_reals_by(&["gain.kd_psi"], &[-1.0]), ERROR);
     assert_eq!(i.reset(), OK);
-    assert_eq!(i.init(Some(1.0)), OK);
-    assert_eq!(i.set(&["pelvis.psi"], &[f64::NAN]), ERROR);
+    i.init(0.0, Some(1.0));
+    assert_eq!(i.set_reals_by(&["pelvis.psi"], &[f64::NAN]), ERROR);
     // Communication points and the stop time.
     assert_eq!(i.reset(), OK);
-    assert_eq!(i.init(Some(1.0)), OK);
+    i.init(0.0, Some(1.0));
     assert_eq!(i.do_step(0.0, 0.5), OK);
     assert_eq!(i.do_step(0.4, 0.1), ERROR);
     assert!(i.logged("does not match the FMU's time"));
     assert_eq!(i.reset(), OK);
-    assert_eq!(i.init(Some(1.0)), OK);
+    i.init(0.0, Some(1.0));
     assert_eq!(i.do_step(0.0, 0.0), ERROR);
     assert_eq!(i.reset(), OK);
-    assert_eq!(i.init(Some(1.0)), OK);
+    i.init(0.0, Some(1.0));
     assert_eq!(i.do_step(0.0, 1.5), ERROR);
     assert!(i.logged("past the stop time"));
 }
@@ -166,32 +167,32 @@ fn null_pointers_are_errors_not_crashes() {
         assert_eq!((a.fmi2GetReal)(n, std::ptr::null(), 0, null_mut()), ERROR);
         (a.fmi2FreeInstance)(n);
     }
-    let i = Inst::new();
-    assert_eq!(i.init(None), OK);
+    let i = instance();
+    i.init(0.0, None);
     let vr = [fmu().vr("hip.torque_x")];
     // SAFETY: a live instance; the null arrays are refused.
     unsafe {
-        assert_eq!((a.fmi2GetReal)(i.c, vr.as_ptr(), 1, null_mut()), ERROR);
+        assert_eq!((a.fmi2GetReal)(i.c(), vr.as_ptr(), 1, null_mut()), ERROR);
         assert!(i.logged("value[] is NULL"));
         assert_eq!(i.reset(), OK);
         assert_eq!(
-            (a.fmi2SetReal)(i.c, std::ptr::null(), 1, [1.0].as_ptr()),
+            (a.fmi2SetReal)(i.c(), std::ptr::null(), 1, [1.0].as_ptr()),
             ERROR
         );
         assert_eq!(i.reset(), OK);
-        assert_eq!((a.fmi2SetFMUstate)(i.c, null_mut()), ERROR);
+        assert_eq!((a.fmi2SetFMUstate)(i.c(), null_mut()), ERROR);
         // A Real of the table asked for as an Integer.
         let mut x = 0;
-        assert_eq!((a.fmi2GetInteger)(i.c, vr.as_ptr(), 1, &mut x), ERROR);
+        assert_eq!((a.fmi2GetInteger)(i.c(), vr.as_ptr(), 1, &mut x), ERROR);
     }
 }
 
 #[test]
 fn fmu_state_get_set_serialize() {
-    let a = Inst::new();
-    assert_eq!(a.init(None), OK);
+    let a = instance();
+    a.init(0.0, None);
     assert_eq!(
-        a.set(&["pelvis.theta", "gain.kp_theta"], &[0.02, 500.0]),
+        a.set_reals_by(&["pelvis.theta", "gain.kp_theta"], &[0.02, 500.0]),
         OK
     );
     assert_eq!(a.do_step(0.0, 0.3), OK);
@@ -200,27 +201,30 @@ fn fmu_state_get_set_serialize() {
     let want = a.real("hip.torque_y");
     assert_eq!(want, 0.6 * 0.0 + 500.0 * -0.02 + 800.0 * 0.0);
     // Change everything, then go back.
-    assert_eq!(a.set(&["pelvis.theta", "gain.kp_theta"], &[0.5, 1.0]), OK);
+    assert_eq!(
+        a.set_reals_by(&["pelvis.theta", "gain.kp_theta"], &[0.5, 1.0]),
+        OK
+    );
     assert_eq!(a.do_step(0.3, 0.3), OK);
     assert_eq!(a.set_state(s), OK);
     assert_eq!(a.real("hip.torque_y"), want);
     assert_eq!(a.real("time"), 0.3);
     // Serialized into another instance: the same values.
     let bytes = a.serialize(s);
-    let b = Inst::new();
+    let b = instance();
     let mut sb: State = null_mut();
     assert_eq!(b.deserialize(&bytes, &mut sb), OK);
     assert_eq!(b.set_state(sb), OK);
     assert_eq!(b.real("hip.torque_y"), want);
     assert_eq!(b.do_step(0.3, 0.1), OK, "continues from t = 0.3 s");
     // Corrupt or foreign bytes are refused.
-    let c = Inst::new();
+    let c = instance();
     let mut bad = bytes.clone();
     let last = bad.len() - 1;
     bad[last] ^= 0xff;
     let mut sc: State = null_mut();
     assert_eq!(c.deserialize(&bad, &mut sc), ERROR);
-    let c = Inst::new();
+    let c = instance();
     assert_eq!(c.deserialize(&bytes[..bytes.len() - 1], &mut sc), ERROR);
     assert_eq!(a.free_state(&mut s), OK);
     assert!(s.is_null());
