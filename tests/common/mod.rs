@@ -43,7 +43,7 @@ pub fn random_design(rng: &mut Rng, body_weight_n: f64) -> Design {
 /// stable and damped optimum (not the damped job's extra seeds, `*_seed<N>`, nor the jobs'
 /// starts, `*.start`).
 pub fn study_designs() -> Vec<(String, Design, f64)> {
-    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/study");
+    let dir = workspace_root().join("docs/study");
     let mut out: Vec<(String, Design, f64)> = std::fs::read_dir(&dir)
         .unwrap()
         .flatten()
@@ -87,4 +87,13 @@ pub fn free_pelvis_model() -> pelvic_core::model::dynamics::Model {
         ..Options::default()
     };
     Model::new(subject, gait, options).unwrap()
+}
+
+/// The workspace root: the first folder up from the manifest of the crate whose test includes
+/// this module that holds the lock file.
+fn workspace_root() -> &'static std::path::Path {
+    std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .ancestors()
+        .find(|d| d.join("Cargo.lock").is_file())
+        .expect("the workspace root above the manifest")
 }

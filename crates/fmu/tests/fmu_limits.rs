@@ -3,13 +3,13 @@
 //! watchdog (`with_watchdog`), which only catches a hang; each child asserts on the statuses
 //! and messages, never on wall time.
 
-mod fmu_support;
+mod support;
 
 use fmi_glue::fmi2::Func;
 use fmi_glue::mode::Function;
 use fmi_glue::Mode;
-use fmu_support::*;
 use std::time::Duration;
+use support::*;
 
 /// Far longer than any of these children needs (< 1 s), far shorter than the old hangs.
 const WATCHDOG: Duration = Duration::from_secs(120);
@@ -29,7 +29,7 @@ fn start_time_5e16_is_refused_and_nothing_hangs() {
         "start_time_5e16_is_refused_and_nothing_hangs",
         WATCHDOG,
         || {
-            let i = Inst::new("far");
+            let i = fmu().instance("far");
             let s = i.setup(5e16, None);
             if s == OK {
                 // The old FMU accepted it; this step never returned.
@@ -54,7 +54,7 @@ fn start_time_minus_1e17_is_refused_and_nothing_hangs() {
         "start_time_minus_1e17_is_refused_and_nothing_hangs",
         WATCHDOG,
         || {
-            let i = Inst::new("past");
+            let i = fmu().instance("past");
             let s = i.setup(-1e17, None);
             if s == OK {
                 i.enter_init();
@@ -64,12 +64,12 @@ fn start_time_minus_1e17_is_refused_and_nothing_hangs() {
             assert_eq!(s, ERROR, "{:?}", i.messages());
             assert!(last_error(&i).contains("startTime = -100000000000000000 s"));
             // The edge of the range is fine, and a step may not leave it.
-            let j = Inst::new("edge");
+            let j = fmu().instance("edge");
             j.init(1e6 - 0.5, None);
             assert_eq!(j.do_step(1e6 - 0.5, 0.25), OK, "{:?}", j.messages());
             assert_eq!(j.do_step(1e6 - 0.25, 0.5), ERROR);
             assert!(last_error(&j).contains("outside the admissible range"));
-            let k = Inst::new("stop");
+            let k = fmu().instance("stop");
             assert_eq!(k.setup(0.0, Some(1e7)), ERROR);
             assert!(last_error(&k).contains("stopTime = 10000000 s"));
         },
@@ -82,7 +82,7 @@ fn a_step_needing_1e9_rk4_steps_is_refused_before_any_work() {
         "a_step_needing_1e9_rk4_steps_is_refused_before_any_work",
         WATCHDOG,
         || {
-            let i = Inst::new("long");
+            let i = fmu().instance("long");
             assert_eq!(i.set_real_by("solver.max_step", 1e-6), OK);
             i.init(0.0, None);
             let theta = i.real("pelvis.theta");
@@ -98,7 +98,7 @@ fn a_step_needing_1e9_rk4_steps_is_refused_before_any_work() {
             assert_eq!(i.real("time"), 0.0);
             assert_eq!(i.real("pelvis.theta"), theta);
             // A step within the budget (≈ 0.2 s at this max_step) is taken.
-            let j = Inst::new("short");
+            let j = fmu().instance("short");
             assert_eq!(j.set_real_by("solver.max_step", 1e-6), OK);
             j.init(0.0, None);
             assert_eq!(j.do_step(0.0, 0.05), OK, "{:?}", j.messages());
@@ -108,7 +108,7 @@ fn a_step_needing_1e9_rk4_steps_is_refused_before_any_work() {
 
 #[test]
 fn logging_is_capped_per_call() {
-    let i = logging_instance("chatty");
+    let i = fmu().logging_instance("chatty");
     // The default run diverges (60°) after ≈ 66 s; with 1 s strides and the widest limit it
     // walks ≈ 136 s.
     assert_eq!(i.set_real_by("gait.stride_time", 1.0), OK);
@@ -161,7 +161,7 @@ fn logging_is_capped_per_call() {
 /// A state of an initialized instance after a few steps, serialized, with the instance.
 /// (Steps of 0.0123 s: the time, ≈ 0.3075 s, is no other value of the state.)
 fn stepped_state(name: &str) -> (Inst, Vec<u8>) {
-    let i = Inst::new(name);
+    let i = fmu().instance(name);
     i.init(0.0, None);
     for _ in 0..25 {
         assert_eq!(i.do_step(i.real("time"), 0.0123), OK);
@@ -180,7 +180,7 @@ fn a_state_with_nan_in_a_pelvis_angle_is_refused() {
     let (forged, n) = replace_f64(&bytes, theta, f64::NAN);
     assert_eq!(n, 1, "pelvis.theta occurs once in the state");
     let forged = rechecksum(forged);
-    let j = Inst::new("victim");
+    let j = fmu().instance("victim");
     let mut s: State = std::ptr::null_mut();
     let status = j.deserialize(&forged, &mut s);
     let e = last_error(&j);
@@ -190,7 +190,7 @@ fn a_state_with_nan_in_a_pelvis_angle_is_refused() {
         "{e}"
     );
     // The untouched state is accepted, with a recomputed checksum too.
-    let k = Inst::new("fine");
+    let k = fmu().instance("fine");
     assert_eq!(k.deserialize(&rechecksum(bytes), &mut s), OK);
     assert_eq!(k.set_state(s), OK);
     assert_eq!(k.real("pelvis.theta"), theta);
@@ -205,7 +205,7 @@ fn a_state_at_minus_1e17_s_is_refused_and_nothing_hangs() {
             let (i, bytes) = stepped_state("time");
             let (forged, n) = replace_f64(&bytes, i.real("time"), -1e17);
             assert!(n >= 2, "the time occurs in the state and the simulator");
-            let j = Inst::new("victim");
+            let j = fmu().instance("victim");
             let mut s: State = std::ptr::null_mut();
             let status = j.deserialize(&rechecksum(forged), &mut s);
             if status == OK {
@@ -226,7 +226,7 @@ fn a_state_at_minus_1e17_s_is_refused_and_nothing_hangs() {
 #[test]
 fn a_state_of_another_version_is_refused_naming_both() {
     let (_i, bytes) = stepped_state("versions");
-    let j = Inst::new("reader");
+    let j = fmu().instance("reader");
     let mut s: State = std::ptr::null_mut();
     // Snapshot version (bytes 12..16) newer, then older, than this FMU's.
     let ours = pelvic_fmu::snapshot::STATE_VERSION;
@@ -253,7 +253,7 @@ fn a_state_of_another_version_is_refused_naming_both() {
 /// docs/FMU.md lists exactly the functions the FMU accepts after an `fmi2Error`.
 #[test]
 fn docs_list_the_calls_allowed_after_an_error() {
-    let doc = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/docs/FMU.md"))
+    let doc = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../../docs/FMU.md"))
         .expect("docs/FMU.md");
     let doc = doc.split_whitespace().collect::<Vec<_>>().join(" ");
     let start = doc
@@ -271,7 +271,7 @@ fn docs_list_the_calls_allowed_after_an_error() {
         .collect();
     assert_eq!(listed, allowed);
     // And the FMU does accept them: a few through the C ABI.
-    let i = Inst::new("err");
+    let i = fmu().instance("err");
     assert_eq!(i.do_step(0.0, 0.1), ERROR);
     assert_eq!(i.get_real(&[fmu().vr("time")]).0, OK);
     let mut s: State = std::ptr::null_mut();

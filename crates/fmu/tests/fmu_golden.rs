@@ -9,10 +9,15 @@ use std::path::Path;
 
 const REGENERATE: &str = "regenerate with `cargo run -p fmu_build -- --write-golden`";
 
+/// The workspace root (this crate is `<root>/crates/fmu`).
+fn root() -> &'static Path {
+    Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../.."))
+}
+
 /// The golden file at `rel` (from the workspace root) equals `generated`; the panic names
 /// the first line that differs.
 fn check_golden(rel: &str, generated: &str) -> String {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join(rel);
+    let path = root().join(rel);
     let golden = std::fs::read_to_string(&path)
         .unwrap_or_else(|e| panic!("{}: {e}; {REGENERATE}", path.display()));
     if golden != generated {
@@ -63,8 +68,7 @@ fn documented_variable_table_is_current() {
         current == FMU_MD,
         "the variable table of docs/FMU.md is stale; {REGENERATE}"
     );
-    let on_disk =
-        std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/FMU.md")).unwrap();
+    let on_disk = std::fs::read_to_string(root().join("docs/FMU.md")).unwrap();
     assert!(
         on_disk == FMU_MD,
         "docs/FMU.md changed since this test was built"

@@ -1,15 +1,15 @@
 //! Instantiating and freeing the FMU does not grow the process' memory. Its own test binary,
 //! so that no other test allocates in the same process while the resident size is measured.
 
-mod fmu_support;
+mod support;
 
-use fmu_support::*;
 use std::ptr::null_mut;
+use support::*;
 
 #[test]
 fn instantiate_free_cycles_do_not_grow_memory() {
     let once = |k: usize| {
-        let i = Inst::new("cycle");
+        let i = fmu().instance("cycle");
         assert_eq!(i.set_real_by("device.f_g", 600.0), OK);
         if k % 50 == 0 {
             i.init(0.0, None);

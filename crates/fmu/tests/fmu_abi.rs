@@ -2,14 +2,14 @@
 //! parsed. Full simulations against the library's own Simulator, every illegal call
 //! sequence, null pointers, FMU states, interleaved instances, threads, and memory.
 
-mod fmu_support;
+mod support;
 
-use fmu_support::*;
 use pelvic_core::model::Design;
 use pelvic_core::sim::{SimContext, Simulator};
 use pelvic_fmu::variables::{self as table, Access};
 use std::ffi::{c_int, CStr};
 use std::ptr::null_mut;
+use support::*;
 
 const STRIDE: f64 = 1.44;
 
@@ -30,7 +30,7 @@ fn library_sim(design: &Design, ability: f64, t0: f64) -> Simulator {
 
 /// Every Real output of `inst` in table order.
 fn outputs_of(inst: &Inst) -> Vec<f64> {
-    let vrs: Vec<Vr> = real_outputs().iter().map(|(_, v)| *v).collect();
+    let vrs: Vec<Vr> = fmu().real_outputs().iter().map(|(_, v)| *v).collect();
     let (s, v) = inst.get_real(&vrs);
     assert_eq!(s, OK, "{:?}", inst.messages());
     v
@@ -39,7 +39,8 @@ fn outputs_of(inst: &Inst) -> Vec<f64> {
 /// The same outputs from the library's simulator, through the library's variable table.
 fn outputs_of_sim(sim: &Simulator) -> Vec<f64> {
     let o = sim.outputs();
-    real_outputs()
+    fmu()
+        .real_outputs()
         .iter()
         .map(|(name, _)| match table::by_name(name).unwrap().access {
             Access::Output(id) => id.value(&o),
@@ -183,7 +184,7 @@ fn exports_and_model_description() {
 fn full_simulation_matches_the_library() {
     let h = 0.0072;
     let steps = (2.0 * STRIDE / h).round() as usize;
-    let inst = Inst::new("full");
+    let inst = fmu().instance("full");
     inst.init(0.0, Some(2.0 * STRIDE));
     let mut sim = library_sim(&Design::table2(), 0.0, 0.0);
     let mut worst = 0.0f64;
@@ -227,14 +228,14 @@ fn full_simulation_matches_the_library() {
         let a = outputs_of(&inst);
         let b = outputs_of_sim(&sim);
         for (i, (x, y)) in a.iter().zip(&b).enumerate() {
-            assert!(x.is_finite(), "{} is not finite", real_outputs()[i].0);
+            assert!(x.is_finite(), "{} is not finite", fmu().real_outputs()[i].0);
             let d = (x - y).abs() / y.abs().max(1.0);
             worst = worst.max(d);
             assert!(
                 d <= 1e-12,
                 "t = {}: {} = {x} vs {y}",
                 t + h,
-                real_outputs()[i].0
+                fmu().real_outputs()[i].0
             );
         }
         assert_eq!(inst.real("time"), t + h);
@@ -252,8 +253,8 @@ fn full_simulation_matches_the_library() {
 fn variable_communication_steps_land_on_the_same_trajectory() {
     // One instance steps 1 ms, the other irregular steps; both reach t = 0.72 s (a stance
     // switch) and agree to integrator accuracy (both take RK4 steps ≤ 7.2 ms).
-    let a = Inst::new("fine");
-    let b = Inst::new("irregular");
+    let a = fmu().instance("fine");
+    let b = fmu().instance("irregular");
     a.init(0.0, None);
     b.init(0.0, None);
     for k in 0..720 {
@@ -277,7 +278,7 @@ fn variable_communication_steps_land_on_the_same_trajectory() {
 
 #[test]
 fn start_values_and_parameters() {
-    let inst = Inst::new("params");
+    let inst = fmu().instance("params");
     // Start values in Initialization Mode reproduce Table 2.
     assert_eq!(inst.setup(0.0, None), OK);
     assert_eq!(inst.enter_init(), OK);
@@ -312,7 +313,7 @@ fn start_values_and_parameters() {
 #[test]
 fn dampers_set_in_the_fmu_run_as_in_the_library() {
     // Default 0 (the paper's device); 30 N·s/m on every rod gives the library's damped run.
-    let inst = Inst::new("dampers");
+    let inst = fmu().instance("dampers");
     assert_eq!(inst.setup(0.0, None), OK);
     assert_eq!(inst.enter_init(), OK);
     for i in 1..=6 {
@@ -345,8 +346,8 @@ fn dampers_set_in_the_fmu_run_as_in_the_library() {
 
 #[test]
 fn tunable_parameters_and_inputs_change_the_run() {
-    let base = Inst::new("base");
-    let tuned = Inst::new("tuned");
+    let base = fmu().instance("base");
+    let tuned = fmu().instance("tuned");
     base.init(0.0, None);
     tuned.init(0.0, None);
     let h = 0.001;
@@ -402,8 +403,9 @@ fn illegal_call_sequences_are_errors() {
         ),
         (Some("x"), 7, Some(f.guid.as_str()), "not an fmi2Type"),
     ] {
-        let (c, log) = instantiate(name, ty, guid, false);
-        assert!(c.is_null(), "{why}");
+        let Err(log) = f.instantiate(name, ty, guid, false) else {
+            panic!("{why}: an instance");
+        };
         let log = log.lock().unwrap();
         assert!(
             log.iter()
@@ -413,10 +415,12 @@ fn illegal_call_sequences_are_errors() {
     }
 
     // Model Exchange is offered beside Co-Simulation: an instance.
-    let (c, _log) = instantiate(Some("x"), MODEL_EXCHANGE, Some(f.guid.as_str()), false);
-    assert!(!c.is_null(), "a Model Exchange instance");
-    // SAFETY: `c` is a live instance of this FMU, freed once and not used afterwards.
-    unsafe { (f.api.fmi2FreeInstance)(c) };
+    // (freed when the `Inst` is dropped, at once)
+    assert!(
+        f.instantiate(Some("x"), MODEL_EXCHANGE, Some(f.guid.as_str()), false)
+            .is_ok(),
+        "a Model Exchange instance"
+    );
 
     let illegal = |inst: &Inst, status: c_int| {
         assert_eq!(status, ERROR);
@@ -427,16 +431,16 @@ fn illegal_call_sequences_are_errors() {
         );
     };
     // Instantiated: no stepping, no getting, no exit, no terminate.
-    let i = Inst::new("seq");
+    let i = fmu().instance("seq");
     illegal(&i, i.do_step(0.0, 0.1));
-    let i = Inst::new("seq");
+    let i = fmu().instance("seq");
     illegal(&i, i.get_real(&[vr("pelvis.psi")]).0);
-    let i = Inst::new("seq");
+    let i = fmu().instance("seq");
     illegal(&i, i.exit_init());
-    let i = Inst::new("seq");
+    let i = fmu().instance("seq");
     illegal(&i, i.terminate());
     // Initialization Mode: no stepping, no second setup.
-    let i = Inst::new("seq");
+    let i = fmu().instance("seq");
     assert_eq!(i.enter_init(), OK);
     illegal(&i, i.setup(0.0, None));
     // After an error the instance stays in the Error state until reset.
@@ -448,31 +452,31 @@ fn illegal_call_sequences_are_errors() {
     assert_eq!(i.terminate(), OK);
     illegal(&i, i.terminate());
     // CancelStep is never legal (no asynchronous steps).
-    let i = Inst::new("seq");
+    let i = fmu().instance("seq");
     i.init(0.0, None);
     // SAFETY: a live instance.
-    illegal(&i, unsafe { (f.api.fmi2CancelStep)(i.c) });
+    illegal(&i, unsafe { (f.api.fmi2CancelStep)(i.c()) });
 
     // A fixed parameter after initialization.
-    let i = Inst::new("fixed");
+    let i = fmu().instance("fixed");
     i.init(0.0, None);
     assert_eq!(i.set_real_by("subject.mass", 80.0), ERROR);
     assert!(i.logged("`subject.mass` is a fixed parameter"));
-    let i = Inst::new("fixed");
+    let i = fmu().instance("fixed");
     i.init(0.0, None);
     assert_eq!(i.set_integer(&[vr("gait.harmonics")], &[6]), ERROR);
     // Outputs cannot be set; types must match.
-    let i = Inst::new("out");
+    let i = fmu().instance("out");
     assert_eq!(i.set_real_by("pelvis.psi", 0.1), ERROR);
     assert!(i.logged("is an output"));
-    let i = Inst::new("type");
+    let i = fmu().instance("type");
     assert_eq!(i.set_real(&[vr("device.preset")], &[1.0]), ERROR);
-    let i = Inst::new("vr");
+    let i = fmu().instance("vr");
     assert_eq!(i.set_real(&[100_000], &[1.0]), ERROR);
     assert!(i.logged("unknown value reference 100000"));
 
     // Communication points.
-    let i = Inst::new("points");
+    let i = fmu().instance("points");
     i.init(0.0, Some(1.0));
     assert_eq!(i.do_step(0.0, 0.1), OK);
     assert_eq!(
@@ -487,12 +491,12 @@ fn illegal_call_sequences_are_errors() {
         (-0.1, "must be > 0"),
         (f64::NAN, "finite"),
     ] {
-        let i = Inst::new("h");
+        let i = fmu().instance("h");
         i.init(0.0, None);
         assert_eq!(i.do_step(0.0, h), ERROR);
         assert!(i.logged(why), "{why}: {:?}", i.messages());
     }
-    let i = Inst::new("stop");
+    let i = fmu().instance("stop");
     i.init(0.0, Some(0.5));
     assert_eq!(i.do_step(0.0, 0.4), OK);
     assert_eq!(
@@ -500,26 +504,26 @@ fn illegal_call_sequences_are_errors() {
         OK,
         "the stop time is compared with a tolerance"
     );
-    let i = Inst::new("stop");
+    let i = fmu().instance("stop");
     i.init(0.0, Some(0.5));
     assert_eq!(i.do_step(0.0, 0.6), ERROR);
     assert!(i.logged("past the stop time 0.5"));
 
     // Unsupported functions: fmi2Error with a message, no crash.
-    let i = Inst::new("unsupported");
+    let i = fmu().instance("unsupported");
     i.init(0.0, None);
     let (v, o) = ([vr("pelvis.psi")], [1 as c_int]);
     let mut x = [0.0f64];
     // SAFETY: a live instance and one-element arrays.
     unsafe {
         assert_eq!(
-            (f.api.fmi2GetRealOutputDerivatives)(i.c, v.as_ptr(), 1, o.as_ptr(), x.as_mut_ptr()),
+            (f.api.fmi2GetRealOutputDerivatives)(i.c(), v.as_ptr(), 1, o.as_ptr(), x.as_mut_ptr()),
             ERROR
         );
         assert!(i.logged("maxOutputDerivativeOrder"));
         assert_eq!(i.reset(), OK);
         assert_eq!(
-            (f.api.fmi2SetRealInputDerivatives)(i.c, v.as_ptr(), 1, o.as_ptr(), x.as_ptr()),
+            (f.api.fmi2SetRealInputDerivatives)(i.c(), v.as_ptr(), 1, o.as_ptr(), x.as_ptr()),
             ERROR
         );
         assert!(i.logged("canInterpolateInputs"));
@@ -527,7 +531,7 @@ fn illegal_call_sequences_are_errors() {
         i.init(0.0, None);
         assert_eq!(
             (f.api.fmi2GetDirectionalDerivative)(
-                i.c,
+                i.c(),
                 v.as_ptr(),
                 1,
                 v.as_ptr(),
@@ -539,24 +543,24 @@ fn illegal_call_sequences_are_errors() {
         );
         assert!(i.logged("providesDirectionalDerivative"));
         let mut p = std::ptr::null::<std::ffi::c_char>();
-        assert_eq!((f.api.fmi2GetString)(i.c, v.as_ptr(), 1, &mut p), ERROR);
+        assert_eq!((f.api.fmi2GetString)(i.c(), v.as_ptr(), 1, &mut p), ERROR);
     }
     // Status functions: what can be delivered is, the rest is fmi2Discard.
-    let i = Inst::new("status");
+    let i = fmu().instance("status");
     i.init(0.0, None);
     assert_eq!(i.do_step(0.0, 0.1), OK);
     assert_eq!(i.real_status(LAST_SUCCESSFUL_TIME), (OK, 0.1));
     assert_eq!(i.boolean_status(TERMINATED), (OK, 0));
     let mut st = -1;
     // SAFETY: a live instance.
-    assert_eq!(unsafe { (f.api.fmi2GetStatus)(i.c, 0, &mut st) }, DISCARD);
+    assert_eq!(unsafe { (f.api.fmi2GetStatus)(i.c(), 0, &mut st) }, DISCARD);
     assert_eq!(i.real_status(99).0, DISCARD);
 }
 
 #[test]
 fn keep_out_and_unbuildable_designs() {
     // Before initialization the keep-out is checked at fmi2ExitInitializationMode.
-    let i = Inst::new("keepout");
+    let i = fmu().instance("keepout");
     assert_eq!(
         i.set_real(
             &[vr("device.rod[2].x_o"), vr("device.rod[2].y_o")],
@@ -569,7 +573,7 @@ fn keep_out_and_unbuildable_designs() {
     assert!(i.logged("keep-out"), "{:?}", i.messages());
     assert!(i.logged("device.rod[2].x_o"));
     // After initialization a tunable change is checked when set, and nothing changes.
-    let i = Inst::new("keepout");
+    let i = fmu().instance("keepout");
     i.init(0.0, None);
     assert_eq!(
         i.set_real(
@@ -581,7 +585,7 @@ fn keep_out_and_unbuildable_designs() {
     assert!(i.logged("keep-out"));
     assert_eq!(i.real("device.rod[2].x_o"), 0.51);
     // f_g above the subject's body weight.
-    let i = Inst::new("fg");
+    let i = fmu().instance("fg");
     assert_eq!(i.set_real_by("subject.mass", 50.0), OK);
     assert_eq!(i.set_real_by("device.f_g", 600.0), OK);
     assert_eq!(i.enter_init(), OK);
@@ -592,7 +596,7 @@ fn keep_out_and_unbuildable_designs() {
 #[test]
 fn divergence_is_a_discard_with_the_last_good_time() {
     // No device, no ability: the open-loop pelvis falls over within a few cycles.
-    let i = Inst::new("diverge");
+    let i = fmu().instance("diverge");
     assert_eq!(i.set_integer(&[vr("device.preset")], &[1]), OK);
     i.init(0.0, None);
     let mut sim = library_sim(&Design::none(), 0.0, 0.0);
@@ -660,61 +664,61 @@ fn null_pointers_are_errors_not_crashes() {
             ERROR
         );
     }
-    let i = Inst::new("nulls");
+    let i = fmu().instance("nulls");
     i.init(0.0, None);
     // SAFETY: a live instance; the null arrays are refused.
     unsafe {
         assert_eq!(
-            (f.api.fmi2GetReal)(i.c, std::ptr::null(), 0, null_mut()),
+            (f.api.fmi2GetReal)(i.c(), std::ptr::null(), 0, null_mut()),
             OK,
             "nvr = 0"
         );
         assert_eq!(
-            (f.api.fmi2GetReal)(i.c, std::ptr::null(), 1, null_mut()),
+            (f.api.fmi2GetReal)(i.c(), std::ptr::null(), 1, null_mut()),
             ERROR
         );
         assert!(i.logged("vr[] is NULL"));
     }
-    let i = Inst::new("nulls");
+    let i = fmu().instance("nulls");
     i.init(0.0, None);
     let v = [vr("pelvis.psi")];
     // SAFETY: as above.
     unsafe {
-        assert_eq!((f.api.fmi2GetReal)(i.c, v.as_ptr(), 1, null_mut()), ERROR);
+        assert_eq!((f.api.fmi2GetReal)(i.c(), v.as_ptr(), 1, null_mut()), ERROR);
         assert!(i.logged("value[] is NULL"));
         assert_eq!(i.reset(), OK);
         i.init(0.0, None);
         assert_eq!(
-            (f.api.fmi2SetReal)(i.c, v.as_ptr(), 1, std::ptr::null()),
+            (f.api.fmi2SetReal)(i.c(), v.as_ptr(), 1, std::ptr::null()),
             ERROR
         );
         assert_eq!(i.reset(), OK);
         i.init(0.0, None);
-        assert_eq!((f.api.fmi2GetFMUstate)(i.c, null_mut()), ERROR);
+        assert_eq!((f.api.fmi2GetFMUstate)(i.c(), null_mut()), ERROR);
         assert_eq!(i.reset(), OK);
         i.init(0.0, None);
         assert_eq!(
-            (f.api.fmi2GetRealStatus)(i.c, LAST_SUCCESSFUL_TIME, null_mut()),
+            (f.api.fmi2GetRealStatus)(i.c(), LAST_SUCCESSFUL_TIME, null_mut()),
             ERROR
         );
         assert_eq!(i.reset(), OK);
         let mut none: State = null_mut();
         assert_eq!(
-            (f.api.fmi2FreeFMUstate)(i.c, &mut none),
+            (f.api.fmi2FreeFMUstate)(i.c(), &mut none),
             OK,
             "freeing NULL is a no-op"
         );
-        assert_eq!((f.api.fmi2FreeFMUstate)(i.c, null_mut()), OK);
-        assert_eq!((f.api.fmi2SetFMUstate)(i.c, null_mut()), ERROR);
+        assert_eq!((f.api.fmi2FreeFMUstate)(i.c(), null_mut()), OK);
+        assert_eq!((f.api.fmi2SetFMUstate)(i.c(), null_mut()), ERROR);
         assert_eq!(i.reset(), OK);
         let mut sz = 0usize;
         assert_eq!(
-            (f.api.fmi2SerializedFMUstateSize)(i.c, null_mut(), &mut sz),
+            (f.api.fmi2SerializedFMUstateSize)(i.c(), null_mut(), &mut sz),
             ERROR
         );
         assert_eq!(i.reset(), OK);
         assert_eq!(
-            (f.api.fmi2DeSerializeFMUstate)(i.c, std::ptr::null(), 0, &mut none),
+            (f.api.fmi2DeSerializeFMUstate)(i.c(), std::ptr::null(), 0, &mut none),
             ERROR
         );
     }
@@ -732,7 +736,7 @@ fn run_outputs(inst: &Inst, from_step: usize, to_step: usize, h: f64) -> Vec<u64
 #[test]
 fn fmu_state_get_set_serialize() {
     let h = 0.005;
-    let a = Inst::new("a");
+    let a = fmu().instance("a");
     a.init(0.0, None);
     run_outputs(&a, 0, 40, h);
     let mut s: State = null_mut();
@@ -756,7 +760,7 @@ fn fmu_state_get_set_serialize() {
     run_outputs(&a, 0, 40, h);
     assert_eq!(a.get_state(&mut s40), OK);
     let bytes = a.serialize(s40);
-    let b = Inst::new("b");
+    let b = fmu().instance("b");
     let mut sb: State = null_mut();
     assert_eq!(b.deserialize(&bytes, &mut sb), OK);
     assert_eq!(b.set_state(sb), OK, "{:?}", b.messages());
@@ -764,21 +768,21 @@ fn fmu_state_get_set_serialize() {
     // A state of another instance is refused; so are corrupt bytes.
     assert_eq!(b.set_state(s40), ERROR);
     assert!(b.logged("is not an FMU state of this instance"));
-    let c = Inst::new("c");
+    let c = fmu().instance("c");
     let mut bad = bytes.clone();
     bad[40] ^= 0xff;
     let mut sc: State = null_mut();
     assert_eq!(c.deserialize(&bad, &mut sc), ERROR);
     assert!(c.logged("corrupt"));
-    let c = Inst::new("c");
+    let c = fmu().instance("c");
     assert_eq!(c.deserialize(&bytes[..bytes.len() - 1], &mut sc), ERROR);
-    let c = Inst::new("c");
+    let c = fmu().instance("c");
     let mut wrong = bytes.clone();
     wrong[16] ^= 1; // the token hash (after magic, format and state version)
     assert_eq!(c.deserialize(&wrong, &mut sc), ERROR);
     assert!(c.logged("different FMU"));
     // A state taken in Instantiated restores parameters and mode.
-    let d = Inst::new("d");
+    let d = fmu().instance("d");
     assert_eq!(d.set_real_by("device.f_g", 500.0), OK);
     let mut sd: State = null_mut();
     assert_eq!(d.get_state(&mut sd), OK);
@@ -787,7 +791,7 @@ fn fmu_state_get_set_serialize() {
     assert_eq!(d.enter_init(), OK, "back in Instantiated");
     assert_eq!(d.real("device.f_g"), 500.0);
     // A saved state brings an instance back from the Error state.
-    let e = Inst::new("e");
+    let e = fmu().instance("e");
     e.init(0.0, None);
     run_outputs(&e, 0, 40, h);
     let mut se: State = null_mut();
@@ -805,8 +809,8 @@ fn fmu_state_get_set_serialize() {
 #[test]
 fn interleaved_instances_stay_independent() {
     let h = 0.004;
-    let a = Inst::new("a");
-    let b = Inst::new("b");
+    let a = fmu().instance("a");
+    let b = fmu().instance("b");
     assert_eq!(b.set_real_by("subject.ability", 1.0), OK);
     assert_eq!(b.set_real_by("device.f_g", 300.0), OK);
     a.init(0.0, None);
@@ -835,7 +839,7 @@ fn instances_in_threads() {
             .iter()
             .map(|&(ability, f_g)| {
                 scope.spawn(move || {
-                    let i = Inst::new("thread");
+                    let i = fmu().instance("thread");
                     assert_eq!(i.set_real_by("subject.ability", ability), OK);
                     assert_eq!(i.set_real_by("device.f_g", f_g), OK);
                     i.init(0.0, None);
@@ -862,15 +866,17 @@ fn instances_in_threads() {
 #[test]
 fn logging_uses_a_fixed_format_and_honours_categories() {
     // A name full of conversion specifiers: passed as text, never as a format.
-    let (c, log) = instantiate(Some("inst%s%n%x"), CO_SIMULATION, Some("{%n%n%s}"), false);
-    assert!(c.is_null());
+    let Err(log) = fmu().instantiate(Some("inst%s%n%x"), CO_SIMULATION, Some("{%n%n%s}"), false)
+    else {
+        panic!("an instance with a wrong GUID");
+    };
     let m = log.lock().unwrap()[0].clone();
     assert_eq!(m.format, "%s");
     assert!(m.text.contains("{%n%n%s}"));
     assert_eq!(m.instance, "inst%s%n%x");
     assert_eq!(m.category, "logStatusError");
 
-    let i = Inst::new("log");
+    let i = fmu().instance("log");
     i.init(0.0, None);
     for k in 0..60 {
         i.do_step(k as f64 * 0.0125, 0.0125);
@@ -908,7 +914,7 @@ fn logging_uses_a_fixed_format_and_honours_categories() {
 fn a_gait_coefficient_changes_the_reference_and_survives_a_serialized_state() {
     let h = 0.005;
     let name = "gait.series.psi_d.a[1]";
-    let a = Inst::new("gait");
+    let a = fmu().instance("gait");
     let start = pelvic_core::model::gait::embedded_coefficients()
         .unwrap()
         .signals["psi_d_rad"]
@@ -916,7 +922,7 @@ fn a_gait_coefficient_changes_the_reference_and_survives_a_serialized_state() {
         .a[0];
     assert_eq!(a.set_real_by(name, start + 0.02), OK);
     a.init(0.0, None);
-    let b = Inst::new("default");
+    let b = fmu().instance("default");
     b.init(0.0, None);
     assert_eq!(
         b.real(name),
@@ -930,7 +936,7 @@ fn a_gait_coefficient_changes_the_reference_and_survives_a_serialized_state() {
     assert_eq!(a.get_state(&mut s), OK);
     let bytes = a.serialize(s);
     let reference = run_outputs(&a, 20, 40, h);
-    let c = Inst::new("restored");
+    let c = fmu().instance("restored");
     let mut sc: State = null_mut();
     assert_eq!(c.deserialize(&bytes, &mut sc), OK);
     assert_eq!(c.set_state(sc), OK, "{:?}", c.messages());

@@ -6,13 +6,13 @@
 //! NaN. After `fmi2Fatal` the instance is freed and a new one made.
 //!
 //! CI runs [`DEFAULT_CALLS`] calls with seed [`DEFAULT_SEED`]; longer runs:
-//! `PELVIC_FUZZ_CALLS=200000 PELVIC_FUZZ_SEED=7 cargo test --release --test fmu_fuzz`.
+//! `PELVIC_FUZZ_CALLS=200000 PELVIC_FUZZ_SEED=7 cargo test --release -p pelvic-fmu --test fmu_fuzz`.
 
-mod fmu_support;
+mod support;
 
 use bipop_cmaes::rng::SplitMix64;
-use fmu_support::*;
 use std::ffi::{c_char, c_int, CString};
+use support::*;
 
 /// Calls per run in CI (a few seconds).
 const DEFAULT_CALLS: usize = 20_000;
@@ -110,9 +110,9 @@ impl Fuzz {
         self.states.clear(); // freed with the instance
         let name = format!("fuzz{}", self.call);
         let on = self.chance(0.5);
-        let (c, log) = instantiate(Some(&name), CO_SIMULATION, Some(&fmu().guid), on);
-        assert!(!c.is_null());
-        self.inst = Inst { c, log };
+        self.inst = fmu()
+            .instantiate(Some(&name), CO_SIMULATION, Some(&fmu().guid), on)
+            .unwrap_or_else(|log| panic!("instantiate failed: {:?}", log.lock().unwrap()));
     }
 
     /// The FMU's time when it tells it, else something near 0.
@@ -138,7 +138,7 @@ impl Fuzz {
             let s = self.inst.exit_init();
             self.check("fmi2ExitInitializationMode", s);
         }
-        let c = self.inst.c;
+        let c = self.inst.c();
         match self.pick(24) {
             0 => {
                 let start = if self.chance(0.6) { 0.0 } else { self.value() };
@@ -355,7 +355,7 @@ impl Fuzz {
             }
         }
         // The host's log is the test's memory: keep it small.
-        self.inst.log.lock().unwrap().clear();
+        self.inst.clear_messages();
     }
 }
 
@@ -372,7 +372,7 @@ fn random_call_sequences_return_valid_statuses_and_no_nan() {
         .collect();
     let mut fz = Fuzz {
         rng: SplitMix64::new(seed),
-        inst: Inst::new("fuzz"),
+        inst: fmu().instance("fuzz"),
         states: Vec::new(),
         blobs: Vec::new(),
         reals,

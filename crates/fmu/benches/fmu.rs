@@ -2,20 +2,20 @@
 //! binary, dlopened) beside the same step with the library's `Simulator` directly: the
 //! difference is the FMU's overhead (guard, state machine, time checks, lazy outputs).
 //!
-//! `cargo bench --bench fmu` (builds the release cdylib and packages the FMU first).
+//! `cargo bench -p pelvic-fmu --bench fmu` (builds the release cdylib and packages the FMU first).
 //! Every 1440 steps (one gait cycle at 1 ms) both go back to the state at t = 0.2 s, so that
 //! the run never diverges however many iterations criterion asks for.
 
-#[path = "../tests/fmu_support/mod.rs"]
-mod fmu_support;
+#[path = "../tests/support/mod.rs"]
+mod support;
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use fmu_support::*;
 use pelvic_core::model::{Design, Model};
 use pelvic_core::sim::{SimConfig, SimContext, Simulator};
 use std::hint::black_box;
 use std::ptr::null_mut;
 use std::time::{Duration, Instant};
+use support::*;
 
 const H: f64 = 0.001;
 const CYCLE_STEPS: u64 = 1440;
@@ -31,7 +31,7 @@ fn library() -> Simulator {
 }
 
 fn fmu_instance() -> (Inst, State) {
-    let inst = Inst::new("bench");
+    let inst = fmu().instance("bench");
     inst.init(0.0, None);
     for k in 0..WARM_STEPS {
         assert_eq!(inst.do_step(k as f64 * H, H) & !WARNING, OK);

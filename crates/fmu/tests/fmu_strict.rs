@@ -5,12 +5,13 @@
 //! own simulator) ends with one fmi2Discard; the stance leg's out-of-reach message is logged
 //! once, never returned as a status; the ground reaction stays below 3 body weights.
 
+#[path = "../../../tests/common/mod.rs"]
 mod common;
-mod fmu_support;
+mod support;
 
-use fmu_support::*;
 use pelvic_core::model::{Design, Model};
 use pelvic_core::sim::{SimConfig, SimContext, Simulator};
+use support::*;
 
 const H_S: f64 = 1e-3;
 
@@ -42,7 +43,7 @@ fn every_step_of_ten_cycles_returns_ok_or_ends_in_one_discard() {
         .collect();
     let mut lasting = 0;
     for (name, design, ability) in cases() {
-        let inst = Inst::new(&name);
+        let inst = fmu().instance(&name);
         for (key, value) in design.structured_values() {
             assert_eq!(inst.set_real_by(&key, value), OK, "{name}: {key}");
         }
