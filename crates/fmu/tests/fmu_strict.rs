@@ -5,7 +5,7 @@
 //! own simulator) ends with one fmi2Discard; the stance leg's out-of-reach message is logged
 //! once, never returned as a status; the ground reaction stays below 3 body weights.
 
-#[path = "../../../tests/common/mod.rs"]
+#[path = "../../core/tests/common/mod.rs"]
 mod common;
 mod support;
 

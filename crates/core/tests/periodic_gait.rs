@@ -11,7 +11,7 @@ use std::sync::Arc;
 
 fn design(name: &str) -> Design {
     let path = format!(
-        "{}/data/designs/{name}.design.json",
+        "{}/../../data/designs/{name}.design.json",
         env!("CARGO_MANIFEST_DIR")
     );
     Design::load(&path).unwrap()

@@ -10,7 +10,7 @@ use std::collections::BTreeMap;
 
 fn design(name: &str) -> Design {
     let path = format!(
-        "{}/data/designs/{name}.design.json",
+        "{}/../../data/designs/{name}.design.json",
         env!("CARGO_MANIFEST_DIR")
     );
     Design::load(&path).unwrap()

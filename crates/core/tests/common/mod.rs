@@ -1,4 +1,5 @@
-//! Helpers shared by the integration tests.
+//! Helpers shared by pelvic-core's integration tests; crates/fmu/tests/fmu_strict.rs includes
+//! this module too (`study_designs`), so its paths are found from the workspace root.
 #![allow(dead_code)]
 
 use pelvic_core::model::device::{Design, Rod, KEEP_OUT_RADIUS_M};

@@ -8,7 +8,7 @@ use pelvic_core::model::Design;
 
 fn design(name: &str, c: f64) -> Design {
     let path = format!(
-        "{}/data/designs/{name}.design.json",
+        "{}/../../data/designs/{name}.design.json",
         env!("CARGO_MANIFEST_DIR")
     );
     let mut d = Design::load(&path).unwrap();
