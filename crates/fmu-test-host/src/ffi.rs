@@ -300,6 +300,11 @@ impl Fmu {
     }
 }
 
+/// `fmi2SetInteger` and `fmi2SetBoolean`.
+type SetInts = unsafe extern "C" fn(Comp, *const Vr, usize, *const c_int) -> c_int;
+/// `fmi2GetInteger` and `fmi2GetBoolean`.
+type GetInts = unsafe extern "C" fn(Comp, *const Vr, usize, *mut c_int) -> c_int;
+
 /// An instance driven through the C ABI, with the messages it logged; freed
 /// (`fmi2FreeInstance`) on drop.
 pub struct Inst<'a> {
@@ -435,35 +440,38 @@ impl Inst<'_> {
 
     /// `fmi2SetInteger`; `vr` and `v` have the same length.
     pub fn set_integer(&self, vr: &[Vr], v: &[c_int]) -> c_int {
-        assert_eq!(vr.len(), v.len());
-        // SAFETY: a live instance; both arrays hold `vr.len()` elements and live for the
-        // call.
-        unsafe { (self.api().fmi2SetInteger)(self.c, vr.as_ptr(), vr.len(), v.as_ptr()) }
+        self.set_ints(self.api().fmi2SetInteger, vr, v)
     }
 
     /// `fmi2GetInteger`: the status and the values (-1 where the FMU wrote nothing).
     pub fn get_integer(&self, vr: &[Vr]) -> (c_int, Vec<c_int>) {
-        let mut out = vec![-1; vr.len()];
-        // SAFETY: a live instance; `vr` and `out` hold `vr.len()` elements, `out` writable.
-        let s =
-            unsafe { (self.api().fmi2GetInteger)(self.c, vr.as_ptr(), vr.len(), out.as_mut_ptr()) };
-        (s, out)
+        self.get_ints(self.api().fmi2GetInteger, vr)
     }
 
     /// `fmi2SetBoolean`; `vr` and `v` have the same length.
     pub fn set_boolean(&self, vr: &[Vr], v: &[c_int]) -> c_int {
-        assert_eq!(vr.len(), v.len());
-        // SAFETY: a live instance; both arrays hold `vr.len()` elements and live for the
-        // call.
-        unsafe { (self.api().fmi2SetBoolean)(self.c, vr.as_ptr(), vr.len(), v.as_ptr()) }
+        self.set_ints(self.api().fmi2SetBoolean, vr, v)
     }
 
     /// `fmi2GetBoolean`: the status and the values (-1 where the FMU wrote nothing).
     pub fn get_boolean(&self, vr: &[Vr]) -> (c_int, Vec<c_int>) {
+        self.get_ints(self.api().fmi2GetBoolean, vr)
+    }
+
+    /// `fmi2SetInteger` or `fmi2SetBoolean` (both take `fmi2Integer`-sized values).
+    fn set_ints(&self, set: SetInts, vr: &[Vr], v: &[c_int]) -> c_int {
+        assert_eq!(vr.len(), v.len());
+        // SAFETY: a live instance and a setter of the loaded FMU; both arrays hold `vr.len()`
+        // elements and live for the call.
+        unsafe { set(self.c, vr.as_ptr(), vr.len(), v.as_ptr()) }
+    }
+
+    /// `fmi2GetInteger` or `fmi2GetBoolean`.
+    fn get_ints(&self, get: GetInts, vr: &[Vr]) -> (c_int, Vec<c_int>) {
         let mut out = vec![-1; vr.len()];
-        // SAFETY: a live instance; `vr` and `out` hold `vr.len()` elements, `out` writable.
-        let s =
-            unsafe { (self.api().fmi2GetBoolean)(self.c, vr.as_ptr(), vr.len(), out.as_mut_ptr()) };
+        // SAFETY: a live instance and a getter of the loaded FMU; `vr` and `out` hold
+        // `vr.len()` elements, `out` writable.
+        let s = unsafe { get(self.c, vr.as_ptr(), vr.len(), out.as_mut_ptr()) };
         (s, out)
     }
 

@@ -164,6 +164,14 @@ impl Fmu {
     }
 }
 
+/// The path in the environment variable `var` when it is set and not empty: how a suite is
+/// handed an FMU built elsewhere (the multi-platform one under Wine and qemu).
+pub fn env_path(var: &str) -> Option<PathBuf> {
+    std::env::var_os(var)
+        .filter(|p| !p.is_empty())
+        .map(PathBuf::from)
+}
+
 /// The resident set size of this process (bytes), from `/proc/self/statm`.
 #[cfg(target_os = "linux")]
 pub fn rss_bytes() -> u64 {

@@ -12,10 +12,8 @@ use std::sync::OnceLock;
 /// An instance of the controller FMU.
 pub type Inst = fmu_test_host::Inst<'static>;
 
+/// `<target>/fmu/HipController.fmu`, written by `cargo run --release -p fmu_build`.
 fn build() -> PathBuf {
-    if let Some(p) = std::env::var_os("PELVIC_CONTROLLER_FMU").filter(|p| !p.is_empty()) {
-        return PathBuf::from(p);
-    }
     cargo::cargo(&["run", "--release", "-p", "fmu_build"]);
     cargo::target_dir().join("fmu").join("HipController.fmu")
 }
@@ -23,7 +21,7 @@ fn build() -> PathBuf {
 /// The FMU, built and loaded once per process.
 pub fn fmu() -> &'static Fmu {
     static FMU: OnceLock<Fmu> = OnceLock::new();
-    FMU.get_or_init(|| Fmu::load(&build()))
+    FMU.get_or_init(|| Fmu::load(&env_path("PELVIC_CONTROLLER_FMU").unwrap_or_else(build)))
 }
 
 /// A Co-Simulation instance named `ctrl` with the FMU's GUID.

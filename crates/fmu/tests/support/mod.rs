@@ -16,10 +16,8 @@ use std::sync::OnceLock;
 /// An instance of the pelvis FMU.
 pub type Inst = fmu_test_host::Inst<'static>;
 
+/// The release cdylib packaged into `<target>/fmu-test/<test binary>/PelvicAssist.fmu`.
 fn build() -> PathBuf {
-    if let Some(p) = std::env::var_os("PELVIC_FMU").filter(|p| !p.is_empty()) {
-        return PathBuf::from(p);
-    }
     let target = cargo::target_dir();
     let so = target
         .join("release")
@@ -83,7 +81,7 @@ fn is_fresh(so: &Path) -> bool {
 /// The FMU, built and loaded once per process.
 pub fn fmu() -> &'static Fmu {
     static FMU: OnceLock<Fmu> = OnceLock::new();
-    FMU.get_or_init(|| Fmu::load(&build()))
+    FMU.get_or_init(|| Fmu::load(&env_path("PELVIC_FMU").unwrap_or_else(build)))
 }
 
 /// Run `body` in a child process (this test binary again, only the test `test_name`, with
