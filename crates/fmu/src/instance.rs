@@ -548,7 +548,7 @@ mod tests {
     }
 
     /// A step that needs 1e9 RK4 steps is refused before any work: no step taken, the time
-    /// unchanged (the C-ABI test, tests/fmu_limits.rs, shows the old hang).
+    /// unchanged (the C-ABI test, crates/fmu/tests/fmu_limits.rs, shows the old hang).
     #[test]
     fn too_long_a_step_does_no_work() {
         let (mut i, _) = instance();

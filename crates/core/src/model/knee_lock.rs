@@ -20,9 +20,9 @@
 pub const KNEE_LOCK_START_REACH: f64 = 0.99;
 
 /// Reach ratio from which the knee is straight. Measured over 10 cycles in 1 ms samples
-/// (Table 2 and every committed study design, tests/stance_outputs.rs): ending at 1.00 left
-/// 10.8 kN (15.8 BW), at 1.01 2.0 kN (3.0 BW), at 1.02 at most 1.03 kN (1.5 BW, a design
-/// about to diverge; 180 N for Table 2); a wider blend, e.g. to 1.04, no longer falls
+/// (Table 2 and every committed study design, crates/core/tests/stance_outputs.rs): ending at
+/// 1.00 left 10.8 kN (15.8 BW), at 1.01 2.0 kN (3.0 BW), at 1.02 at most 1.03 kN (1.5 BW, a
+/// design about to diverge; 180 N for Table 2); a wider blend, e.g. to 1.04, no longer falls
 /// monotonically (it overshoots below 0 and spikes again).
 pub const KNEE_LOCK_END_REACH: f64 = 1.02;
 
