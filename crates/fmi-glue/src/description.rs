@@ -4,7 +4,7 @@
 //! table or the metadata changes it.
 
 use crate::logging::Category;
-use crate::variables::{real, used_units, Variable};
+use crate::variables::{real, used_units, Causality, EnumType, Variable};
 use crate::{FmuModel, ModelInfo};
 use quick_xml::Writer;
 use std::io;
@@ -178,6 +178,92 @@ pub(crate) fn write_log_categories_and_experiment(
         .write_empty()?;
 
     Ok(())
+}
+
+/// The `Item`s of an enumeration type (the same elements in FMI 2.0 and 3.0).
+pub(crate) fn write_enum_items(w: &mut Writer<Vec<u8>>, e: &EnumType) -> io::Result<()> {
+    for (name, value, description) in e.items() {
+        w.create_element("Item")
+            .with_attribute(("name", *name))
+            .with_attribute(("value", value.to_string().as_str()))
+            .with_attribute(("description", *description))
+            .write_empty()?;
+    }
+    Ok(())
+}
+
+/// The model structure both versions describe, by value reference (FMI 2.0 writes each as
+/// its ModelVariables index, value reference + 1: the same order).
+pub(crate) struct Structure {
+    /// Each output and the knowns it depends on directly. With Model Exchange the continuous
+    /// states are knowns too: an output that is a state depends on nothing else, every other
+    /// output on its inputs and on the states (never understated).
+    pub(crate) outputs: Vec<(u32, Vec<u32>)>,
+    /// The state derivatives, in state-vector order (Model Exchange).
+    pub(crate) derivatives: Vec<u32>,
+    /// The outputs and the state derivatives that are no outputs, in table order.
+    pub(crate) initial_unknowns: Vec<u32>,
+    /// The event-indicator variables (Model Exchange).
+    pub(crate) event_indicators: Vec<u32>,
+}
+
+impl Structure {
+    /// The structure of `M` (its Model Exchange part only when `info` offers it).
+    pub(crate) fn of<M: FmuModel>(info: &ModelInfo) -> Self {
+        let vars = M::variables();
+        let (states, indicators): (&[crate::ContinuousState], &[u32]) = if info.model_exchange {
+            (M::continuous_states(), M::event_indicators())
+        } else {
+            (&[], &[])
+        };
+        let state_vrs: Vec<u32> = states.iter().map(|s| s.state_vr).collect();
+        let input_vrs: Vec<u32> = vars
+            .iter()
+            .filter(|v| v.causality == Causality::Input)
+            .map(|v| v.value_reference)
+            .collect();
+        let outputs: Vec<(u32, Vec<u32>)> = vars
+            .iter()
+            .filter(|v| v.causality == Causality::Output)
+            .map(|v| {
+                let deps = if state_vrs.contains(&v.value_reference) {
+                    Vec::new()
+                } else {
+                    let mut d: Vec<u32> = M::output_dependencies(v.access)
+                        .iter()
+                        .map(|k| input_vrs[*k])
+                        .chain(state_vrs.iter().copied())
+                        .collect();
+                    d.sort_unstable();
+                    d
+                };
+                (v.value_reference, deps)
+            })
+            .collect();
+        let derivatives: Vec<u32> = states.iter().map(|s| s.derivative_vr).collect();
+        let mut initial_unknowns: Vec<u32> = outputs.iter().map(|(vr, _)| *vr).collect();
+        for d in &derivatives {
+            if !initial_unknowns.contains(d) {
+                initial_unknowns.push(*d);
+            }
+        }
+        initial_unknowns.sort_unstable();
+        Structure {
+            outputs,
+            derivatives,
+            initial_unknowns,
+            event_indicators: indicators.to_vec(),
+        }
+    }
+}
+
+/// Numbers as the space-separated list of an XML attribute.
+pub(crate) fn list(numbers: impl IntoIterator<Item = u32>) -> String {
+    numbers
+        .into_iter()
+        .map(|n| n.to_string())
+        .collect::<Vec<_>>()
+        .join(" ")
 }
 
 #[cfg(test)]

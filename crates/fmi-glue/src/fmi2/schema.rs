@@ -3,8 +3,11 @@
 //! beside it when the model offers it (its continuous states as `derivative` attributes and
 //! `Derivatives`, its event-indicator count).
 
-use crate::description::{flag, to_text, write_log_categories_and_experiment, write_units};
-use crate::variables::{real, Causality};
+use crate::description::{
+    flag, list, to_text, write_enum_items, write_log_categories_and_experiment, write_units,
+    Structure,
+};
+use crate::variables::real;
 use crate::{FmuModel, ModelInfo};
 use quick_xml::events::{BytesDecl, BytesText, Event};
 use quick_xml::Writer;
@@ -103,16 +106,8 @@ fn write_body<M: FmuModel>(w: &mut Writer<Vec<u8>>, info: &ModelInfo) -> io::Res
                     w.create_element("SimpleType")
                         .with_attribute(("name", e.type_name()))
                         .write_inner_content(|w| {
-                            w.create_element("Enumeration").write_inner_content(|w| {
-                                for (name, value, description) in e.items() {
-                                    w.create_element("Item")
-                                        .with_attribute(("name", *name))
-                                        .with_attribute(("value", value.to_string().as_str()))
-                                        .with_attribute(("description", *description))
-                                        .write_empty()?;
-                                }
-                                Ok(())
-                            })?;
+                            w.create_element("Enumeration")
+                                .write_inner_content(|w| write_enum_items(w, e))?;
                             Ok(())
                         })?;
                 }
@@ -174,63 +169,36 @@ fn write_body<M: FmuModel>(w: &mut Writer<Vec<u8>>, info: &ModelInfo) -> io::Res
             Ok(())
         })?;
 
-    // ModelStructure: 1-based positions in ModelVariables, never value references. With
-    // Model Exchange the continuous states are knowns too: an output that is a state depends
-    // on nothing else, every other output on the states and its inputs.
-    let state_index: Vec<usize> = states.iter().map(|s| s.state_vr as usize + 1).collect();
-    let input_index: Vec<usize> = vars
-        .iter()
-        .filter(|v| v.causality == Causality::Input)
-        .map(|v| v.index())
-        .collect();
-    let outputs = || vars.iter().filter(|v| v.causality == Causality::Output);
+    // ModelStructure: 1-based positions in ModelVariables (value reference + 1), never value
+    // references.
+    let structure = Structure::of::<M>(info);
+    let index = |vr: u32| (vr + 1).to_string();
     w.create_element("ModelStructure")
         .write_inner_content(|w| {
             w.create_element("Outputs").write_inner_content(|w| {
-                for v in outputs() {
-                    let deps: Vec<String> = if state_index.contains(&v.index()) {
-                        Vec::new()
-                    } else {
-                        let mut d: Vec<usize> = M::output_dependencies(v.access)
-                            .iter()
-                            .map(|k| input_index[*k])
-                            .chain(state_index.iter().copied())
-                            .collect();
-                        d.sort_unstable();
-                        d.iter().map(usize::to_string).collect()
-                    };
+                for (vr, deps) in &structure.outputs {
                     w.create_element("Unknown")
-                        .with_attribute(("index", v.index().to_string().as_str()))
-                        .with_attribute(("dependencies", deps.join(" ").as_str()))
+                        .with_attribute(("index", index(*vr).as_str()))
+                        .with_attribute(("dependencies", list(deps.iter().map(|d| d + 1)).as_str()))
                         .write_empty()?;
                 }
                 Ok(())
             })?;
-            if !states.is_empty() {
+            if !structure.derivatives.is_empty() {
                 w.create_element("Derivatives").write_inner_content(|w| {
-                    for s in states {
+                    for vr in &structure.derivatives {
                         w.create_element("Unknown")
-                            .with_attribute(("index", (s.derivative_vr + 1).to_string().as_str()))
+                            .with_attribute(("index", index(*vr).as_str()))
                             .write_empty()?;
                     }
                     Ok(())
                 })?;
             }
-            // The outputs, and (Model Exchange) the state derivatives that are not outputs, in
-            // ModelVariables order.
-            let mut initial: Vec<usize> = outputs().map(|v| v.index()).collect();
-            for s in states {
-                let d = s.derivative_vr as usize + 1;
-                if !initial.contains(&d) {
-                    initial.push(d);
-                }
-            }
-            initial.sort_unstable();
             w.create_element("InitialUnknowns")
                 .write_inner_content(|w| {
-                    for index in &initial {
+                    for vr in &structure.initial_unknowns {
                         w.create_element("Unknown")
-                            .with_attribute(("index", index.to_string().as_str()))
+                            .with_attribute(("index", index(*vr).as_str()))
                             .write_empty()?;
                     }
                     Ok(())

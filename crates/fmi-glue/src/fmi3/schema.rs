@@ -3,8 +3,11 @@
 //! value references, FMI 3.0 types (`Float64`, `Int32`, `Boolean`, `Enumeration`), Model
 //! Exchange and Co-Simulation, and a ModelStructure by value reference.
 
-use crate::description::{flag, to_text, write_log_categories_and_experiment, write_units};
-use crate::variables::{Causality, VarType, Variable};
+use crate::description::{
+    flag, list, to_text, write_enum_items, write_log_categories_and_experiment, write_units,
+    Structure,
+};
+use crate::variables::{VarType, Variable};
 use crate::{FmuModel, ModelInfo};
 use quick_xml::events::{BytesDecl, Event};
 use quick_xml::Writer;
@@ -97,10 +100,10 @@ fn write_body<M: FmuModel>(w: &mut Writer<Vec<u8>>, info: &ModelInfo) -> io::Res
         ("providesDirectionalDerivatives", "false"),
         ("providesAdjointDerivatives", "false"),
     ];
-    let (states, indicators): (&[crate::ContinuousState], &[u32]) = if info.model_exchange {
-        (M::continuous_states(), M::event_indicators())
+    let states: &[crate::ContinuousState] = if info.model_exchange {
+        M::continuous_states()
     } else {
-        (&[], &[])
+        &[]
     };
     if info.model_exchange {
         w.create_element("ModelExchange")
@@ -148,16 +151,7 @@ fn write_body<M: FmuModel>(w: &mut Writer<Vec<u8>>, info: &ModelInfo) -> io::Res
                 for e in info.enum_types {
                     w.create_element("EnumerationType")
                         .with_attribute(("name", e.type_name()))
-                        .write_inner_content(|w| {
-                            for (name, value, description) in e.items() {
-                                w.create_element("Item")
-                                    .with_attribute(("name", *name))
-                                    .with_attribute(("value", value.to_string().as_str()))
-                                    .with_attribute(("description", *description))
-                                    .write_empty()?;
-                            }
-                            Ok(())
-                        })?;
+                        .write_inner_content(|w| write_enum_items(w, e))?;
                 }
                 Ok(())
             })?;
@@ -204,56 +198,26 @@ fn write_body<M: FmuModel>(w: &mut Writer<Vec<u8>>, info: &ModelInfo) -> io::Res
             Ok(())
         })?;
 
-    // ModelStructure, by value reference. With Model Exchange the continuous states are
-    // knowns too: an output that is a state depends on nothing else, every other output on
-    // the states and its inputs.
-    let state_vrs: Vec<u32> = states.iter().map(|s| s.state_vr).collect();
-    let input_vrs: Vec<u32> = vars
-        .iter()
-        .filter(|v| v.causality == Causality::Input)
-        .map(|v| v.value_reference)
-        .collect();
-    let outputs = || vars.iter().filter(|v| v.causality == Causality::Output);
+    // ModelStructure, by value reference.
+    let structure = Structure::of::<M>(info);
     w.create_element("ModelStructure")
         .write_inner_content(|w| {
-            for v in outputs() {
-                let deps: Vec<String> = if state_vrs.contains(&v.value_reference) {
-                    Vec::new()
-                } else {
-                    let mut d: Vec<u32> = M::output_dependencies(v.access)
-                        .iter()
-                        .map(|k| input_vrs[*k])
-                        .chain(state_vrs.iter().copied())
-                        .collect();
-                    d.sort_unstable();
-                    d.iter().map(u32::to_string).collect()
-                };
+            for (vr, deps) in &structure.outputs {
                 w.create_element("Output")
-                    .with_attribute(("valueReference", v.value_reference.to_string().as_str()))
-                    .with_attribute(("dependencies", deps.join(" ").as_str()))
+                    .with_attribute(("valueReference", vr.to_string().as_str()))
+                    .with_attribute(("dependencies", list(deps.iter().copied()).as_str()))
                     .write_empty()?;
             }
-            for s in states {
-                w.create_element("ContinuousStateDerivative")
-                    .with_attribute(("valueReference", s.derivative_vr.to_string().as_str()))
-                    .write_empty()?;
-            }
-            let mut initial: Vec<u32> = outputs().map(|v| v.value_reference).collect();
-            for s in states {
-                if !initial.contains(&s.derivative_vr) {
-                    initial.push(s.derivative_vr);
+            for (element, vrs) in [
+                ("ContinuousStateDerivative", &structure.derivatives),
+                ("InitialUnknown", &structure.initial_unknowns),
+                ("EventIndicator", &structure.event_indicators),
+            ] {
+                for vr in vrs {
+                    w.create_element(element)
+                        .with_attribute(("valueReference", vr.to_string().as_str()))
+                        .write_empty()?;
                 }
-            }
-            initial.sort_unstable();
-            for vr in initial {
-                w.create_element("InitialUnknown")
-                    .with_attribute(("valueReference", vr.to_string().as_str()))
-                    .write_empty()?;
-            }
-            for vr in indicators {
-                w.create_element("EventIndicator")
-                    .with_attribute(("valueReference", vr.to_string().as_str()))
-                    .write_empty()?;
             }
             Ok(())
         })?;
