@@ -132,8 +132,6 @@ pub mod mask {
     pub const EVENT: u16 = Mode::EventMode.bit();
     /// [`Mode::ContinuousTimeMode`].
     pub const CONTINUOUS: u16 = Mode::ContinuousTimeMode.bit();
-    /// Every mode but Fatal.
-    pub const ANY_BUT_FATAL: u16 = !FATAL;
     /// Every mode.
     pub const ANY: u16 = !0;
 }

@@ -324,16 +324,6 @@ impl Family {
             VarType::Int32 | VarType::Enumeration(_) => Family::Integer,
         }
     }
-
-    /// The FMI 3.0 family of a variable of type `ty`.
-    pub fn fmi3_of(ty: VarType) -> Family {
-        match ty {
-            VarType::Float64 => Family::Real,
-            VarType::Boolean => Family::Boolean,
-            VarType::Int32 => Family::Int32,
-            VarType::Enumeration(_) => Family::Int64,
-        }
-    }
 }
 
 /// Read `vals[i]` of an `fmi2Set*` call as f64.
