@@ -3,6 +3,7 @@
 //! difference is the FMU's overhead (guard, state machine, time checks, lazy outputs).
 //!
 //! `cargo bench -p pelvic-fmu --bench fmu` (builds the release cdylib and packages the FMU first).
+//! A second group times one Model Exchange right-hand side.
 //! Every 1440 steps (one gait cycle at 1 ms) both go back to the state at t = 0.2 s, so that
 //! the run never diverges however many iterations criterion asks for.
 
@@ -130,9 +131,40 @@ fn do_step(c: &mut Criterion) {
     g.finish();
 }
 
+/// Model Exchange: one right-hand side as a host's solver asks for it (`SetTime`,
+/// `SetContinuousStates`, `GetDerivatives`) through the glue's instance, which both C layers
+/// call; an RK4 step of the library costs four of them plus the step's checks.
+fn model_exchange(c: &mut Criterion) {
+    use fmi_glue::{Instance, Interface, LogSink};
+    use pelvic_core::sim::ME_STATES;
+    let sink: LogSink = Box::new(|_, _, _| {});
+    let mut inst: Instance<pelvic_fmu::PelvisFmu> =
+        Instance::with_interface("bench", sink, false, Interface::ModelExchange);
+    inst.setup_experiment(None, 0.0, None).unwrap();
+    inst.enter_initialization_mode().unwrap();
+    inst.exit_initialization_mode().unwrap();
+    inst.update_discrete_states().unwrap();
+    inst.enter_continuous_time_mode().unwrap();
+    let mut x = [0.0; ME_STATES];
+    inst.get_continuous_states(&mut x).unwrap();
+    let mut dx = [0.0; ME_STATES];
+    let mut g = c.benchmark_group("Model Exchange");
+    g.bench_function("SetTime + SetContinuousStates + GetDerivatives", |b| {
+        let mut k = 0u64;
+        b.iter(|| {
+            k += 1;
+            inst.set_time(0.2 + (k % 1000) as f64 * 1e-5).unwrap();
+            inst.set_continuous_states(&x).unwrap();
+            inst.get_derivatives(&mut dx).unwrap();
+            black_box(dx[3]);
+        })
+    });
+    g.finish();
+}
+
 criterion_group! {
     name = benches;
     config = Criterion::default().measurement_time(Duration::from_secs(4)).sample_size(30);
-    targets = do_step
+    targets = do_step, model_exchange
 }
 criterion_main!(benches);
