@@ -275,7 +275,7 @@ impl FmuModel for PelvisFmu {
             }
         }
         if let Some(params) = staged {
-            if ctx.mode() == Mode::StepComplete {
+            if ctx.mode().running() {
                 let sim = self
                     .sim
                     .as_mut()

@@ -263,3 +263,31 @@ fn illegal_model_exchange_calls_are_refused() {
         .contains("Event Mode"));
     assert!(i.set_time(f64::INFINITY).is_err());
 }
+
+/// A tunable parameter changed in Event Mode acts on the running model: the time and the
+/// continuous states are kept (the simulator is not rebuilt from the start), and the
+/// derivatives change with the new support force.
+#[test]
+fn a_tunable_parameter_set_at_an_event_keeps_the_state() {
+    let period = Case::default().stride_time_s;
+    let (mut i, _) = me_instance(&Design::table2(), 0.0);
+    let _ = host_run(&mut i, Case::default().max_step_s, 0.5 * period);
+    i.enter_event_mode().unwrap();
+    let mut before = [0.0; ME_STATES];
+    i.get_continuous_states(&mut before).unwrap();
+    let mut dx_before = [0.0; ME_STATES];
+    i.get_derivatives(&mut dx_before).unwrap();
+    let fg = by_name("device.f_g").unwrap().value_reference;
+    i.set_values(Family::Real, &[fg], &[300.0]).unwrap();
+    let mut after = [0.0; ME_STATES];
+    i.get_continuous_states(&mut after).unwrap();
+    assert_eq!(after, before, "the state survives the parameter change");
+    assert_eq!(i.model().time(), 0.5 * period);
+    let mut dx_after = [0.0; ME_STATES];
+    i.get_derivatives(&mut dx_after).unwrap();
+    assert_ne!(
+        dx_after[3..6],
+        dx_before[3..6],
+        "the new support force acts"
+    );
+}
