@@ -64,6 +64,17 @@ pub enum Error {
     /// A sweep's spec, subjects or engine failed.
     #[error(transparent)]
     Sweep(#[from] crate::sweep::SweepError),
+    /// The OpenSim export failed (`osim`).
+    #[error(transparent)]
+    Osim(#[from] crate::osim::OsimError),
+    /// A user's OpenSim model cannot take the device (`osim --into`).
+    #[error("{}: {source}", path.display())]
+    OsimModel {
+        /// The model file.
+        path: PathBuf,
+        /// Why.
+        source: crate::osim::OsimError,
+    },
     /// A thread pool could not be built.
     #[error("cannot start the worker threads: {0}")]
     ThreadPool(String),

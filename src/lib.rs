@@ -14,6 +14,8 @@
 //!   [`results`] (the paper's cases), [`error`], [`files`], `pelvic_core`.
 //! * [`report`]: figures and report documents; imports `pelvic_core`, [`files`] and
 //!   [`results`] (for the study's report), never [`study`] or [`cli`].
+//! * [`osim`]: the device as an OpenSim model (stand-alone, or added to a user's model);
+//!   imports `pelvic_core` only (and quick-xml).
 //! * [`files`]: reading and writing files with errors that name them; imports [`error`].
 //! * [`error`]: the application's [`Error`]; imports the error types of [`report::plot`] and
 //!   `pelvic_core`.
@@ -27,6 +29,7 @@
 pub mod cli;
 pub mod error;
 pub mod files;
+pub mod osim;
 pub mod report;
 pub mod results;
 pub mod study;

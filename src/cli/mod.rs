@@ -45,6 +45,7 @@ mod fmu;
 mod gait;
 mod gait_args;
 mod optimize;
+mod osim;
 mod progress;
 mod simulate;
 mod stability;
@@ -128,6 +129,13 @@ enum Command {
         gait: GaitArgs,
         #[command(flatten)]
         case: CaseArgs,
+    },
+    /// The designed device as an OpenSim 4 model: stand-alone (pelvis, device, legs; G and
+    /// the legs prescribed, the pelvis rotation free) or added to a gait2354/2392-style model
+    /// with --into (docs/OPENSIM.md).
+    Osim {
+        #[command(flatten)]
+        args: osim::OsimArgs,
     },
     /// Package the FMU from the cdylib built beside this executable (`cargo build --release`
     /// builds both); `cargo run --release -p fmu_build` also builds it first.
@@ -239,6 +247,7 @@ pub fn main() -> ExitCode {
         Command::Optimize { args, gait, case } => gait
             .case(&case, false)
             .and_then(|c| optimize::optimize(args, &c, gait.is_given())),
+        Command::Osim { args } => osim::osim(args),
         Command::Fmu { out } => fmu::package_fmu(&out),
         Command::Sweep { args } => sweep::sweep(args),
         Command::Report { study } => crate::study::rewrite_report(&study)
