@@ -1,5 +1,6 @@
 //! Trajectory CSV: one row per output instant, SI units (seconds, radians, N, N·m, m). The
-//! columns are `time` and every [`Output`], named as the co-simulation outputs.
+//! columns are `time` and every [`Output`], named as the co-simulation outputs, then the
+//! CSV's own [`Output::csv_extra`] (spring length rates, the device's net force).
 
 use crate::sim::{Output, Outputs};
 use std::fmt::Write;
@@ -7,7 +8,12 @@ use std::fmt::Write;
 /// Column names of [`trajectory_csv`] for `rods` springs.
 pub fn header(rods: usize) -> Vec<String> {
     std::iter::once("time".to_string())
-        .chain(Output::all(rods).into_iter().map(Output::name))
+        .chain(
+            Output::all(rods)
+                .into_iter()
+                .chain(Output::csv_extra(rods))
+                .map(Output::name),
+        )
         .collect()
 }
 
@@ -15,7 +21,10 @@ pub fn header(rods: usize) -> Vec<String> {
 /// [`Output::unit`]); `stance.side` 1 = right, 2 = left.
 pub fn trajectory_csv(rows: &[Outputs]) -> String {
     let rods = rows.first().map(|o| o.springs.len()).unwrap_or(0);
-    let columns = Output::all(rods);
+    let columns: Vec<Output> = Output::all(rods)
+        .into_iter()
+        .chain(Output::csv_extra(rods))
+        .collect();
     let mut s = header(rods).join(",");
     s.push('\n');
     for o in rows {

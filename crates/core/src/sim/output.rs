@@ -37,6 +37,8 @@ pub struct Outputs {
     pub tau_needed_n: Vector3<f64>,
     /// Device moment on the pelvis about G (springs, N·m, N frame).
     pub device_moment_n: Vector3<f64>,
+    /// Device net force on the pelvis (springs and dampers, N, N frame).
+    pub device_force_n: Vector3<f64>,
     /// Per spring: length (m), tension (N).
     pub springs: Vec<SpringState>,
     /// Force of the stance thigh on the pelvis at the hip (N, N frame).
@@ -77,6 +79,7 @@ impl Simulator {
             .zip(&self.device.rods)
             .map(|(s, r)| (kin.r * r.attach_p).cross(&s.force_n))
             .sum();
+        let device_force_n: Vector3<f64> = springs.iter().map(|s| s.force_n).sum();
         let hip_force_n = model.hip_force(&self.device, &pose, &qdd, self.f_ext_n, &springs);
         let leg = model.stance_pose(t, stance, &ts.r_g, &kin.r);
         let ground_reaction_n =
@@ -108,6 +111,7 @@ impl Simulator {
             tau_patient_n: tau_patient,
             tau_needed_n: ts.tau_d,
             device_moment_n: clean(device_moment_n),
+            device_force_n: clean(device_force_n),
             springs,
             hip_force_n: clean(hip_force_n),
             ground_reaction_n: clean(ground_reaction_n),
@@ -169,6 +173,10 @@ pub enum Output {
     HipAngle(usize),
     /// Stance hip–ankle distance / leg length.
     ReachRatio,
+    /// Rate of change of the spring length of rod i (m/s), 0-based (trajectory CSV only).
+    SpringRate(usize),
+    /// Device net force on the pelvis, component (N, N frame) (trajectory CSV only).
+    DeviceForce(usize),
 }
 
 impl Output {
@@ -202,6 +210,15 @@ impl Output {
         v
     }
 
+    /// The outputs the trajectory CSV adds after [`Output::all`] (not co-simulation variables:
+    /// appending them to the FMU would move the value references of its later variables):
+    /// each spring's length rate, the device's net force.
+    pub fn csv_extra(rods: usize) -> Vec<Output> {
+        let mut v: Vec<Output> = (0..rods).map(Output::SpringRate).collect();
+        v.extend((0..3).map(Output::DeviceForce));
+        v
+    }
+
     /// The name: the CSV column and the co-simulation variable (`pelvis.psi`, `device.rod[2].tension`).
     pub fn name(self) -> String {
         let a = |j: usize| ANGLE_IDS[j];
@@ -225,6 +242,8 @@ impl Output {
             Output::Ankle(k) => format!("stance.ankle_{}", AXES[k]),
             Output::HipAngle(k) => format!("stance.hip_{}", HIP_WORDS[k]),
             Output::ReachRatio => "stance.reach_ratio".into(),
+            Output::SpringRate(i) => format!("device.rod[{}].rate", i + 1),
+            Output::DeviceForce(j) => format!("device.force_{}", AXES[j]),
         }
     }
 
@@ -244,6 +263,8 @@ impl Output {
                 Unit::N.symbol()
             }
             Output::SpringLength(_) => Unit::M.symbol(),
+            Output::SpringRate(_) => "m/s",
+            Output::DeviceForce(_) => Unit::N.symbol(),
             Output::Objective | Output::StanceSide | Output::ReachRatio => return None,
         };
         Some(u)
@@ -302,6 +323,14 @@ impl Output {
             Output::Ankle(0) => "stance ankle angle about the belt's X axis".into(),
             Output::Ankle(_) => "stance ankle angle about the shank's y axis".into(),
             Output::HipAngle(k) => format!("stance hip {} relative to the pelvis", HIP_WORDS[k]),
+            Output::SpringRate(i) => format!(
+                "rate of change of the spring length of rod {} (+ = lengthening)",
+                i + 1
+            ),
+            Output::DeviceForce(j) => format!(
+                "net force of the springs and dampers on the pelvis, {} (N frame)",
+                AXES[j]
+            ),
             Output::ReachRatio => "stance hip–ankle distance / leg length (> 1: the leg cannot \
                                    reach, knee reported straight from 1.02 on)"
                 .into(),
@@ -335,6 +364,8 @@ impl Output {
             Output::Ankle(k) => o.stance_ankle_rad[k],
             Output::HipAngle(k) => o.stance_hip_rad[k],
             Output::ReachRatio => o.reach_ratio,
+            Output::SpringRate(i) => o.springs.get(i).map_or(0.0, |s| s.length_rate_m_s),
+            Output::DeviceForce(j) => o.device_force_n[j],
         };
         if v.is_finite() {
             v

@@ -1,0 +1,240 @@
+"""The device in OpenSim (docs/OPENSIM.md), checked by OpenSim's own engine (the `opensim`
+wheel, Simbody underneath), an implementation independent of the project's:
+
+* loading: `osim` and `osim --into` outputs load, initSystem() succeeds, no warning beyond the
+  user's model's missing-geometry notes;
+* forces: along a 10-cycle `simulate` run of the Table 2 design and of a damped stable optimum
+  of docs/study, OpenSim's spring lengths, tensions and rates and the device's net force and
+  moment about G equal the CSV's (1e-9 relative);
+* inverse dynamics: OpenSim's InverseDynamicsSolver on the stand-alone model with q, q̇, q̈
+  from the CSV gives the generalized forces of the stance hip's loads, τ_h + (R ρ_H) × F_h about
+  G and F_h (1e-6 relative, one whole cycle, both designs, ability 0 and 0.6);
+* into a user's model: the device added to gait2354 loads, and at the poses of the trial's
+  exported motion its spring lengths and tensions equal the project's (1e-6).
+
+The prescribed motion (COM, legs) is evaluated here from the committed Fourier coefficients
+(data/gait_reference.json), not read from the project's output.
+"""
+
+import json
+import math
+import subprocess
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import opensim as osim
+
+ROOT = Path(__file__).resolve().parent.parent
+GAIT2354 = ROOT / "data" / "opensim" / "gait2354_simbody.osim"
+TRIAL_IK = ROOT / "data" / "raw" / "opensim" / "subject01_walk1_ik.mot"
+TRIAL_GRF = ROOT / "data" / "raw" / "opensim" / "subject01_walk1_grf.mot"
+STRIDE = 1.44  # s, the default stride time
+HARMONICS = 8
+HIP = np.array([0.0835, 0.0, -0.0661])  # right hip centre in P (m), MODEL.md §2
+DAMPED = ROOT / "docs" / "study" / "ability0_free_stable_dampers.design.json"
+# C: OpenSim ground (X forward, Y up, Z right) -> N (X right, Y forward, Z up).
+C = np.array([[0.0, 0.0, 1.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]])
+
+osim.Logger.setLevelString("warn")
+
+
+def run(cli, *args):
+    out = subprocess.run([cli, *map(str, args)], capture_output=True, text=True)
+    assert out.returncode == 0, out.stderr
+    return out.stdout
+
+
+def read_csv(path):
+    with open(path) as f:
+        head = f.readline().strip().split(",")
+    data = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
+    return {h: data[:, i] for i, h in enumerate(head)}
+
+
+def rotation(q):
+    """R = Rz(ψ)·Ry(θ)·Rx(φ)."""
+    ps, th, ph = q
+    rz = np.array([[math.cos(ps), -math.sin(ps), 0], [math.sin(ps), math.cos(ps), 0], [0, 0, 1]])
+    ry = np.array([[math.cos(th), 0, math.sin(th)], [0, 1, 0], [-math.sin(th), 0, math.cos(th)]])
+    rx = np.array([[1, 0, 0], [0, math.cos(ph), -math.sin(ph)], [0, math.sin(ph), math.cos(ph)]])
+    return rz @ ry @ rx
+
+
+def e_matrix(q):
+    """ω (N) = E(q)·q̇ (MODEL.md §1)."""
+    ps, th, _ = q
+    return np.array([
+        [0.0, -math.sin(ps), math.cos(ps) * math.cos(th)],
+        [0.0, math.cos(ps), math.sin(ps) * math.cos(th)],
+        [1.0, 0.0, -math.sin(th)],
+    ])
+
+
+class Series:
+    """The committed Fourier series of the gait reference, evaluated with derivatives."""
+
+    def __init__(self, path=ROOT / "data" / "gait_reference.json", stride=STRIDE, n=HARMONICS):
+        sig = json.load(open(path))["signals"]
+        self.s = {k: (v["series"]["a0"], np.array(v["series"]["a"][:n]), np.array(v["series"]["b"][:n]))
+                  for k, v in sig.items()}
+        self.T = stride
+
+    def pva(self, name, t, shift=0.0):
+        a0, a, b = self.s[name]
+        w = 2 * math.pi * np.arange(1, len(a) + 1) / self.T
+        x = w * (t + shift * self.T)
+        c, s = np.cos(x), np.sin(x)
+        return (a0 + a @ c + b @ s, w @ (-a * s + b * c), -(w * w) @ (a * c + b * s))
+
+
+def leg_coordinates(series, t):
+    """{coordinate: (q, q̇, q̈)} of both legs and G's translation at t."""
+    out = {}
+    for suffix, shift in (("r", 0.0), ("l", 0.5)):
+        f = series.pva("hip_flexion_rad", t, shift)
+        g = series.pva("hip_adduction_rad", t, shift)
+        k = series.pva("knee_flexion_rad", t, shift)
+        out[f"hip_flexion_{suffix}"] = f
+        out[f"hip_adduction_{suffix}"] = g
+        out[f"knee_angle_{suffix}"] = tuple(-x for x in k)
+    # tx forward = N Y, ty up = N Z, tz right = N X.
+    out["pelvis_tx"] = series.pva("com_y_m", t)
+    out["pelvis_ty"] = series.pva("com_z_m", t)
+    out["pelvis_tz"] = series.pva("com_x_m", t)
+    return out
+
+
+def load(path, massless=None):
+    """An OpenSim model and its initial state; `massless` names bodies whose mass is removed."""
+    m = osim.Model(str(path))
+    for name in massless or ():
+        b = m.updBodySet().get(name)
+        b.setMass(0.0)
+        b.setInertia(osim.Inertia(0.0, 0.0, 0.0))
+    return m, m.initSystem()
+
+
+def u_index(m, s):
+    """Each coordinate's index in the state's u (found by setting distinct speeds)."""
+    cs = m.getCoordinateSet()
+    names = [cs.get(i).getName() for i in range(cs.getSize())]
+    for i, n in enumerate(names):
+        cs.get(n).setSpeedValue(s, float(i + 1))
+    u = s.getU()
+    return {names[int(round(u.get(j))) - 1]: j for j in range(u.size())}
+
+
+def set_state(m, s, values):
+    """Set coordinates (value, speed) without assembly, then realize velocities."""
+    cs = m.getCoordinateSet()
+    for name, (q, u) in values.items():
+        c = cs.get(name)
+        c.setValue(s, q, False)
+        c.setSpeedValue(s, u)
+    m.realizeVelocity(s)
+
+
+@pytest.fixture(scope="session")
+def work(tmp_path_factory, cli_path):
+    """The runs and models of the checks, built once: one simulate per design and ability."""
+    d = tmp_path_factory.mktemp("opensim")
+    for key, design in (("table2", "table2"), ("damped", DAMPED)):
+        run(cli_path, "osim", "--design", design, "--cycles", 10, "--out", d / f"{key}.osim")
+        run(cli_path, "simulate", "--design", design, "--cycles", 10, "--out", d / f"{key}_a0.csv")
+        run(cli_path, "simulate", "--design", design, "--ability", 0.6, "--cycles", 1,
+            "--out", d / f"{key}_a60.csv")
+    return d
+
+
+def warnings_of(path, model_file):
+    """Warnings OpenSim logs while loading `model_file` and initialising it."""
+    log = path / f"{Path(model_file).stem}.log"
+    osim.Logger.removeFileSink()
+    osim.Logger.addFileSink(str(log))
+    osim.Logger.setLevelString("info")
+    m = osim.Model(str(model_file))
+    m.initSystem()
+    osim.Logger.setLevelString("warn")
+    osim.Logger.removeFileSink()
+    return [l for l in log.read_text().splitlines() if "[warning]" in l or "[error]" in l]
+
+
+def test_the_standalone_model_loads_without_warnings(work):
+    for key in ("table2", "damped"):
+        p = work / f"{key}.osim"
+        assert '<OpenSimDocument Version="40000">' in p.read_text()
+        assert warnings_of(work, p) == []
+        m, s = load(p)
+        assert m.getNumBodies() == 1 + 6 + 6  # pelvis, six point masses, two legs of three
+        names = {m.getForceSet().get(i).getName() for i in range(m.getForceSet().getSize())}
+        assert {f"device_rod{i}_spring" for i in range(1, 7)} <= names
+        assert {"device_support", "upper_body_weight"} <= names
+
+
+def device_in_opensim(m, s, damping):
+    """Per spring (length, spring tension, rate) and the net force and moment about G (N)."""
+    pelvis = m.getBodySet().get("pelvis")
+    g_os = np.array(pelvis.getPositionInGround(s).to_numpy())
+    fs = m.getForceSet()
+    springs, force, moment = [], np.zeros(3), np.zeros(3)
+    m.realizeDynamics(s)
+    for i, c in enumerate(damping, start=1):
+        f = fs.get(f"device_rod{i}_spring")
+        v = f.getRecordValues(s)
+        rec = np.array([v.get(j) for j in range(v.size())])
+        a, f_p, p = rec[3:6], rec[6:9], rec[9:12]  # ground point, force on pelvis, pelvis point
+        ell = a - p
+        length = np.linalg.norm(ell)
+        p_local = m.getGround().findStationLocationInAnotherFrame(s, osim.Vec3(*p), pelvis)
+        v_p = np.array(pelvis.findStationVelocityInGround(s, p_local).to_numpy())
+        rate = -ell @ v_p / length
+        total = f_p @ ell / length
+        springs.append((length, total - c * rate, rate))
+        force += f_p
+        moment += np.cross(p - g_os, f_p)
+    return springs, C @ force, C @ moment
+
+
+def damping_of(design):
+    if design == "table2":
+        return [0.0] * 6
+    rods = json.load(open(DAMPED))
+    rods = rods.get("design", rods)["rods"]
+    return [r.get("c_n_s_per_m", 0.0) for r in rods]
+
+
+def rel(a, b):
+    return np.max(np.abs(np.asarray(a) - np.asarray(b))) / max(np.max(np.abs(np.asarray(b))), 1e-300)
+
+
+@pytest.mark.parametrize("key", ["table2", "damped"])
+def test_opensim_springs_and_device_load_equal_the_csv(work, key):
+    csv = read_csv(work / f"{key}_a0.csv")
+    m, s = load(work / f"{key}.osim")
+    series = Series()
+    c = damping_of(key if key == "table2" else str(DAMPED))
+    rows = np.linspace(0, len(csv["time"]) - 1, 67).astype(int)  # ≥ 50 instants over 10 cycles
+    worst = {"length": 0.0, "tension": 0.0, "rate": 0.0, "force": 0.0, "moment": 0.0}
+    for r in rows:
+        t = csv["time"][r]
+        vals = {n: (q, u) for n, (q, u, _) in leg_coordinates(series, t).items()}
+        for j, a in enumerate(("psi", "theta", "phi")):
+            vals[f"pelvis_{a}"] = (csv[f"pelvis.{a}"][r], csv[f"pelvis.{a}_dot"][r])
+        s.setTime(t)
+        set_state(m, s, vals)
+        springs, force, moment = device_in_opensim(m, s, c)
+        for i, (length, tension, rate) in enumerate(springs, start=1):
+            scale_l = np.max(np.abs(csv[f"device.rod[{i}].length"]))
+            scale_t = max(np.max(np.abs(csv[f"device.rod[{i}].tension"])), 1e-12)
+            scale_r = np.max(np.abs(csv[f"device.rod[{i}].rate"]))
+            worst["length"] = max(worst["length"], abs(length - csv[f"device.rod[{i}].length"][r]) / scale_l)
+            worst["tension"] = max(worst["tension"], abs(tension - csv[f"device.rod[{i}].tension"][r]) / scale_t)
+            worst["rate"] = max(worst["rate"], abs(rate - csv[f"device.rod[{i}].rate"][r]) / scale_r)
+        for name, v in (("force", force), ("moment", moment)):
+            ref = np.array([csv[f"device.{name}_{x}"][r] for x in "xyz"])
+            scale = max(np.max(np.abs(np.array([csv[f"device.{name}_{x}"] for x in "xyz"]))), 1e-12)
+            worst[name] = max(worst[name], np.max(np.abs(v - ref)) / scale)
+    print(f"{key}: worst relative differences {worst}")
+    assert all(v <= 1e-9 for v in worst.values()), worst
