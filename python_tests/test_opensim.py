@@ -238,3 +238,51 @@ def test_opensim_springs_and_device_load_equal_the_csv(work, key):
             worst[name] = max(worst[name], np.max(np.abs(v - ref)) / scale)
     print(f"{key}: worst relative differences {worst}")
     assert all(v <= 1e-9 for v in worst.values()), worst
+
+
+@pytest.mark.parametrize("key", ["table2", "damped"])
+@pytest.mark.parametrize("ability", ["a0", "a60"])
+def test_opensim_inverse_dynamics_gives_the_stance_hip_loads(work, key, ability):
+    """OpenSim's ID on the stand-alone model (the stance leg's masses removed: in the model the
+    stance leg acts on S only through F_h and τ_h at H, MODEL.md §5) with q, q̇, q̈ from the CSV:
+    the rotational generalized forces are Eᵀ·(τ_h + (R ρ_H) × F_h), the translational ones F_h."""
+    csv = read_csv(work / f"{key}_a0.csv" if ability == "a0" else work / f"{key}_{ability}.csv")
+    series = Series()
+    steps = int(round(STRIDE / (csv["time"][1] - csv["time"][0])))
+    models = {}
+    for side, leg in ((1, "r"), (2, "l")):
+        m, s = load(work / f"{key}.osim", massless=[f"thigh_{leg}", f"shank_{leg}", f"foot_{leg}"])
+        models[side] = (m, s, u_index(m, s), osim.InverseDynamicsSolver(m))
+    worst_rot, worst_tr, got, want = 0.0, 0.0, [], []
+    for r in range(steps):  # one whole cycle (the last row is the next cycle's start)
+        t = csv["time"][r]
+        side = int(csv["stance.side"][r])
+        m, s, idx, solver = models[side]
+        pres = leg_coordinates(series, t)
+        vals = {n: (q, u) for n, (q, u, _) in pres.items()}
+        acc = {n: a for n, (_, _, a) in pres.items()}
+        q = np.array([csv[f"pelvis.{a}"][r] for a in ("psi", "theta", "phi")])
+        for a in ("psi", "theta", "phi"):
+            vals[f"pelvis_{a}"] = (csv[f"pelvis.{a}"][r], csv[f"pelvis.{a}_dot"][r])
+            acc[f"pelvis_{a}"] = csv[f"pelvis.{a}_ddot"][r]
+        s.setTime(t)
+        set_state(m, s, vals)
+        udot = osim.Vector(s.getNU(), 0.0)
+        for n, j in idx.items():
+            udot.set(j, acc[n])
+        res = solver.solve(s, udot)
+        res = np.array([res.get(j) for j in range(res.size())])
+        tau = np.array([csv[f"hip.torque_patient_{x}"][r] for x in "xyz"])
+        f_h = np.array([csv[f"hip.force_{x}"][r] for x in "xyz"])
+        rho_h = HIP * np.array([1.0 if side == 1 else -1.0, 1.0, 1.0])
+        moment = tau + np.cross(rotation(q) @ rho_h, f_h)
+        expect_rot = e_matrix(q).T @ moment
+        expect_tr = C.T @ f_h  # tx, ty, tz = forward, up, right
+        got.append(np.concatenate([res[[idx[f"pelvis_{a}"] for a in ("psi", "theta", "phi")]],
+                                   res[[idx[f"pelvis_t{a}"] for a in "xyz"]]]))
+        want.append(np.concatenate([expect_rot, expect_tr]))
+    got, want = np.array(got), np.array(want)
+    worst_rot = np.max(np.abs(got[:, :3] - want[:, :3])) / np.max(np.abs(want[:, :3]))
+    worst_tr = np.max(np.abs(got[:, 3:] - want[:, 3:])) / np.max(np.abs(want[:, 3:]))
+    print(f"{key} {ability}: ID relative differences: rotations {worst_rot:.3e}, translations {worst_tr:.3e}")
+    assert worst_rot <= 1e-6 and worst_tr <= 1e-6, (worst_rot, worst_tr)
