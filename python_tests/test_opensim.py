@@ -286,3 +286,81 @@ def test_opensim_inverse_dynamics_gives_the_stance_hip_loads(work, key, ability)
     worst_tr = np.max(np.abs(got[:, 3:] - want[:, 3:])) / np.max(np.abs(want[:, 3:]))
     print(f"{key} {ability}: ID relative differences: rotations {worst_rot:.3e}, translations {worst_tr:.3e}")
     assert worst_rot <= 1e-6 and worst_tr <= 1e-6, (worst_rot, worst_tr)
+
+
+def read_mot(path):
+    lines = Path(path).read_text().splitlines()
+    end = next(i for i, l in enumerate(lines) if l.strip() == "endheader")
+    head = lines[end + 1].split("\t")
+    data = np.array([[float(x) for x in l.split("\t")] for l in lines[end + 2:] if l.strip()])
+    return {h: data[:, i] for i, h in enumerate(head)}, lines[:end]
+
+
+@pytest.fixture(scope="session")
+def patient(tmp_path_factory, cli_path):
+    """gait2354 with the Table 2 device for the example trial, and the project's own run of
+    that trial (CSV and the exported motion)."""
+    d = tmp_path_factory.mktemp("patient")
+    run(cli_path, "gait", TRIAL_IK, "--grf", TRIAL_GRF, "--out", d / "gait.json")
+    run(cli_path, "osim", "--design", "table2", "--into", GAIT2354, "--gait", d / "gait.json",
+        "--out", d / "patient.osim")
+    run(cli_path, "simulate", "--design", "table2", "--gait", TRIAL_IK, "--grf", TRIAL_GRF,
+        "--out", d / "run.csv", "--out-mot", d / "run.mot")
+    return d
+
+
+def test_the_patient_model_loads_with_only_missing_geometry_notes(patient):
+    warnings = warnings_of(patient, patient / "patient.osim")
+    assert warnings, "gait2354 names display meshes that are not shipped: OpenSim notes them"
+    assert all("Couldn't find file" in w and ".vtp" in w for w in warnings), warnings
+    text = (patient / "patient.osim").read_text()
+    original = GAIT2354.read_text()
+    # Nothing else changes: removing the inserted components gives the model back.
+    assert text.count("<Body name=") == original.count("<Body name=") + 6
+    m, _ = load(patient / "patient.osim")
+    assert m.getNumCoordinates() == osim.Model(str(GAIT2354)).getNumCoordinates()
+
+
+def test_the_device_on_gait2354_has_the_projects_springs_at_the_trials_poses(patient):
+    csv = read_csv(patient / "run.csv")
+    mot, _ = read_mot(patient / "run.mot")
+    m, s = load(patient / "patient.osim")
+    cs = m.getCoordinateSet()
+    fs = m.getForceSet()
+    worst_l, worst_t = 0.0, 0.0
+    assert len(mot["time"]) == len(csv["time"]) >= 50
+    for r in range(len(mot["time"])):
+        assert abs(mot["time"][r] - csv["time"][r]) < 1e-9
+        for name, col in mot.items():
+            if name == "time":
+                continue
+            c = cs.get(name)
+            v = col[r] if name in ("pelvis_tx", "pelvis_ty", "pelvis_tz") else math.radians(col[r])
+            c.setValue(s, v, False)
+        m.realizeDynamics(s)
+        for i in range(1, 7):
+            v = fs.get(f"device_rod{i}_spring").getRecordValues(s)
+            rec = np.array([v.get(j) for j in range(v.size())])
+            ell = rec[3:6] - rec[9:12]
+            length = np.linalg.norm(ell)
+            tension = rec[6:9] @ ell / length  # Table 2 has no dampers
+            lref, tref = csv[f"device.rod[{i}].length"][r], csv[f"device.rod[{i}].tension"][r]
+            worst_l = max(worst_l, abs(length - lref) / np.max(np.abs(csv[f"device.rod[{i}].length"])))
+            worst_t = max(worst_t, abs(tension - tref) / np.max(np.abs(csv[f"device.rod[{i}].tension"])))
+    print(f"gait2354: spring lengths {worst_l:.3e}, tensions {worst_t:.3e} (relative)")
+    assert worst_l <= 1e-6 and worst_t <= 1e-6, (worst_l, worst_t)
+
+
+def test_into_refuses_a_model_without_pelvis_or_with_a_device_name(patient, cli_path, tmp_path):
+    no_pelvis = tmp_path / "no_pelvis.osim"
+    no_pelvis.write_text(GAIT2354.read_text().replace('<Body name="pelvis">', '<Body name="hips">'))
+    taken = patient / "patient.osim"
+    for model, words in ((no_pelvis, "no body named `pelvis`"), (taken, "device_rod1_mass")):
+        out = subprocess.run([cli_path, "osim", "--into", model, "--gait", patient / "gait.json",
+                              "--out", tmp_path / "x.osim"], capture_output=True, text=True)
+        assert out.returncode == 1 and words in out.stderr, out.stderr
+        assert len(out.stderr.strip().splitlines()) == 1
+        assert not (tmp_path / "x.osim").exists()
+    out = subprocess.run([cli_path, "osim", "--into", GAIT2354, "--out", tmp_path / "x.osim"],
+                         capture_output=True, text=True)
+    assert out.returncode == 1 and "--gait" in out.stderr
