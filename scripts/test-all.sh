@@ -6,7 +6,7 @@
 #      then the FMU's Rust C-ABI tests (fmu_abi, fmu_strict) on aarch64 under qemu and on win64
 #      under Wine, and a second Rust host (the fmi crate) over 10 cycles of the FMI 2.0 and the
 #      FMI 3.0 FMU;
-#   3. Python: a venv with fmpy, pytest and fmutool (python_tests/requirements.txt), then pytest
+#   3. Python: a venv with fmpy, pytest, fmutool and opensim (python_tests/requirements.txt), then pytest
 #      against that FMU and the command line, including each binary run where it runs (the C
 #      host natively, under Wine and under qemu-aarch64: python_tests/test_platforms.py).
 # Usage: bash scripts/test-all.sh   (from anywhere; CARGO_TARGET_DIR is honoured)
@@ -72,7 +72,7 @@ cargo run --release --locked --quiet --manifest-path tools/fmi_crate_host/Cargo.
 cargo run --release --locked --quiet --manifest-path tools/fmi_crate_host/Cargo.toml -- \
   "$TARGET_DIR/fmu/PelvicAssist-fmi3.fmu" 10 --fmi3
 
-step "Python venv (fmpy, pytest, fmutool)"
+step "Python venv (fmpy, pytest, fmutool, opensim)"
 [ -x "$VENV/bin/python" ] || "$PY" -m venv "$VENV"
 "$VENV/bin/python" -m pip install -q --upgrade pip
 "$VENV/bin/python" -m pip install -q -r python_tests/requirements.txt
