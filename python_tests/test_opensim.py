@@ -364,3 +364,14 @@ def test_into_refuses_a_model_without_pelvis_or_with_a_device_name(patient, cli_
     out = subprocess.run([cli_path, "osim", "--into", GAIT2354, "--out", tmp_path / "x.osim"],
                          capture_output=True, text=True)
     assert out.returncode == 1 and "--gait" in out.stderr
+
+
+def test_the_exported_motion_names_its_zero_posture_and_what_it_does_not_move(patient):
+    """OpenSim reads the motion's header facts as metadata (no warning); R̄ is the trial's."""
+    table = osim.TimeSeriesTable(str(patient / "run.mot"))
+    r_bar = json.load(open(patient / "gait.json"))["reference"]["source"]["zero_posture"]
+    text = table.getTableMetaDataAsString("zero_posture")
+    rows = [[float(x) for x in row.split()] for row in text.split(" (")[0].split(";")]
+    assert np.max(np.abs(np.array(rows) - np.array(r_bar))) == 0.0
+    assert "hip_rotation_r hip_rotation_l carry no data" in table.getTableMetaDataAsString("not_moved")
+    assert osim.Storage(str(patient / "run.mot")).getSize() == table.getNumRows()

@@ -52,8 +52,7 @@ struct GaitFile {
 fn case_of(args: &OsimArgs) -> Result<Case> {
     let mut case = args.case.case();
     if let Some(path) = &args.gait {
-        let file: GaitFile =
-            serde_json::from_str(&read_text(path)?).map_err(Error::json(path))?;
+        let file: GaitFile = serde_json::from_str(&read_text(path)?).map_err(Error::json(path))?;
         if !args.case.given(CaseValue::StrideTime) {
             case.stride_time_s = file.stride_time_s;
         }
@@ -98,7 +97,10 @@ pub(super) fn osim(args: OsimArgs) -> Result<()> {
         design.rods.len(),
         match &args.into {
             Some(p) => format!(", added to {}", shown(p)),
-            None => format!(", stand-alone, {} strides of prescribed motion", args.cycles),
+            None => format!(
+                ", stand-alone, {} strides of prescribed motion",
+                args.cycles
+            ),
         }
     );
     Ok(())

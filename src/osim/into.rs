@@ -31,7 +31,12 @@ use super::{body, constant_force, rod_names, spring, weld_joint, El, OsimError, 
 const SETS: [&str; 3] = ["BodySet", "JointSet", "ForceSet"];
 
 /// The device's components for the user's model: bodies, joints, forces.
-fn components(case: &Case, model: &Model, design: &Design, device: &Device) -> Result<[Vec<El>; 3], OsimError> {
+fn components(
+    case: &Case,
+    model: &Model,
+    design: &Design,
+    device: &Device,
+) -> Result<[Vec<El>; 3], OsimError> {
     let src = case
         .reference
         .as_ref()
@@ -132,10 +137,7 @@ fn survey(text: &str) -> Result<Survey, OsimError> {
                     s.pelvis = true;
                 }
                 if tag == "objects" {
-                    if let Some(k) = stack
-                        .last()
-                        .and_then(|p| SETS.iter().position(|x| x == p))
-                    {
+                    if let Some(k) = stack.last().and_then(|p| SETS.iter().position(|x| x == p)) {
                         s.sets[k] = true;
                     }
                 }

@@ -21,7 +21,7 @@
 pub mod into;
 pub mod xml;
 
-use nalgebra::{Matrix3, Vector3};
+use nalgebra::Vector3;
 use pelvic_core::case::Case;
 use pelvic_core::model::dynamics::Device;
 use pelvic_core::model::{Design, Model};
@@ -124,7 +124,10 @@ fn coordinate(
     let mut c = El::named("Coordinate", name)
         .kid(El::text("default_value", num(default)))
         .kid(El::text("default_speed_value", num(speed)))
-        .kid(El::text("range", format!("{} {}", num(range[0]), num(range[1]))))
+        .kid(El::text(
+            "range",
+            format!("{} {}", num(range[0]), num(range[1])),
+        ))
         .kid(El::text("clamped", "false"))
         .kid(El::text("locked", "false"));
     match prescribed {
@@ -151,9 +154,7 @@ fn transform_axis(name: &str, coord: Option<&str>, axis: [f64; 3]) -> El {
         .kid(El::text("coordinates", coord.unwrap_or("")))
         .kid(El::text("axis", vec3(axis)));
     if coord.is_some() {
-        e = e.kid(
-            El::named("LinearFunction", "function").kid(El::text("coefficients", "1 0")),
-        );
+        e = e.kid(El::named("LinearFunction", "function").kid(El::text("coefficients", "1 0")));
     }
     e
 }
@@ -300,9 +301,27 @@ pub fn standalone(
     let com = |j: usize| samples.iter().map(|x| x.r_g[j]).collect::<Vec<f64>>();
     let ang = 1.5;
     let coords = vec![
-        coordinate(PELVIS_COORDINATES[0], g0.q_d.x, g0.qd_d.x, [-ang, ang], None),
-        coordinate(PELVIS_COORDINATES[1], g0.q_d.y, g0.qd_d.y, [-ang, ang], None),
-        coordinate(PELVIS_COORDINATES[2], g0.q_d.z, g0.qd_d.z, [-ang, ang], None),
+        coordinate(
+            PELVIS_COORDINATES[0],
+            g0.q_d.x,
+            g0.qd_d.x,
+            [-ang, ang],
+            None,
+        ),
+        coordinate(
+            PELVIS_COORDINATES[1],
+            g0.q_d.y,
+            g0.qd_d.y,
+            [-ang, ang],
+            None,
+        ),
+        coordinate(
+            PELVIS_COORDINATES[2],
+            g0.q_d.z,
+            g0.qd_d.z,
+            [-ang, ang],
+            None,
+        ),
         coordinate(
             PELVIS_COORDINATES[3],
             g0.r_g.y,
@@ -354,8 +373,18 @@ pub fn standalone(
     // The upper body as the model treats it: its weight at G, or with the inertia option a
     // point mass at G (weight and −m_u·a_G, no moment about G).
     if model.options.upper_body_inertia {
-        bodies.push(body("upper_body", s.upper_body_mass_kg, [0.0; 3], "0 0 0 0 0 0"));
-        joints.push(weld_joint("upper_body_weld", pelvis_path, [0.0; 3], "/bodyset/upper_body"));
+        bodies.push(body(
+            "upper_body",
+            s.upper_body_mass_kg,
+            [0.0; 3],
+            "0 0 0 0 0 0",
+        ));
+        joints.push(weld_joint(
+            "upper_body_weld",
+            pelvis_path,
+            [0.0; 3],
+            "/bodyset/upper_body",
+        ));
     } else {
         forces.push(constant_force(
             "upper_body_weight",
@@ -511,7 +540,8 @@ pub fn standalone(
     let set = |tag: &str, name: &str, objects: Vec<El>| {
         El::named(tag, name).kid(El::new("objects").kids(objects))
     };
-    let credits = format!(
+    let credits =
+        format!(
         "pelvic-assist {} osim: system S of MODEL.md §2 (pelvis with its upper body as the model \
          treats it, the device's point masses and springs, body-weight support, both legs \
          prescribed). Subject {} kg, {} m; stride {} s; gait {}. OpenSim ground = Cᵀ·N: X \
@@ -539,10 +569,234 @@ pub fn standalone(
     xml::document(&root)
 }
 
-/// R̄ of a case's trial (identity without one).
-pub fn zero_posture(case: &Case) -> Option<Matrix3<f64>> {
-    case.reference
-        .as_ref()
-        .and_then(|r| r.source.as_ref())
-        .map(|s| Matrix3::from_fn(|i, j| s.zero_posture[i][j]))
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use quick_xml::events::Event;
+    use quick_xml::Reader;
+
+    /// Every element of `text` as (tag, name attribute, text), checking that it parses.
+    fn elements(text: &str) -> Vec<(String, Option<String>, String)> {
+        let mut r = Reader::from_str(text);
+        let mut out: Vec<(String, Option<String>, String)> = Vec::new();
+        let mut open: Vec<usize> = Vec::new();
+        loop {
+            match r.read_event().expect("the document parses") {
+                ev @ (Event::Start(_) | Event::Empty(_)) => {
+                    let (Event::Start(e) | Event::Empty(e)) = &ev else {
+                        unreachable!()
+                    };
+                    let name = e
+                        .attributes()
+                        .flatten()
+                        .find(|a| a.key.as_ref() == "name")
+                        .map(|a| a.value.to_string());
+                    out.push((e.name().as_ref().to_string(), name, String::new()));
+                    if matches!(ev, Event::Start(_)) {
+                        open.push(out.len() - 1);
+                    }
+                }
+                Event::Text(t) => {
+                    if let Some(&k) = open.last() {
+                        out[k].2.push_str(&t.into_inner());
+                    }
+                }
+                Event::End(_) => {
+                    open.pop();
+                }
+                Event::Eof => break,
+                _ => {}
+            }
+        }
+        out
+    }
+
+    fn count(els: &[(String, Option<String>, String)], tag: &str) -> usize {
+        els.iter().filter(|e| e.0 == tag).count()
+    }
+
+    fn table2() -> (Case, Model, Design, Device) {
+        let case = Case::default();
+        let model = case.model().unwrap();
+        let design = Design::table2();
+        let device = model.build_device(&design, 0.0).unwrap();
+        (case, model, design, device)
+    }
+
+    #[test]
+    fn the_standalone_model_parses_back_with_the_systems_parts() {
+        let (case, model, design, device) = table2();
+        let text = standalone(&case, &model, &design, &device, 2);
+        assert!(text.contains("<OpenSimDocument Version=\"40000\">"));
+        assert!(!text.contains("NaN") && !text.contains("inf"));
+        let els = elements(&text);
+        // Pelvis, six point masses, two legs of thigh, shank and foot.
+        assert_eq!(count(&els, "Body"), 1 + 6 + 6);
+        assert_eq!(count(&els, "WeldJoint"), 6 + 2);
+        assert_eq!(count(&els, "CustomJoint"), 1 + 2 * 2);
+        // Rods 2 and 4 have L0 < 0 (pulley springs, MODEL.md §8): an expression force each.
+        assert_eq!(count(&els, "ExpressionBasedPointToPointForce"), 2);
+        assert_eq!(count(&els, "PointToPointSpring"), 4);
+        assert!(device.rods[1].l0 < 0.0 && device.rods[3].l0 < 0.0);
+        assert_eq!(count(&els, "PrescribedForce"), 2); // support, upper-body weight
+                                                       // Six free or prescribed pelvis coordinates and three per leg; the splines of the
+                                                       // prescribed ones have 2·200 + 1 samples each.
+        assert_eq!(count(&els, "Coordinate"), 6 + 2 * 3);
+        let splines: Vec<_> = els.iter().filter(|e| e.0 == "SimmSpline").collect();
+        assert_eq!(splines.len(), 3 + 2 * 3);
+        let xs = els.iter().find(|e| e.0 == "x").unwrap();
+        assert_eq!(xs.2.split_whitespace().count(), 2 * SAMPLES_PER_CYCLE + 1);
+        // Rest lengths are the device's L0, read back exactly.
+        let rest: Vec<f64> = els
+            .iter()
+            .filter(|e| e.0 == "rest_length")
+            .map(|e| e.2.parse().unwrap())
+            .collect();
+        let expected: Vec<f64> = device
+            .rods
+            .iter()
+            .map(|r| r.l0)
+            .filter(|l| *l >= 0.0)
+            .collect();
+        assert_eq!(rest, expected);
+        // Every name is unique.
+        let mut names: Vec<_> = els
+            .iter()
+            .filter(|e| ["Body", "WeldJoint", "CustomJoint", "Coordinate"].contains(&e.0.as_str()))
+            .filter_map(|e| e.1.clone())
+            .collect();
+        let n = names.len();
+        names.sort();
+        names.dedup();
+        assert_eq!(names.len(), n);
+        // Gravity along −Y (up in OpenSim ground).
+        let g = els.iter().find(|e| e.0 == "gravity").unwrap();
+        assert_eq!(g.2, "0 -9.81 0");
+    }
+
+    #[test]
+    fn c_sends_the_models_axes_to_opensims() {
+        assert_eq!(to_opensim(&Vector3::x()), [0.0, 0.0, 1.0]); // right → Z
+        assert_eq!(to_opensim(&Vector3::y()), [1.0, 0.0, 0.0]); // forward → X
+        assert_eq!(to_opensim(&Vector3::z()), [0.0, 1.0, 0.0]); // up → Y
+    }
+
+    #[test]
+    fn a_damped_rod_is_an_expression_of_its_stiffness_rest_length_and_damping() {
+        let e = spring(
+            "s",
+            ("ground", "/ground"),
+            [0.0; 3],
+            ("pelvis", "/bodyset/pelvis"),
+            [1.0, 0.0, 0.0],
+            120.5,
+            0.25,
+            7.0,
+        );
+        assert_eq!(e.name, "ExpressionBasedPointToPointForce");
+        let expr = e.kids.iter().find(|k| k.name == "expression").unwrap();
+        assert_eq!(expr.text.as_deref(), Some("120.5*(d-(0.25))+7*ddot"));
+        let plain = spring(
+            "s",
+            ("ground", "/ground"),
+            [0.0; 3],
+            ("pelvis", "/bodyset/pelvis"),
+            [1.0, 0.0, 0.0],
+            120.5,
+            0.25,
+            0.0,
+        );
+        assert_eq!(plain.name, "PointToPointSpring");
+    }
+
+    const MINI: &str = r#"<?xml version="1.0" encoding="UTF-8" ?>
+<OpenSimDocument Version="40000">
+	<Model name="mini">
+		<BodySet name="bodyset">
+			<objects>
+				<Body name="pelvis">
+					<mass>10</mass>
+				</Body>
+			</objects>
+		</BodySet>
+		<JointSet name="jointset">
+			<objects />
+		</JointSet>
+		<ForceSet name="forceset">
+			<objects>
+			</objects>
+		</ForceSet>
+	</Model>
+</OpenSimDocument>
+"#;
+
+    fn trial_case() -> Case {
+        let mut case = Case::default();
+        let mut reference = pelvic_core::model::gait::embedded_coefficients()
+            .unwrap()
+            .clone();
+        let src = pelvic_core::model::gait::TrialSource {
+            file: "trial.mot".into(),
+            events: "given".into(),
+            strides_s: vec![[0.0, 1.44]],
+            stride_time_s: 1.44,
+            speed_m_s: 0.6,
+            symmetric: true,
+            com: "measured".into(),
+            residual_rms: Default::default(),
+            residual_harmonics: 8,
+            angles_mean_rad: Default::default(),
+            angles_sd_rad: Default::default(),
+            zero_posture: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]],
+            mean_pelvis_position_m: [0.0, 0.95, 0.0],
+            measured_grf: None,
+        };
+        reference.source = Some(src);
+        case.reference = Some(reference);
+        case
+    }
+
+    #[test]
+    fn into_adds_the_device_and_changes_nothing_else() {
+        let case = trial_case();
+        let model = case.model().unwrap();
+        let design = Design::table2();
+        let device = model.build_device(&design, 0.0).unwrap();
+        let out = into_model(MINI, &case, &model, &design, &device).unwrap();
+        let els = elements(&out);
+        assert_eq!(count(&els, "Body"), 1 + 6);
+        assert_eq!(count(&els, "WeldJoint"), 6);
+        assert_eq!(count(&els, "PrescribedForce"), 1);
+        assert_eq!(
+            count(&els, "PointToPointSpring") + count(&els, "ExpressionBasedPointToPointForce"),
+            6
+        );
+        // The original text is still there, line by line, in order.
+        let kept: Vec<&str> = MINI
+            .lines()
+            .filter(|l| !l.contains("<objects />"))
+            .collect();
+        let mut it = out.lines();
+        for line in kept {
+            assert!(it.any(|l| l == line), "missing or reordered: {line}");
+        }
+        // Twice is refused: the names are taken.
+        let again = into_model(&out, &case, &model, &design, &device);
+        assert!(matches!(again, Err(OsimError::NameTaken(n)) if n == "device_rod1_mass"));
+        let no_pelvis = MINI.replace("\"pelvis\"", "\"hips\"");
+        assert!(matches!(
+            into_model(&no_pelvis, &case, &model, &design, &device),
+            Err(OsimError::NoPelvis)
+        ));
+        // Without a trial's zero posture it cannot place the device.
+        let plain = Case::default();
+        assert!(matches!(
+            into_model(MINI, &plain, &model, &design, &device),
+            Err(OsimError::NoZeroPosture)
+        ));
+        assert!(matches!(
+            into_model("<a><b></a>", &case, &model, &design, &device),
+            Err(OsimError::Xml(_))
+        ));
+    }
 }

@@ -65,11 +65,51 @@ pub fn motion_row(model: &Model, case: &Case, t_s: f64, q: &Vector3<f64>) -> Vec
     row
 }
 
+/// The header facts of an exported motion: the zero posture R̄ it was mapped through (and
+/// where it came from) and the coordinates the model does not move.
+pub fn motion_facts(case: &Case) -> Vec<(&'static str, String)> {
+    let src = case.reference.as_ref().and_then(|r| r.source.as_ref());
+    let r_bar = src.map_or_else(Matrix3::identity, |s| {
+        Matrix3::from_fn(|i, j| s.zero_posture[i][j])
+    });
+    let rows: Vec<String> = (0..3)
+        .map(|i| format!("{} {} {}", r_bar[(i, 0)], r_bar[(i, 1)], r_bar[(i, 2)]))
+        .collect();
+    vec![
+        (
+            "zero_posture",
+            format!(
+                "{} (R̄ rows, N frame: the model's angles are those of C·R_os·Cᵀ·R̄ᵀ; {})",
+                rows.join("; "),
+                src.map_or(
+                    "identity: the embedded Fukuchi 2018 mean".to_string(),
+                    |s| { format!("the mean posture of the trial {}", s.file) }
+                )
+            ),
+        ),
+        (
+            "not_moved",
+            concat!(
+                "hip_rotation_r hip_rotation_l carry no data (the model's hip has flexion and ",
+                "adduction only; they only re-express R̄, 0 when R̄ is the identity); ankle, ",
+                "subtalar, mtp and lumbar coordinates are not written (the model has none)"
+            )
+            .to_string(),
+        ),
+    ]
+}
+
 /// The Storage text of a run's recorded outputs.
 pub fn motion_text(model: &Model, case: &Case, rows: &[Outputs]) -> String {
     let data: Vec<Vec<f64>> = rows
         .iter()
         .map(|o| motion_row(model, case, o.t, &o.q))
         .collect();
-    Storage::to_text("pelvic-assist simulation", true, &labels(), &data)
+    Storage::to_text_with(
+        "pelvic-assist simulation",
+        true,
+        &motion_facts(case),
+        &labels(),
+        &data,
+    )
 }

@@ -298,12 +298,28 @@ impl Storage {
     /// Write a version-1 Storage text (tab-separated, `inDegrees` as given): the format
     /// OpenSim's GUI loads as a motion.
     pub fn to_text(name: &str, in_degrees: bool, labels: &[&str], rows: &[Vec<f64>]) -> String {
+        Self::to_text_with(name, in_degrees, &[], labels, rows)
+    }
+
+    /// [`Storage::to_text`] with `facts`, `key=value` header lines after `inDegrees` (OpenSim
+    /// keeps them as the table's metadata).
+    pub fn to_text_with(
+        name: &str,
+        in_degrees: bool,
+        facts: &[(&str, String)],
+        labels: &[&str],
+        rows: &[Vec<f64>],
+    ) -> String {
         let mut s = format!(
-            "{name}\nversion=1\nnRows={}\nnColumns={}\ninDegrees={}\nendheader\n",
+            "{name}\nversion=1\nnRows={}\nnColumns={}\ninDegrees={}\n",
             rows.len(),
             labels.len(),
             if in_degrees { "yes" } else { "no" }
         );
+        for (k, v) in facts {
+            s.push_str(&format!("{k}={v}\n"));
+        }
+        s.push_str("endheader\n");
         s.push_str(&labels.join("\t"));
         s.push('\n');
         for r in rows {
