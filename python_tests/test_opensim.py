@@ -73,12 +73,14 @@ def e_matrix(q):
 
 
 class Series:
-    """The committed Fourier series of the gait reference, evaluated with derivatives."""
+    """The Fourier series of a gait reference (the committed file, or a trial's `gait --out`
+    reference), evaluated with derivatives."""
 
-    def __init__(self, path=ROOT / "data" / "gait_reference.json", stride=STRIDE, n=HARMONICS):
-        sig = json.load(open(path))["signals"]
+    def __init__(self, signals=None, stride=STRIDE, n=HARMONICS):
+        if signals is None:
+            signals = json.load(open(ROOT / "data" / "gait_reference.json"))["signals"]
         self.s = {k: (v["series"]["a0"], np.array(v["series"]["a"][:n]), np.array(v["series"]["b"][:n]))
-                  for k, v in sig.items()}
+                  for k, v in signals.items()}
         self.T = stride
 
     def pva(self, name, t, shift=0.0):
@@ -88,14 +90,23 @@ class Series:
         c, s = np.cos(x), np.sin(x)
         return (a0 + a @ c + b @ s, w @ (-a * s + b * c), -(w * w) @ (a * c + b * s))
 
+    def leg(self, name, left, t):
+        """A right-leg signal, or the left leg's: its own series when the reference has one
+        (a trial used as measured), else the right's half a cycle later."""
+        if not left:
+            return self.pva(name, t)
+        if "left_" + name in self.s:
+            return self.pva("left_" + name, t)
+        return self.pva(name, t, 0.5)
+
 
 def leg_coordinates(series, t):
     """{coordinate: (q, q̇, q̈)} of both legs and G's translation at t."""
     out = {}
-    for suffix, shift in (("r", 0.0), ("l", 0.5)):
-        f = series.pva("hip_flexion_rad", t, shift)
-        g = series.pva("hip_adduction_rad", t, shift)
-        k = series.pva("knee_flexion_rad", t, shift)
+    for suffix, left in (("r", False), ("l", True)):
+        f = series.leg("hip_flexion_rad", left, t)
+        g = series.leg("hip_adduction_rad", left, t)
+        k = series.leg("knee_flexion_rad", left, t)
         out[f"hip_flexion_{suffix}"] = f
         out[f"hip_adduction_{suffix}"] = g
         out[f"knee_angle_{suffix}"] = tuple(-x for x in k)
@@ -138,14 +149,32 @@ def set_state(m, s, values):
 
 @pytest.fixture(scope="session")
 def work(tmp_path_factory, cli_path):
-    """The runs and models of the checks, built once: one simulate per design and ability."""
+    """The runs and models of the checks, built once: one simulate per design and ability;
+    besides the two designs, Table 2 on the example trial's gait and with the upper body's
+    inertial force."""
     d = tmp_path_factory.mktemp("opensim")
     for key, design in (("table2", "table2"), ("damped", DAMPED)):
         run(cli_path, "osim", "--design", design, "--cycles", 10, "--out", d / f"{key}.osim")
         run(cli_path, "simulate", "--design", design, "--cycles", 10, "--out", d / f"{key}_a0.csv")
         run(cli_path, "simulate", "--design", design, "--ability", 0.6, "--cycles", 1,
             "--out", d / f"{key}_a60.csv")
+    run(cli_path, "gait", TRIAL_IK, "--grf", TRIAL_GRF, "--out", d / "gait.json")
+    trial = ("--gait", TRIAL_IK, "--grf", TRIAL_GRF)
+    for key, osim_opts, sim_opts in (("trial", ("--gait", d / "gait.json"), trial),
+                                     ("inertia", ("--upper-body-inertia",), ("--upper-body-inertia",))):
+        run(cli_path, "osim", "--design", "table2", "--cycles", 1, *osim_opts, "--out", d / f"{key}.osim")
+        for ability, name in ((0.0, "a0"), (0.6, "a60")):
+            run(cli_path, "simulate", "--design", "table2", "--ability", ability, *sim_opts,
+                "--out", d / f"{key}_{name}.csv")
     return d
+
+
+def series_of(work, key):
+    """The gait reference a run of `key` used."""
+    if key != "trial":
+        return Series()
+    g = json.load(open(work / "gait.json"))
+    return Series(g["reference"]["signals"], g["stride_time_s"])
 
 
 def warnings_of(path, model_file):
@@ -240,15 +269,16 @@ def test_opensim_springs_and_device_load_equal_the_csv(work, key):
     assert all(v <= 1e-9 for v in worst.values()), worst
 
 
-@pytest.mark.parametrize("key", ["table2", "damped"])
+@pytest.mark.parametrize("key", ["table2", "damped", "trial", "inertia"])
 @pytest.mark.parametrize("ability", ["a0", "a60"])
 def test_opensim_inverse_dynamics_gives_the_stance_hip_loads(work, key, ability):
     """OpenSim's ID on the stand-alone model (the stance leg's masses removed: in the model the
     stance leg acts on S only through F_h and τ_h at H, MODEL.md §5) with q, q̇, q̈ from the CSV:
     the rotational generalized forces are Eᵀ·(τ_h + (R ρ_H) × F_h), the translational ones F_h."""
-    csv = read_csv(work / f"{key}_a0.csv" if ability == "a0" else work / f"{key}_{ability}.csv")
-    series = Series()
-    steps = int(round(STRIDE / (csv["time"][1] - csv["time"][0])))
+    csv = read_csv(work / f"{key}_{ability}.csv")
+    series = series_of(work, key)
+    steps = int(round(series.T / (csv["time"][1] - csv["time"][0])))
+    assert len(csv["time"]) > steps
     models = {}
     for side, leg in ((1, "r"), (2, "l")):
         m, s = load(work / f"{key}.osim", massless=[f"thigh_{leg}", f"shank_{leg}", f"foot_{leg}"])
