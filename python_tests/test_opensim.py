@@ -191,15 +191,17 @@ def warnings_of(path, model_file):
 
 
 def test_the_standalone_model_loads_without_warnings(work):
-    for key in ("table2", "damped"):
+    for key in ("table2", "damped", "trial", "inertia"):
         p = work / f"{key}.osim"
         assert '<OpenSimDocument Version="40000">' in p.read_text()
         assert warnings_of(work, p) == []
         m, s = load(p)
-        assert m.getNumBodies() == 1 + 6 + 6  # pelvis, six point masses, two legs of three
+        upper = 1 if key == "inertia" else 0  # the upper body as a point mass at G
+        assert m.getNumBodies() == 1 + 6 + 6 + upper  # pelvis, six point masses, two legs of three
         names = {m.getForceSet().get(i).getName() for i in range(m.getForceSet().getSize())}
-        assert {f"device_rod{i}_spring" for i in range(1, 7)} <= names
-        assert {"device_support", "upper_body_weight"} <= names
+        assert {f"device_rod{i}_spring" for i in range(1, 7)} | {"device_support"} <= names
+        assert ("upper_body_weight" in names) == (key != "inertia")
+        assert m.getNumCoordinates() == 6 + 2 * 3
 
 
 def device_in_opensim(m, s, damping):
@@ -336,6 +338,10 @@ def patient(tmp_path_factory, cli_path):
         "--out", d / "patient.osim")
     run(cli_path, "simulate", "--design", "table2", "--gait", TRIAL_IK, "--grf", TRIAL_GRF,
         "--out", d / "run.csv", "--out-mot", d / "run.mot")
+    # The trial itself instead of its gait JSON gives the same model.
+    run(cli_path, "osim", "--design", "table2", "--into", GAIT2354, "--gait", TRIAL_IK,
+        "--grf", TRIAL_GRF, "--out", d / "patient_from_trial.osim")
+    assert (d / "patient_from_trial.osim").read_bytes() == (d / "patient.osim").read_bytes()
     return d
 
 

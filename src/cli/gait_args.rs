@@ -52,7 +52,7 @@ pub(crate) struct EventArgs {
 }
 
 impl EventArgs {
-    fn is_given(&self) -> bool {
+    pub(crate) fn is_given(&self) -> bool {
         self.grf.is_some() || self.heel_strikes.is_some() || self.symmetric.is_some()
     }
 }

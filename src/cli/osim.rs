@@ -21,11 +21,14 @@ pub(crate) struct OsimArgs {
     /// A preset (`table2`, `none`) or a design JSON file (also an optimizer result file).
     #[arg(long, default_value = "table2")]
     design: String,
-    /// The gait reference JSON written by `pelvic-assist gait IK.mot --out GAIT.json` (the
-    /// trial's reference, stride time, speed and zero posture R̄); default: the embedded
-    /// Fukuchi 2018 mean. Required with --into.
-    #[arg(long, value_name = "GAIT.json")]
+    /// The gait reference: the JSON written by `pelvic-assist gait IK.mot --out GAIT.json`
+    /// (the trial's reference, stride time, speed and zero posture R̄), or the trial itself
+    /// (OpenSim IK .mot/.sto, with --grf or --heel-strikes, as `simulate --gait`); default: the
+    /// embedded Fukuchi 2018 mean. Required with --into.
+    #[arg(long, value_name = "GAIT.json|IK.mot")]
     gait: Option<PathBuf>,
+    #[command(flatten)]
+    events: super::gait::EventArgs,
     /// A gait2354/2392-style OpenSim model (with a `pelvis` body) to add the device to;
     /// without it, the stand-alone model of the pelvis, device and legs is written.
     #[arg(long, value_name = "MODEL.osim")]
@@ -51,6 +54,20 @@ struct GaitFile {
 /// The case of the options, with the gait file's reference and timing.
 fn case_of(args: &OsimArgs) -> Result<Case> {
     let mut case = args.case.case();
+    let is_json = |p: &Path| {
+        p.extension()
+            .is_some_and(|e| e.eq_ignore_ascii_case("json"))
+    };
+    if let Some(path) = args.gait.as_deref().filter(|p| !is_json(p)) {
+        return args.events.case(path, &args.case, false);
+    }
+    if args.events.is_given() {
+        return Err(pelvic_core::trial::TrialError::BadOption {
+            name: "gait",
+            reason: "--grf, --heel-strikes and --symmetric describe a trial given as --gait IK.mot, not a gait JSON".into(),
+        }
+        .into());
+    }
     if let Some(path) = &args.gait {
         let file: GaitFile = serde_json::from_str(&read_text(path)?).map_err(Error::json(path))?;
         if !args.case.given(CaseValue::StrideTime) {

@@ -50,7 +50,7 @@ pub enum OsimError {
     #[error("--cycles {0}: the prescribed splines span 1 to 100 strides")]
     Cycles(usize),
     /// `--into` needs the trial's zero posture.
-    #[error("--into needs --gait GAIT.json (from `pelvic-assist gait --out`): the trial's zero posture R̄ places the device on the model's pelvis")]
+    #[error("--into needs the trial, --gait GAIT.json (from `pelvic-assist gait --out`) or --gait IK.mot with --grf: its zero posture R̄ places the device on the model's pelvis")]
     NoZeroPosture,
 }
 
