@@ -342,25 +342,44 @@ def patient(tmp_path_factory, cli_path):
     run(cli_path, "osim", "--design", "table2", "--into", GAIT2354, "--gait", TRIAL_IK,
         "--grf", TRIAL_GRF, "--out", d / "patient_from_trial.osim")
     assert (d / "patient_from_trial.osim").read_bytes() == (d / "patient.osim").read_bytes()
+    run(cli_path, "osim", "--design", "table2", "--into", GAIT2354, "--gait", d / "gait.json",
+        "--overground", "--out", d / "patient_overground.osim")
     return d
 
 
-def test_the_patient_model_loads_with_only_missing_geometry_notes(patient):
-    warnings = warnings_of(patient, patient / "patient.osim")
+@pytest.mark.parametrize("name", ["patient.osim", "patient_overground.osim"])
+def test_the_patient_model_loads_with_only_missing_geometry_notes(patient, name):
+    warnings = warnings_of(patient, patient / name)
     assert warnings, "gait2354 names display meshes that are not shipped: OpenSim notes them"
     assert all("Couldn't find file" in w and ".vtp" in w for w in warnings), warnings
-    text = (patient / "patient.osim").read_text()
+    text = (patient / name).read_text()
     original = GAIT2354.read_text()
-    # Nothing else changes: removing the inserted components gives the model back.
-    assert text.count("<Body name=") == original.count("<Body name=") + 6
-    m, _ = load(patient / "patient.osim")
-    assert m.getNumCoordinates() == osim.Model(str(GAIT2354)).getNumCoordinates()
+    frame = 1 if "overground" in name else 0  # the anchors' moving frame and its slider
+    assert text.count("<Body name=") == original.count("<Body name=") + 6 + frame
+    # Nothing else changes: every line of the model is still there, in order.
+    lines = iter(text.splitlines())
+    for line in original.splitlines():
+        assert any(l == line for l in lines), f"changed or reordered: {line!r}"
+    m, _ = load(patient / name)
+    assert m.getNumCoordinates() == osim.Model(str(GAIT2354)).getNumCoordinates() + frame
 
 
-def test_the_device_on_gait2354_has_the_projects_springs_at_the_trials_poses(patient):
+@pytest.mark.parametrize("overground", [False, True])
+def test_the_device_on_gait2354_has_the_projects_springs_at_the_trials_poses(patient, overground):
+    """At the poses of the trial's run (its exported motion), the springs on gait2354 are the
+    project's. Over ground (`--overground`) the same poses are moved forward at the walking
+    speed, v·(t − t̄), and the anchors' frame follows its prescribed slider."""
     csv = read_csv(patient / "run.csv")
     mot, _ = read_mot(patient / "run.mot")
-    m, s = load(patient / "patient.osim")
+    g = json.load(open(patient / "gait.json"))
+    strides = g["reference"]["source"]["strides_s"]
+    t_ref = np.mean([t0 + 0.495 * (t1 - t0) for t0, t1 in strides])
+
+    def travel(t):
+        return g["belt_speed_m_s"] * (t - t_ref)
+
+    name = "patient_overground.osim" if overground else "patient.osim"
+    m, s = load(patient / name)
     cs = m.getCoordinateSet()
     fs = m.getForceSet()
     worst_l, worst_t = 0.0, 0.0
@@ -372,7 +391,14 @@ def test_the_device_on_gait2354_has_the_projects_springs_at_the_trials_poses(pat
                 continue
             c = cs.get(name)
             v = col[r] if name in ("pelvis_tx", "pelvis_ty", "pelvis_tz") else math.radians(col[r])
+            if overground and name == "pelvis_tx":
+                v += travel(mot["time"][r])
             c.setValue(s, v, False)
+        if overground:
+            frame = cs.get("device_frame_tx")
+            value = frame.getPrescribedFunction().calcValue(osim.Vector(1, mot["time"][r]))
+            assert abs(value - travel(mot["time"][r])) < 1e-12
+            frame.setValue(s, value, False)
         m.realizeDynamics(s)
         for i in range(1, 7):
             v = fs.get(f"device_rod{i}_spring").getRecordValues(s)
@@ -383,7 +409,7 @@ def test_the_device_on_gait2354_has_the_projects_springs_at_the_trials_poses(pat
             lref, tref = csv[f"device.rod[{i}].length"][r], csv[f"device.rod[{i}].tension"][r]
             worst_l = max(worst_l, abs(length - lref) / np.max(np.abs(csv[f"device.rod[{i}].length"])))
             worst_t = max(worst_t, abs(tension - tref) / np.max(np.abs(csv[f"device.rod[{i}].tension"])))
-    print(f"gait2354: spring lengths {worst_l:.3e}, tensions {worst_t:.3e} (relative)")
+    print(f"gait2354 (over ground: {overground}): spring lengths {worst_l:.3e}, tensions {worst_t:.3e} (relative)")
     assert worst_l <= 1e-6 and worst_t <= 1e-6, (worst_l, worst_t)
 
 

@@ -33,6 +33,10 @@ pub(crate) struct OsimArgs {
     /// without it, the stand-alone model of the pelvis, device and legs is written.
     #[arg(long, value_name = "MODEL.osim")]
     into: Option<PathBuf>,
+    /// With --into: an over-ground trial; the anchors sit on a frame moving forward at the
+    /// walking speed (a prescribed slider) instead of on ground (a treadmill, the default).
+    #[arg(long, requires = "into")]
+    overground: bool,
     /// Strides the stand-alone model's prescribed splines span from t = 0.
     #[arg(long, default_value_t = 10)]
     cycles: usize,
@@ -99,12 +103,12 @@ pub(super) fn osim(args: OsimArgs) -> Result<()> {
                 return Err(Error::Osim(OsimError::NoZeroPosture));
             }
             let given = read_text(user)?;
-            osim::into_model(&given, &case, &model, &design, &device).map_err(|e| {
-                Error::OsimModel {
+            osim::into_model(&given, &case, &model, &design, &device, args.overground).map_err(
+                |e| Error::OsimModel {
                     path: user.clone(),
                     source: e,
-                }
-            })?
+                },
+            )?
         }
     };
     write_text(&args.out, &text)?;

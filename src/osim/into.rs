@@ -9,8 +9,10 @@
 //! gait2392 COM offset (−0.0707, 0, 0) m (scaled with the height) from the pelvis origin. The
 //! model's N origin (the mean COM) is the trial's mean pelvis position in OpenSim ground, as
 //! `simulate --out-mot` writes it, so an anchor A (N) is at that point + Cᵀ·A. The anchors are
-//! on ground: N is the treadmill frame (docs/OPENSIM.md says why, and what an over-ground
-//! trial would need).
+//! on ground: N is the treadmill frame (docs/OPENSIM.md says why). For an over-ground trial
+//! (`--overground`) they are on `device_frame`, a body on a slider along ground X whose
+//! coordinate is prescribed as v·(t − t̄): N's origin moving at the walking speed, at the mean
+//! pelvis position at t̄, the time the trial's mean position refers to.
 
 use std::collections::BTreeSet;
 
@@ -36,6 +38,7 @@ fn components(
     model: &Model,
     design: &Design,
     device: &Device,
+    overground: bool,
 ) -> Result<[Vec<El>; 3], OsimError> {
     let src = case
         .reference
@@ -53,6 +56,21 @@ fn components(
     let base = Vector3::from(src.mean_pelvis_position_m);
     let pelvis = "/bodyset/pelvis";
     let (mut bodies, mut joints, mut forces) = (Vec::new(), Vec::new(), Vec::new());
+    // Where the anchors are: ground, or the moving frame (its origin is N's origin).
+    let (anchor_body, anchor_origin) = if overground {
+        let v = case.belt_speed_m_s;
+        let t_ref = src
+            .strides_s
+            .iter()
+            .map(|[t0, t1]| t0 + REFERENCE_PHASE_MEAN * (t1 - t0))
+            .sum::<f64>()
+            / src.strides_s.len().max(1) as f64;
+        bodies.push(body(FRAME, FRAME_MASS_KG, [0.0; 3], FRAME_INERTIA));
+        joints.push(slider(&base, v, t_ref));
+        ((FRAME, FRAME_PATH), Vector3::zeros())
+    } else {
+        (("ground", "/ground"), base)
+    };
     for (i, (r, rod)) in design.rods.iter().zip(&device.rods).enumerate() {
         let [mass, weld, spring_name] = rod_names(i + 1);
         let u = Vector3::new(r.beta_rad.cos(), r.beta_rad.sin(), 0.0);
@@ -63,10 +81,10 @@ fn components(
             on_pelvis(&(u * r.d_m_m)),
             &format!("/bodyset/{mass}"),
         ));
-        let a = base + ct * rod.anchor_n;
+        let a = anchor_origin + ct * rod.anchor_n;
         forces.push(spring(
             &spring_name,
-            ("ground", "/ground"),
+            anchor_body,
             [a.x, a.y, a.z],
             ("pelvis", pelvis),
             on_pelvis(&rod.attach_p),
@@ -84,10 +102,70 @@ fn components(
     Ok([bodies, joints, forces])
 }
 
+/// The moving frame of an over-ground trial: body, joint and coordinate names.
+pub const FRAME: &str = "device_frame";
+const FRAME_PATH: &str = "/bodyset/device_frame";
+const FRAME_JOINT: &str = "device_frame_slider";
+/// The slider's coordinate (m): N's origin ahead of the trial's mean pelvis position.
+pub const FRAME_COORDINATE: &str = "device_frame_tx";
+/// The frame's mass (kg): driven by its prescribed slider, it moves nothing else; not zero,
+/// since Simbody's forward dynamics gives NaN with a massless body.
+const FRAME_MASS_KG: f64 = 1.0;
+const FRAME_INERTIA: &str = "0.01 0.01 0.01 0 0 0";
+/// The mean phase of the 100 resampled phases i/100 of a stride (0.495): the trial's mean
+/// pelvis position is its position at this phase of each stride when it travels uniformly.
+const REFERENCE_PHASE_MEAN: f64 = 0.495;
+
+/// The slider of the moving frame: along ground X from `origin` (m, OpenSim ground), its
+/// coordinate prescribed as `speed`·(t − `t_ref`) (m/s, s).
+fn slider(origin: &Vector3<f64>, speed: f64, t_ref: f64) -> El {
+    let coordinate = El::named("Coordinate", FRAME_COORDINATE)
+        .kid(El::text("default_value", super::xml::num(-speed * t_ref)))
+        .kid(El::text("default_speed_value", super::xml::num(speed)))
+        .kid(El::text("range", "-1000 1000"))
+        .kid(El::text("clamped", "false"))
+        .kid(El::text("locked", "false"))
+        .kid(
+            El::new("prescribed_function").kid(El::named("LinearFunction", "walking").kid(
+                El::text(
+                    "coefficients",
+                    format!(
+                        "{} {}",
+                        super::xml::num(speed),
+                        super::xml::num(-speed * t_ref)
+                    ),
+                ),
+            )),
+        )
+        .kid(El::text("prescribed", "true"));
+    let frames = El::new("frames")
+        .kid(
+            El::named("PhysicalOffsetFrame", "parent_offset")
+                .kid(El::text("socket_parent", "/ground"))
+                .kid(El::text(
+                    "translation",
+                    super::xml::vec3([origin.x, origin.y, origin.z]),
+                ))
+                .kid(El::text("orientation", "0 0 0")),
+        )
+        .kid(
+            El::named("PhysicalOffsetFrame", "child_offset")
+                .kid(El::text("socket_parent", FRAME_PATH))
+                .kid(El::text("translation", "0 0 0"))
+                .kid(El::text("orientation", "0 0 0")),
+        );
+    El::named("SliderJoint", FRAME_JOINT)
+        .kid(El::text("socket_parent_frame", "parent_offset"))
+        .kid(El::text("socket_child_frame", "child_offset"))
+        .kid(El::new("coordinates").kid(coordinate))
+        .kid(frames)
+}
+
 /// The names the device takes in a model of `rods` rods.
 pub fn device_names(rods: usize) -> Vec<String> {
     let mut v: Vec<String> = (1..=rods).flat_map(rod_names).collect();
     v.push(SUPPORT.into());
+    v.extend([FRAME, FRAME_JOINT, FRAME_COORDINATE].map(String::from));
     v
 }
 
@@ -172,13 +250,15 @@ fn fragment(els: &[El], depth: usize) -> String {
     out
 }
 
-/// The user's model `text` with the device added (see the module's documentation).
+/// The user's model `text` with the device added (see the module's documentation); the
+/// anchors on a frame moving at the walking speed when `overground`.
 pub fn into_model(
     text: &str,
     case: &Case,
     model: &Model,
     design: &Design,
     device: &Device,
+    overground: bool,
 ) -> Result<String, OsimError> {
     let found = survey(text)?;
     if !found.pelvis {
@@ -195,7 +275,7 @@ pub fn into_model(
     {
         return Err(OsimError::NameTaken(n));
     }
-    let parts = components(case, model, design, device)?;
+    let parts = components(case, model, design, device, overground)?;
     let mut r = Reader::from_str(text);
     let mut w = Writer::new(Vec::new());
     let mut stack: Vec<String> = Vec::new();

@@ -762,7 +762,7 @@ mod tests {
         let model = case.model().unwrap();
         let design = Design::table2();
         let device = model.build_device(&design, 0.0).unwrap();
-        let out = into_model(MINI, &case, &model, &design, &device).unwrap();
+        let out = into_model(MINI, &case, &model, &design, &device, false).unwrap();
         let els = elements(&out);
         assert_eq!(count(&els, "Body"), 1 + 6);
         assert_eq!(count(&els, "WeldJoint"), 6);
@@ -781,21 +781,21 @@ mod tests {
             assert!(it.any(|l| l == line), "missing or reordered: {line}");
         }
         // Twice is refused: the names are taken.
-        let again = into_model(&out, &case, &model, &design, &device);
+        let again = into_model(&out, &case, &model, &design, &device, false);
         assert!(matches!(again, Err(OsimError::NameTaken(n)) if n == "device_rod1_mass"));
         let no_pelvis = MINI.replace("\"pelvis\"", "\"hips\"");
         assert!(matches!(
-            into_model(&no_pelvis, &case, &model, &design, &device),
+            into_model(&no_pelvis, &case, &model, &design, &device, false),
             Err(OsimError::NoPelvis)
         ));
         // Without a trial's zero posture it cannot place the device.
         let plain = Case::default();
         assert!(matches!(
-            into_model(MINI, &plain, &model, &design, &device),
+            into_model(MINI, &plain, &model, &design, &device, false),
             Err(OsimError::NoZeroPosture)
         ));
         assert!(matches!(
-            into_model("<a><b></a>", &case, &model, &design, &device),
+            into_model("<a><b></a>", &case, &model, &design, &device, false),
             Err(OsimError::Xml(_))
         ));
     }
