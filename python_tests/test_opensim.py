@@ -228,16 +228,13 @@ def device_in_opensim(m, s, damping):
     return springs, C @ force, C @ moment
 
 
-def damping_of(design):
-    if design == "table2":
+def damping_of(key):
+    """The damper coefficients (N·s/m) of a run's design, from its file."""
+    if key != "damped":
         return [0.0] * 6
     rods = json.load(open(DAMPED))
     rods = rods.get("design", rods)["rods"]
     return [r.get("c_n_s_per_m", 0.0) for r in rods]
-
-
-def rel(a, b):
-    return np.max(np.abs(np.asarray(a) - np.asarray(b))) / max(np.max(np.abs(np.asarray(b))), 1e-300)
 
 
 @pytest.mark.parametrize("key", ["table2", "damped"])
@@ -245,13 +242,14 @@ def test_opensim_springs_and_device_load_equal_the_csv(work, key):
     csv = read_csv(work / f"{key}_a0.csv")
     m, s = load(work / f"{key}.osim")
     series = Series()
-    c = damping_of(key if key == "table2" else str(DAMPED))
+    c = damping_of(key)
+    assert key == "table2" or max(c) > 0.0, "the damped optimum has dampers"
     rows = np.linspace(0, len(csv["time"]) - 1, 67).astype(int)  # ≥ 50 instants over 10 cycles
     worst = {"length": 0.0, "tension": 0.0, "rate": 0.0, "force": 0.0, "moment": 0.0}
     for r in rows:
         t = csv["time"][r]
         vals = {n: (q, u) for n, (q, u, _) in leg_coordinates(series, t).items()}
-        for j, a in enumerate(("psi", "theta", "phi")):
+        for a in ("psi", "theta", "phi"):
             vals[f"pelvis_{a}"] = (csv[f"pelvis.{a}"][r], csv[f"pelvis.{a}_dot"][r])
         s.setTime(t)
         set_state(m, s, vals)
@@ -285,7 +283,7 @@ def test_opensim_inverse_dynamics_gives_the_stance_hip_loads(work, key, ability)
     for side, leg in ((1, "r"), (2, "l")):
         m, s = load(work / f"{key}.osim", massless=[f"thigh_{leg}", f"shank_{leg}", f"foot_{leg}"])
         models[side] = (m, s, u_index(m, s), osim.InverseDynamicsSolver(m))
-    worst_rot, worst_tr, got, want = 0.0, 0.0, [], []
+    got, want = [], []
     for r in range(steps):  # one whole cycle (the last row is the next cycle's start)
         t = csv["time"][r]
         side = int(csv["stance.side"][r])

@@ -1,4 +1,4 @@
-//! The command line: `simulate`, `stability`, `optimize`, `sweep`, `study`, `gait` and `fmu`, each in its own file; this file
+//! The command line: `simulate`, `stability`, `optimize`, `sweep`, `study`, `gait`, `osim` and `fmu`, each in its own file; this file
 //! parses the arguments and dispatches. `src/main.rs` only calls [`main`].
 //!
 //! What it may import: everything (it is the application's top).
