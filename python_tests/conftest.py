@@ -1,7 +1,9 @@
 """Fixtures of the PelvicAssist.fmu tests.
 
-The FMU is $PELVIC_FMU or target/fmu/PelvicAssist.fmu (build it with
-`cargo run --release -p fmu_build`); the command line is $PELVIC_CLI or
+The FMU is $PELVIC_FMU or target/fmu/PelvicAssist.fmu, the portable FMU (build it with
+`bash scripts/cross-build.sh`; `cargo run --release -p fmu_build` writes this machine's host-only
+set into target/fmu/host/, usable with PELVIC_FMU=target/fmu/host/PelvicAssist.fmu and so on,
+but test_platforms.py needs the portable one); the command line is $PELVIC_CLI or
 target/release/pelvic-assist (`cargo build --release`). fmu_build also writes the controller
 FMU ($PELVIC_CONTROLLER_FMU or target/fmu/HipController.fmu) and the SSP system of both
 ($PELVIC_SSP or target/fmu/PelvicAssistHipControl.ssp). The FMI 3.0 FMU (Model Exchange and
@@ -30,14 +32,14 @@ def _target_dir() -> Path:
 def fmu_path() -> str:
     p = Path(os.environ.get("PELVIC_FMU") or _target_dir() / "fmu" / "PelvicAssist.fmu")
     if not p.is_file():
-        raise FileNotFoundError(f"{p} not found: build it with `cargo run --release -p fmu_build` (or set PELVIC_FMU)")
+        raise FileNotFoundError(f"{p} not found: build it with `bash scripts/cross-build.sh` (or set PELVIC_FMU, e.g. to target/fmu/host/PelvicAssist.fmu from `cargo run --release -p fmu_build`)")
     return str(p)
 
 
 def _built(env: str, name: str) -> str:
     p = Path(os.environ.get(env) or _target_dir() / "fmu" / name)
     if not p.is_file():
-        raise FileNotFoundError(f"{p} not found: build it with `cargo run --release -p fmu_build` (or set {env})")
+        raise FileNotFoundError(f"{p} not found: build it with `bash scripts/cross-build.sh` (or set {env}, e.g. to target/fmu/host/{name} from `cargo run --release -p fmu_build`)")
     return str(p)
 
 

@@ -105,6 +105,16 @@ pub enum Error {
     /// The FMU's cdylib is not beside this executable.
     #[error("{} not found: build it with `cargo build --release` (or run `cargo run --release -p fmu_build`)", .0.display())]
     NoCdylib(PathBuf),
+    /// An existing FMU holds platforms a host-only package would drop.
+    #[error("{} holds binaries for {}; this build has {} only, so it is not replaced (remove it first, or write elsewhere with --out); the portable FMU is `bash scripts/cross-build.sh`", .path.display(), .existing.join(", "), .new)]
+    WouldDropPlatforms {
+        /// The archive.
+        path: PathBuf,
+        /// Its platform folders (FMI 2.0 names).
+        existing: Vec<&'static str>,
+        /// This build's platform folder.
+        new: &'static str,
+    },
 }
 
 /// The application's result.

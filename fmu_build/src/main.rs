@@ -2,18 +2,27 @@
 //!
 //! Runs `cargo build --release -p pelvic-fmu -p hip-controller-fmu --lib` (honouring
 //! `CARGO_TARGET_DIR`) and packages those cdylibs, which export both FMI versions, as
-//! `<target dir>/fmu/PelvicAssist.fmu` (FMI 2.0) and `PelvicAssist-fmi3.fmu` (FMI 3.0: its
+//! `<target dir>/fmu/host/PelvicAssist.fmu` (FMI 2.0) and `PelvicAssist-fmi3.fmu` (FMI 3.0: its
 //! modelDescription.xml, the binaries in the FMI 3.0 platform folders, the same resources and
 //! documentation), `HipController.fmu` and `HipController-fmi3.fmu`, then the FMI 2.0 pair into
-//! `<target dir>/fmu/PelvicAssistHipControl.ssp` (by running the controller crate's
+//! `<target dir>/fmu/host/PelvicAssistHipControl.ssp` (by running the controller crate's
 //! `hip-controller-package`: linking that crate here too would give this binary every `fmi2*`
 //! symbol twice).
+//!
+//! **Host-only or portable.** A plain run packages this machine's build only (`binaries/linux64`
+//! linked against this machine's glibc), so it writes into `<target dir>/fmu/host/` and says so.
+//! `<target dir>/fmu/` itself holds the portable FMUs, written when `--binary` gives every
+//! platform of [`PORTABLE`] (linux64 for glibc ≥ 2.17, win64, aarch64-linux:
+//! `scripts/cross-build.sh` builds them and passes them here). An existing archive that holds
+//! a platform the new one lacks is never replaced: the run stops and says which platforms
+//! would be lost.
 //!
 //! Options:
 //! * `--write-golden`: rewrite `modelDescription/modelDescription.xml`,
 //!   `modelDescription/fmi3/modelDescription.xml` and the generated variable table of
 //!   `docs/FMU.md` from the variable table, then stop (no build).
-//! * `--out PATH`: write PelvicAssist.fmu there instead (and the FMI 3.0 archive beside it,
+//! * `--out PATH`: write PelvicAssist.fmu there instead of the default folder (`host/` or the
+//!   portable one, above) (and the FMI 3.0 archive beside it,
 //!   `<stem>-fmi3.fmu`, and so the controller's FMUs and the SSP system).
 //! * `--so PATH`: package this shared library as PelvicAssist.fmu and PelvicAssist-fmi3.fmu
 //!   instead of building one (only those are written then: the controller and the SSP need
@@ -29,8 +38,8 @@
 #![deny(missing_docs)]
 
 use pelvic_fmu::package::{
-    build_fmu_for, cdylib_name, fmi3_path, platform_names, with_current_variables, Binary,
-    Platform, Version, CDYLIB_PACKAGE,
+    build_fmu_for, cdylib_name, fmi3_path, platform_names, platforms_in, with_current_variables,
+    Binary, Platform, Version, CDYLIB_PACKAGE,
 };
 use pelvic_fmu::{fmi3_model_description_xml, fmi3_token, guid, model_description_xml};
 use std::io;
@@ -99,12 +108,52 @@ enum BuildError {
         /// The folder.
         platform: String,
     },
+    /// The archive at `path` holds platforms this build would drop.
+    #[error(
+        "{} holds binaries for {}; this build has {} only, so it is not replaced \
+         (remove it first, or write elsewhere with --out){}",
+        .path.display(),
+        .existing.join(", "),
+        .new.join(", "),
+        if .new.len() < PORTABLE.len() { PORTABLE_HINT } else { "" }
+    )]
+    WouldDropPlatforms {
+        /// The archive.
+        path: PathBuf,
+        /// Its platform folders (FMI 2.0 names).
+        existing: Vec<&'static str>,
+        /// The new build's platform folders (FMI 2.0 names).
+        new: Vec<&'static str>,
+    },
     /// An argument that is not an option.
     #[error("unknown argument `{argument}`\n{}", USAGE)]
     UnknownArgument {
         /// The argument.
         argument: String,
     },
+}
+
+/// The platforms of the portable FMU (FMI 2.0 folder names), in `<target dir>/fmu/`.
+const PORTABLE: [&str; 3] = ["linux64", "win64", "aarch64-linux"];
+
+/// How to get the portable FMU, for messages.
+const PORTABLE_HINT: &str = "; the portable FMU (linux64 for glibc >= 2.17, win64, \
+    aarch64-linux) is `bash scripts/cross-build.sh` (it installs the cross tools when missing)";
+
+/// Whether `binaries` (the ones given with `--binary`) cover every platform of [`PORTABLE`].
+fn is_portable(binaries: &[Binary]) -> bool {
+    PORTABLE.iter().all(|p| {
+        binaries
+            .iter()
+            .any(|b| Platform::named(&b.platform) == Platform::named(p))
+    })
+}
+
+/// Where the FMI 2.0 pelvis FMU goes without `--out`: `<target dir>/fmu/PelvicAssist.fmu` for
+/// the portable set, `<target dir>/fmu/host/PelvicAssist.fmu` for anything less.
+fn default_out(target: &Path, portable: bool) -> PathBuf {
+    let fmu = target.join("fmu");
+    if portable { fmu } else { fmu.join("host") }.join("PelvicAssist.fmu")
 }
 
 /// A `map_err` for an I/O error on `path`.
@@ -247,7 +296,8 @@ fn run(args: &[String]) -> Result<(), BuildError> {
             }
         }
     }
-    let out = out.unwrap_or_else(|| target_dir().join("fmu").join("PelvicAssist.fmu"));
+    let portable = is_portable(&binaries);
+    let out = out.unwrap_or_else(|| default_out(&target_dir(), portable));
     // The controller's FMUs and the SSP go beside the pelvis FMU.
     let dir = out
         .parent()
@@ -255,11 +305,11 @@ fn run(args: &[String]) -> Result<(), BuildError> {
         .map_or_else(|| PathBuf::from("."), Path::to_path_buf);
     if let Some(so) = so {
         with_native(&mut binaries, &so);
-        return write_both(&out, &binaries);
+        return write_both(&out, &binaries, portable);
     }
     let (so, controller_so) = build_cdylibs()?;
     with_native(&mut binaries, &so);
-    write_both(&out, &binaries)?;
+    write_both(&out, &binaries, portable)?;
     let packager = target_dir().join("release").join(format!(
         "{CONTROLLER_PACKAGER}{}",
         std::env::consts::EXE_SUFFIX
@@ -282,7 +332,22 @@ fn run(args: &[String]) -> Result<(), BuildError> {
 }
 
 /// Both archives of the pelvis from the same libraries: FMI 2.0 at `out`, FMI 3.0 beside it.
-fn write_both(out: &Path, binaries: &[Binary]) -> Result<(), BuildError> {
+/// Neither is written if either existing archive holds a platform `binaries` lack.
+fn write_both(out: &Path, binaries: &[Binary], portable: bool) -> Result<(), BuildError> {
+    let new: Vec<&'static Platform> = binaries
+        .iter()
+        .filter_map(|b| Platform::named(&b.platform))
+        .collect();
+    for path in [out.to_path_buf(), fmi3_path(out)] {
+        let existing = platforms_in(&path).map_err(at(&path))?.unwrap_or_default();
+        if existing.iter().any(|p| !new.contains(p)) {
+            return Err(BuildError::WouldDropPlatforms {
+                path,
+                existing: existing.iter().map(|p| p.fmi2).collect(),
+                new: new.iter().map(|p| p.fmi2).collect(),
+            });
+        }
+    }
     for (path, version, token) in [
         (out.to_path_buf(), Version::Fmi2, format!("guid {}", guid())),
         (
@@ -301,6 +366,13 @@ fn write_both(out: &Path, binaries: &[Binary]) -> Result<(), BuildError> {
             "wrote {} ({token}; binaries: {})",
             path.display(),
             folders.join(", ")
+        );
+    }
+    if !portable {
+        println!(
+            "fmu_build: host-only FMUs, for this machine's platform only (linked against its C \
+             library){PORTABLE_HINT}, into {}",
+            default_out(&target_dir(), true).display()
         );
     }
     Ok(())

@@ -269,6 +269,37 @@ pub fn write_fmu(
     std::fs::rename(&tmp, out_path)
 }
 
+/// The platforms an existing archive at `fmu` holds a binary for (any `binaries/<folder>/`
+/// entry whose folder is in [`PLATFORMS`], in either version's naming), in [`PLATFORMS`]
+/// order; `Ok(None)` when there is no file at `fmu`. A packager asks this before it replaces
+/// an archive, so that a build never silently overwrites an FMU for more platforms with one
+/// for fewer.
+pub fn platforms_in(fmu: &Path) -> io::Result<Option<Vec<&'static Platform>>> {
+    let file = match std::fs::File::open(fmu) {
+        Ok(f) => f,
+        Err(e) if e.kind() == io::ErrorKind::NotFound => return Ok(None),
+        Err(e) => return Err(e),
+    };
+    let bad = |e: zip::result::ZipError| io::Error::new(io::ErrorKind::InvalidData, e.to_string());
+    let z = zip::ZipArchive::new(io::BufReader::new(file)).map_err(bad)?;
+    let mut found: Vec<&'static Platform> = Vec::new();
+    for name in z.file_names() {
+        let name = name.map_err(bad)?;
+        let mut parts = name.split('/');
+        if let (Some("binaries"), Some(folder), Some(file)) =
+            (parts.next(), parts.next(), parts.next())
+        {
+            if let Some(p) = Platform::named(folder).filter(|_| !file.is_empty()) {
+                if !found.contains(&p) {
+                    found.push(p);
+                }
+            }
+        }
+    }
+    found.sort_by_key(|p| PLATFORMS.iter().position(|q| q == *p));
+    Ok(Some(found))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -281,6 +312,45 @@ mod tests {
             resources: vec![],
             documentation: vec![("licenses/license.txt".into(), b"L".to_vec())],
         }
+    }
+
+    #[test]
+    fn platforms_in_lists_the_binaries_of_an_archive() {
+        let dir = std::env::temp_dir().join(format!("fmi-platforms-test.{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let so = dir.join("a.so");
+        std::fs::write(&so, b"so").unwrap();
+        let out = dir.join("M.fmu");
+        assert_eq!(platforms_in(&out).unwrap(), None);
+        let bin = |p: &str| Binary {
+            platform: p.into(),
+            path: so.clone(),
+        };
+        write_fmu(
+            &out,
+            Version::Fmi3,
+            &[bin("aarch64-linux"), bin("win64"), bin("linux64")],
+            contents(),
+        )
+        .unwrap();
+        let names: Vec<&str> = platforms_in(&out)
+            .unwrap()
+            .unwrap()
+            .iter()
+            .map(|p| p.fmi2)
+            .collect();
+        assert_eq!(names, ["win64", "linux64", "aarch64-linux"]);
+        write_fmu(&out, Version::Fmi2, &[bin("linux64")], contents()).unwrap();
+        let names: Vec<&str> = platforms_in(&out)
+            .unwrap()
+            .unwrap()
+            .iter()
+            .map(|p| p.fmi2)
+            .collect();
+        assert_eq!(names, ["linux64"]);
+        std::fs::write(&out, b"not a zip").unwrap();
+        assert!(platforms_in(&out).is_err());
+        std::fs::remove_dir_all(&dir).unwrap();
     }
 
     #[test]

@@ -7,7 +7,7 @@ use crate::{fmi3_model_description_xml, model_description_xml, MODEL_IDENTIFIER}
 use fmi_glue::doc;
 pub use fmi_glue::doc::{BEGIN_VARIABLES, END_VARIABLES};
 pub use fmi_glue::package::{
-    fmi3_path, platform, platform_names, Binary, Platform, Version, PLATFORMS,
+    fmi3_path, platform, platform_names, platforms_in, Binary, Platform, Version, PLATFORMS,
 };
 use pelvic_core::model::Design;
 use std::io;

@@ -1,6 +1,6 @@
 //! HipController.fmu for the C-ABI tests: `$PELVIC_CONTROLLER_FMU`, else packaged by
 //! `fmu_build` (`cargo run --release -p fmu_build`, run once per process, a no-op build when
-//! up to date) into `<target>/fmu/HipController.fmu`; loaded with the workspace's one FMU test
+//! up to date) into `<target>/fmu/host/HipController.fmu` (a plain `fmu_build` is host-only); loaded with the workspace's one FMU test
 //! host (`fmu-test-host`), which unpacks it, reads its modelDescription.xml and binds the FMI
 //! 2.0 functions of the binary for this platform.
 #![allow(dead_code)]
@@ -12,10 +12,13 @@ use std::sync::OnceLock;
 /// An instance of the controller FMU.
 pub type Inst = fmu_test_host::Inst<'static>;
 
-/// `<target>/fmu/HipController.fmu`, written by `cargo run --release -p fmu_build`.
+/// `<target>/fmu/host/HipController.fmu`, written by `cargo run --release -p fmu_build`.
 fn build() -> PathBuf {
     cargo::cargo(&["run", "--release", "-p", "fmu_build"]);
-    cargo::target_dir().join("fmu").join("HipController.fmu")
+    cargo::target_dir()
+        .join("fmu")
+        .join("host")
+        .join("HipController.fmu")
 }
 
 /// The FMU, built and loaded once per process.
