@@ -16,7 +16,7 @@ use crate::sim::{SimConfig, SimContext, Tunnel};
 use serde::{Deserialize, Serialize};
 use std::sync::Arc;
 
-/// Everything but the design and the ability that a run depends on. Defaults: MODEL.md.
+/// Everything but the design and the ability that a run depends on. Defaults: docs/MODEL.md.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct Case {

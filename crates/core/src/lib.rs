@@ -2,7 +2,7 @@
 //! from it. No co-simulation interface, no command line, no files but the embedded gait
 //! reference.
 //!
-//! * [`model`]: the physics (MODEL.md): subject, gait reference, kinematics, device, dynamics.
+//! * [`model`]: the physics (docs/MODEL.md): subject, gait reference, kinematics, device, dynamics.
 //! * [`sim`]: the one [`sim::Simulator`] that steps the pelvis through time, used by the
 //!   command line, the optimizer and co-simulation hosts alike.
 //! * [`case`]: the one [`case::Case`] (subject, gait, integrator, tunnel, limits).

@@ -154,11 +154,11 @@ impl Quantity {
 }
 
 /// Minimum distance √(x_o² + y_o²) of an anchor from the vertical axis through the mean pelvis
-/// COM (m): the pelvis half-width; a keep-out, not a sign constraint (MODEL.md §4).
+/// COM (m): the pelvis half-width; a keep-out, not a sign constraint (docs/MODEL.md §4).
 pub const KEEP_OUT_RADIUS_M: f64 = 0.166;
 
-/// The ten values of one rod, in design-vector order: the paper's nine (MODEL.md §4, Table 1)
-/// and the damper coefficient c (MODEL.md §9.1), last.
+/// The ten values of one rod, in design-vector order: the paper's nine (docs/MODEL.md §4, Table 1)
+/// and the damper coefficient c (docs/MODEL.md §9.1), last.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum RodValue {
     /// Rod direction β in the pelvis transverse plane (rad).
@@ -217,7 +217,7 @@ const fn design(
 // Admissible ranges: anchors within a 5 m room around the treadmill (±3 m vertically), springs up
 // to 10 kN/m (with the pelvis' ≈ 0.1 kg·m² on a 1 m lever, ω ≈ 316 rad/s: the default 7.2 ms RK4
 // step still resolves it, h·ω < 2.8), pretension up to ±2 m, masses up to 20 kg, rods up to 2 m.
-// Dampers (MODEL.md §9.1): up to 200 N·s/m, of the order of critical damping for one of the
+// Dampers (docs/MODEL.md §9.1): up to 200 N·s/m, of the order of critical damping for one of the
 // stiffest springs on a 0.2 m lever; admissible = search box.
 const ROD_QUANTITIES: [Quantity; VALUES_PER_ROD] = [
     design("beta", "β", Unit::Rad, (-PI, PI), (-PI, PI), false, "rod direction in the pelvis transverse plane, u = (cos β, sin β, 0) in P"),
@@ -247,7 +247,7 @@ impl RodValue {
         RodValue::C,
     ];
 
-    /// The paper's nine values (MODEL.md §4), without the damper.
+    /// The paper's nine values (docs/MODEL.md §4), without the damper.
     pub const PAPER: [RodValue; 9] = [
         RodValue::Beta,
         RodValue::XO,

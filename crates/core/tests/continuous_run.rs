@@ -1,4 +1,4 @@
-//! MODEL.md §4–5, the two rules about the continuous run: the 1 mm spring rule is decided on
+//! docs/MODEL.md §4–5, the two rules about the continuous run: the 1 mm spring rule is decided on
 //! the solution between accepted steps (never on a stage's predictor state), and the divergence
 //! time is located inside the step. A pelvis spinning about Z (no gravity, G fixed, hips at G,
 //! massless legs) has a closed-form motion that RK4 reproduces exactly (ψ linear or quadratic

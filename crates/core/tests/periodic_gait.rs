@@ -1,4 +1,4 @@
-//! MODEL.md §9.2: the periodic gait (fixed point of the cycle map) and its Floquet multipliers,
+//! docs/MODEL.md §9.2: the periodic gait (fixed point of the cycle map) and its Floquet multipliers,
 //! checked against a closed-form monodromy, an independent Jacobian and its own invariants.
 
 mod common;

@@ -1,4 +1,4 @@
-//! MODEL.md §7: identities that must hold, checked against closed forms and invariants.
+//! docs/MODEL.md §7: identities that must hold, checked against closed forms and invariants.
 
 mod common;
 use common::{random_design, Rng};
@@ -182,7 +182,7 @@ fn damped_energy_balance(model: &Model, step: f64, design: &Design) -> (f64, f64
 
 #[test]
 fn dampers_dissipate_exactly_the_energy_lost() {
-    // MODEL.md §9.1: hips at G, G fixed, frozen leg, τ_h = 0: dE/dt = −Σ c_i L̇_i².
+    // docs/MODEL.md §9.1: hips at G, G fixed, frozen leg, τ_h = 0: dE/dt = −Σ c_i L̇_i².
     let model = conservative_model(false);
     let mut design = gentle_design();
     for (i, r) in design.rods.iter_mut().enumerate() {

@@ -1,4 +1,4 @@
-//! MODEL.md §8: values from an independent implementation of the same specification.
+//! docs/MODEL.md §8: values from an independent implementation of the same specification.
 
 use nalgebra::Vector3;
 use pelvic_core::model::kinematics::Side;

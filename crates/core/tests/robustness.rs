@@ -1,4 +1,4 @@
-//! MODEL.md §9.3: the robustness check of a design (perturbed starts, long run, stride time,
+//! docs/MODEL.md §9.3: the robustness check of a design (perturbed starts, long run, stride time,
 //! tolerances): what it reports for a damped stable gait and an undamped unstable one, the box
 //! of its starts, and the same report whatever the thread count.
 

@@ -1,4 +1,4 @@
-//! MODEL.md §9.3: the stable-design objective ranks by tier (stable with margin < unstable <
+//! docs/MODEL.md §9.3: the stable-design objective ranks by tier (stable with margin < unstable <
 //! no periodic gait < diverged < refused), and its job-file spelling.
 
 use pelvic_core::analysis::periodic;

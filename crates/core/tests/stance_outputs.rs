@@ -1,4 +1,4 @@
-//! The stance leg's outputs stay physical (MODEL.md §3): over the default 10-cycle run and
+//! The stance leg's outputs stay physical (docs/MODEL.md §3): over the default 10-cycle run and
 //! every committed study optimum, sampled every 1 ms, the ground reaction stays below a
 //! bound on what a walking leg carries and changes continuously between samples of one
 //! stance, including where the knee reaches full extension.

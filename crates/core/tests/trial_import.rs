@@ -126,7 +126,7 @@ fn the_fit_reproduces_the_trials_own_curves_and_the_signs_agree_with_the_fukuchi
     // right side forward with the leading leg: ψ > 0 around right heel strike, < 0 around left.
     let psi = curve(&c, "psi_d_rad", 8);
     assert!(psi[..10].iter().sum::<f64>() > 0.0 && psi[50..60].iter().sum::<f64>() < 0.0);
-    // On average over right stance the COM lies to the right (MODEL.md §3) and it is lowest
+    // On average over right stance the COM lies to the right (docs/MODEL.md §3) and it is lowest
     // near double support.
     let x = curve(&c, "com_x_m", 8);
     assert!(x[..50].iter().sum::<f64>() > 0.0);

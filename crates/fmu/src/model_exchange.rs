@@ -2,7 +2,7 @@
 //! state x = (ψ, θ, φ, ψ̇, θ̇, φ̇, J) — the pelvis angles (rad), their rates (rad/s) and the
 //! running objective `objective.value` — its derivative from the simulator's own right-hand
 //! side, the stance switches as time events (every T/2, `nextEventTime`), and the event
-//! indicators of the two ways a run ends (MODEL.md §4–5): the margin of each angle to the
+//! indicators of the two ways a run ends (docs/MODEL.md §4–5): the margin of each angle to the
 //! divergence limit and of each acting spring to 1 mm. A crossing ends the run at the next
 //! event update with `terminateSimulation` and the reason logged.
 //!

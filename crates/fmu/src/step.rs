@@ -130,7 +130,7 @@ impl PelvisFmu {
         }
     }
 
-    /// The once-per-run message of MODEL.md §3 when the stance leg cannot reach: the reach
+    /// The once-per-run message of docs/MODEL.md §3 when the stance leg cannot reach: the reach
     /// ratio is the model's own ([`pelvic_core::model::Model::reach_ratio`]). The stance leg
     /// is kinematic only (the pelvis equations do not depend on it), so the step itself is
     /// exact: the message is always passed on, in the category `logStatusWarning` but with

@@ -112,8 +112,8 @@ pub(crate) fn build() -> Vec<Variable> {
         access: Access::Time,
     });
 
-    // --- Device design: the paper's 9 values per rod, then f_g (MODEL.md §4, Table 1); the
-    // dampers' coefficients (MODEL.md §9.1) come after every other variable, so the value
+    // --- Device design: the paper's 9 values per rod, then f_g (docs/MODEL.md §4, Table 1); the
+    // dampers' coefficients (docs/MODEL.md §9.1) come after every other variable, so the value
     // references of the paper's FMU are unchanged. ---
     for v in DesignValue::all(N_RODS).filter(|v| !is_damper(*v)) {
         design_param(&mut b, v);

@@ -243,7 +243,7 @@ fn full_simulation_matches_the_library() {
     assert_ne!(status, ERROR);
     assert!(
         warned,
-        "Table 2 takes the stance leg out of reach (MODEL.md §3)"
+        "Table 2 takes the stance leg out of reach (docs/MODEL.md §3)"
     );
     eprintln!("largest relative difference FMU vs library over {steps} steps: {worst:e}");
     assert_eq!(inst.terminate(), OK);

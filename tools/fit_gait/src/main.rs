@@ -1,4 +1,4 @@
-//! Fits the Fourier coefficients of the gait reference (MODEL.md §3) to the mean curves of
+//! Fits the Fourier coefficients of the gait reference (docs/MODEL.md §3) to the mean curves of
 //! `data/raw/gait-data/` (a copy of the project's shared gait data, with its provenance) and writes `data/gait_reference.json` (coefficients, provenance, fit
 //! residuals) and `data/normal_band.csv` (healthy ±1 SD band for plots, model sign convention).
 //!
@@ -15,7 +15,7 @@ use std::error::Error;
 use std::fs;
 use std::path::Path;
 
-/// Peak-to-peak COM excursions at slow walking (m), MODEL.md §3: vertical, mediolateral, fore-aft.
+/// Peak-to-peak COM excursions at slow walking (m), docs/MODEL.md §3: vertical, mediolateral, fore-aft.
 const COM_P2P_VERT_M: f64 = 0.025;
 const COM_P2P_ML_M: f64 = 0.070;
 const COM_P2P_AP_M: f64 = 0.018;

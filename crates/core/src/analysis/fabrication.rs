@@ -1,4 +1,4 @@
-//! Fabrication view: what a real spring, and a real damper (MODEL.md §9.1), for each rod has
+//! Fabrication view: what a real spring, and a real damper (docs/MODEL.md §9.1), for each rod has
 //! to do over the gait cycle.
 
 use crate::sim::{Outputs, Simulator};

@@ -1,4 +1,4 @@
-//! The periodic gait of a design and its Floquet multipliers (MODEL.md §9.2).
+//! The periodic gait of a design and its Floquet multipliers (docs/MODEL.md §9.2).
 //!
 //! The cycle map P takes the state x = (q, q̇) (rad, rad/s) at a right heel strike t0 (the
 //! start, where the unstretched lengths are fixed) to the state one stride T later. A periodic

@@ -1,4 +1,4 @@
-//! The robustness check of a design (MODEL.md §9.3, outside the objective): its periodic gait
+//! The robustness check of a design (docs/MODEL.md §9.3, outside the objective): its periodic gait
 //! and multipliers; the 62 perturbed starts (12 on the axes, ±2° per angle and ±10°/s per
 //! rate, and 50 seeded random ones in that box) and whether each returns to within 0.1° of x*
 //! at the heel strike ending the 20th cycle with no divergence on the way; 100 cycles from the
@@ -19,7 +19,7 @@ use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 use std::sync::Arc;
 
-/// The settings of a check (the defaults are MODEL.md §9.3's).
+/// The settings of a check (the defaults are docs/MODEL.md §9.3's).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct RobustnessSpec {
     /// Perturbation of each angle (rad): 2°.

@@ -37,6 +37,25 @@ pub struct Stability {
     pub stable: bool,
 }
 
+impl Stability {
+    /// The Floquet radius ρ of the periodic gait; `None` when no periodic gait was found (the
+    /// `spectral_radius` field then holds the cycle map's radius at the reference start, or
+    /// −1, which is no gait's radius and must not be shown as one).
+    pub fn floquet_radius(&self) -> Option<f64> {
+        (self.periodic_orbit_found && self.spectral_radius >= 0.0).then_some(self.spectral_radius)
+    }
+
+    /// ρ with its verdict for people: `0.931 stable`, `1.575 unstable`, or `no periodic gait
+    /// found`.
+    pub fn floquet_words(&self) -> String {
+        match self.floquet_radius() {
+            Some(r) if self.stable => format!("{r:.3} stable"),
+            Some(r) => format!("{r:.3} unstable"),
+            None => "no periodic gait found".into(),
+        }
+    }
+}
+
 /// Simulate `cycles` cycles from the reference start and analyse the cycle map.
 pub fn analyze(ctx: &Arc<SimContext>, design: &Design, ability: f64, cycles: usize) -> Stability {
     let mut rms = Vec::new();

@@ -1,6 +1,6 @@
-//! The passive device (MODEL.md §4): n rods in the pelvis' transverse plane, each with a point
+//! The passive device (docs/MODEL.md §4): n rods in the pelvis' transverse plane, each with a point
 //! mass and a linear spring to an anchor fixed in the treadmill frame, plus the body-weight
-//! support f_g, and optionally a viscous damper per rod (MODEL.md §9.1). The design vector has
+//! support f_g, and optionally a viscous damper per rod (docs/MODEL.md §9.1). The design vector has
 //! 10 values per rod (the paper's nine, then the damper coefficient c) and f_g last
 //! (10n + 1 = 61 for n = 6); a damper-free search pins every c at 0, leaving the paper's 9n + 1.
 
@@ -60,7 +60,7 @@ pub enum DesignFileError {
     },
 }
 
-/// One rod of the device (SI units, names as in MODEL.md §4). As JSON an object whose keys
+/// One rod of the device (SI units, names as in docs/MODEL.md §4). As JSON an object whose keys
 /// are the [`RodValue`]s' JSON keys (`beta_rad`, `x_o_m`, …); every key of the paper's nine is
 /// required, the damper's `c_n_s_per_m` is optional (absent = 0, and a rod without a damper is
 /// written without it, so damper-free files are the paper's format byte for byte); unknown and

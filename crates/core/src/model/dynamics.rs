@@ -1,4 +1,4 @@
-//! Newton–Euler dynamics of the pelvis with its point masses and the swing leg (MODEL.md §5).
+//! Newton–Euler dynamics of the pelvis with its point masses and the swing leg (docs/MODEL.md §5).
 //!
 //! The angular-momentum balance (★) about the stance hip H is written in the **pelvis frame P**.
 //! There the swing leg's motion relative to the pelvis and the point masses are functions of time
@@ -383,7 +383,7 @@ impl Model {
 
     /// [`Model::forward`] with springs shorter than `min_length_m` (m) counted as collapsed: the
     /// integrator's intermediate stages pass 0 (a stage state is not a point of the solution,
-    /// MODEL.md §4; only a length of zero, where ℓ/L has no direction, stops it there).
+    /// docs/MODEL.md §4; only a length of zero, where ℓ/L has no direction, stops it there).
     #[allow(clippy::too_many_arguments)]
     #[inline]
     pub fn forward_min(

@@ -15,7 +15,7 @@ fn unit_suffix(q: &Named) -> String {
 /// Errors of the physics, the design and the simulation.
 #[derive(Clone, Debug, Error, PartialEq)]
 pub enum ModelError {
-    /// A value is outside its range (MODEL.md §4, Table 1, or the case's admissible ranges).
+    /// A value is outside its range (docs/MODEL.md §4, Table 1, or the case's admissible ranges).
     #[error("`{quantity}` = {value}{unit} is outside its bounds [{lower}, {upper}]{unit}", unit = unit_suffix(quantity))]
     OutOfBounds {
         /// The quantity, with its place (rod, angle): every name of it derives from this.

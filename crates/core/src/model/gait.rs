@@ -1,4 +1,4 @@
-//! Gait reference: the prescribed motion of MODEL.md §3 as Fourier series in the gait phase.
+//! Gait reference: the prescribed motion of docs/MODEL.md §3 as Fourier series in the gait phase.
 //!
 //! The coefficients are fitted by `tools/fit_gait` from the mean curves in `data/raw/gait-data/`
 //! and committed in `data/gait_reference.json` (with provenance and the fit residual per
@@ -29,7 +29,7 @@ pub fn embedded_coefficients() -> Result<&'static GaitCoefficients, ModelError> 
 }
 
 /// Default number of harmonics (8: at 0.69 Hz stride frequency about the customary 6 Hz
-/// low-pass of gait kinematics; MODEL.md §3).
+/// low-pass of gait kinematics; docs/MODEL.md §3).
 pub const DEFAULT_HARMONICS: usize = 8;
 
 /// Default treadmill speed (m/s).
@@ -91,7 +91,7 @@ pub struct TrialSource {
     /// Walking speed estimated from the trial (m/s): the stance ankle's backward speed relative
     /// to the pelvis in mid-stance.
     pub speed_m_s: f64,
-    /// Whether the angles, COM and legs were symmetrised (MODEL.md §3) or used as measured.
+    /// Whether the angles, COM and legs were symmetrised (docs/MODEL.md §3) or used as measured.
     pub symmetric: bool,
     /// How the pelvis COM was used ("measured": pelvis translation + COM offset, drift
     /// removed, not rescaled).

@@ -1,5 +1,5 @@
 //! Kinematics: pelvis orientation and angular velocity from q = (ψ, θ, φ), the swing leg
-//! relative to the pelvis, and the stance leg's inverse kinematics (MODEL.md §1, §3).
+//! relative to the pelvis, and the stance leg's inverse kinematics (docs/MODEL.md §1, §3).
 
 use crate::model::gait::LegAngles;
 use crate::model::knee_lock::knee_placement_distance;
@@ -130,7 +130,7 @@ pub enum Side {
 }
 
 impl Side {
-    /// +1 for right, −1 for left (the σ of MODEL.md §3 and the sign of the hip's x).
+    /// +1 for right, −1 for left (the σ of docs/MODEL.md §3 and the sign of the hip's x).
     pub fn sign(self) -> f64 {
         match self {
             Side::Right => 1.0,

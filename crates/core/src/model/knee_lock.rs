@@ -1,4 +1,4 @@
-//! The stance knee's approach to full extension (MODEL.md §3).
+//! The stance knee's approach to full extension (docs/MODEL.md §3).
 //!
 //! The rigid inverse kinematics gives the knee flexion κ from the reach ratio
 //! x = d/(l_t + l_s) (d the hip–ankle distance) through cos κ = (d² − l_t² − l_s²)/(2 l_t l_s);
@@ -16,7 +16,7 @@
 
 /// Reach ratio (hip–ankle distance / (l_t + l_s)) above which the knee no longer follows
 /// the rigid inverse kinematics: the ankle-height rule's 0.99 (the largest reach of the
-/// reference motion, MODEL.md §3).
+/// reference motion, docs/MODEL.md §3).
 pub const KNEE_LOCK_START_REACH: f64 = 0.99;
 
 /// Reach ratio from which the knee is straight. Measured over 10 cycles in 1 ms samples

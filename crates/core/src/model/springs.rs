@@ -1,5 +1,5 @@
 //! The device as the dynamics sees it: springs (with their optional parallel dampers,
-//! MODEL.md §9.1) with their unstretched lengths fixed at the start, the point masses reduced
+//! docs/MODEL.md §9.1) with their unstretched lengths fixed at the start, the point masses reduced
 //! to mass tensors, and the rods' forces and moment.
 
 use crate::model::device::Design;

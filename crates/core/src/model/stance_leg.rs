@@ -1,4 +1,4 @@
-//! The stance leg (MODEL.md §3): which leg is in stance at a time, where its ankle is on the
+//! The stance leg (docs/MODEL.md §3): which leg is in stance at a time, where its ankle is on the
 //! belt, its inverse kinematics, reach and ground reaction. Kinematic only: the pelvis
 //! equations do not depend on it.
 

@@ -1,4 +1,4 @@
-//! The subject: segment masses, lengths and inertias from body mass and height (MODEL.md §2,
+//! The subject: segment masses, lengths and inertias from body mass and height (docs/MODEL.md §2,
 //! Winter 2009 proportions, de Leva 1996 long-axis gyration, OpenSim gait2354 hip centres).
 //! Every field is public and may be overridden after [`Subject::from_mass_height`].
 
@@ -6,10 +6,10 @@ use crate::model::error::ModelError;
 use crate::quantity::{self, CaseValue, Named};
 use serde::{Deserialize, Serialize};
 
-/// Height at which the fixed lengths of MODEL.md §2 are given (m); the default subject's.
+/// Height at which the fixed lengths of docs/MODEL.md §2 are given (m); the default subject's.
 pub const REFERENCE_HEIGHT_M: f64 = 1.74;
 
-/// The default subject's body mass (kg), MODEL.md §2.
+/// The default subject's body mass (kg), docs/MODEL.md §2.
 pub const DEFAULT_MASS_KG: f64 = 70.0;
 
 /// Segment parameters of one subject (SI units throughout).

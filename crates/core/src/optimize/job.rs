@@ -36,7 +36,7 @@ pub struct OptimizeJob {
     pub pins: BTreeMap<String, f64>,
     /// Objective: cycles and periodicity penalty.
     pub objective: ObjectiveSpec,
-    /// Search the dampers' coefficients too (MODEL.md §9.1, `rod{i}.c` ∈ [0, 200] N·s/m);
+    /// Search the dampers' coefficients too (docs/MODEL.md §9.1, `rod{i}.c` ∈ [0, 200] N·s/m);
     /// without, every c stays at the start design's value (0 for the presets) and the search
     /// is the paper's 9n + 1 values.
     #[serde(skip_serializing_if = "std::ops::Not::not")]

@@ -1,5 +1,5 @@
 //! Which objective a design search minimizes (`paper | periodic | stable`), its job-file
-//! spelling, and the tiers of the stable-design objective (MODEL.md §9.3).
+//! spelling, and the tiers of the stable-design objective (docs/MODEL.md §9.3).
 //!
 //! Job file: `"objective": {"kind": "stable", "rho_max": 0.8}`, `{"kind": "periodic",
 //! "cycles": 5}`, `{"kind": "paper"}` (the default; `cycles` > 1 averages the paper's cost over
@@ -12,7 +12,7 @@ use serde::{Deserialize, Serialize};
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum ObjectiveKind {
-    /// The paper's f over `cycles` cycles from the reference start (MODEL.md §6).
+    /// The paper's f over `cycles` cycles from the reference start (docs/MODEL.md §6).
     #[default]
     Paper,
     /// The paper's f over `cycles` cycles plus a cycle-to-cycle mismatch penalty:
@@ -21,7 +21,7 @@ pub enum ObjectiveKind {
     /// mismatch like a constant tracking error of that size over a cycle.
     Periodic,
     /// Tracking on the periodic gait, priced so that a Floquet radius above `rho_max` costs
-    /// more than any tracking error (MODEL.md §9.3, tiers in [`StableTier`]).
+    /// more than any tracking error (docs/MODEL.md §9.3, tiers in [`StableTier`]).
     Stable,
 }
 
@@ -127,8 +127,8 @@ impl TryFrom<ObjectiveFile> for ObjectiveSpec {
     }
 }
 
-/// Where a design falls in the stable objective (MODEL.md §9.3), best tier first. With J_cap
-/// the largest cost of a run inside the divergence limit (MODEL.md §6):
+/// Where a design falls in the stable objective (docs/MODEL.md §9.3), best tier first. With J_cap
+/// the largest cost of a run inside the divergence limit (docs/MODEL.md §6):
 ///
 /// | tier | cost | slope inside the tier |
 /// |---|---|---|

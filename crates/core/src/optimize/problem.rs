@@ -1,5 +1,5 @@
 //! The design-optimization problem: a design vector with pinned values removed, the keep-out
-//! constraint, and the objective ([`ObjectiveSpec`]): the paper's of MODEL.md §6 (one cycle or
+//! constraint, and the objective ([`ObjectiveSpec`]): the paper's of docs/MODEL.md §6 (one cycle or
 //! N cycles), N cycles with a periodicity penalty, or the stable-design objective of §9.3.
 
 use crate::analysis::periodic::{self, OrbitError, PeriodicGait};
@@ -17,7 +17,7 @@ pub use crate::optimize::objective::{ObjectiveKind, ObjectiveSpec, StableTier};
 /// Result of one evaluation.
 #[derive(Clone, Debug)]
 pub struct Evaluation {
-    /// The objective (MODEL.md §6, plus the periodicity penalty if asked); infeasible designs
+    /// The objective (docs/MODEL.md §6, plus the periodicity penalty if asked); infeasible designs
     /// cost more than any simulated one.
     pub objective: f64,
     /// The simulation summary (`None` for designs refused before simulating).
@@ -229,7 +229,7 @@ impl DesignProblem {
         }
     }
 
-    /// The stable-design objective (MODEL.md §9.3; tiers in [`StableTier`]): the cycle from
+    /// The stable-design objective (docs/MODEL.md §9.3; tiers in [`StableTier`]): the cycle from
     /// the reference start, the periodic gait, its radius, tracking over one cycle from x*.
     /// `sim` is the design's simulator at the reference start.
     fn evaluate_stable(&self, design: &Design, mut sim: Simulator) -> Evaluation {

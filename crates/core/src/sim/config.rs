@@ -5,7 +5,7 @@ use crate::quantity::{self, CaseValue, Named};
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 
-/// The tracking "tunnel" of the objective (MODEL.md §6): f = ∫ Σ_j ((q_j − q_dj)/d_j)^(n_j) dt.
+/// The tracking "tunnel" of the objective (docs/MODEL.md §6): f = ∫ Σ_j ((q_j − q_dj)/d_j)^(n_j) dt.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Tunnel {
     /// Half-widths d_j for (ψ, θ, φ) (rad).

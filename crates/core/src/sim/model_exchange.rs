@@ -2,7 +2,7 @@
 //! state x = (ψ, θ, φ, ψ̇, θ̇, φ̇, J) — angles (rad), rates (rad/s) and the running objective
 //! J (the integral of §6) — its derivative from the same right-hand side the simulator's own
 //! RK4 uses, the stance half cycle as a discrete state that changes only at the time events
-//! T/2·k, and the event indicators of the two ways a run ends (MODEL.md §4–5): the margin of
+//! T/2·k, and the event indicators of the two ways a run ends (docs/MODEL.md §4–5): the margin of
 //! each angle to the divergence limit and of each acting spring to the 1 mm length.
 //!
 //! The right-hand side of a stage is bit for bit the one of [`Simulator::advance_to`]: a host

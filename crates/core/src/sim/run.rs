@@ -94,7 +94,7 @@ impl Simulator {
     }
 
     /// Run `cycles` gait cycles from the current time; per-cycle and total statistics, and the
-    /// objective (MODEL.md §6; per cycle for several cycles). When `record` is given, the
+    /// objective (docs/MODEL.md §6; per cycle for several cycles). When `record` is given, the
     /// outputs at every step end (and the start) are appended to it.
     pub fn run_cycles(
         &mut self,

@@ -333,7 +333,7 @@ impl Simulator {
             o
         };
         // k1 is at a point of the solution; the other stages are predictor states, which
-        // never decide a collapse (MODEL.md §4): the accepted step's interpolant does.
+        // never decide a collapse (docs/MODEL.md §4): the accepted step's interpolant does.
         let k1 = self.deriv(&s[0], ta, y, self.ctx.model.options.spring_min_length_m)?;
         let k2 = self.deriv(&s[1], tm, &add(y, &k1, 0.5 * h), 0.0)?;
         let k3 = self.deriv(&s[1], tm, &add(y, &k2, 0.5 * h), 0.0)?;
@@ -472,7 +472,7 @@ impl Simulator {
                 }));
             }
             // The continuous run over the step: an angle beyond the limit or a spring below
-            // 1 mm anywhere in it, at the located time (MODEL.md §4–5).
+            // 1 mm anywhere in it, at the located time (docs/MODEL.md §4–5).
             let ip = StepInterpolant::new(&y, &y1, &samples[0], &samples[2]);
             let min_len = model.options.spring_min_length_m;
             match step_check::first_event(&self.device, &ip, limit, min_len, &mut shortest) {

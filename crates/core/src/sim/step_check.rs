@@ -1,4 +1,4 @@
-//! The continuous run between accepted steps (MODEL.md §4–5): an accepted RK4 step's cubic
+//! The continuous run between accepted steps (docs/MODEL.md §4–5): an accepted RK4 step's cubic
 //! Hermite interpolant of the angles and of the prescribed COM, on which the divergence limit
 //! and the 1 mm spring rule are decided and their crossing times located (to 1e-7 s, far
 //! inside the ≤ 0.1 ms the objective asks for). Stage states are never used: they are not

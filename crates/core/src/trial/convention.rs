@@ -1,4 +1,4 @@
-//! From OpenSim's conventions (gait2354/2392 models) to the model's (MODEL.md §1), through the
+//! From OpenSim's conventions (gait2354/2392 models) to the model's (docs/MODEL.md §1), through the
 //! rotation matrices of both, never by guessing signs (`data/raw/opensim/README.md`).
 //!
 //! OpenSim ground: X forward, Y up, Z right. The pelvis joint turns about body-fixed Z

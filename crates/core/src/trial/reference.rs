@@ -1,4 +1,4 @@
-//! The gait reference of a measured trial (MODEL.md §3 for a patient's own gait): every full
+//! The gait reference of a measured trial (docs/MODEL.md §3 for a patient's own gait): every full
 //! right stride inside the kinematics (right heel strike to the next) is time-normalised to
 //! 100 phases and averaged; the OpenSim coordinates are mapped to the model's (`convention`);
 //! the pelvis COM is the pelvis frame's origin plus the COM offset, its drift over each stride
@@ -58,7 +58,7 @@ pub struct TrialOptions {
     pub file: String,
     /// Where the events came from, for the provenance.
     pub events: String,
-    /// Symmetrise (MODEL.md §3) instead of using the trial's own left/right halves.
+    /// Symmetrise (docs/MODEL.md §3) instead of using the trial's own left/right halves.
     pub symmetric: bool,
     /// Subject height (m): scales the COM offset and the leg lengths of the speed estimate.
     pub height_m: f64,
@@ -411,7 +411,7 @@ pub fn fit_trial(
         provenance: vec![
             format!("Fitted by pelvic-core's trial import from the OpenSim kinematics {} ({}); strides (s): {:?}.", opts.file, opts.events, source.strides_s),
             "OpenSim ground (X forward, Y up, Z right) to the model's N (X right, Y forward, Z up) by C; R = C·R_os·Cᵀ·R̄ᵀ with R̄ the rotation nearest the stride's mean of C·R_os·Cᵀ; (ψ, θ, φ) its Rz·Ry·Rx angles; hips R̄·C·R_hip·Cᵀ = Rx(f)·Ry(σγ)·Rz; knee flexion = −knee_angle.".into(),
-            format!("Each stride resampled at 100 phases and averaged; {}.", if opts.symmetric { "symmetrised as MODEL.md §3" } else { "the trial's own left and right halves" }),
+            format!("Each stride resampled at 100 phases and averaged; {}.", if opts.symmetric { "symmetrised as docs/MODEL.md §3" } else { "the trial's own left and right halves" }),
             format!("Least squares (QR) on phases i/100, {} harmonics stored. Series convention: y(s) = a0 + sum_k a_k cos(2 pi k s) + b_k sin(2 pi k s), s = t/T, s = 0 at right heel strike.", crate::model::gait_fit::STORED_HARMONICS),
         ],
         signals,
