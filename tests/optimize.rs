@@ -257,6 +257,17 @@ fn a_small_study_writes_every_file_and_improves_on_the_start() {
     }
     let report = std::fs::read_to_string(dir.join("report.md")).unwrap();
     assert!(report.contains("Gaits that last"));
+    every_optimum_has_its_file_set(&res, &dir, &report, opts.stability_cycles);
+    report_renders_as_gfm(&report);
+    // No periodic gait is said in words, never as a radius of -1 or the reference's radius.
+    assert!(!report.contains("-1.000") && !report.contains("no orbit"));
+    // The targets need the full budget, and the report says so when they are missed.
+    if !report.contains("5 of 5 cases meet every target") {
+        assert!(
+            report.contains("the tracking targets need the full budget"),
+            "{report}"
+        );
+    }
     let stable_spec = ObjectiveSpec {
         rho_max: opts.rho_max,
         ..ObjectiveSpec::of(ObjectiveKind::Stable)
@@ -494,4 +505,119 @@ fn the_dampers_are_searched_only_when_asked() {
         .unwrap_err()
         .to_string();
     assert!(e.contains("rod2.c"), "{e}");
+}
+
+/// Every optimum the study writes (paper, periodic, stable, stable + dampers at every seed)
+/// has the same files and the same report tables: design, FMU start values, result,
+/// trajectories over one and `cycles` cycles, tracking and convergence figures, a Table 2
+/// style table, a fabrication table and, for a damped design, a damper table.
+fn every_optimum_has_its_file_set(
+    res: &results::StudyResult,
+    dir: &std::path::Path,
+    report: &str,
+    cycles: usize,
+) {
+    // 5 cases × (stable + the damped job at 2 seeds).
+    assert_eq!(res.stable_cases.len(), 15);
+    let damped = res
+        .stable_cases
+        .iter()
+        .filter(|(_, r)| r.job.dampers)
+        .count();
+    assert_eq!(damped, 10);
+    for (pc, r) in res
+        .cases
+        .iter()
+        .chain(&res.periodic_cases)
+        .chain(&res.stable_cases)
+    {
+        let name = &r.job.name;
+        for suffix in [
+            ".design.json".to_string(),
+            ".fmu_start_values.json".into(),
+            ".result.json".into(),
+            ".trajectory.csv".into(),
+            format!(".trajectory_{cycles}cycles.csv"),
+            "_tracking.png".into(),
+            "_tracking.svg".into(),
+            format!("_tracking_{cycles}cycles.png"),
+            "_convergence.png".into(),
+        ] {
+            let f = dir.join(format!("{name}{suffix}"));
+            assert!(f.is_file(), "{} missing", f.display());
+        }
+        let start: BTreeMap<String, f64> = serde_json::from_str(
+            &std::fs::read_to_string(dir.join(format!("{name}.fmu_start_values.json"))).unwrap(),
+        )
+        .unwrap();
+        assert_eq!(start["subject.ability"], pc.ability, "{name}");
+        assert_eq!(start["device.f_g"], r.design.f_g_n, "{name}");
+        if r.design.has_dampers() {
+            // (A zero coefficient is left out: the FMU's default.)
+            let c = |i: usize| {
+                start
+                    .get(&format!("device.rod[{i}].c"))
+                    .copied()
+                    .unwrap_or(0.0)
+            };
+            for (i, rod) in r.design.rods.iter().enumerate() {
+                assert_eq!(
+                    c(i + 1),
+                    rod.c_n_s_per_m,
+                    "{name}: the damper reaches the FMU"
+                );
+            }
+        }
+        let csv = std::fs::read_to_string(dir.join(format!("{name}.trajectory.csv"))).unwrap();
+        assert!(
+            csv.starts_with("time,") && csv.lines().count() > 100,
+            "{name}"
+        );
+        assert!(
+            report.contains(&format!("### {name} (f_g = ")),
+            "{name}: Table 2 style table"
+        );
+        assert!(
+            report.contains(&format!("Fabrication view, {name} (")),
+            "{name}: fabrication table"
+        );
+        assert_eq!(
+            report.contains(&format!("Dampers, {name} (")),
+            !r.dampers.is_empty(),
+            "{name}: damper table"
+        );
+        assert!(
+            report.contains(&format!("]({name}_convergence.png)")),
+            "{name}"
+        );
+    }
+}
+
+/// `report` parsed as CommonMark with GitHub's tables: every table the Markdown writes (one
+/// delimiter row `|---|…` each) is a table to the parser, and a cell holding `|det DP|^(1/6)`
+/// stays one cell.
+fn report_renders_as_gfm(report: &str) {
+    use pulldown_cmark::{Event, Options, Parser, Tag, TagEnd};
+    let written = report.lines().filter(|l| l.starts_with("|---|")).count();
+    let mut tables = 0;
+    let mut cells: Vec<String> = Vec::new();
+    let mut in_cell = false;
+    for e in Parser::new_ext(report, Options::ENABLE_TABLES) {
+        match e {
+            Event::Start(Tag::Table(_)) => tables += 1,
+            Event::Start(Tag::TableCell) => {
+                in_cell = true;
+                cells.push(String::new());
+            }
+            Event::End(TagEnd::TableCell) => in_cell = false,
+            Event::Text(t) | Event::Code(t) if in_cell => cells.last_mut().unwrap().push_str(&t),
+            _ => {}
+        }
+    }
+    assert!(written > 10, "{written} tables written");
+    assert_eq!(tables, written, "tables the parser sees / tables written");
+    assert!(
+        cells.iter().any(|c| c == "|det DP|^(1/6)"),
+        "the bound's header is one cell"
+    );
 }

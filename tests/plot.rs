@@ -464,6 +464,20 @@ fn floquet_figures_draw_their_points_and_refuse_bad_input() {
         count_colour(&png, [0, 90, 181], 8) > 100,
         "the third set is drawn"
     );
+    // A huge multiplier does not shrink the unit circle: it sits hollow on the edge, and the
+    // header names its modulus; an empty set keeps its place (and colour).
+    let huge = vec![
+        ("a".to_string(), vec![[0.5, 0.0]]),
+        ("b: no periodic gait".to_string(), vec![]),
+        ("c".to_string(), vec![[92.0, 0.0]]),
+    ];
+    plot_multipliers(&stem, "m", &huge).unwrap();
+    let svg = std::fs::read_to_string(stem.with_extension("svg")).unwrap();
+    assert!(svg.contains("largest |λ| = 92.000"), "{svg}");
+    assert!(
+        count_colour(&png, [0, 90, 181], 8) > 50,
+        "the clipped point is drawn"
+    );
     assert!(matches!(
         plot_multipliers(&stem, "m", &[]),
         Err(FigureError::Input(_))

@@ -18,6 +18,20 @@ enum Block {
     Image(String, String),
 }
 
+/// A table cell for Markdown: `|` escaped as `\|` (GitHub-flavoured Markdown ends a cell at a
+/// bare pipe, even inside `|det DP|`) and a line break as a space.
+fn md_cell(s: &str) -> String {
+    s.replace('|', "\\|").replace('\n', " ")
+}
+
+/// A table cell for HTML: escaped, and the spaces around ` / ` (the ψ / θ / φ triples) and
+/// inside a number's unit made non-breaking, so a triple never wraps over three lines.
+fn html_cell(s: &str) -> String {
+    esc(s)
+        .replace(" / ", "\u{a0}/\u{a0}")
+        .replace(" °", "\u{a0}°")
+}
+
 /// `s` with the HTML special characters `&`, `<` and `>` escaped.
 fn esc(s: &str) -> String {
     s.replace('&', "&amp;")
@@ -64,10 +78,11 @@ impl Doc {
                     let _ = writeln!(s, "{t}\n");
                 }
                 Block::Table(h, rows) => {
-                    let _ = writeln!(s, "| {} |", h.join(" | "));
+                    let cells = |r: &[String]| r.iter().map(|c| md_cell(c)).collect::<Vec<_>>();
+                    let _ = writeln!(s, "| {} |", cells(h).join(" | "));
                     let _ = writeln!(s, "|{}", "---|".repeat(h.len()));
                     for r in rows {
-                        let _ = writeln!(s, "| {} |", r.join(" | "));
+                        let _ = writeln!(s, "| {} |", cells(r).join(" | "));
                     }
                     s.push('\n');
                 }
@@ -102,7 +117,7 @@ impl Doc {
                     for r in rows {
                         s.push_str("<tr>");
                         for c in r {
-                            let _ = write!(s, "<td>{}</td>", esc(c));
+                            let _ = write!(s, "<td>{}</td>", html_cell(c));
                         }
                         s.push_str("</tr>\n");
                     }
@@ -145,5 +160,21 @@ mod tests {
         assert!(html.contains("<tr><th>x</th><th>y</th></tr>\n<tr><td>1</td><td>2</td></tr>\n"));
         assert!(html.contains("<img src=\"f.png\" alt=\"cap\"><figcaption>cap</figcaption>"));
         assert!(html.ends_with("</body></html>\n"));
+    }
+
+    #[test]
+    fn a_pipe_in_a_cell_is_escaped_and_a_triple_does_not_wrap() {
+        let mut d = Doc::new("t");
+        d.table(
+            &["|det DP|^(1/6)", "RMS"],
+            vec![vec!["|x|".into(), "0.68 / 0.40 / 0.34".into()]],
+        );
+        assert_eq!(
+            d.markdown(),
+            "| \\|det DP\\|^(1/6) | RMS |\n|---|---|\n| \\|x\\| | 0.68 / 0.40 / 0.34 |\n\n"
+        );
+        assert!(d
+            .html()
+            .contains("<td>0.68\u{a0}/\u{a0}0.40\u{a0}/\u{a0}0.34</td>"));
     }
 }

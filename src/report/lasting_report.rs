@@ -1,4 +1,4 @@
-//! The study report's section "gaits that last" (MODEL.md §9): per case, the paper's and the
+//! The study report's section "gaits that last" (docs/MODEL.md §9): per case, the paper's and the
 //! periodic optimum beside the stable-objective optima without and with dampers, with what
 //! their periodic gaits do, and what the numbers say.
 
@@ -11,12 +11,22 @@ fn f3(v: [f64; 3]) -> String {
 
 /// Append the section for `rows` (none: nothing), ρ_max `rho_max`.
 pub fn section(d: &mut Doc, rows: &[LastingRow], rho_max: f64) {
+    section_at(d, rows, rho_max, None);
+}
+
+/// The evaluations per stable job of the README's full-budget snapshot (`--stable-budget 10`),
+/// at which its tracking targets were met.
+pub const FULL_STABLE_EVALS: u64 = 30_000;
+
+/// [`section`], saying when the stable jobs ran `evals` evaluations, below the full budget,
+/// that the targets need it.
+pub fn section_at(d: &mut Doc, rows: &[LastingRow], rho_max: f64, evals: Option<u64>) {
     if rows.is_empty() {
         return;
     }
     d.h(
         2,
-        "Gaits that last (MODEL.md §9: periodic gait, Floquet multipliers, dampers)",
+        "Gaits that last (docs/MODEL.md §9: periodic gait, Floquet multipliers, dampers)",
     );
     d.p(&format!(
         "Each case's paper optimum (and periodic optimum when run) beside the optima of the stable-design objective (tracking on the periodic gait, Floquet radius ρ ≤ {rho_max} first), without and with dampers, each warm-started from the best of the case's optima so far (for the damped job also with the same damper on every rod, 0–100 N·s/m). RMS is over one cycle on the periodic gait x*; basin: perturbed starts (±2°, ±10°/s: 12 on the axes, 50 random) back within 0.1° of x* after 20 cycles; cycles: survived of 100 from the reference start; det DP = Π λ bounds ρ ≥ |det DP|^(1/6)."
@@ -32,7 +42,11 @@ pub fn section(d: &mut Doc, rows: &[LastingRow], rho_max: f64) {
                     format!("{:.2e}", g.det_dp),
                     format!("{:.3}", g.det_dp.abs().powf(1.0 / 6.0)),
                 ),
-                None => ("no gait".into(), "–".into(), "–".into()),
+                None => (
+                    "no periodic gait found".into(),
+                    String::new(),
+                    String::new(),
+                ),
             };
             let variant = if r.seed > 0 && seeds > 1 {
                 format!("{} (seed {})", r.variant, r.seed)
@@ -42,7 +56,7 @@ pub fn section(d: &mut Doc, rows: &[LastingRow], rho_max: f64) {
             vec![
                 r.case.clone(),
                 variant,
-                r.rms_on_gait_deg.map_or("–".into(), f3),
+                r.rms_on_gait_deg.map_or("no periodic gait".into(), f3),
                 rho,
                 det,
                 bound,
@@ -83,7 +97,7 @@ pub fn section(d: &mut Doc, rows: &[LastingRow], rho_max: f64) {
             starts.join("; ")
         ));
     }
-    targets(d, rows, &cases, seeds, rho_max);
+    targets(d, rows, &cases, seeds, rho_max, evals);
     for c in &cases {
         d.img(
             &format!("{c}: Floquet multipliers with the unit circle"),
@@ -184,7 +198,14 @@ fn range(v: impl Iterator<Item = f64>) -> String {
 }
 
 /// The targets table of the damped optima over their seeds.
-fn targets(d: &mut Doc, rows: &[LastingRow], cases: &[&str], seeds: usize, rho_max: f64) {
+fn targets(
+    d: &mut Doc,
+    rows: &[LastingRow],
+    cases: &[&str],
+    seeds: usize,
+    rho_max: f64,
+    evals: Option<u64>,
+) {
     let mut body = Vec::new();
     let mut all_met = 0;
     for c in cases {
@@ -204,7 +225,9 @@ fn targets(d: &mut Doc, rows: &[LastingRow], cases: &[&str], seeds: usize, rho_m
                 r.robustness
                     .gait
                     .as_ref()
-                    .map_or("none".into(), |g| format!("{:.3}", g.spectral_radius))
+                    .map_or("no periodic gait found".into(), |g| {
+                        format!("{:.3}", g.spectral_radius)
+                    })
             })
             .collect::<Vec<_>>()
             .join(" / ");
@@ -262,10 +285,17 @@ fn targets(d: &mut Doc, rows: &[LastingRow], cases: &[&str], seeds: usize, rho_m
         return;
     }
     let n = body.len();
-    d.h(3, "Targets: the damped optima over their seeds");
-    d.p(&format!(
-        "Every seed of each case's damped stable job ({seeds} per case; seed s of case k is the study's seed + k + 100 s): ρ of each seed, the smallest basin and number of cycles survived, the range of the RMS on the gait, and whether each angle is within twice the one-cycle RMS of the case's paper optimum (its first cycle from the reference start) at every seed with ρ ≤ {rho_max}."
-    ));
+    if seeds == 1 {
+        d.h(3, "Targets: the damped optima");
+        d.p(&format!(
+            "Each case's damped stable job ran at one seed, its own (case k's is the study's seed + k): ρ, the basin and the cycles survived, the RMS on the gait, and whether each angle is within twice the one-cycle RMS of the case's paper optimum (its first cycle from the reference start) with ρ ≤ {rho_max}."
+        ));
+    } else {
+        d.h(3, "Targets: the damped optima over their seeds");
+        d.p(&format!(
+            "Every seed of each case's damped stable job ({seeds} per case; seed s of case k is the study's seed + k + 100 s): ρ of each seed, the smallest basin and number of cycles survived, the range of the RMS on the gait, and whether each angle is within twice the one-cycle RMS of the case's paper optimum (its first cycle from the reference start) at every seed with ρ ≤ {rho_max}."
+        ));
+    }
     d.table(
         &[
             "case",
@@ -280,7 +310,14 @@ fn targets(d: &mut Doc, rows: &[LastingRow], cases: &[&str], seeds: usize, rho_m
         ],
         body,
     );
+    let budget = match evals {
+        Some(e) if e < FULL_STABLE_EVALS && all_met < n => format!(
+            " The stable jobs ran {e} evaluations each: the tracking targets need the full budget, {FULL_STABLE_EVALS} per job (`--stable-budget 10`), at which the README's snapshot meets them."
+        ),
+        _ => String::new(),
+    };
+    let seeds_word = if seeds == 1 { "the seed" } else { "every seed" };
     d.p(&format!(
-        "{all_met} of {n} cases meet every target at every seed (ρ ≤ {rho_max}, every perturbed start back, every cycle, each angle within 2×)."
+        "{all_met} of {n} cases meet every target at {seeds_word} (ρ ≤ {rho_max}, every perturbed start back, every cycle, each angle within 2×).{budget}"
     ));
 }

@@ -16,7 +16,7 @@ fn f3(v: [f64; 3]) -> String {
 /// Which gait reference the study used, in one paragraph.
 fn gait_paragraph(case: &pelvic_core::case::Case) -> String {
     let Some(src) = case.reference.as_ref().and_then(|r| r.source.as_ref()) else {
-        return "Gait reference: the embedded mean of 8 healthy adults (Fukuchi 2018, treadmill at 0.6 m/s), pelvis COM shapes rescaled to slow walking (MODEL.md §3); the figures' band is those subjects' ±1 SD.".into();
+        return "Gait reference: the embedded mean of 8 healthy adults (Fukuchi 2018, treadmill at 0.6 m/s), pelvis COM shapes rescaled to slow walking (docs/MODEL.md §3); the figures' band is those subjects' ±1 SD.".into();
     };
     let residuals: Vec<String> = src
         .residual_rms
@@ -35,7 +35,7 @@ fn gait_paragraph(case: &pelvic_core::case::Case) -> String {
         src.events,
         src.strides_s.len(),
         src.strides_s.iter().map(|s| format!("{:.3}–{:.3} s", s[0], s[1])).collect::<Vec<_>>().join(", "),
-        if src.symmetric { "symmetrised (MODEL.md §3)" } else { "as measured (its own left and right halves)" },
+        if src.symmetric { "symmetrised (docs/MODEL.md §3)" } else { "as measured (its own left and right halves)" },
         src.stride_time_s,
         src.speed_m_s,
         case.stride_time_s,
@@ -95,17 +95,7 @@ pub fn study_report(r: &StudyResult, bw_n: f64) -> Doc {
                     f3(res.one_cycle.max_deg),
                     format!("{}/{}", st.cycles_completed, st.cycles),
                     f3(last),
-                    format!(
-                        "{:.3}{}",
-                        st.spectral_radius,
-                        if st.stable {
-                            " stable"
-                        } else if st.periodic_orbit_found {
-                            " unstable"
-                        } else {
-                            " no orbit"
-                        }
-                    ),
+                    st.floquet_words(),
                     format!("{:.1}", res.wall_time_s),
                     res.evaluations.to_string(),
                 ]
@@ -138,12 +128,13 @@ pub fn study_report(r: &StudyResult, bw_n: f64) -> Doc {
         );
         d.table(&header, summary(&r.periodic_cases));
     }
-    super::lasting_report::section(&mut d, &r.lasting, o.rho_max);
+    let stable_evals = r.stable_cases.first().map(|(_, s)| s.job.cmaes.max_evals);
+    super::lasting_report::section_at(&mut d, &r.lasting, o.rho_max, stable_evals);
     if let Some(t2) = &r.table2 {
         d.h(2, "The paper's Table 2 design in this model (ability 0 %)");
         d.p(&format!(
-            "Objective {:.3e}; RMS {} °, max {} °; {} of {} cycles before divergence; Floquet radius {:.3}; the stance leg cannot reach the ankle during {:.0} % of the cycle (knee reported straight). Our subject and gait data differ from the paper's, so its optimum is not optimal here.",
-            t2.one_cycle.objective, f3(t2.one_cycle.rms_deg), f3(t2.one_cycle.max_deg), t2.stability.cycles_completed, t2.stability.cycles, t2.stability.spectral_radius, 100.0 * t2.unreachable_fraction
+            "Objective {:.3e}; RMS {} °, max {} °; {} of {} cycles before divergence; Floquet radius: {}; the stance leg cannot reach the ankle during {:.0} % of the cycle (knee reported straight). Our subject and gait data differ from the paper's, so its optimum is not optimal here.",
+            t2.one_cycle.objective, f3(t2.one_cycle.rms_deg), f3(t2.one_cycle.max_deg), t2.stability.cycles_completed, t2.stability.cycles, t2.stability.floquet_words(), 100.0 * t2.unreachable_fraction
         ));
         d.img(
             "Table 2 design: tilt, obliquity, rotation over the cycle",
@@ -210,7 +201,12 @@ pub fn study_report(r: &StudyResult, bw_n: f64) -> Doc {
         d.p("What a single-support, prescribed-COM model can reproduce: the vertical force, whose mean is the body weight and whose shape (the two peaks and the mid-stance dip) is the prescribed vertical acceleration of the pelvis COM; its peaks are those of the pelvis alone, so they follow the trial's when the upper body moves with the pelvis. What it cannot: the load transfer of double support (the model switches legs at once at the half cycle, so the phases outside the windows above are not comparable); heel-strike transients and the foot's roll-over (no foot, an ankle pinned to the belt); the fore-aft braking and propulsion and the mediolateral force, which depend on the whole body's momentum, while the model prescribes only the pelvis COM and, by default, counts the upper body (more than half the mass) by its weight alone (`--upper-body-inertia` adds its inertial force −m_u·a_G, which on this trial raises the fore-aft correlation from about −0.2 to 0.6).");
     }
     d.h(2, "Designs (Table 2 style)");
-    for (c, res) in r.cases.iter().chain(r.periodic_cases.iter()) {
+    for (_, res) in r
+        .cases
+        .iter()
+        .chain(r.periodic_cases.iter())
+        .chain(r.stable_cases.iter())
+    {
         d.h(
             3,
             &format!(
@@ -251,6 +247,13 @@ pub fn study_report(r: &StudyResult, bw_n: f64) -> Doc {
             &format!("{}: {} cycles", res.job.name, o.stability_cycles),
             &format!("{}_tracking_{}cycles.png", res.job.name, o.stability_cycles),
         );
+        d.img(
+            &format!(
+                "{}: the optimizer's best objective against evaluations",
+                res.job.name
+            ),
+            &format!("{}_convergence.png", res.job.name),
+        );
         let springs: Vec<Vec<String>> = res
             .springs
             .iter()
@@ -275,7 +278,10 @@ pub fn study_report(r: &StudyResult, bw_n: f64) -> Doc {
                 ]
             })
             .collect();
-        d.p(&format!("Fabrication view, {} (one cycle):", c.name));
+        d.p(&format!(
+            "Fabrication view, {} (one cycle from the reference start):",
+            res.job.name
+        ));
         d.table(
             &[
                 "rod",
@@ -304,8 +310,8 @@ pub fn study_report(r: &StudyResult, bw_n: f64) -> Doc {
                 })
                 .collect();
             d.p(&format!(
-                "Dampers, {} (one cycle; total mean dissipated power {:.2} W):",
-                c.name,
+                "Dampers, {} (one cycle from the reference start; total mean dissipated power {:.2} W):",
+                res.job.name,
                 fabrication::total_damper_power_w(&res.dampers)
             ));
             d.table(

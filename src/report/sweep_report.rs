@@ -21,10 +21,10 @@ pub fn sweep_report(plan: &Plan, done: &[Done], figures: &[(String, String)]) ->
     d.h(1, &format!("Sweep `{}`", plan.name));
     let first = plan.jobs.first().map(|j| &j.job);
     d.p(&format!(
-        "{} subjects × {} abilities × {} seeds = {} optimizations; {} have results{}. Objective {}; {} evaluations per job; start `{}`; pins {}.",
-        plan.subjects.len(),
-        plan.abilities.len(),
-        plan.seeds.len(),
+        "{} × {} × {} = {} optimizations; {} have results{}. Objective {}; {} evaluations per job; start `{}`; pins {}.",
+        count(plan.subjects.len(), "subject"),
+        count(plan.abilities.len(), "abilit"),
+        count(plan.seeds.len(), "seed"),
         plan.jobs.len(),
         done.len(),
         if done.len() < plan.jobs.len() {
@@ -136,4 +136,14 @@ pub fn sweep_report(plan: &Plan, done: &[Done], figures: &[(String, String)]) ->
     }
     d.p("Every job's result is `results/<hash>.json` (the `optimize --job` result of `jobs/<hash>.json`, whose bytes hash to its name); one row per job in `summary.csv`.");
     d
+}
+
+/// `1 seed`, `3 seeds`; `1 ability`, `3 abilities` (the stem `abilit`).
+fn count(n: usize, stem: &str) -> String {
+    match (n, stem) {
+        (1, "abilit") => "1 ability".into(),
+        (_, "abilit") => format!("{n} abilities"),
+        (1, _) => format!("1 {stem}"),
+        _ => format!("{n} {stem}s"),
+    }
 }

@@ -1,4 +1,4 @@
-//! The rows of the section "gaits that last" (MODEL.md §9) and the constants their `seed` and
+//! The rows of the section "gaits that last" (docs/MODEL.md §9) and the constants their `seed` and
 //! `started_from` come from: each damped stable job is warm-started with one damper coefficient
 //! of [`START_DAMPING_N_S_PER_M`] on every rod, and its replicates' seeds are [`SEED_STRIDE`]
 //! apart.
@@ -9,7 +9,7 @@ use serde::{Deserialize, Serialize};
 
 /// The damper coefficients c (N·s/m, the same on every rod) tried on each candidate start of a
 /// damped stable job: 0 (the optimum as found) up to half the bound, where over-damping already
-/// slows the slowest mode (MODEL.md §9.1).
+/// slows the slowest mode (docs/MODEL.md §9.1).
 pub const START_DAMPING_N_S_PER_M: [f64; 7] = [0.0, 5.0, 10.0, 20.0, 30.0, 50.0, 100.0];
 
 /// Seed offset between the replicates of a damped stable job: replicate r of case k uses

@@ -36,6 +36,10 @@ pub struct StudyResult {
     /// stable-objective optima without and with dampers, each with its robustness check.
     #[serde(default)]
     pub lasting: Vec<LastingRow>,
+    /// The stable-objective optima of that section, without and with dampers (every seed), in
+    /// the order they ran: each with the same files and report tables as the paper's optima.
+    #[serde(default)]
+    pub stable_cases: Vec<(PaperCase, OptimizeResult)>,
     /// The paper's Table 2 design in our model at ability 0: one cycle's statistics, stability
     /// and springs (`None` when the study was interrupted before it).
     pub table2: Option<OptimizeResultLite>,

@@ -30,7 +30,6 @@ pub(super) fn run_case(
     stop: &AtomicBool,
 ) -> Result<OptimizeResult> {
     let opts = setup.opts;
-    let dir = &opts.out_dir;
     let evals = setup.evals;
     let name = if periodic {
         format!("{}_periodic", pc.name)
@@ -65,6 +64,34 @@ pub(super) fn run_case(
         res.objective, res.start_objective, res.one_cycle.rms_deg[0], res.one_cycle.rms_deg[1], res.one_cycle.rms_deg[2],
         100.0 * res.support_fraction_bw, res.wall_time_s
     ));
+    let title = format!(
+        "ability {:.0} %, support {:.0} % BW{}",
+        100.0 * pc.ability,
+        100.0 * res.support_fraction_bw,
+        if periodic {
+            " (periodic objective)"
+        } else {
+            ""
+        }
+    );
+    write_outputs(setup, &name, pc.ability, &res, &title)?;
+    Ok(res)
+}
+
+/// Every optimum's file set, written into the output folder for the result `res` of the job
+/// `name` at pelvic `ability`: `<name>.design.json`, `.fmu_start_values.json`, `.result.json`,
+/// `.trajectory.csv` (one cycle from the reference start), `.trajectory_<n>cycles.csv` and the
+/// figures `<name>_tracking`, `<name>_tracking_<n>cycles` (titled `title`) and
+/// `<name>_convergence`. The paper's, the periodic and the stable optima all get it.
+pub(super) fn write_outputs(
+    setup: &Setup,
+    name: &str,
+    ability: f64,
+    res: &OptimizeResult,
+    title: &str,
+) -> Result<()> {
+    let opts = setup.opts;
+    let dir = &opts.out_dir;
     write_text(
         &dir.join(format!("{name}.design.json")),
         &res.design.to_json(),
@@ -73,13 +100,23 @@ pub(super) fn run_case(
     // design's values and the ability.
     let mut start_values = setup.opts.case.structured_values();
     start_values.extend(res.design.structured_values());
-    start_values.insert(ABILITY.structured_name(), pc.ability);
+    start_values.insert(ABILITY.structured_name(), ability);
     let path = dir.join(format!("{name}.fmu_start_values.json"));
     write_text(&path, &to_json(&path, &start_values)?)?;
     let path = dir.join(format!("{name}.result.json"));
     write_text(&path, &to_json(&path, &res)?)?;
     // One recording serves both files: the first cycle is its prefix.
-    let (_, rows10, _) = record_cycles(&setup.ctx, &res.design, pc.ability, opts.stability_cycles)?;
+    let (_, rows10, summary) =
+        record_cycles(&setup.ctx, &res.design, ability, opts.stability_cycles)?;
+    // A run that diverges says so in its figure's title, where the traces end.
+    let diverged = match summary.failure {
+        Some(_) => format!(
+            " — diverged at {:.0} % ({:.2} s)",
+            100.0 * summary.duration_s / setup.period_s,
+            summary.duration_s
+        ),
+        None => String::new(),
+    };
     let rows = first_cycle(&rows10, setup.period_s);
     write_text(
         &dir.join(format!("{name}.trajectory.csv")),
@@ -92,20 +129,15 @@ pub(super) fn run_case(
         )),
         &trajectory_csv(&rows10),
     )?;
-    let title = format!(
-        "ability {:.0} %, support {:.0} % BW{}",
-        100.0 * pc.ability,
-        100.0 * res.support_fraction_bw,
-        if periodic {
-            " (periodic objective)"
-        } else {
-            ""
-        }
-    );
+    let first_diverged = if summary.duration_s < setup.period_s {
+        diverged.as_str()
+    } else {
+        ""
+    };
     tracking_figure(
         dir,
         &format!("{name}_tracking"),
-        &title,
+        &format!("{title}{first_diverged}"),
         rows,
         setup.period_s,
         &setup.band,
@@ -113,7 +145,7 @@ pub(super) fn run_case(
     tracking_figure(
         dir,
         &format!("{name}_tracking_{}cycles", opts.stability_cycles),
-        &format!("{title}, {} cycles", opts.stability_cycles),
+        &format!("{title}, {} cycles{diverged}", opts.stability_cycles),
         &rows10,
         setup.period_s,
         &setup.band,
@@ -125,5 +157,5 @@ pub(super) fn run_case(
         &ev,
         &bf,
     )?;
-    Ok(res)
+    Ok(())
 }

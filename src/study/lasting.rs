@@ -1,4 +1,4 @@
-//! The study's section "gaits that last" (MODEL.md §9): for each paper case, the optimum of the
+//! The study's section "gaits that last" (docs/MODEL.md §9): for each paper case, the optimum of the
 //! stable-design objective without and with dampers, beside the case's paper-objective optimum
 //! (and the periodic one when run), each with the robustness check of its periodic gait.
 //!
@@ -94,6 +94,9 @@ fn row(
     })
 }
 
+/// A case with one of its optima (a stable job's result).
+type CaseOptimum = (PaperCase, OptimizeResult);
+
 /// A stable job's start: the design, where it comes from, and its stable-objective cost.
 struct WarmStart {
     design: Design,
@@ -150,7 +153,8 @@ fn warm_start(
 
 /// The section for case `pc` (the `k`-th) from its paper optimum `paper` (and periodic one):
 /// the stable objective without and with dampers (the latter once per seed), every design
-/// checked.
+/// checked; its rows, and each stable job's result (whose whole file set,
+/// [`super::case_run::write_outputs`], is written as for the paper's optima).
 #[allow(clippy::too_many_arguments)]
 pub(super) fn run_case(
     setup: &Setup,
@@ -161,9 +165,10 @@ pub(super) fn run_case(
     log: &mut dyn FnMut(&str),
     progress: &mut dyn FnMut(&str, &JobProgress),
     stop: &AtomicBool,
-) -> Result<Vec<LastingRow>> {
+) -> Result<(Vec<LastingRow>, Vec<CaseOptimum>)> {
     let opts = setup.opts;
     let dir = &opts.out_dir;
+    let mut optima = Vec::new();
     let mut rows = vec![row(setup, pc, "paper", &paper.design, None)?];
     let mut candidates = vec![("paper", &paper.design)];
     if let Some(p) = periodic {
@@ -229,12 +234,17 @@ pub(super) fn run_case(
             job.start = start_path.to_string_lossy().into_owned();
             job.cmaes.seed = seed;
             let res = job::run(&job, &mut |p| progress(&name, p), stop)?;
-            write_text(
-                &dir.join(format!("{name}.design.json")),
-                &res.design.to_json(),
-            )?;
-            let path = dir.join(format!("{name}.result.json"));
-            write_text(&path, &to_json(&path, &res)?)?;
+            let title = format!(
+                "ability {:.0} %, support {:.0} % BW ({variant} objective{})",
+                100.0 * pc.ability,
+                100.0 * res.support_fraction_bw,
+                if replicate > 0 {
+                    format!(", seed {seed}")
+                } else {
+                    String::new()
+                }
+            );
+            super::case_run::write_outputs(setup, &name, pc.ability, &res, &title)?;
             let tag = JobTag {
                 replicate,
                 seed,
@@ -248,7 +258,10 @@ pub(super) fn run_case(
                 r.robustness
                     .gait
                     .as_ref()
-                    .map_or("none".into(), |g| format!("{:.3}", g.spectral_radius)),
+                    .map_or("no periodic gait".into(), |g| format!(
+                        "{:.3}",
+                        g.spectral_radius
+                    )),
                 r.robustness.returned,
                 r.robustness.starts.len(),
                 r.robustness.long_run_cycles_completed,
@@ -256,27 +269,37 @@ pub(super) fn run_case(
                 res.wall_time_s
             ));
             rows.push(r);
+            optima.push((pc.clone(), res));
         }
     }
     figures(dir, pc, &rows)?;
-    Ok(rows)
+    Ok((rows, optima))
 }
 
-/// `<case>_multipliers` (paper, stable, stable + dampers) and `<case>_perturbed_starts` (of
+/// The variants of the multiplier figure, in their colour order (grey, vermilion, blue): a
+/// variant keeps its colour in every case's figure, present or not.
+const MULTIPLIER_VARIANTS: [&str; 3] = ["paper", "stable", "stable + dampers"];
+
+/// `<case>_multipliers` (paper, stable, stable + dampers, each always in its own colour; a
+/// design without a periodic gait is named so in the legend) and `<case>_perturbed_starts` (of
 /// the damped optimum).
 fn figures(dir: &std::path::Path, pc: &PaperCase, rows: &[LastingRow]) -> Result<()> {
-    let sets: Vec<(String, Vec<[f64; 2]>)> = rows
+    let sets: Vec<(String, Vec<[f64; 2]>)> = MULTIPLIER_VARIANTS
         .iter()
-        .filter(|r| r.variant != "periodic" && r.replicate == 0)
-        .filter_map(|r| {
-            let g = r.robustness.gait.as_ref()?;
-            Some((
-                format!("{} (ρ {:.2})", r.variant, g.spectral_radius),
-                g.multipliers.clone(),
-            ))
-        })
+        .map(
+            |v| match rows.iter().find(|r| r.variant == *v && r.replicate == 0) {
+                None => (format!("{v}: not run"), Vec::new()),
+                Some(r) => match r.robustness.gait.as_ref() {
+                    Some(g) => (
+                        format!("{v} (ρ {:.2})", g.spectral_radius),
+                        g.multipliers.clone(),
+                    ),
+                    None => (format!("{v}: no periodic gait"), Vec::new()),
+                },
+            },
+        )
         .collect();
-    if !sets.is_empty() {
+    if sets.iter().any(|s| !s.1.is_empty()) {
         plot::plot_multipliers(
             &dir.join(format!("{}_multipliers", pc.name)),
             &format!("{}: Floquet multipliers", pc.name),

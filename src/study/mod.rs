@@ -158,6 +158,7 @@ pub fn run(
         }
     }
     let mut lasting_rows = Vec::new();
+    let mut stable_cases = Vec::new();
     if opts.stable {
         for (k, (pc, res)) in cases.iter().enumerate() {
             if stop.load(Ordering::Relaxed) {
@@ -168,9 +169,10 @@ pub fn run(
                 .iter()
                 .find(|(c, _)| c.name == pc.name)
                 .map(|(_, r)| r);
-            lasting_rows.extend(lasting::run_case(
-                &setup, k, pc, res, periodic, log, progress, stop,
-            )?);
+            let (rows, optima) =
+                lasting::run_case(&setup, k, pc, res, periodic, log, progress, stop)?;
+            lasting_rows.extend(rows);
+            stable_cases.extend(optima);
         }
     }
     let stopped = stop.load(Ordering::Relaxed);
@@ -219,6 +221,7 @@ pub fn run(
         cases,
         periodic_cases,
         lasting: lasting_rows,
+        stable_cases,
         table2,
         sensitivity,
         monte_carlo,

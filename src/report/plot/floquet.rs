@@ -1,4 +1,4 @@
-//! The two figures of a periodic gait (MODEL.md §9): its Floquet multipliers in the complex
+//! The two figures of a periodic gait (docs/MODEL.md §9): its Floquet multipliers in the complex
 //! plane with the unit circle, and the perturbed starts' distance from the gait cycle by cycle.
 
 use std::ops::Range;
@@ -21,7 +21,15 @@ struct Multipliers<'a> {
     title: &'a str,
     sets: Vec<(String, Vec<(f64, f64)>)>,
     extent: f64,
+    /// The largest modulus drawn in place; larger ones sit hollow on the edge at their angle.
+    clip: f64,
+    /// The largest modulus of all, when it is beyond `clip`.
+    largest_clipped: Option<f64>,
 }
+
+/// The largest multiplier modulus drawn at its place: beyond it a multiplier is drawn hollow
+/// on the view's edge at its angle, so a ρ of 90 does not shrink the unit circle to a dot.
+const CLIP_MODULUS: f64 = 2.0;
 
 impl Figure for Multipliers<'_> {
     /// 100 px of header above a body whose plot area is square (556 × 556 px inside the 12 px
@@ -38,12 +46,14 @@ impl Figure for Multipliers<'_> {
             .enumerate()
             .map(|(i, (l, _))| (Key::Solid(SET_COLOURS[i % 3]), l.clone()))
             .collect();
-        draw_header(
-            &header,
-            self.title,
-            Some("Floquet multipliers; unit circle dashed"),
-            &legend,
-        )?;
+        let subtitle = match self.largest_clipped {
+            Some(m) => format!(
+                "Floquet multipliers; unit circle dashed; |λ| > {} hollow on the edge (largest |λ| = {m:.3})",
+                self.clip
+            ),
+            None => "Floquet multipliers; unit circle dashed".to_string(),
+        };
+        draw_header(&header, self.title, Some(&subtitle), &legend)?;
         let r = self.extent;
         let step = axis_step(&(-r..r), 7);
         let fmt = move |v: &f64| tick_label(*v, step);
@@ -81,17 +91,30 @@ impl Figure for Multipliers<'_> {
             .map_err(de)?;
         for (i, (_, pts)) in self.sets.iter().enumerate() {
             let c = SET_COLOURS[i % 3];
+            let inside = |p: &&(f64, f64)| p.0.hypot(p.1) <= self.clip;
             chart
-                .draw_series(pts.iter().map(|&p| Circle::new(p, 6, c.filled())))
+                .draw_series(
+                    pts.iter()
+                        .filter(inside)
+                        .map(|&p| Circle::new(p, 6, c.filled())),
+                )
+                .map_err(de)?;
+            chart
+                .draw_series(pts.iter().filter(|p| !inside(p)).map(|&(x, y)| {
+                    let s = self.clip / x.hypot(y);
+                    Circle::new((x * s, y * s), 7, c.stroke_width(3))
+                }))
                 .map_err(de)?;
         }
         Ok(())
     }
 }
 
-/// Write the multipliers of up to three designs (`sets`: label, (re, im) pairs) with the unit
-/// circle to `<path_stem>.svg` and `.png`. Non-finite multipliers are skipped; the view spans
-/// the unit circle and every multiplier up to modulus 5 (larger ones are clipped).
+/// Write the multipliers of up to three designs (`sets`: label, (re, im) pairs, each set its
+/// own colour by position, so a caller keeps a set's place, empty, to keep the colours) with
+/// the unit circle to `<path_stem>.svg` and `.png`. Non-finite multipliers are skipped; the
+/// view spans the unit circle and every multiplier up to modulus 2, larger ones are drawn
+/// hollow on the edge at their angle and the largest modulus is written in the header.
 pub fn plot_multipliers(
     path_stem: &Path,
     title: &str,
@@ -117,14 +140,15 @@ pub fn plot_multipliers(
     let largest = sets
         .iter()
         .flat_map(|(_, p)| p.iter().map(|z| z.0.hypot(z.1)))
-        .fold(1.0, f64::max)
-        .min(5.0);
+        .fold(1.0, f64::max);
     write_figure(
         path_stem,
         &Multipliers {
             title,
             sets,
-            extent: 1.1 * largest,
+            extent: 1.1 * largest.min(CLIP_MODULUS),
+            clip: CLIP_MODULUS,
+            largest_clipped: (largest > CLIP_MODULUS).then_some(largest),
         },
     )
 }
