@@ -58,7 +58,8 @@ echo "cross-build: tools ready ($(elapsed))"
 # --- the three libraries ---------------------------------------------------------------------
 export CARGO_TARGET_X86_64_PC_WINDOWS_GNU_LINKER=x86_64-w64-mingw32-gcc
 build() { # build TOOL TRIPLE
-  "$1" rustc --release --locked --quiet -p pelvic-fmu --lib --crate-type cdylib --target "$2" \
+  echo "cross-build: building $2 (cargo's output follows)"
+  "$1" rustc --release --locked -p pelvic-fmu --lib --crate-type cdylib --target "$2" \
     -- -C strip=symbols
   echo "cross-build: $2 ($(elapsed))"
 }
@@ -69,11 +70,17 @@ build cargo-zigbuild aarch64-unknown-linux-gnu.2.17
 linux64="$TARGET_DIR/x86_64-unknown-linux-gnu/release/libpelvic_fmu.so"
 win64="$TARGET_DIR/x86_64-pc-windows-gnu/release/pelvic_fmu.dll"
 aarch64="$TARGET_DIR/aarch64-unknown-linux-gnu/release/libpelvic_fmu.so"
-cargo run --release --locked --quiet -p fmu_build -- \
+cargo run --release --locked -p fmu_build -- \
   --binary "linux64=$linux64" --binary "win64=$win64" --binary "aarch64-linux=$aarch64"
-for f in "$linux64" "$win64" "$aarch64"; do
-  printf 'cross-build: %9d bytes  %s\n' "$(stat -c %s "$f")" "${f#"$TARGET_DIR"/}"
-done
+# The sizes, with the commit and compiler they were built with (the README points here).
+sizes="$TARGET_DIR/fmu/binary-sizes.txt"
+{
+  echo "# scripts/cross-build.sh at $(git rev-parse --short HEAD 2>/dev/null || echo unknown), $(rustc --version), $(uname -m), $(date -u +%Y-%m-%d)"
+  for f in "$linux64" "$win64" "$aarch64"; do
+    printf '%9d bytes  %s\n' "$(stat -c %s "$f")" "${f#"$TARGET_DIR"/}"
+  done
+} > "$sizes.tmp" && mv "$sizes.tmp" "$sizes"
+sed 's/^/cross-build: /' "$sizes"
 # Both archives carry the three libraries, each in its version's folder.
 "$VENV/bin/python" - "$TARGET_DIR/fmu" <<'PY'
 import sys, zipfile

@@ -35,6 +35,9 @@ cargo fmt --manifest-path tools/fmi_crate_host/Cargo.toml -- --check
 
 step "build (release): every crate, the FMU's cdylib, the command line"
 cargo build --release --locked --workspace
+# The application alone too, as `cargo run --release -- …` builds it (its own feature set), so
+# the README's commands after this script reuse the build instead of recompiling.
+cargo build --release --locked
 
 step "Rust tests"
 cargo test --release --locked --workspace

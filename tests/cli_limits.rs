@@ -388,3 +388,27 @@ fn the_stability_check_and_the_objective_kinds_refuse_bad_input() {
         .contains("\"returned\": 0"));
     let _ = std::fs::remove_file(out);
 }
+
+#[test]
+fn out_dash_is_refused_not_written_as_a_file_named_dash() {
+    let dir = temp("dash");
+    std::fs::create_dir_all(&dir).unwrap();
+    for args in [
+        &["simulate", "--out", "-"][..],
+        &["simulate", "--out-mot", "-"][..],
+        &["stability", "--design", "table2", "--out", "-"][..],
+        &["optimize", "--evals", "20", "--out", "-"][..],
+        &["study", "--out", "-"][..],
+        &["fmu", "--out", "-"][..],
+    ] {
+        let o = cli().args(args).current_dir(&dir).output().unwrap();
+        let e = stderr(&o);
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {e}");
+        assert!(
+            e.contains("`-` (stdout) is not an output here"),
+            "{args:?}: {e}"
+        );
+        assert!(!dir.join("-").exists(), "{args:?} wrote a file named -");
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}

@@ -195,6 +195,10 @@ fn bad_trials_get_one_line_errors_and_write_nothing() {
         &run(&["simulate", "--gait", &ik]),
         "--grf GRF.mot or --heel-strikes",
     );
+    // `gait IK.mot` has no --gait option: the message names the missing one.
+    let o = run(&["gait", &ik]);
+    refused(&o, "--grf GRF.mot or --heel-strikes");
+    assert!(!String::from_utf8_lossy(&o.stderr).contains("--gait"));
     assert!(!out.exists());
     std::fs::remove_file(&bad).unwrap();
 }
@@ -223,7 +227,7 @@ fn the_whole_study_runs_on_the_trial() {
         "{report}"
     );
     assert!(
-        report.contains("symmetrised (MODEL.md §3)"),
+        report.contains("symmetrised (docs/MODEL.md §3)"),
         "study default: symmetric"
     );
     assert!(report.contains("stride 1.234"), "the trial's stride time");

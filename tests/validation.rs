@@ -142,7 +142,7 @@ fn a_collapsing_spring_ends_the_run_naming_rod_and_time() {
 
 #[test]
 fn divergence_is_detected_reported_and_ranked() {
-    // No device, full ability: the open loop is unstable and drifts off (MODEL.md §5).
+    // No device, full ability: the open loop is unstable and drifts off (docs/MODEL.md §5).
     let ctx = SimContext::default_context();
     let mut sim = Simulator::new(ctx.clone(), &Design::none(), 1.0, 0.0).unwrap();
     let r = sim.run_cycles(5, None);
@@ -333,7 +333,36 @@ fn cli_packages_the_fmu_from_the_cdylib_beside_it() {
     ] {
         assert!(zip.by_name(name).is_ok(), "{name} missing");
     }
+    drop(zip);
+    // An archive with more platforms (here: the one just written plus win64) is not replaced.
+    let portable = std::env::temp_dir().join(format!("pelvic-cli-{}-2.fmu", std::process::id()));
+    {
+        let mut w = zip::ZipWriter::new(std::fs::File::create(&portable).unwrap());
+        let opts = zip::write::SimpleFileOptions::default();
+        for name in [
+            "binaries/linux64/PelvicAssist.so",
+            "binaries/win64/PelvicAssist.dll",
+        ] {
+            w.start_file(name, opts).unwrap();
+        }
+        w.finish().unwrap();
+    }
+    let before = std::fs::read(&portable).unwrap();
+    let refused = std::process::Command::new(exe)
+        .arg("fmu")
+        .arg("--out")
+        .arg(&portable)
+        .output()
+        .unwrap();
+    assert!(!refused.status.success());
+    let err = String::from_utf8_lossy(&refused.stderr);
+    assert!(
+        err.contains("holds binaries for win64, linux64") && err.contains("not replaced"),
+        "{err}"
+    );
+    assert_eq!(std::fs::read(&portable).unwrap(), before);
     let _ = std::fs::remove_file(out);
+    let _ = std::fs::remove_file(portable);
 }
 
 #[test]
@@ -378,4 +407,116 @@ fn cli_optimize_runs_a_job_file_with_pins_and_writes_a_loadable_result() {
         .unwrap();
     assert!(!bad.status.success() && String::from_utf8_lossy(&bad.stderr).contains("NAME=VALUE"));
     let _ = std::fs::remove_dir_all(dir);
+}
+
+#[test]
+fn simulate_uses_the_case_and_ability_a_result_file_stores_unless_overridden() {
+    let exe = env!("CARGO_BIN_EXE_pelvic-assist");
+    let dir = std::env::temp_dir().join(format!("pelvic-stored-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    // A result file as `optimize` writes it (the fields `simulate` reads: job.case,
+    // job.ability, design), with a case that is not the default.
+    let case = pelvic_core::case::Case {
+        stride_time_s: 1.3,
+        ..Default::default()
+    };
+    let design = Design::table2();
+    let file = dir.join("r.result.json");
+    let json = serde_json::json!({
+        "job": {"name": "r", "ability": 0.6, "case": case},
+        "design": serde_json::from_str::<serde_json::Value>(&design.to_json()).unwrap(),
+    });
+    std::fs::write(&file, json.to_string()).unwrap();
+    let run = |extra: &[&str]| {
+        let o = std::process::Command::new(exe)
+            .args(["simulate", "--design", file.to_str().unwrap()])
+            .args(extra)
+            .output()
+            .unwrap();
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        String::from_utf8(o.stdout).unwrap()
+    };
+    // The library's objective for a case and ability, as `simulate` prints it.
+    let objective = |case: &pelvic_core::case::Case, ability: f64| {
+        let ctx = case.context(true).unwrap();
+        let mut sim = Simulator::new(ctx, &design, ability, 0.0).unwrap();
+        format!("{:.6e}", sim.run_cycles(1, None).objective)
+    };
+    let stored = run(&[]);
+    assert!(
+        stored.contains("is a result file: ability 60 % (the file's), case the file's\n"),
+        "{stored}"
+    );
+    assert!(stored.contains(&objective(&case, 0.6)), "{stored}");
+    let ability = run(&["--ability", "0"]);
+    assert!(
+        ability.contains("ability 0 % (from --ability)"),
+        "{ability}"
+    );
+    assert!(ability.contains(&objective(&case, 0.0)), "{ability}");
+    let options = run(&["--stride-time", "1.44"]);
+    assert!(
+        options.contains("case the file's with the command line's case options"),
+        "{options}"
+    );
+    assert!(
+        options.contains(&objective(&Default::default(), 0.6)),
+        "{options}"
+    );
+    // A plain design file has no stored run: ability 0 and the default case, no such line.
+    let plain = dir.join("d.design.json");
+    std::fs::write(&plain, design.to_json()).unwrap();
+    let o = std::process::Command::new(exe)
+        .args(["simulate", "--design", plain.to_str().unwrap()])
+        .output()
+        .unwrap();
+    let text = String::from_utf8(o.stdout).unwrap();
+    assert!(!text.contains("result file") && text.contains(&objective(&Default::default(), 0.0)));
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn stability_puts_one_damper_on_every_rod_and_checks_it_first() {
+    let exe = env!("CARGO_BIN_EXE_pelvic-assist");
+    let file = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/data/designs/ability30_free.design.json"
+    );
+    let o = std::process::Command::new(exe)
+        .args([
+            "stability",
+            "--design",
+            file,
+            "--ability",
+            "0.3",
+            "--damper",
+            "30",
+        ])
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let text = String::from_utf8(o.stdout).unwrap();
+    assert!(
+        text.starts_with("damper c = 30 N·s/m on every rod\n"),
+        "{text}"
+    );
+    // The library on the same design with c = 30 N·s/m written into every rod.
+    let mut d = Design::load(file).unwrap();
+    d.rods.iter_mut().for_each(|r| r.c_n_s_per_m = 30.0);
+    let ctx = pelvic_core::case::Case::default().context(true).unwrap();
+    let g = pelvic_core::analysis::periodic::find(&ctx, &d, 0.3).unwrap();
+    assert!(
+        text.contains(&format!("ρ = {:.4} (stable)", g.spectral_radius)),
+        "{text}"
+    );
+    let o = std::process::Command::new(exe)
+        .args(["stability", "--design", "table2", "--damper", "500"])
+        .output()
+        .unwrap();
+    let e = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(
+        e.contains("`rod1.c` = 500 N.s/m is outside its bounds [0, 200]"),
+        "{e}"
+    );
 }

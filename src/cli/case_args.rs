@@ -23,12 +23,32 @@ const UPPER_BODY_INERTIA: &str = "upper-body-inertia";
 pub(crate) struct CaseArgs {
     case: Case,
     given: Vec<CaseValue>,
+    /// Each setting given, with its index (the angle of a per-angle setting).
+    given_entries: Vec<(CaseValue, usize)>,
 }
 
 impl CaseArgs {
     /// The case the options describe (the defaults where an option is not given).
     pub(crate) fn case(&self) -> Case {
         self.case.clone()
+    }
+
+    /// `base` with every setting given on the command line (and `--upper-body-inertia`)
+    /// applied: how a case stored in a file is overridden.
+    pub(crate) fn applied_to(&self, base: &Case) -> Case {
+        let mut c = base.clone();
+        for &(q, j) in &self.given_entries {
+            c.set(q, j, self.case.get(q, j));
+        }
+        if self.case.upper_body_inertia {
+            c.upper_body_inertia = true;
+        }
+        c
+    }
+
+    /// Whether any case option was given.
+    pub(crate) fn any_given(&self) -> bool {
+        !self.given_entries.is_empty() || self.case.upper_body_inertia
     }
 
     /// Whether the option of setting `q` was given on the command line.
@@ -126,6 +146,7 @@ impl FromArgMatches for CaseArgs {
                 let si = if in_degrees(q) { v.to_radians() } else { v };
                 self.case.set(q, j, si);
                 self.given.push(q);
+                self.given_entries.push((q, j));
             }
         }
         if m.get_flag(UPPER_BODY_INERTIA) {

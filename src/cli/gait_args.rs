@@ -45,7 +45,7 @@ pub(crate) struct EventArgs {
     /// Heel-strike threshold of the vertical ground force (N; default 20).
     #[arg(long, value_name = "N", requires = "grf")]
     threshold: Option<f64>,
-    /// Symmetrise the trial as MODEL.md §3 (`--symmetric=false`: its own left/right halves;
+    /// Symmetrise the trial as docs/MODEL.md §3 (`--symmetric=false`: its own left/right halves;
     /// default on for `study`, off otherwise).
     #[arg(long, value_name = "BOOL", num_args = 0..=1, default_missing_value = "true")]
     symmetric: Option<bool>,
@@ -138,12 +138,16 @@ impl EventArgs {
             }
             (None, Some(hs)) => (hs.clone(), format!("right heel strikes given: {hs:?} s")),
             (None, None) => {
+                // Named after the option that is missing: the trial may have come as
+                // `gait IK.mot` as well as `--gait IK.mot`.
                 return Err(TrialError::BadOption {
-                    name: "gait",
-                    reason: "needs --grf GRF.mot or --heel-strikes t1,t2,... for its strides"
-                        .into(),
+                    name: "grf",
+                    reason: format!(
+                        "missing: the trial {} needs --grf GRF.mot or --heel-strikes t1,t2,... for its strides",
+                        ik_path.display()
+                    ),
                 }
-                .into())
+                .into());
             }
         };
         let opts = TrialOptions {

@@ -30,6 +30,16 @@ const EXIT_PIPE: u8 = 141;
 const EXIT_INTERRUPTED: u8 = 130;
 
 /// One line to stdout; see [`say!`].
+/// An output path of an `--out` option: `-` (stdout, which these outputs never go to) is
+/// refused rather than written as a file named `-`.
+pub(crate) fn file_arg<T: From<String>>(s: &str) -> std::result::Result<T, String> {
+    if s == "-" {
+        Err("`-` (stdout) is not an output here: give a file or folder name".into())
+    } else {
+        Ok(T::from(s.to_string()))
+    }
+}
+
 pub(crate) fn say_line(args: std::fmt::Arguments) {
     use std::io::Write;
     let mut out = std::io::stdout().lock();
@@ -69,9 +79,11 @@ enum Command {
         /// A preset (`table2`, `none`) or a design JSON file (also an optimizer result file).
         #[arg(long, default_value = "table2")]
         design: String,
-        /// Pelvic ability a ∈ [0, 1]: the patient's hip torque is a·τ_d.
-        #[arg(long, default_value_t = 0.0)]
-        ability: f64,
+        /// Pelvic ability a ∈ [0, 1]: the patient's hip torque is a·τ_d (default 0, or the
+        /// ability stored in a result file given as --design, whose case is used too unless
+        /// --gait or case options override it).
+        #[arg(long)]
+        ability: Option<f64>,
         /// Body-weight support f_g (N); overrides the design's.
         #[arg(long)]
         support: Option<f64>,
@@ -79,11 +91,11 @@ enum Command {
         #[arg(long, default_value_t = 1)]
         cycles: usize,
         /// Trajectory CSV to write (seconds, radians, N, N·m, m).
-        #[arg(long)]
+        #[arg(long, value_parser = file_arg::<String>)]
         out: Option<String>,
         /// OpenSim motion to write: the simulated pelvis, the prescribed legs and pelvis
         /// translation in gait2392 coordinates (degrees).
-        #[arg(long, value_name = "RUN.mot")]
+        #[arg(long, value_parser = file_arg::<String>, value_name = "RUN.mot")]
         out_mot: Option<String>,
         #[command(flatten)]
         gait: GaitArgs,
@@ -98,7 +110,7 @@ enum Command {
         #[command(flatten)]
         events: gait::EventArgs,
         /// JSON file to write: {"reference", "stride_time_s", "belt_speed_m_s", "fmu_start_values"}.
-        #[arg(long)]
+        #[arg(long, value_parser = file_arg::<PathBuf>)]
         out: Option<PathBuf>,
         #[command(flatten)]
         case: CaseArgs,
@@ -109,11 +121,15 @@ enum Command {
         /// A preset (`table2`, `none`) or a design JSON file (also an optimizer result file).
         #[arg(long)]
         design: String,
-        /// Pelvic ability a ∈ [0, 1].
-        #[arg(long, default_value_t = 0.0)]
-        ability: f64,
+        /// Pelvic ability a ∈ [0, 1] (default 0, or the ability stored in a result file given
+        /// as --design, whose case is used too unless --gait or case options override it).
+        #[arg(long, value_name = "A")]
+        ability: Option<f64>,
+        /// The same viscous damper on every rod (N·s/m), replacing the design's dampers.
+        #[arg(long, value_name = "C")]
+        damper: Option<f64>,
         /// Report JSON to write.
-        #[arg(long)]
+        #[arg(long, value_parser = file_arg::<PathBuf>)]
         out: Option<PathBuf>,
         #[command(flatten)]
         gait: GaitArgs,
@@ -129,11 +145,12 @@ enum Command {
         #[command(flatten)]
         case: CaseArgs,
     },
-    /// Package the FMU from the cdylib built beside this executable (`cargo build --release`
-    /// builds both); `cargo run --release -p fmu_build` also builds it first.
+    /// Package a host-only FMU (this machine's platform) from the cdylib built beside this
+    /// executable (`cargo build --release` builds both); `cargo run --release -p fmu_build`
+    /// also builds it first. The portable FMU is `bash scripts/cross-build.sh`.
     Fmu {
-        /// Where to write the FMU.
-        #[arg(long, default_value = "target/fmu/PelvicAssist.fmu")]
+        /// Where to write the FMU (an archive holding other platforms is not replaced).
+        #[arg(long, value_parser = file_arg::<PathBuf>, default_value = "target/fmu/host/PelvicAssist.fmu")]
         out: PathBuf,
     },
     /// A grid of optimizations (abilities × subjects × seeds) from a spec file, on this machine
@@ -152,7 +169,7 @@ enum Command {
     /// The paper's study (the main job): every case, figures, report.md/html in --out.
     Study {
         /// Output directory.
-        #[arg(long, default_value = "results")]
+        #[arg(long, value_parser = file_arg::<PathBuf>, default_value = "results")]
         out: PathBuf,
         /// Scale of the evaluation budget (1 = 100 000 evaluations per case).
         #[arg(long, default_value_t = 1.0)]
@@ -209,6 +226,8 @@ pub fn main() -> ExitCode {
             gait,
             case,
         } => gait.case(&case, false).and_then(|c| {
+            let (c, ability) =
+                simulate::stored_or_given(&design, ability, c, &case, gait.is_given())?;
             simulate::simulate(
                 &design,
                 ability,
@@ -224,12 +243,15 @@ pub fn main() -> ExitCode {
         Command::Stability {
             design,
             ability,
+            damper,
             out,
             gait,
             case,
-        } => gait
-            .case(&case, false)
-            .and_then(|c| stability::stability(&design, ability, out.as_deref(), &c)),
+        } => gait.case(&case, false).and_then(|c| {
+            let (c, ability) =
+                simulate::stored_or_given(&design, ability, c, &case, gait.is_given())?;
+            stability::stability(&design, ability, damper, out.as_deref(), &c)
+        }),
         Command::Gait {
             ik,
             events,

@@ -43,7 +43,7 @@ pub(super) struct OptimizeArgs {
     /// Cycles per evaluation (the paper: 1).
     #[arg(long)]
     cycles: Option<usize>,
-    /// Objective: paper (MODEL.md §6), periodic (plus the cycle-to-cycle mismatch penalty) or
+    /// Objective: paper (docs/MODEL.md §6), periodic (plus the cycle-to-cycle mismatch penalty) or
     /// stable (tracking on the periodic gait, Floquet radius ≤ --rho-max first; §9.3).
     #[arg(long, value_name = "paper|periodic|stable")]
     objective: Option<String>,
@@ -58,7 +58,7 @@ pub(super) struct OptimizeArgs {
     #[arg(long)]
     restart: Option<String>,
     /// Result JSON to write.
-    #[arg(long, default_value = "optimum.json")]
+    #[arg(long, value_parser = super::file_arg::<std::path::PathBuf>, default_value = "optimum.json")]
     out: PathBuf,
     /// No progress bar.
     #[arg(long)]
@@ -156,15 +156,10 @@ pub(super) fn optimize(a: OptimizeArgs, case: &Case, trial: bool) -> Result<()> 
         if res.interrupted { " (interrupted: best so far)" } else { "" }
     );
     say!(
-        "stability over {} cycles: {} completed, Floquet radius {:.3} ({})",
+        "stability over {} cycles: {} completed, Floquet radius: {}",
         res.stability.cycles,
         res.stability.cycles_completed,
-        res.stability.spectral_radius,
-        if res.stability.stable {
-            "stable periodic gait"
-        } else {
-            "not a stable periodic gait"
-        }
+        res.stability.floquet_words()
     );
     write_text(&a.out, &to_json(&a.out, &res)?)?;
     say!("wrote {}", a.out.display());

@@ -20,6 +20,70 @@ pub(super) struct Outputs<'a> {
     pub mot: Option<&'a str>,
 }
 
+/// The case and ability a result file (`optimize`'s or the study's `<case>.result.json`,
+/// holding `job.case` and `job.ability`) was made with; `None` for a preset or a plain
+/// design file.
+fn stored_job(design: &str) -> Result<Option<(Case, f64)>> {
+    if Design::preset(design).is_some() {
+        return Ok(None);
+    }
+    let Ok(text) = std::fs::read_to_string(design) else {
+        return Ok(None); // Design::load names the unreadable file
+    };
+    let Ok(value) = serde_json::from_str::<serde_json::Value>(&text) else {
+        return Ok(None);
+    };
+    let Some(job) = value.get("job") else {
+        return Ok(None);
+    };
+    let (Some(case), Some(ability)) =
+        (job.get("case"), job.get("ability").and_then(|a| a.as_f64()))
+    else {
+        return Ok(None);
+    };
+    let case: Case =
+        serde_json::from_value(case.clone()).map_err(crate::error::Error::json(design))?;
+    Ok(Some((case, ability)))
+}
+
+/// The case and ability of a `simulate` run: a result file's own (`job.case`, `job.ability`)
+/// unless `--ability`, `--gait` or a case option overrides them (each override on its own),
+/// else the command line's (`cli_case`, the ability or 0). Says in one line what it used.
+pub(super) fn stored_or_given(
+    design: &str,
+    ability: Option<f64>,
+    cli_case: Case,
+    case_args: &super::case_args::CaseArgs,
+    gait_given: bool,
+) -> Result<(Case, f64)> {
+    let Some((stored, stored_ability)) = stored_job(design)? else {
+        return Ok((cli_case, ability.unwrap_or(0.0)));
+    };
+    let case = if gait_given {
+        cli_case
+    } else {
+        case_args.applied_to(&stored)
+    };
+    let a = ability.unwrap_or(stored_ability);
+    say!(
+        "{design} is a result file: ability {:.0} % ({}), case {}",
+        100.0 * a,
+        if ability.is_some() {
+            "from --ability"
+        } else {
+            "the file's"
+        },
+        if gait_given {
+            "from --gait"
+        } else if case_args.any_given() {
+            "the file's with the command line's case options"
+        } else {
+            "the file's"
+        }
+    );
+    Ok((case, a))
+}
+
 /// Simulate `design` (preset or file) at pelvic `ability` (0..=1) for `cycles` cycles, with
 /// the support force `support_n` (N) if given; print the errors and write the trajectory to
 /// the `files` given.
@@ -76,7 +140,7 @@ pub(super) fn simulate(
         100.0 * ability
     );
     say!(
-        "objective (per cycle, MODEL.md §6): {:.6e}",
+        "objective (per cycle, docs/MODEL.md §6): {:.6e}",
         summary.objective
     );
     let t3 = |v: [f64; 3]| format!("psi {:.3}°, theta {:.3}°, phi {:.3}°", v[0], v[1], v[2]);

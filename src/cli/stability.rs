@@ -1,4 +1,4 @@
-//! `pelvic-assist stability`: the robustness check of one design (MODEL.md §9.3): its periodic
+//! `pelvic-assist stability`: the robustness check of one design (docs/MODEL.md §9.3): its periodic
 //! gait and multipliers, the 62 perturbed starts, 100 cycles, ρ at ±5 % stride time and under
 //! the Table 3 tolerances; a summary on stdout and the whole report as JSON.
 
@@ -12,14 +12,28 @@ use pelvic_core::quantity::{self, Named};
 use crate::error::Result;
 use crate::files::{check_output_folder, to_json, write_text};
 
-/// Check `design` (preset or file) at pelvic `ability`; write the report to `out` if given.
-pub(super) fn stability(design: &str, ability: f64, out: Option<&Path>, case: &Case) -> Result<()> {
+/// Check `design` (preset or file) at pelvic `ability`, with the damper `damper_n_s_per_m`
+/// (N·s/m) on every rod when given; write the report to `out` if given.
+pub(super) fn stability(
+    design: &str,
+    ability: f64,
+    damper_n_s_per_m: Option<f64>,
+    out: Option<&Path>,
+    case: &Case,
+) -> Result<()> {
     case.validate()?;
     quantity::check_admissible(Named::Ability, ability)?;
     if let Some(path) = out {
         check_output_folder(path)?;
     }
-    let design = Design::load(design)?;
+    let mut design = Design::load(design)?;
+    if let Some(c) = damper_n_s_per_m {
+        // Checked before any work, named as rod 1's (the same range for every rod).
+        let rod1 = quantity::DesignValue::Rod(0, quantity::RodValue::C);
+        quantity::check(Named::Design(rod1), rod1.admissible(0.0), c)?;
+        design.rods.iter_mut().for_each(|r| r.c_n_s_per_m = c);
+        say!("damper c = {c} N·s/m on every rod");
+    }
     let r = robustness::check(case, &design, ability, &RobustnessSpec::default())?;
     match &r.gait {
         Some(g) => {

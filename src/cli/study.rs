@@ -1,6 +1,8 @@
 //! `pelvic-assist study`: the paper's study with a progress bar per case.
 
 use std::cell::RefCell;
+use std::io::IsTerminal;
+use std::time::{Duration, Instant};
 
 use indicatif::ProgressBar;
 
@@ -9,11 +11,17 @@ use crate::error::{Error, Result};
 use crate::results::StudyOptions;
 use crate::study;
 
+/// How often a job's plain progress line is printed when stderr is not a terminal.
+const PLAIN_EVERY: Duration = Duration::from_secs(10);
+
 /// Run the study of `opts`, logging its lines and, unless `quiet`, one progress bar per case.
 pub(super) fn run_study(opts: &StudyOptions, quiet: bool) -> Result<()> {
     let stop = stop_flag();
     // The log line of a new case closes the previous case's bar; both callbacks share it.
     let current: RefCell<Option<(String, ProgressBar)>> = RefCell::new(None);
+    // Without a terminal (a log file, CI) the bar is hidden: a plain line every 10 s instead.
+    let plain = !quiet && !std::io::stderr().is_terminal();
+    let last_line: RefCell<(String, Instant)> = RefCell::new((String::new(), Instant::now()));
     let res = study::run(
         opts,
         &mut |line| {
@@ -29,6 +37,21 @@ pub(super) fn run_study(opts: &StudyOptions, quiet: bool) -> Result<()> {
             }
             if let Some((_, pb)) = cur.as_ref() {
                 show(pb, p);
+            }
+            if plain {
+                let mut last = last_line.borrow_mut();
+                if last.0 != name {
+                    *last = (name.to_string(), Instant::now());
+                } else if last.1.elapsed() >= PLAIN_EVERY {
+                    last.1 = Instant::now();
+                    eprintln!(
+                        "  {name}: {}/{} evaluations ({:.0} %), best {:.3e}",
+                        p.evaluations,
+                        p.max_evals,
+                        100.0 * p.evaluations as f64 / p.max_evals.max(1) as f64,
+                        p.best_objective
+                    );
+                }
             }
         },
         &stop,

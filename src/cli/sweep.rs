@@ -25,7 +25,7 @@ pub(super) struct SweepArgs {
     /// The sweep spec (JSON): abilities, subjects, seeds, objective, budget, pins.
     spec: PathBuf,
     /// The sweep folder (jobs/, results/, summary.csv, report.md); rerun to resume.
-    #[arg(long)]
+    #[arg(long, value_parser = super::file_arg::<std::path::PathBuf>)]
     out: PathBuf,
     /// Where the jobs run.
     #[arg(long, value_enum, default_value_t = EngineArg::Local)]
