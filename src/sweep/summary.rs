@@ -44,8 +44,7 @@ impl MeanSd {
 
 /// The Floquet radius of a result, `None` when no periodic orbit was found.
 pub fn rho(r: &OptimizeResult) -> Option<f64> {
-    (r.stability.periodic_orbit_found && r.stability.spectral_radius >= 0.0)
-        .then_some(r.stability.spectral_radius)
+    r.stability.floquet_radius()
 }
 
 /// A job with its result.
