@@ -26,6 +26,7 @@ fn unpack_dir(fmu: &Path) -> PathBuf {
             let _ = std::fs::remove_dir_all(e.path());
         }
     }
+    remove_legacy_folders(fmu);
     let stem = fmu
         .file_stem()
         .map(|s| s.to_string_lossy().into_owned())
@@ -34,6 +35,34 @@ fn unpack_dir(fmu: &Path) -> PathBuf {
     let dir = root.join(format!("{stem}.{}.{n}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
     dir
+}
+
+/// Remove the `<stem>.unpacked.<pid>` folders that earlier versions of the tests unpacked
+/// beside the archive (`target/fmu/PelvicAssist.unpacked.364`) and never removed, for
+/// processes that have ended (Linux: no `/proc/<pid>`); this host unpacks under the temporary
+/// folder only.
+fn remove_legacy_folders(fmu: &Path) {
+    #[cfg(target_os = "linux")]
+    {
+        let Some(dir) = fmu.parent().filter(|d| !d.as_os_str().is_empty()) else {
+            return;
+        };
+        for e in std::fs::read_dir(dir).into_iter().flatten().flatten() {
+            let name = e.file_name().to_string_lossy().into_owned();
+            let Some((_, pid)) = name.rsplit_once(".unpacked.") else {
+                continue;
+            };
+            if !pid.is_empty()
+                && pid.bytes().all(|b| b.is_ascii_digit())
+                && !Path::new("/proc").join(pid).exists()
+                && e.path().is_dir()
+            {
+                let _ = std::fs::remove_dir_all(e.path());
+            }
+        }
+    }
+    #[cfg(not(target_os = "linux"))]
+    let _ = fmu;
 }
 
 /// Unzip `fmu` into a new folder ([`unpack_dir`]), asserting every entry name uses forward
@@ -61,5 +90,51 @@ pub(crate) fn file_uri(path: &Path) -> String {
         format!("file://{p}")
     } else {
         format!("file:///{p}")
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::io::Write;
+
+    /// Unpacking leaves nothing beside the archive and removes what earlier versions left
+    /// there (a folder of an ended process), not a live process's or another name's.
+    #[test]
+    fn unpacking_leaves_nothing_beside_the_archive() {
+        let dir = std::env::temp_dir().join(format!("fmu-host-beside.{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        std::fs::create_dir_all(&dir).unwrap();
+        let fmu = dir.join("M.fmu");
+        let mut z = zip::ZipWriter::new(std::fs::File::create(&fmu).unwrap());
+        z.start_file(
+            "modelDescription.xml",
+            zip::write::SimpleFileOptions::default(),
+        )
+        .unwrap();
+        z.write_all(b"<x/>").unwrap();
+        z.finish().unwrap();
+        // pid_max on Linux is at most 2^22: this pid has ended (or never was).
+        let stale = dir.join("M.unpacked.4999999");
+        let live = dir.join(format!("M.unpacked.{}", std::process::id()));
+        let other = dir.join("notes.unpacked.txt");
+        for d in [&stale, &live, &other] {
+            std::fs::create_dir_all(d).unwrap();
+        }
+        let before = std::fs::read_dir(&dir).unwrap().count();
+        let out = unpack(&fmu);
+        assert!(out.join("modelDescription.xml").is_file());
+        assert!(!out.starts_with(&dir), "unpacked under the temporary root");
+        #[cfg(target_os = "linux")]
+        assert!(!stale.exists(), "an ended process's folder is removed");
+        assert!(live.is_dir() && other.is_dir());
+        // The archive, the live and the other folder: nothing added, the stale one gone.
+        let after = std::fs::read_dir(&dir).unwrap().count();
+        #[cfg(target_os = "linux")]
+        assert_eq!((before, after), (4, 3), "nothing added beside the archive");
+        #[cfg(not(target_os = "linux"))]
+        assert_eq!(before, after, "nothing added beside the archive");
+        let _ = std::fs::remove_dir_all(&out);
+        std::fs::remove_dir_all(&dir).unwrap();
     }
 }
