@@ -111,9 +111,8 @@ pub(super) fn write_outputs(
     // A run that diverges says so in its figure's title, where the traces end.
     let diverged = match summary.failure {
         Some(_) => format!(
-            " — diverged at {:.0} % ({:.2} s)",
-            100.0 * summary.duration_s / setup.period_s,
-            summary.duration_s
+            ", diverged at {:.0} %",
+            100.0 * summary.duration_s / setup.period_s
         ),
         None => String::new(),
     };

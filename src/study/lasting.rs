@@ -234,15 +234,12 @@ pub(super) fn run_case(
             job.start = start_path.to_string_lossy().into_owned();
             job.cmaes.seed = seed;
             let res = job::run(&job, &mut |p| progress(&name, p), stop)?;
+            // Short enough for the figure's header with "10 cycles, diverged at …" after it
+            // (the file name carries the seed).
             let title = format!(
-                "ability {:.0} %, support {:.0} % BW ({variant} objective{})",
+                "ability {:.0} %, {:.0} % BW, {variant}",
                 100.0 * pc.ability,
                 100.0 * res.support_fraction_bw,
-                if replicate > 0 {
-                    format!(", seed {seed}")
-                } else {
-                    String::new()
-                }
             );
             super::case_run::write_outputs(setup, &name, pc.ability, &res, &title)?;
             let tag = JobTag {
