@@ -43,11 +43,15 @@ fi
 rustup target add x86_64-pc-windows-gnu aarch64-unknown-linux-gnu x86_64-unknown-linux-gnu \
   >/dev/null 2>&1 || { echo "cross-build: rustup target add failed" >&2; exit 1; }
 [ -x "$VENV/bin/python" ] || "$PY" -m venv "$VENV"
-"$VENV/bin/python" -c 'import ziglang' 2>/dev/null || "$VENV/bin/python" -m pip install -q ziglang
+"$VENV/bin/python" -c 'import ziglang' 2>/dev/null || {
+  echo "cross-build: installing ziglang into $VENV (pip)"
+  "$VENV/bin/python" -m pip install ziglang
+}
 # cargo-zigbuild finds zig through `python3 -m ziglang`: the venv's python first on PATH.
 export PATH="$VENV/bin:$HOME/.cargo/bin:$PATH"
 if [ "$(cargo-zigbuild --version 2>/dev/null)" != "cargo-zigbuild $ZIGBUILD_VERSION" ]; then
-  cargo install --quiet --locked cargo-zigbuild --version "$ZIGBUILD_VERSION"
+  echo "cross-build: installing cargo-zigbuild $ZIGBUILD_VERSION (cargo's output follows)"
+  cargo install --locked cargo-zigbuild --version "$ZIGBUILD_VERSION"
 fi
 for tool in cargo-zigbuild x86_64-w64-mingw32-gcc x86_64-w64-mingw32-objdump \
   aarch64-linux-gnu-gcc qemu-aarch64 wine objdump; do

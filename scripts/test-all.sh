@@ -35,9 +35,6 @@ cargo fmt --manifest-path tools/fmi_crate_host/Cargo.toml -- --check
 
 step "build (release): every crate, the FMU's cdylib, the command line"
 cargo build --release --locked --workspace
-# The application alone too, as `cargo run --release -- …` builds it (its own feature set), so
-# the README's commands after this script reuse the build instead of recompiling.
-cargo build --release --locked
 
 step "Rust tests"
 cargo test --release --locked --workspace
@@ -74,6 +71,13 @@ cargo run --release --locked --quiet --manifest-path tools/fmi_crate_host/Cargo.
   "$TARGET_DIR/fmu/PelvicAssist.fmu" 10
 cargo run --release --locked --quiet --manifest-path tools/fmi_crate_host/Cargo.toml -- \
   "$TARGET_DIR/fmu/PelvicAssist-fmi3.fmu" 10 --fmi3
+
+step "the application as \`cargo run --release\` builds it"
+# Last of the host builds: cross-build.sh's `cargo run -p fmu_build` resolves the shared
+# dependencies' features for fmu_build alone, which rebuilds the pelvis cdylib and the command
+# line in place; building the application alone here leaves the artifacts the README's
+# `cargo run --release -- …` wants, so the first command after this script compiles nothing.
+cargo build --release --locked
 
 step "Python venv (fmpy, pytest, fmutool)"
 [ -x "$VENV/bin/python" ] || "$PY" -m venv "$VENV"
