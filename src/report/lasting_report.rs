@@ -312,7 +312,7 @@ fn targets(
     );
     let budget = match evals {
         Some(e) if e < FULL_STABLE_EVALS && all_met < n => format!(
-            " The stable jobs ran {e} evaluations each: the tracking targets need the full budget, {FULL_STABLE_EVALS} per job (`--stable-budget 10`), at which the README's snapshot meets them."
+            " The stable jobs ran {e} evaluations each: the tracking targets need the full budget, {FULL_STABLE_EVALS} per job (`--stable-budget 10`; the README's snapshot, docs/study, meets them at most cases and seeds there)."
         ),
         _ => String::new(),
     };
