@@ -305,7 +305,11 @@ fn targets(
             "cycles (fewest)",
             "RMS on the gait ψ/θ/φ (°), range",
             "2× paper one-cycle RMS (°)",
-            "within 2×, every seed",
+            if seeds == 1 {
+                "within 2×"
+            } else {
+                "within 2×, every seed"
+            },
             "support (BW), range",
         ],
         body,
