@@ -32,7 +32,7 @@ TRIAL_IK = ROOT / "data" / "raw" / "opensim" / "subject01_walk1_ik.mot"
 TRIAL_GRF = ROOT / "data" / "raw" / "opensim" / "subject01_walk1_grf.mot"
 STRIDE = 1.44  # s, the default stride time
 HARMONICS = 8
-HIP = np.array([0.0835, 0.0, -0.0661])  # right hip centre in P (m), MODEL.md §2
+HIP = np.array([0.0835, 0.0, -0.0661])  # right hip centre in P (m), docs/MODEL.md §2
 DAMPED = ROOT / "docs" / "study" / "ability0_free_stable_dampers.design.json"
 # C: OpenSim ground (X forward, Y up, Z right) -> N (X right, Y forward, Z up).
 C = np.array([[0.0, 0.0, 1.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]])
@@ -63,7 +63,7 @@ def rotation(q):
 
 
 def e_matrix(q):
-    """ω (N) = E(q)·q̇ (MODEL.md §1)."""
+    """ω (N) = E(q)·q̇ (docs/MODEL.md §1)."""
     ps, th, _ = q
     return np.array([
         [0.0, -math.sin(ps), math.cos(ps) * math.cos(th)],
@@ -273,7 +273,7 @@ def test_opensim_springs_and_device_load_equal_the_csv(work, key):
 @pytest.mark.parametrize("ability", ["a0", "a60"])
 def test_opensim_inverse_dynamics_gives_the_stance_hip_loads(work, key, ability):
     """OpenSim's ID on the stand-alone model (the stance leg's masses removed: in the model the
-    stance leg acts on S only through F_h and τ_h at H, MODEL.md §5) with q, q̇, q̈ from the CSV:
+    stance leg acts on S only through F_h and τ_h at H, docs/MODEL.md §5) with q, q̇, q̈ from the CSV:
     the rotational generalized forces are Eᵀ·(τ_h + (R ρ_H) × F_h), the translational ones F_h."""
     csv = read_csv(work / f"{key}_{ability}.csv")
     series = series_of(work, key)

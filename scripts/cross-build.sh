@@ -43,11 +43,15 @@ fi
 rustup target add x86_64-pc-windows-gnu aarch64-unknown-linux-gnu x86_64-unknown-linux-gnu \
   >/dev/null 2>&1 || { echo "cross-build: rustup target add failed" >&2; exit 1; }
 [ -x "$VENV/bin/python" ] || "$PY" -m venv "$VENV"
-"$VENV/bin/python" -c 'import ziglang' 2>/dev/null || "$VENV/bin/python" -m pip install -q ziglang
+"$VENV/bin/python" -c 'import ziglang' 2>/dev/null || {
+  echo "cross-build: installing ziglang into $VENV (pip)"
+  "$VENV/bin/python" -m pip install ziglang
+}
 # cargo-zigbuild finds zig through `python3 -m ziglang`: the venv's python first on PATH.
 export PATH="$VENV/bin:$HOME/.cargo/bin:$PATH"
 if [ "$(cargo-zigbuild --version 2>/dev/null)" != "cargo-zigbuild $ZIGBUILD_VERSION" ]; then
-  cargo install --quiet --locked cargo-zigbuild --version "$ZIGBUILD_VERSION"
+  echo "cross-build: installing cargo-zigbuild $ZIGBUILD_VERSION (cargo's output follows)"
+  cargo install --locked cargo-zigbuild --version "$ZIGBUILD_VERSION"
 fi
 for tool in cargo-zigbuild x86_64-w64-mingw32-gcc x86_64-w64-mingw32-objdump \
   aarch64-linux-gnu-gcc qemu-aarch64 wine objdump; do
@@ -58,7 +62,8 @@ echo "cross-build: tools ready ($(elapsed))"
 # --- the three libraries ---------------------------------------------------------------------
 export CARGO_TARGET_X86_64_PC_WINDOWS_GNU_LINKER=x86_64-w64-mingw32-gcc
 build() { # build TOOL TRIPLE
-  "$1" rustc --release --locked --quiet -p pelvic-fmu --lib --crate-type cdylib --target "$2" \
+  echo "cross-build: building $2 (cargo's output follows)"
+  "$1" rustc --release --locked -p pelvic-fmu --lib --crate-type cdylib --target "$2" \
     -- -C strip=symbols
   echo "cross-build: $2 ($(elapsed))"
 }
@@ -69,11 +74,17 @@ build cargo-zigbuild aarch64-unknown-linux-gnu.2.17
 linux64="$TARGET_DIR/x86_64-unknown-linux-gnu/release/libpelvic_fmu.so"
 win64="$TARGET_DIR/x86_64-pc-windows-gnu/release/pelvic_fmu.dll"
 aarch64="$TARGET_DIR/aarch64-unknown-linux-gnu/release/libpelvic_fmu.so"
-cargo run --release --locked --quiet -p fmu_build -- \
+cargo run --release --locked -p fmu_build -- \
   --binary "linux64=$linux64" --binary "win64=$win64" --binary "aarch64-linux=$aarch64"
-for f in "$linux64" "$win64" "$aarch64"; do
-  printf 'cross-build: %9d bytes  %s\n' "$(stat -c %s "$f")" "${f#"$TARGET_DIR"/}"
-done
+# The sizes, with the commit and compiler they were built with (the README points here).
+sizes="$TARGET_DIR/fmu/binary-sizes.txt"
+{
+  echo "# scripts/cross-build.sh at $(git rev-parse --short HEAD 2>/dev/null || echo unknown), $(rustc --version), $(uname -m), $(date -u +%Y-%m-%d)"
+  for f in "$linux64" "$win64" "$aarch64"; do
+    printf '%9d bytes  %s\n' "$(stat -c %s "$f")" "${f#"$TARGET_DIR"/}"
+  done
+} > "$sizes.tmp" && mv "$sizes.tmp" "$sizes"
+sed 's/^/cross-build: /' "$sizes"
 # Both archives carry the three libraries, each in its version's folder.
 "$VENV/bin/python" - "$TARGET_DIR/fmu" <<'PY'
 import sys, zipfile

@@ -19,6 +19,17 @@ step() { printf '\n== %s ==\n' "$*"; }
 
 step "toolchain"
 command -v cargo >/dev/null || { echo "cargo not found: install Rust (rustup)"; exit 1; }
+# rust-toolchain.toml pins one compiler. Where rustup lacks that name but this machine's stable
+# is that very version (a machine without access to rustup's servers), name it so: a link, as
+# rustup's own toolchain folders are, and nothing is downloaded.
+pinned=$(sed -n 's/^channel = "\(.*\)"$/\1/p' rust-toolchain.toml)
+if command -v rustup >/dev/null && ! rustup toolchain list | grep -q "^$pinned-"; then
+  if rustc +stable --version 2>/dev/null | grep -q "^rustc $pinned "; then
+    host=$(rustc +stable -vV | sed -n 's/^host: //p')
+    ln -s "$(rustc +stable --print sysroot)" "${RUSTUP_HOME:-$HOME/.rustup}/toolchains/$pinned-$host"
+    echo "toolchain: $pinned is this machine's stable; linked as $pinned-$host"
+  fi
+fi
 cargo --version
 PY=${PYTHON:-python3}
 if ! "$PY" -c 'import venv, ensurepip' 2>/dev/null; then
@@ -71,6 +82,13 @@ cargo run --release --locked --quiet --manifest-path tools/fmi_crate_host/Cargo.
   "$TARGET_DIR/fmu/PelvicAssist.fmu" 10
 cargo run --release --locked --quiet --manifest-path tools/fmi_crate_host/Cargo.toml -- \
   "$TARGET_DIR/fmu/PelvicAssist-fmi3.fmu" 10 --fmi3
+
+step "the application as \`cargo run --release\` builds it"
+# Last of the host builds: cross-build.sh's `cargo run -p fmu_build` resolves the shared
+# dependencies' features for fmu_build alone, which rebuilds the pelvis cdylib and the command
+# line in place; building the application alone here leaves the artifacts the README's
+# `cargo run --release -- …` wants, so the first command after this script compiles nothing.
+cargo build --release --locked
 
 step "Python venv (fmpy, pytest, fmutool, opensim)"
 [ -x "$VENV/bin/python" ] || "$PY" -m venv "$VENV"

@@ -1,6 +1,6 @@
 //! The designed device as an OpenSim 4 model (docs/OPENSIM.md), written with quick-xml:
 //!
-//! * [`standalone`]: system S of MODEL.md §2 on its own: the pelvis (the upper body as the
+//! * [`standalone`]: system S of docs/MODEL.md §2 on its own: the pelvis (the upper body as the
 //!   model treats it: a weight at G, or a point mass at G with `--upper-body-inertia`), the
 //!   rods' point masses on weld joints, the springs (a `PointToPointSpring`, or an
 //!   `ExpressionBasedPointToPointForce` `k*(d-L0)+c*ddot` for a damped or pulley rod), the
@@ -542,7 +542,7 @@ pub fn standalone(
     };
     let credits =
         format!(
-        "pelvic-assist {} osim: system S of MODEL.md §2 (pelvis with its upper body as the model \
+        "pelvic-assist {} osim: system S of docs/MODEL.md §2 (pelvis with its upper body as the model \
          treats it, the device's point masses and springs, body-weight support, both legs \
          prescribed). Subject {} kg, {} m; stride {} s; gait {}. OpenSim ground = Cᵀ·N: X \
          forward, Y up, Z right; origin at the mean pelvis COM. Pelvis coordinates (ψ, θ, φ) of \
@@ -634,7 +634,7 @@ mod tests {
         assert_eq!(count(&els, "Body"), 1 + 6 + 6);
         assert_eq!(count(&els, "WeldJoint"), 6 + 2);
         assert_eq!(count(&els, "CustomJoint"), 1 + 2 * 2);
-        // Rods 2 and 4 have L0 < 0 (pulley springs, MODEL.md §8): an expression force each.
+        // Rods 2 and 4 have L0 < 0 (pulley springs, docs/MODEL.md §8): an expression force each.
         assert_eq!(count(&els, "ExpressionBasedPointToPointForce"), 2);
         assert_eq!(count(&els, "PointToPointSpring"), 4);
         assert!(device.rods[1].l0 < 0.0 && device.rods[3].l0 < 0.0);
