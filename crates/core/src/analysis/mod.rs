@@ -1,8 +1,9 @@
 //! Views of a design beyond its objective: its periodic gait and Floquet multipliers
-//! ([`periodic`]), the stability of its gait ([`stability`]), how robust that gait is to
+//! ([`periodic`], with [`multiple_shooting`] for strongly unstable gaits), the stability of its gait ([`stability`]), how robust that gait is to
 //! perturbed starts, the stride time and the tolerances ([`robustness`], [`tolerance`]) and
 //! what it takes to build it ([`fabrication`]).
 pub mod fabrication;
+pub mod multiple_shooting;
 pub mod periodic;
 pub mod robustness;
 pub mod stability;

@@ -4,14 +4,17 @@
 //! start, where the unstretched lengths are fixed) to the state one stride T later. A periodic
 //! gait is a fixed point x* = P(x*); its multipliers are the eigenvalues of DP(x*).
 //!
-//! The search ([`find`]) starts at the reference state x_d(t0): a few plain iterations of P
+//! Single shooting ([`find_single`], the fast path and the optimizer's) starts at the reference
+//! state x_d(t0): a few plain iterations of P
 //! (kept while each at least halves the residual: they converge at rate ρ where the gait is
 //! stable), then Newton on P(x) − x with a forward-difference Jacobian, Broyden updates between
 //! Jacobians and a backtracking line search on |P(x) − x| (halving the step up to six times; a
 //! fresh Jacobian when a step does not halve the residual, and one when the residual first
 //! falls below 1e-5, whose Newton step polishes x*). It stops at |P(x) − x| ≤ [`RESIDUAL_TOL`].
 //! DP(x*) is that last fresh Jacobian when it was taken within 1e-6 of x*, else it is taken
-//! afresh at x* (forward differences either way).
+//! afresh at x* (forward differences either way). [`find`] falls back on multiple shooting
+//! ([`crate::analysis::multiple_shooting`], K = 4 nodes) when single shooting finds no gait: its
+//! reach extends to strongly unstable orbits, whose error one cycle amplifies by ρ.
 //!
 //! Difference steps (documented rule, one per column j): forward h_j = 1e-7·(1 + |x_j|)
 //! (truncation O(h) ≈ 1e-7 relative, round-off ≈ 1e-14/h ≈ 1e-7); central h_j = 1e-5·(1 + |x_j|)
@@ -19,6 +22,9 @@
 //! fixed steps and no adaptive control. [`monodromy_central`] is the independent second
 //! Jacobian the tests compare against.
 
+use crate::analysis::multiple_shooting::{
+    self, evidence_words, MultipleShootingError, StartEvidence,
+};
 use crate::model::{Design, ModelError};
 use crate::sim::{SimContext, Simulator};
 use nalgebra::{Matrix6, Vector6};
@@ -47,24 +53,34 @@ pub enum OrbitError {
     Model(#[from] ModelError),
     /// The first cycle from the reference start already fails (a divergence or a collapse):
     /// nothing to iterate on.
-    #[error("no periodic gait: the cycle from the reference start fails ({cause})")]
+    #[error(
+        "no periodic gait found: the cycle from the reference start fails ({cause}){}",
+        evidence_words(.evidence)
+    )]
     StartFails {
         /// The failure, in words.
         cause: String,
+        /// What multiple shooting reached from each of its starts (empty when it was not
+        /// tried).
+        evidence: Vec<StartEvidence>,
     },
     /// Newton did not reach the tolerance (or its fixed point lies beyond the divergence
     /// limit).
     #[error(
         "no periodic gait found: the smallest |P(x) − x| seen was {smallest_residual:.3e} \
-         (rad, rad/s) after {cycle_maps} cycle maps"
+         (rad, rad/s) after {cycle_maps} cycle maps{}",
+        evidence_words(.evidence)
     )]
     NotFound {
         /// The smallest residual met (rad, rad/s).
         smallest_residual: f64,
         /// The state where it was met (rad, rad/s).
         best_state: [f64; 6],
-        /// Cycle maps spent.
+        /// Cycle maps spent (multiple shooting's segment runs count 1/K, rounded up).
         cycle_maps: usize,
+        /// What multiple shooting reached from each of its starts (empty when it was not
+        /// tried).
+        evidence: Vec<StartEvidence>,
     },
 }
 
@@ -85,8 +101,17 @@ pub struct PeriodicGait {
     pub spectral_radius: f64,
     /// det DP(x*) = Π λ: the volume change of one cycle (1 without dissipation).
     pub det_dp: f64,
-    /// Cycle maps spent on the search and the multipliers.
+    /// Cycle maps spent on the search and the multipliers (multiple shooting's segment runs
+    /// count 1/K, rounded up).
     pub cycle_maps: usize,
+    /// Shooting nodes per cycle of the search that found it: 1 for single shooting, K for
+    /// multiple shooting.
+    #[serde(default = "one_node")]
+    pub shooting_nodes: usize,
+}
+
+fn one_node() -> usize {
+    1
 }
 
 impl PeriodicGait {
@@ -192,9 +217,57 @@ pub fn monodromy_central(
     CycleMap::new(ctx, design, ability)?.jacobian_central(&Vector6::from_row_slice(x))
 }
 
-/// The periodic gait of `design` at pelvic `ability` and its multipliers (see the module
-/// documentation for the search), or why there is none.
+/// The periodic gait of `design` at pelvic `ability` and its multipliers, or why there is none:
+/// single shooting first, then, when it finds none, multiple shooting with
+/// [`multiple_shooting::DEFAULT_NODES`] nodes from the reference and from single shooting's best
+/// state. An error carries the evidence of both.
 pub fn find(
+    ctx: &Arc<SimContext>,
+    design: &Design,
+    ability: f64,
+) -> Result<PeriodicGait, OrbitError> {
+    let map = CycleMap::new(ctx, design, ability)?;
+    let single = match find_with(&map) {
+        Ok(g) => return Ok(g),
+        Err(e @ OrbitError::Model(_)) => return Err(e),
+        Err(e) => e,
+    };
+    let extra: Vec<[f64; 6]> = match &single {
+        OrbitError::NotFound { best_state, .. } => vec![*best_state],
+        _ => Vec::new(),
+    };
+    let spent = map.count() as f64;
+    let segs =
+        multiple_shooting::Segments::new(ctx, design, ability, multiple_shooting::DEFAULT_NODES)?;
+    match multiple_shooting::find_with(&segs, &extra) {
+        Ok(mut g) => {
+            g.cycle_maps = (spent + segs.cycle_maps()).ceil() as usize;
+            Ok(g)
+        }
+        Err(MultipleShootingError::Model(e)) => Err(OrbitError::Model(e)),
+        Err(MultipleShootingError::NotFound {
+            evidence,
+            cycle_maps,
+        }) => Err(match single {
+            OrbitError::NotFound {
+                smallest_residual,
+                best_state,
+                ..
+            } => OrbitError::NotFound {
+                smallest_residual,
+                best_state,
+                cycle_maps: (spent + cycle_maps).ceil() as usize,
+                evidence,
+            },
+            OrbitError::StartFails { cause, .. } => OrbitError::StartFails { cause, evidence },
+            other => other,
+        }),
+    }
+}
+
+/// Single shooting only (the module documentation's search): the fast path, and the
+/// optimizer's objective, whose cost and results it keeps.
+pub fn find_single(
     ctx: &Arc<SimContext>,
     design: &Design,
     ability: f64,
@@ -203,12 +276,13 @@ pub fn find(
     find_with(&map)
 }
 
-/// [`find`] on a prepared cycle map.
+/// [`find_single`] on a prepared cycle map.
 pub fn find_with(map: &CycleMap) -> Result<PeriodicGait, OrbitError> {
     let x_ref = map.reference();
     let mut x = x_ref;
     let mut px = map.apply(&x).map_err(|e| OrbitError::StartFails {
         cause: e.to_string(),
+        evidence: Vec::new(),
     })?;
     let mut r = px - x;
     let (mut best, mut best_x) = (r.norm(), x);
@@ -216,6 +290,7 @@ pub fn find_with(map: &CycleMap) -> Result<PeriodicGait, OrbitError> {
         smallest_residual: best,
         best_state: (*best_x).into(),
         cycle_maps: map.count(),
+        evidence: Vec::new(),
     };
     // Plain iterations while they converge well.
     for _ in 0..PLAIN_ITERATIONS {
@@ -318,5 +393,6 @@ pub fn find_with(map: &CycleMap) -> Result<PeriodicGait, OrbitError> {
         spectral_radius,
         det_dp,
         cycle_maps: map.count(),
+        shooting_nodes: 1,
     })
 }

@@ -250,7 +250,7 @@ impl DesignProblem {
             };
             return done(tier, first, None);
         }
-        let gait = match periodic::find(&self.ctx, design, self.ability) {
+        let gait = match periodic::find_single(&self.ctx, design, self.ability) {
             Ok(g) => g,
             Err(OrbitError::NotFound {
                 smallest_residual, ..

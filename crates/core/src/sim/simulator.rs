@@ -196,6 +196,36 @@ impl Simulator {
         self.qd = qd;
     }
 
+    /// Restart the integration at time `t_s` (s, ≥ t0) from the state (q, q̇) (rad, rad/s): one
+    /// segment of a multiple-shooting cycle. The device (its unstretched lengths, fixed at t0)
+    /// and the inputs are kept; the objective's quadrature restarts from zero.
+    pub fn start_segment(
+        &mut self,
+        t_s: f64,
+        q: Vector3<f64>,
+        qd: Vector3<f64>,
+    ) -> Result<(), ModelError> {
+        if !t_s.is_finite() {
+            return Err(ModelError::NotFinite {
+                name: "t_s".into(),
+                value: t_s,
+            });
+        }
+        if t_s < self.t0 {
+            return Err(ModelError::TimeBackwards {
+                from_s: self.t0,
+                to_s: t_s,
+            });
+        }
+        self.t = t_s;
+        self.q = q;
+        self.qd = qd;
+        self.quad = Quadrature::default();
+        self.status = Status::Running;
+        self.steps = 0;
+        Ok(())
+    }
+
     /// Set the pelvic ability a ∈ [0, 1].
     pub fn set_ability(&mut self, a: f64) -> Result<(), ModelError> {
         quantity::check_admissible(Named::Ability, a)?;
