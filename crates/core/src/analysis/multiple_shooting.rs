@@ -383,7 +383,8 @@ fn solve(segs: &Segments, start: Vec<Vector6<f64>>) -> Result<Solution, (f64, St
 }
 
 /// The periodic gait by multiple shooting with `nodes` nodes per cycle, tried from the
-/// reference at the nodes and then from the trajectory through each of `extra_starts` (states
+/// reference at the nodes, from the trajectory through the reference start x_d(t0) and then
+/// from the trajectory through each of `extra_starts` (states
 /// at t0, rad and rad/s, e.g. the best state of single shooting), or the evidence of every
 /// start. `cycle_maps` of the gait counts segment runs as 1/K.
 pub fn find(
@@ -420,10 +421,16 @@ pub fn find_with(
 ) -> Result<PeriodicGait, MultipleShootingError> {
     let kn = segs.nodes();
     let x_ref = segs.reference_nodes()[0];
-    let mut starts = vec![(
-        format!("the reference at {kn} nodes"),
-        segs.reference_nodes(),
-    )];
+    let mut starts = vec![
+        (
+            format!("the reference at {kn} nodes"),
+            segs.reference_nodes(),
+        ),
+        (
+            "the trajectory from the reference start".into(),
+            segs.trajectory_nodes(&x_ref),
+        ),
+    ];
     for x in extra_starts {
         let x0 = Vector6::from_row_slice(x);
         if (x0 - x_ref).norm() > 0.0 {
