@@ -250,6 +250,9 @@ fn stacked_distance(a: &[Vector6<f64>], b: &[Vector6<f64>]) -> f64 {
         .sqrt()
 }
 
+/// The states at the nodes (rad, rad/s).
+type Nodes = Vec<Vector6<f64>>;
+
 /// A converged search: the nodes, |P(x_0) − x_0| and the monodromy matrix.
 struct Solution {
     nodes: Vec<Vector6<f64>>,
@@ -268,7 +271,7 @@ fn solve(segs: &Segments, start: Vec<Vector6<f64>>) -> Result<Solution, (f64, St
     })?;
     let mut best = f.norm();
     let mut jac: Option<Vec<Matrix6<f64>>> = None;
-    let mut fresh: Option<(Vec<Vector6<f64>>, Vec<Matrix6<f64>>)> = None;
+    let mut fresh: Option<(Nodes, Vec<Matrix6<f64>>)> = None;
     let mut polished = false;
     let mut iterations = 0;
     let mut target = RESIDUAL_TOL;
