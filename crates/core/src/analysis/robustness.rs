@@ -240,9 +240,12 @@ fn tolerance_share(
             tolerance::perturbed(design, &changes, bw)
         })
         .collect();
+    // Single shooting only: it finds the gaits with ρ < 1 (its plain iterations converge there)
+    // and multiple shooting's fallback, for strongly unstable gaits, would only add cost to the
+    // samples without one.
     let stable = samples
         .par_iter()
-        .filter(|d| periodic::find(ctx, d, ability).is_ok_and(|g| g.spectral_radius < 1.0))
+        .filter(|d| periodic::find_single(ctx, d, ability).is_ok_and(|g| g.spectral_radius < 1.0))
         .count();
     Some(stable as f64 / spec.tolerance_samples as f64)
 }
