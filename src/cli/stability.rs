@@ -25,9 +25,14 @@ pub(super) fn stability(design: &str, ability: f64, out: Option<&Path>, case: &C
         Some(g) => {
             let x = g.state;
             say!(
-                "periodic gait x* = ψ {:.3}°, θ {:.3}°, φ {:.3}°, rates {:.2} / {:.2} / {:.2} °/s (|P(x*) − x*| = {:.1e}, {} cycle maps)",
+                "periodic gait x* = ψ {:.3}°, θ {:.3}°, φ {:.3}°, rates {:.2} / {:.2} / {:.2} °/s (|P(x*) − x*| = {:.1e}, {} cycle maps{})",
                 x[0].to_degrees(), x[1].to_degrees(), x[2].to_degrees(),
-                x[3].to_degrees(), x[4].to_degrees(), x[5].to_degrees(), g.residual, g.cycle_maps
+                x[3].to_degrees(), x[4].to_degrees(), x[5].to_degrees(), g.residual, g.cycle_maps,
+                if g.shooting_nodes > 1 {
+                    format!(", multiple shooting with {} nodes", g.shooting_nodes)
+                } else {
+                    String::new()
+                }
             );
             let mult: Vec<String> = g
                 .multipliers
@@ -55,9 +60,10 @@ pub(super) fn stability(design: &str, ability: f64, out: Option<&Path>, case: &C
                 r.spec.return_cycles
             );
         }
+        // The error says "no periodic gait found: …" and the evidence itself.
         None => say!(
-            "no periodic gait: {}",
-            r.orbit_error.as_deref().unwrap_or("")
+            "{}",
+            r.orbit_error.as_deref().unwrap_or("no periodic gait found")
         ),
     }
     let last = r
