@@ -168,3 +168,23 @@ fn segments_compose_to_the_cycle_map() {
     let px = map.apply(&x0).unwrap();
     assert!((x - px).norm() <= 1e-12, "{:e}", (x - px).norm());
 }
+
+#[test]
+fn a_failing_first_cycle_still_tries_multiple_shooting_and_says_what_it_reached() {
+    // No device, no ability: the cycle from the reference diverges; the short segments of
+    // multiple shooting are tried from the reference nodes and from the trajectory.
+    let ctx = SimContext::default_context();
+    let e = periodic::find(&ctx, &Design::none(), 0.0).unwrap_err();
+    let OrbitError::StartFails { evidence, .. } = &e else {
+        panic!("{e:?}");
+    };
+    assert_eq!(evidence.len(), 2, "{evidence:?}");
+    let text = e.to_string();
+    assert!(text.starts_with("no periodic gait found: "), "{text}");
+    assert!(
+        text.contains("multiple shooting: from the reference at 4 nodes"),
+        "{text}"
+    );
+    assert!(!text.contains("NaN"), "{text}");
+    eprintln!("{text}");
+}
