@@ -55,14 +55,14 @@ pub(super) fn stability(
                 .collect();
             say!("Floquet multipliers: {}", mult.join(", "));
             say!(
-                "ρ = {:.4} ({}), det DP = {:.4e}",
+                "ρ = {:.4} ({}), det DP = {}",
                 g.spectral_radius,
                 if g.spectral_radius < 1.0 {
                     "stable"
                 } else {
                     "unstable"
                 },
-                g.det_dp
+                g.det_dp_text()
             );
             say!(
                 "perturbed starts (±{:.0}°, ±{:.0}°/s): {}/{} return within {:.1}° in {} cycles",

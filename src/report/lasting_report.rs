@@ -4,6 +4,7 @@
 
 use super::document::Doc;
 use crate::results::LastingRow;
+use pelvic_core::analysis::periodic;
 
 fn f3(v: [f64; 3]) -> String {
     format!("{:.2} / {:.2} / {:.2}", v[0], v[1], v[2])
@@ -39,8 +40,8 @@ pub fn section_at(d: &mut Doc, rows: &[LastingRow], rho_max: f64, evals: Option<
             let (rho, det, bound) = match &rob.gait {
                 Some(g) => (
                     format!("{:.3}", g.spectral_radius),
-                    format!("{:.2e}", g.det_dp),
-                    format!("{:.3}", g.det_dp.abs().powf(1.0 / 6.0)),
+                    g.det_dp_text(),
+                    g.det_dp_bound_text(),
                 ),
                 None => (
                     "no periodic gait found".into(),
@@ -133,8 +134,10 @@ pub fn section_at(d: &mut Doc, rows: &[LastingRow], rho_max: f64, evals: Option<
             let det = r.robustness.gait.as_ref().map_or(f64::NAN, |g| g.det_dp);
             let bound = det.abs().powf(1.0 / 6.0);
             say.push_str(&format!(
-                "Without dampers the lowest ρ reached is {rho:.3} ({}), with det DP = {det:.3}, so ρ ≥ |det DP|^(1/6) = {bound:.3}",
-                r.case
+                "Without dampers the lowest ρ reached is {rho:.3} ({}), with det DP = {}, so ρ ≥ |det DP|^(1/6) = {}",
+                r.case,
+                periodic::det_dp_text(det),
+                periodic::det_dp_bound_text(det),
             ));
             if rho - bound < 0.01 {
                 say.push_str(

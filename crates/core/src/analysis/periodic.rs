@@ -119,6 +119,45 @@ impl PeriodicGait {
     pub fn stable_within(&self, rho_max: f64) -> bool {
         self.spectral_radius <= rho_max
     }
+
+    /// det DP for people, to the digits that mean something ([`det_dp_text`]).
+    pub fn det_dp_text(&self) -> String {
+        det_dp_text(self.det_dp)
+    }
+
+    /// The bound ρ ≥ |det DP|^(1/6) for people ([`det_dp_bound_text`]).
+    pub fn det_dp_bound_text(&self) -> String {
+        det_dp_bound_text(self.det_dp)
+    }
+}
+
+/// Below this |det DP| the value is round-off of the difference Jacobian: two exact
+/// implementations disagree on its sign and exponent, so it is written as "< 1e-12".
+pub const DET_DP_FLOOR: f64 = 1e-12;
+
+/// det DP = Π λ for people: "< 1e-12" below [`DET_DP_FLOOR`] (round-off), else three significant
+/// digits (the forward-difference Jacobian's entries are good to about 1e-7 relative, and more
+/// digits of a product of six multipliers would be noise for |λ| ≫ 1).
+pub fn det_dp_text(det: f64) -> String {
+    if !det.is_finite() {
+        "–".into()
+    } else if det.abs() < DET_DP_FLOOR {
+        "< 1e-12".into()
+    } else {
+        format!("{det:.2e}")
+    }
+}
+
+/// |det DP|^(1/6), the lower bound of ρ, for people: "< 0.01" where det DP is below
+/// [`DET_DP_FLOOR`] (1e-12^(1/6) = 0.01), else three decimals.
+pub fn det_dp_bound_text(det: f64) -> String {
+    if !det.is_finite() {
+        "–".into()
+    } else if det.abs() < DET_DP_FLOOR {
+        "< 0.01".into()
+    } else {
+        format!("{:.3}", det.abs().powf(1.0 / 6.0))
+    }
 }
 
 /// The cycle map of one design at one ability: one prepared simulator cloned per evaluation.
@@ -395,4 +434,21 @@ pub fn find_with(map: &CycleMap) -> Result<PeriodicGait, OrbitError> {
         cycle_maps: map.count(),
         shooting_nodes: 1,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{det_dp_bound_text, det_dp_text};
+
+    #[test]
+    fn det_dp_is_written_to_its_significant_digits() {
+        assert_eq!(det_dp_text(-8.94e-21), "< 1e-12");
+        assert_eq!(det_dp_text(3.8e-17), "< 1e-12");
+        assert_eq!(det_dp_text(2.034e-10), "2.03e-10");
+        assert_eq!(det_dp_text(1.0515), "1.05e0");
+        assert_eq!(det_dp_text(f64::NAN), "–");
+        assert_eq!(det_dp_bound_text(-8.94e-21), "< 0.01");
+        // 0.262^(1/6) = 0.800: the bound the undamped stable optima sit on.
+        assert_eq!(det_dp_bound_text(0.262), "0.800");
+    }
 }
