@@ -208,3 +208,52 @@ def test_a_cancelled_task_kills_its_child(cli_path, cluster, tmp_path):
         fut.cancel()
         gone = lambda: not child.is_running() or child.status() == psutil.STATUS_ZOMBIE
         assert wait_until(gone, 3.0, 0.02), "the cancelled task's child still runs"
+
+
+def test_the_drivers_writer_never_follows_a_planted_symlink(tmp_path):
+    """The old writer's `.<name>.tmp-<pid>` (and the target itself) planted as symlinks to a
+    file outside: the write replaces the target and leaves the outside file as it was."""
+    out = tmp_path / "results"
+    out.mkdir()
+    victim = tmp_path / "victim.txt"
+    victim.write_text("ORIGINAL")
+    target = out / "abc.json"
+    os.symlink(victim, out / f".abc.json.tmp-{os.getpid()}")
+    os.symlink(victim, target)
+    driver.write_atomic(target, '{"x": 1}')
+    assert victim.read_text() == "ORIGINAL"
+    assert not target.is_symlink() and target.read_text() == '{"x": 1}'
+    names = sorted(p.name for p in out.iterdir())
+    assert names == [f".abc.json.tmp-{os.getpid()}", "abc.json"], names
+
+
+@pytest.mark.parametrize("sub", ["jobs", "results"])
+def test_the_driver_refuses_a_symlinked_jobs_or_results_folder(tmp_path, sub):
+    elsewhere = tmp_path / "elsewhere"
+    elsewhere.mkdir()
+    sweep = tmp_path / "sweep"
+    sweep.mkdir()
+    if sub == "results":
+        (sweep / "jobs").mkdir()
+    os.symlink(elsewhere, sweep / sub)
+    p = subprocess.run(
+        [sys.executable, "-m", "pelvic_sweep", "--dir", str(sweep), "--binary", "x", "--workers", "1"],
+        cwd=Path(__file__).resolve().parent.parent / "python",
+        capture_output=True,
+        text=True,
+        timeout=60,
+    )
+    assert p.returncode == 2, p.stderr
+    assert f"{sweep / sub} is a symlink" in p.stderr, p.stderr
+    assert list(elsewhere.iterdir()) == []
+
+
+def test_the_driver_refuses_zero_workers(tmp_path):
+    p = subprocess.run(
+        [sys.executable, "-m", "pelvic_sweep", "--dir", str(tmp_path), "--binary", "x", "--workers", "0"],
+        cwd=Path(__file__).resolve().parent.parent / "python",
+        capture_output=True,
+        text=True,
+        timeout=60,
+    )
+    assert p.returncode == 2 and "--workers 0: at least 1" in p.stderr, p.stderr

@@ -4,9 +4,17 @@ use std::path::Path;
 
 use crate::error::{Error, Result};
 
-/// Read a text file.
+pub use atomic_file::{JSON_CAP_BYTES, TRIAL_CAP_BYTES};
+
+/// Read a JSON input (design, job, sweep spec, study, gait reference): a regular file of at
+/// most [`JSON_CAP_BYTES`] (64 MiB), else an error naming the file and the cap.
 pub fn read_text(path: &Path) -> Result<String> {
-    std::fs::read_to_string(path).map_err(Error::io(path))
+    read_text_capped(path, JSON_CAP_BYTES)
+}
+
+/// Read a regular text file of at most `cap_bytes`, else an error naming the file and the cap.
+pub fn read_text_capped(path: &Path, cap_bytes: u64) -> Result<String> {
+    atomic_file::read_text_bounded(path, cap_bytes).map_err(Error::io(path))
 }
 
 /// Write a text file whole or not at all ([`write_atomic`]).
@@ -14,24 +22,12 @@ pub fn write_text(path: &Path, text: &str) -> Result<()> {
     write_atomic(path, text.as_bytes()).map_err(Error::io(path))
 }
 
-/// Write `bytes` to `path` whole or not at all: to a temporary name beside it
-/// (`.<name>.tmp-<pid>`), then renamed over `path` (a rename within a folder is atomic), so a
-/// run that is killed or fails leaves each of its files complete or absent. The temporary file
-/// is removed when writing fails.
+/// Write `bytes` to `path` whole or not at all, through the workspace's one writer
+/// (`atomic_file::write`: a private, unpredictably named temporary file created with `O_EXCL`
+/// in the target's folder, fsynced, renamed over `path`, the folder fsynced). A symlink planted
+/// in the folder is never followed; a failed write leaves `path` as it was and no temporary.
 pub fn write_atomic(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
-    let name = path
-        .file_name()
-        .ok_or_else(|| std::io::Error::new(std::io::ErrorKind::InvalidInput, "not a file name"))?;
-    let tmp = path.with_file_name(format!(
-        ".{}.tmp-{}",
-        name.to_string_lossy(),
-        std::process::id()
-    ));
-    let res = std::fs::write(&tmp, bytes).and_then(|()| std::fs::rename(&tmp, path));
-    if res.is_err() {
-        let _ = std::fs::remove_file(&tmp);
-    }
-    res
+    atomic_file::write(path, bytes)
 }
 
 /// Refuse, before any work, an output file whose folder does not exist.
@@ -43,6 +39,17 @@ pub fn check_output_folder(path: &Path) -> Result<()> {
         ))),
         _ => Ok(()),
     }
+}
+
+/// Create the output folder `dir` of a command whose `--out` is a folder (sweep, study): the
+/// folder itself if missing, never its parents (the rule of [`check_output_folder`]: the folder
+/// that holds an output must exist).
+pub fn create_out_folder(dir: &Path) -> Result<()> {
+    if dir.is_dir() {
+        return Ok(());
+    }
+    check_output_folder(dir)?;
+    std::fs::create_dir(dir).map_err(Error::io(dir))
 }
 
 /// `value` as pretty JSON, to be written to `path` (named in the error).

@@ -161,7 +161,7 @@ fn write_golden() -> Result<(), BuildError> {
         let xml_path = root.join(rel);
         let xml_dir = xml_path.parent().expect("has a parent");
         std::fs::create_dir_all(xml_dir).map_err(at(xml_dir))?;
-        std::fs::write(&xml_path, xml).map_err(at(&xml_path))?;
+        atomic_file::write(&xml_path, xml.as_bytes()).map_err(at(&xml_path))?;
         println!("wrote {} ({token})", xml_path.display());
     }
     let md_path = root.join("docs").join("FMU.md");
@@ -169,7 +169,7 @@ fn write_golden() -> Result<(), BuildError> {
     let new = with_current_variables(&md).ok_or_else(|| BuildError::NoTableMarkers {
         path: md_path.clone(),
     })?;
-    std::fs::write(&md_path, new).map_err(at(&md_path))?;
+    atomic_file::write(&md_path, new.as_bytes()).map_err(at(&md_path))?;
     println!("wrote the variable table of {}", md_path.display());
     Ok(())
 }

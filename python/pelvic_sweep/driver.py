@@ -6,7 +6,8 @@
 Without --address it starts a LocalCluster of --workers single-threaded worker processes bound
 to 127.0.0.1 with no dashboard. Each job is a task keyed by its hash, retried on failure
 (--retries) and rescheduled by the scheduler when its worker dies. A result is written as
-DIR/results/<hash>.json (to a temporary name, then renamed: whole or absent) only when it is a
+DIR/results/<hash>.json (a private temporary file, then renamed: whole or absent; a jobs/ or
+results/ that is a symlink is refused) only when it is a
 complete result of that very job. Progress goes to stdout, one line per job: `done <hash>` or
 `failed <hash> <why>`. Ctrl-C, SIGTERM or, with --stop-on-stdin-eof, the end of stdin cancel
 every task (the workers kill their children) and stop with status 130.
@@ -49,17 +50,42 @@ def result_is_complete(text: str, job: dict) -> bool:
 
 
 def write_atomic(path: Path, text: str):
-    """Write `text` to `path` whole or not at all (a temporary name beside it, renamed)."""
-    tmp = path.with_name(f".{path.name}.tmp-{os.getpid()}")
+    """Write `text` to `path` whole or not at all, as the Rust side's one writer does
+    (crates/atomic-file): a private temporary file in the target's folder with an unpredictable
+    name, created with O_CREAT|O_EXCL (tempfile.mkstemp: a symlink planted at that name is never
+    followed), fsynced, renamed over `path` (a symlink at `path` is replaced, not followed), then
+    the folder fsynced. A failed write leaves `path` as it was and no temporary file."""
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
     try:
-        with open(tmp, "w", encoding="utf-8") as f:
+        with os.fdopen(fd, "w", encoding="utf-8") as f:
             f.write(text)
             f.flush()
             os.fsync(f.fileno())
         os.replace(tmp, path)
+        tmp = None
+        dir_fd = os.open(path.parent, os.O_RDONLY)
+        try:
+            os.fsync(dir_fd)
+        finally:
+            os.close(dir_fd)
     finally:
-        if tmp.exists():
-            tmp.unlink()
+        if tmp is not None and os.path.lexists(tmp):
+            os.unlink(tmp)
+
+
+class SweepDirError(Exception):
+    """A sweep folder that is not safe to write into."""
+
+
+def check_sweep_dir(sweep_dir: Path):
+    """Refuse a sweep folder whose jobs/ or results/ is a symlink (or not a folder): the driver
+    writes results only inside the sweep folder itself, never through a link to another."""
+    for sub in ("jobs", "results"):
+        d = sweep_dir / sub
+        if d.is_symlink():
+            raise SweepDirError(f"{d} is a symlink (to {os.readlink(d)}); refused: a sweep writes only into its own folder")
+        if d.exists() and not d.is_dir():
+            raise SweepDirError(f"{d} is not a folder")
 
 
 def pending_hashes(sweep_dir: Path) -> list:
@@ -115,8 +141,9 @@ def start_cluster(workers: int) -> LocalCluster:
 
 def run(sweep_dir: Path, hashes: list, binary: str, client: Client, retries: int) -> int:
     """Run `hashes` on `client`; the number of jobs without a result afterwards."""
+    check_sweep_dir(sweep_dir)
     results = sweep_dir / "results"
-    results.mkdir(parents=True, exist_ok=True)
+    results.mkdir(exist_ok=True)
     jobs = {}
     futures = []
     for h in hashes:
@@ -158,6 +185,13 @@ def main(argv=None) -> int:
     p.add_argument("--retries", type=int, default=2, help="retries of a failed task")
     p.add_argument("--stop-on-stdin-eof", action="store_true", help="stop when stdin closes")
     a = p.parse_args(argv)
+    if a.workers < 1:
+        p.error(f"--workers {a.workers}: at least 1")
+    try:
+        check_sweep_dir(a.dir)
+    except SweepDirError as e:
+        print(f"error: {e}", file=sys.stderr)
+        return 2
 
     signal.signal(signal.SIGINT, _on_interrupt)
     signal.signal(signal.SIGTERM, _on_interrupt)

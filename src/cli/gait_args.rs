@@ -14,7 +14,7 @@ use pelvic_core::trial::{fit_trial, FootEvents, Storage, TrialError, TrialOption
 
 use super::case_args::CaseArgs;
 use crate::error::{Error, Result};
-use crate::files::read_text;
+use crate::files::{read_text_capped, TRIAL_CAP_BYTES};
 
 /// The trial options of `simulate`, `optimize` and `study`.
 #[derive(Args, Clone, Debug, Default)]
@@ -57,9 +57,9 @@ impl EventArgs {
     }
 }
 
-/// Read a Storage file, its errors naming the file.
+/// Read a Storage file (a regular file of at most 512 MiB), its errors naming the file.
 fn storage(path: &Path) -> Result<Storage> {
-    Storage::parse(&read_text(path)?).map_err(|source| Error::Storage {
+    Storage::parse(&read_text_capped(path, TRIAL_CAP_BYTES)?).map_err(|source| Error::Storage {
         path: path.to_path_buf(),
         source,
     })

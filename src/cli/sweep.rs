@@ -34,8 +34,9 @@ pub(super) struct SweepArgs {
     /// LocalCluster.
     #[arg(long)]
     address: Option<String>,
-    /// Jobs at once: local threads, or the LocalCluster's workers (default: the cores).
-    #[arg(long)]
+    /// Jobs at once: local threads, or the LocalCluster's workers (default: the cores; at
+    /// least 1).
+    #[arg(long, value_parser = clap::builder::RangedU64ValueParser::<usize>::new().range(1..))]
     workers: Option<usize>,
     /// The Python interpreter of the Dask driver (with python/pelvic_sweep/requirements.txt);
     /// default $PELVIC_SWEEP_PYTHON, else python3.

@@ -115,7 +115,7 @@ pub fn run(
     opts.validate()?;
     let ctx = opts.case.context(true)?;
     let dir = &opts.out_dir;
-    std::fs::create_dir_all(dir).map_err(Error::io(dir))?;
+    crate::files::create_out_folder(dir)?;
     let setup = Setup {
         opts,
         period_s: ctx.model.period(),

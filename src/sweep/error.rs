@@ -36,6 +36,24 @@ pub enum SweepError {
         /// What the strict job reader refused, with the path of the key.
         source: JsonError,
     },
+    /// A job of the grid that `optimize --job` would refuse (its pins, start design, reference
+    /// or case), found before any file is written.
+    #[error("sweep spec: job `{name}`: {source}")]
+    Checked {
+        /// The job's name.
+        name: String,
+        /// Why the job cannot run.
+        source: Box<pelvic_core::optimize::job::JobError>,
+    },
+    /// A sweep folder's `jobs/` or `results/` that is a symlink (or not a folder): refused, a
+    /// sweep writes only into its own folder.
+    #[error("{}: {what}; refused: a sweep writes only into its own folder", path.display())]
+    UnsafeFolder {
+        /// The folder.
+        path: PathBuf,
+        /// What it is.
+        what: String,
+    },
     /// A scheduler address for the local engine.
     #[error("--address names a Dask scheduler: add --engine dask")]
     AddressWithoutDask,

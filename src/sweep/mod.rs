@@ -115,7 +115,11 @@ pub fn run(
 ) -> Result<SweepOutcome> {
     let t0 = Instant::now();
     let plan = plan(spec_path)?;
-    std::fs::create_dir_all(out_dir).map_err(Error::io(out_dir))?;
+    // Every job is checked (`plan`) before anything is written. The one rule for output
+    // folders: the folder that holds an output must exist; a command whose --out is itself a
+    // folder creates that one folder, never a chain of missing parents.
+    crate::files::create_out_folder(out_dir)?;
+    store::check_folders(out_dir)?;
     write_text(&out_dir.join("spec.json"), &read_text(spec_path)?)?;
     store::write_jobs(out_dir, &plan.jobs)?;
     let before = collect(out_dir, &plan, &mut |j, why| {

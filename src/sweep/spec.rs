@@ -166,7 +166,8 @@ fn subject_case(
             path: path.clone(),
             message,
         };
-        let text = std::fs::read_to_string(&path).map_err(|e| err(e.to_string()))?;
+        let text = atomic_file::read_text_bounded(&path, crate::files::JSON_CAP_BYTES)
+            .map_err(|e| err(e.to_string()))?;
         let value: Value = serde_json::from_str(&text).map_err(|e| err(e.to_string()))?;
         let Value::Object(mut object) = value else {
             return Err(err("not a JSON object".into()).into());
@@ -365,7 +366,12 @@ pub fn expand(spec: &SweepSpec, dir: &Path) -> Result<Plan> {
                             source,
                         }
                     })?;
-                job.validate()?;
+                // Completely, as `optimize --job` does (pins, start, reference, case), so a
+                // sweep refuses a bad job before it writes any file.
+                job.check().map_err(|source| SweepError::Checked {
+                    name: name.clone(),
+                    source: Box::new(source),
+                })?;
                 let (canonical, hash) = job_hash(&job)?;
                 hashes.insert(hash.clone());
                 jobs.push(PlannedJob {

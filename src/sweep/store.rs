@@ -28,14 +28,36 @@ pub fn result_path(dir: &Path, hash: &str) -> PathBuf {
     results_dir(dir).join(format!("{hash}.json"))
 }
 
+/// Refuse a sweep folder whose `jobs/` or `results/` is a symlink or not a folder (a sweep
+/// writes only into its own folder, never through a link to another).
+pub fn check_folders(dir: &Path) -> Result<()> {
+    for d in [jobs_dir(dir), results_dir(dir)] {
+        let what = match std::fs::symlink_metadata(&d) {
+            Err(_) => continue,
+            Ok(m) if m.file_type().is_symlink() => match std::fs::read_link(&d) {
+                Ok(to) => format!("a symlink (to {})", to.display()),
+                Err(_) => "a symlink".into(),
+            },
+            Ok(m) if !m.is_dir() => "not a folder".into(),
+            Ok(_) => continue,
+        };
+        return Err(super::SweepError::UnsafeFolder { path: d, what }.into());
+    }
+    Ok(())
+}
+
 /// Create the folders and write every job file that is missing or differs.
 pub fn write_jobs(dir: &Path, jobs: &[PlannedJob]) -> Result<()> {
+    check_folders(dir)?;
     for d in [jobs_dir(dir), results_dir(dir)] {
-        std::fs::create_dir_all(&d).map_err(Error::io(&d))?;
+        if !d.is_dir() {
+            std::fs::create_dir(&d).map_err(Error::io(&d))?;
+        }
     }
     for j in jobs {
         let path = jobs_dir(dir).join(format!("{}.json", j.hash));
-        if std::fs::read_to_string(&path).ok().as_deref() != Some(j.canonical.as_str()) {
+        let old = atomic_file::read_text_bounded(&path, crate::files::JSON_CAP_BYTES).ok();
+        if old.as_deref() != Some(j.canonical.as_str()) {
             write_text(&path, &j.canonical)?;
         }
     }
@@ -56,7 +78,7 @@ pub enum Stored {
 /// The stored result of `job`, if it is a complete result of it.
 pub fn stored(dir: &Path, job: &PlannedJob) -> Stored {
     let path = result_path(dir, &job.hash);
-    let Ok(text) = std::fs::read_to_string(&path) else {
+    let Ok(text) = atomic_file::read_text_bounded(&path, crate::files::JSON_CAP_BYTES) else {
         return Stored::Missing;
     };
     match serde_json::from_str::<OptimizeResult>(&text) {

@@ -404,7 +404,8 @@ pub fn ssv_xml() -> io::Result<String> {
 }
 
 /// Write the `.ssp` archive to `out_path` with the FMUs at `pelvis_fmu` and `controller_fmu`
-/// (deflated XML, stored FMUs, fixed timestamps; written to a temporary file and renamed).
+/// (deflated XML, stored FMUs, fixed timestamps; written by `atomic_file::write_with`: a
+/// private temporary file in its folder, renamed).
 pub fn write_ssp(out_path: &Path, pelvis_fmu: &Path, controller_fmu: &Path) -> io::Result<()> {
     use zip::write::SimpleFileOptions;
     let read = |p: &Path| {
@@ -432,10 +433,10 @@ pub fn write_ssp(out_path: &Path, pelvis_fmu: &Path, controller_fmu: &Path) -> i
     if let Some(dir) = out_path.parent() {
         std::fs::create_dir_all(dir)?;
     }
-    let tmp = out_path.with_extension(format!("ssp.tmp{}", std::process::id()));
     let zerr = |e: zip::result::ZipError| io::Error::other(e.to_string());
-    {
-        let mut zip = zip::ZipWriter::new(io::BufWriter::new(std::fs::File::create(&tmp)?));
+    // The workspace's one writer: a private temporary in the archive's folder, renamed.
+    atomic_file::write_with(out_path, |w| {
+        let mut zip = zip::ZipWriter::new(w);
         for (name, data, deflate) in entries {
             let method = if deflate {
                 zip::CompressionMethod::Deflated
@@ -448,9 +449,8 @@ pub fn write_ssp(out_path: &Path, pelvis_fmu: &Path, controller_fmu: &Path) -> i
             zip.start_file(name, opts).map_err(zerr)?;
             zip.write_all(&data)?;
         }
-        zip.finish().map_err(zerr)?.flush()?;
-    }
-    std::fs::rename(&tmp, out_path)
+        zip.finish().map_err(zerr)?.flush()
+    })
 }
 
 #[cfg(test)]

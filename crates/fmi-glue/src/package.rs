@@ -188,7 +188,7 @@ pub struct Contents<'a> {
 /// (the platform's folder in `version`), `documentation/index.html` and the further
 /// documentation, then the resources. An unknown platform, one given twice (in either
 /// naming), or no binary at all is refused (`InvalidInput`) before anything is written.
-/// Written to a temporary file first and renamed.
+/// Written by `atomic_file::write_with` (a private temporary in its folder, renamed).
 pub fn write_fmu(
     out_path: &Path,
     version: Version,
@@ -249,24 +249,22 @@ pub fn write_fmu(
     if let Some(dir) = out_path.parent() {
         std::fs::create_dir_all(dir)?;
     }
-    let tmp = out_path.with_extension(format!("fmu.tmp{}", std::process::id()));
     let zerr = |e: zip::result::ZipError| io::Error::other(e.to_string());
-    {
-        let file = std::fs::File::create(&tmp)?;
-        let mut zip = zip::ZipWriter::new(io::BufWriter::new(file));
+    for (path, data) in contents.resources {
+        entries.push((format!("resources/{path}"), data, 0o644));
+    }
+    // The workspace's one writer: a private temporary in the archive's folder, renamed.
+    atomic_file::write_with(out_path, |w| {
+        let mut zip = zip::ZipWriter::new(w);
         let opts =
             SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated);
-        for (path, data) in contents.resources {
-            entries.push((format!("resources/{path}"), data, 0o644));
-        }
         for (name, data, mode) in entries {
             zip.start_file(name, opts.unix_permissions(mode))
                 .map_err(zerr)?;
             zip.write_all(&data)?;
         }
-        zip.finish().map_err(zerr)?.flush()?;
-    }
-    std::fs::rename(&tmp, out_path)
+        zip.finish().map_err(zerr)?.flush()
+    })
 }
 
 #[cfg(test)]

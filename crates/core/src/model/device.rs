@@ -319,10 +319,13 @@ impl Design {
         if let Some(d) = Self::preset(spec) {
             return Ok(d);
         }
-        let text = std::fs::read_to_string(spec).map_err(|source| DesignFileError::Unreadable {
-            spec: spec.to_string(),
-            source,
-        })?;
+        // A regular file of at most 64 MiB (not /dev/zero, not a FIFO), read whole.
+        let text =
+            atomic_file::read_text_bounded(std::path::Path::new(spec), atomic_file::JSON_CAP_BYTES)
+                .map_err(|source| DesignFileError::Unreadable {
+                    spec: spec.to_string(),
+                    source,
+                })?;
         let value: serde_json::Value =
             json::from_str_strict(&text).map_err(|source| DesignFileError::NotJson {
                 path: spec.to_string(),

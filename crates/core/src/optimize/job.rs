@@ -132,6 +132,27 @@ impl OptimizeJob {
 }
 
 impl OptimizeJob {
+    /// Check the job completely, as [`run`] does before any work: [`OptimizeJob::validate`],
+    /// the case's context (its reference), the start design (preset or file) and the pins
+    /// against the design problem. A sweep checks every job this way before it writes a file.
+    pub fn check(&self) -> Result<(), JobError> {
+        self.validate()?;
+        let ctx = self.case.context(true)?;
+        let start = Design::load(&self.start)?;
+        let problem = DesignProblem::with_dampers(
+            ctx,
+            self.ability,
+            self.objective,
+            &start,
+            &self.pins,
+            self.dampers,
+        )?;
+        if problem.free.is_empty() {
+            return Err(JobError::AllPinned);
+        }
+        Ok(())
+    }
+
     /// Gait cycles one evaluation simulates at most: the objective's cycles, or for the
     /// stable objective the cycle maps of a periodic-gait search at most (1 + 3 plain +
     /// 25 Newton iterations of 6 + 7 + a final 6) with the cycle from the reference and the one

@@ -1,0 +1,218 @@
+//! Files a hostile or careless user hands the command line (issue 21): a symlink planted at a
+//! temporary name is never followed, an input that is not a small regular file is refused
+//! naming the file and the cap, a sweep checks every job before it writes a file and refuses
+//! a symlinked `jobs/` or `results/`, and every command refuses an output whose folder is
+//! missing.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn cli() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_pelvic-assist"))
+}
+
+fn run(args: &[&str]) -> Output {
+    cli().args(args).output().expect("run the command line")
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+/// A fresh, empty folder for one test.
+fn temp(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("pelvic-files-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+/// A refusal: exit status 1, no panic, a message holding every one of `what`.
+fn refused(o: &Output, what: &[&str]) {
+    let e = stderr(o);
+    assert_eq!(o.status.code(), Some(1), "{e}");
+    assert!(!e.contains("panicked"), "{e}");
+    for w in what {
+        assert!(e.contains(w), "expected `{w}` in: {e}");
+    }
+}
+
+fn s(p: &Path) -> &str {
+    p.to_str().unwrap()
+}
+
+/// The issue's exploit: the old writer's `.<name>.tmp-<pid>` planted (by a shell that then
+/// becomes the command, so its pid is known) as a symlink to a file outside, and the target
+/// itself a symlink. The file outside stays as it was; the target is a regular file.
+#[test]
+fn a_symlink_planted_at_the_temporary_name_or_the_target_is_never_followed() {
+    let d = temp("planted");
+    let out = d.join("out");
+    std::fs::create_dir(&out).unwrap();
+    let victim = d.join("victim.txt");
+    let victim2 = d.join("victim2.txt");
+    std::fs::write(&victim, "ORIGINAL\n").unwrap();
+    std::fs::write(&victim2, "ORIGINAL2\n").unwrap();
+    std::os::unix::fs::symlink(&victim2, out.join("sim.csv")).unwrap();
+    let st = Command::new("bash")
+        .arg("-c")
+        .arg(r#"ln -s "$1" "$2/.sim.csv.tmp-$$" && exec "$3" simulate --design table2 --cycles 1 --out "$2/sim.csv""#)
+        .arg("bash")
+        .arg(&victim)
+        .arg(&out)
+        .arg(env!("CARGO_BIN_EXE_pelvic-assist"))
+        .output()
+        .unwrap();
+    assert!(st.status.success(), "{}", stderr(&st));
+    assert_eq!(std::fs::read_to_string(&victim).unwrap(), "ORIGINAL\n");
+    assert_eq!(std::fs::read_to_string(&victim2).unwrap(), "ORIGINAL2\n");
+    let meta = std::fs::symlink_metadata(out.join("sim.csv")).unwrap();
+    assert!(meta.is_file(), "sim.csv is a regular file, not a link");
+    assert!(std::fs::read_to_string(out.join("sim.csv"))
+        .unwrap()
+        .starts_with("time,"));
+    let _ = std::fs::remove_dir_all(&d);
+}
+
+/// Devices, and regular files above the cap (sparse, so cheap), are refused before they are
+/// read, naming the file and the cap.
+#[test]
+fn inputs_that_are_not_small_regular_files_are_refused_naming_the_file_and_the_cap() {
+    let d = temp("reads");
+    for dev in ["/dev/urandom", "/dev/zero"] {
+        refused(&run(&["gait", dev]), &[dev, "not a regular file"]);
+    }
+    refused(
+        &run(&["stability", "--design", "/dev/zero"]),
+        &["/dev/zero", "not a regular file"],
+    );
+    // report --study on a study.json linked to /dev/zero.
+    let study = d.join("study");
+    std::fs::create_dir(&study).unwrap();
+    std::os::unix::fs::symlink("/dev/zero", study.join("study.json")).unwrap();
+    refused(
+        &run(&["report", "--study", s(&study)]),
+        &["study.json", "not a regular file"],
+    );
+    // A sweep whose start design is /dev/zero: refused, and nothing written.
+    let spec = d.join("spec.json");
+    std::fs::write(
+        &spec,
+        r#"{"abilities": [0.5], "subjects": [{"label": "p1"}], "budget": 20, "start": "/dev/zero"}"#,
+    )
+    .unwrap();
+    let sweep = d.join("sweep");
+    refused(
+        &run(&["sweep", s(&spec), "--out", s(&sweep)]),
+        &["/dev/zero", "not a regular file"],
+    );
+    assert!(!sweep.exists(), "nothing written");
+    // Above the caps: a 65 MiB design, a 513 MiB trial (sparse files).
+    let big = d.join("big.json");
+    std::fs::File::create(&big)
+        .unwrap()
+        .set_len(65 << 20)
+        .unwrap();
+    refused(
+        &run(&["stability", "--design", s(&big)]),
+        &["big.json", "64 MiB"],
+    );
+    refused(
+        &run(&["optimize", "--job", s(&big), "--out", s(&d.join("o.json"))]),
+        &["big.json", "64 MiB"],
+    );
+    let trial = d.join("big.mot");
+    std::fs::File::create(&trial)
+        .unwrap()
+        .set_len(513 << 20)
+        .unwrap();
+    refused(&run(&["gait", s(&trial)]), &["big.mot", "512 MiB"]);
+    let _ = std::fs::remove_dir_all(&d);
+}
+
+/// A sweep refuses, before it writes any file, what `optimize --job` refuses: an unknown pin,
+/// a start that is no design; and `--workers 0`.
+#[test]
+fn a_sweep_checks_every_job_before_it_writes_a_file() {
+    let d = temp("sweep-check");
+    let sweep = d.join("sweep");
+    for (extra, what) in [
+        (r#""pins": {"bogus": 1}"#, "bogus"),
+        (r#""start": "../../../../etc/passwd""#, "passwd"),
+    ] {
+        let spec = d.join("spec.json");
+        std::fs::write(
+            &spec,
+            format!(
+                r#"{{"abilities": [0.2, 0.5], "subjects": ["fukuchi"], "budget": 20, {extra}}}"#
+            ),
+        )
+        .unwrap();
+        refused(&run(&["sweep", s(&spec), "--out", s(&sweep)]), &[what]);
+        assert!(!sweep.exists(), "{extra}: nothing written before the check");
+    }
+    let spec = d.join("ok.json");
+    std::fs::write(
+        &spec,
+        r#"{"abilities": [0.5], "subjects": [{"label": "p1"}], "budget": 20}"#,
+    )
+    .unwrap();
+    let o = run(&["sweep", s(&spec), "--out", s(&sweep), "--workers", "0"]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(stderr(&o).contains("--workers"), "{}", stderr(&o));
+    assert!(!sweep.exists());
+    let _ = std::fs::remove_dir_all(&d);
+}
+
+/// A sweep folder whose `results/` or `jobs/` is a symlink to another folder is refused, and
+/// the other folder stays empty.
+#[test]
+fn a_sweep_refuses_a_symlinked_jobs_or_results_folder() {
+    let d = temp("sweep-link");
+    let spec = d.join("spec.json");
+    std::fs::write(
+        &spec,
+        r#"{"abilities": [0.5], "subjects": [{"label": "p1"}], "budget": 20}"#,
+    )
+    .unwrap();
+    for sub in ["jobs", "results"] {
+        let sweep = d.join(format!("sweep-{sub}"));
+        let elsewhere = d.join(format!("elsewhere-{sub}"));
+        std::fs::create_dir(&sweep).unwrap();
+        std::fs::create_dir(&elsewhere).unwrap();
+        std::os::unix::fs::symlink(&elsewhere, sweep.join(sub)).unwrap();
+        refused(
+            &run(&["sweep", s(&spec), "--out", s(&sweep)]),
+            &[sub, "a symlink", "refused"],
+        );
+        assert_eq!(std::fs::read_dir(&elsewhere).unwrap().count(), 0);
+        assert_eq!(std::fs::read_dir(&sweep).unwrap().count(), 1, "{sub}");
+    }
+    let _ = std::fs::remove_dir_all(&d);
+}
+
+/// One rule for every command: the folder that holds an output must exist (a command whose
+/// --out is a folder creates that one folder, never missing parents).
+#[test]
+fn every_command_refuses_an_output_whose_folder_is_missing() {
+    let d = temp("missing");
+    let gone = d.join("no/such");
+    let spec = d.join("spec.json");
+    std::fs::write(
+        &spec,
+        r#"{"abilities": [0.5], "subjects": [{"label": "p1"}], "budget": 20}"#,
+    )
+    .unwrap();
+    let file = gone.join("x.out");
+    let cases: Vec<Vec<&str>> = vec![
+        vec!["simulate", "--cycles", "1", "--out", s(&file)],
+        vec!["fmu", "--out", s(&file)],
+        vec!["sweep", s(&spec), "--out", s(&gone)],
+        vec!["study", "--quiet", "--out", s(&gone)],
+    ];
+    for args in cases {
+        refused(&run(&args), &["does not exist"]);
+        assert!(!d.join("no").exists(), "{args:?} created a folder");
+    }
+    let _ = std::fs::remove_dir_all(&d);
+}
