@@ -216,3 +216,67 @@ fn every_command_refuses_an_output_whose_folder_is_missing() {
     }
     let _ = std::fs::remove_dir_all(&d);
 }
+
+/// The smallest admissible step no longer allocates gigabytes: a job whose recorded cycle
+/// would exceed the memory budget is refused before any work, naming the budget.
+#[test]
+fn a_step_sized_buffer_beyond_the_memory_budget_is_refused_before_any_work() {
+    let d = temp("budget");
+    let o = run(&[
+        "optimize",
+        "--evals",
+        "16",
+        "--step",
+        "1e-6",
+        "--quiet",
+        "--out",
+        s(&d.join("o.json")),
+    ]);
+    refused(&o, &["bytes of memory", "5e8 allowed"]);
+    assert!(!d.join("o.json").exists());
+    let _ = std::fs::remove_dir_all(&d);
+}
+
+/// A job's gait reference with a coefficient of 1e300 is refused naming it (it printed
+/// "RMS 0.00°" and wrote `null` before), and so is a sweep subject's, before any file.
+#[test]
+fn an_absurd_gait_reference_coefficient_is_refused_naming_it() {
+    let d = temp("reference");
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let mut reference: serde_json::Value = serde_json::from_str(
+        &std::fs::read_to_string(root.join("data/gait_reference.json")).unwrap(),
+    )
+    .unwrap();
+    reference["signals"]["psi_d_rad"]["series"]["a0"] = serde_json::json!(1e300);
+    let job = serde_json::json!({"case": {"reference": reference}, "cmaes": {"max_evals": 16}});
+    let job_path = d.join("job.json");
+    std::fs::write(&job_path, job.to_string()).unwrap();
+    let out = d.join("o.json");
+    refused(
+        &run(&[
+            "optimize",
+            "--job",
+            s(&job_path),
+            "--quiet",
+            "--out",
+            s(&out),
+        ]),
+        &["psi_d_rad.a0"],
+    );
+    assert!(!out.exists());
+    let ref_path = d.join("ref.json");
+    std::fs::write(&ref_path, reference.to_string()).unwrap();
+    let spec = d.join("spec.json");
+    std::fs::write(
+        &spec,
+        r#"{"abilities": [0.5], "subjects": [{"label": "p1", "reference": "ref.json"}], "budget": 20}"#,
+    )
+    .unwrap();
+    let sweep = d.join("sweep");
+    refused(
+        &run(&["sweep", s(&spec), "--out", s(&sweep)]),
+        &["psi_d_rad.a0"],
+    );
+    assert!(!sweep.exists());
+    let _ = std::fs::remove_dir_all(&d);
+}

@@ -92,7 +92,18 @@ pub fn stored(dir: &Path, job: &PlannedJob) -> Stored {
 /// Write the result of `job` whole or not at all.
 pub fn write_result(dir: &Path, job: &PlannedJob, result: &OptimizeResult) -> Result<()> {
     let path = result_path(dir, &job.hash);
-    write_text(&path, &to_json(&path, result)?)
+    write_text(&path, &to_json(&path, result)?)?;
+    // Read back what was written: a result that would not be taken as done on a rerun (a
+    // non-finite number written as null, say) is an error now, not a job run forever.
+    match stored(dir, job) {
+        Stored::Done(_) => Ok(()),
+        Stored::Missing => Err(Error::io(&path)(std::io::Error::other(
+            "vanished after writing",
+        ))),
+        Stored::Unusable(why) => Err(Error::io(&path)(std::io::Error::other(format!(
+            "the result written {why}"
+        )))),
+    }
 }
 
 /// Write the hashes an engine is to run, one per line.

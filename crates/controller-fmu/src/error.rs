@@ -9,6 +9,12 @@ pub enum ControllerError {
         /// The variable.
         name: String,
     },
+    /// An output that is not finite (cannot happen within the declared bounds).
+    #[error("`{name}` is not finite")]
+    TorqueNotFinite {
+        /// The output.
+        name: String,
+    },
     /// A deserialized state with a value the variable table does not admit.
     #[error("the FMU state is invalid: {0}")]
     StateValue(fmi_glue::Error),

@@ -179,7 +179,17 @@ impl FmuModel for HipController {
             Access::Time => self.time_s,
             Access::Param(id) => self.param(id),
             Access::Input(id) => self.inputs[id.index()],
-            Access::Torque(k) => hip_torque(&self.gains(), &self.measured())[k],
+            Access::Torque(k) => {
+                // Bounded inputs and gains keep the law finite; never an infinite torque with
+                // fmi2OK all the same.
+                let tau = hip_torque(&self.gains(), &self.measured())[k];
+                if !tau.is_finite() {
+                    return Err(ControllerError::TorqueNotFinite {
+                        name: v.name.clone(),
+                    });
+                }
+                tau
+            }
         })
     }
 

@@ -16,6 +16,18 @@ pub const ANGLES: [&str; 3] = ["psi", "theta", "phi"];
 /// N-frame axis names.
 pub const AXES: [&str; 3] = ["x", "y", "z"];
 
+/// Largest |angle| of a pelvis or reference angle input (rad): two turns, far beyond any gait
+/// (the pelvis FMU stops as diverged at its divergence limit, at most a quarter turn).
+pub const MAX_ANGLE_RAD: f64 = 2.0 * std::f64::consts::TAU;
+/// Largest |rate| of a pelvis or reference rate input (rad/s).
+pub const MAX_RATE_RAD_S: f64 = 1000.0;
+/// Largest |τ_d| input (N·m): the pelvis FMU's bound of its hip torque input.
+pub const MAX_TORQUE_NM: f64 = 10_000.0;
+/// Largest proportional gain (N·m/rad): 40× the default's largest.
+pub const MAX_KP_NM_PER_RAD: f64 = 1.0e6;
+/// Largest derivative gain (N·m·s/rad).
+pub const MAX_KD_NMS_PER_RAD: f64 = 1.0e5;
+
 /// The parameters, in table order.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum ParamId {
@@ -106,7 +118,11 @@ fn param(name: String, unit: Option<&'static str>, d: String, id: ParamId, start
     Variable {
         start: Some(start),
         min: Some(0.0),
-        max: (id == ParamId::Ability).then_some(1.0),
+        max: Some(match id {
+            ParamId::Ability => 1.0,
+            ParamId::Kp(_) => MAX_KP_NM_PER_RAD,
+            ParamId::Kd(_) => MAX_KD_NMS_PER_RAD,
+        }),
         ..row(
             name,
             Causality::Parameter,
@@ -119,8 +135,15 @@ fn param(name: String, unit: Option<&'static str>, d: String, id: ParamId, start
 }
 
 fn input(name: String, unit: &'static str, d: String, id: InputId) -> Variable {
+    let bound = match id {
+        InputId::Angle(_) | InputId::RefAngle(_) => MAX_ANGLE_RAD,
+        InputId::Rate(_) | InputId::RefRate(_) => MAX_RATE_RAD_S,
+        InputId::TauD(_) => MAX_TORQUE_NM,
+    };
     Variable {
         start: Some(0.0),
+        min: Some(-bound),
+        max: Some(bound),
         ..row(
             name,
             Causality::Input,

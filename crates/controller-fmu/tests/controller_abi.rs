@@ -230,3 +230,68 @@ fn fmu_state_get_set_serialize() {
     assert!(s.is_null());
     assert_eq!(b.free_state(&mut sb), OK);
 }
+
+/// Issue 21: `pelvis.psi = 1e308` gave `hip.torque_z = -inf` with fmi2OK. Every input and
+/// gain is bounded now (refused naming it), and at the extremes of every bound the torque is
+/// finite.
+#[test]
+fn inputs_and_gains_are_bounded_and_the_torque_is_never_infinite() {
+    for (name, value) in [
+        ("pelvis.psi", 1e308),
+        ("reference.psi", 1e306),
+        ("pelvis.theta_dot", -1e300),
+        ("hip.torque_needed_x", 1e300),
+        ("gain.kp_psi", 1e300),
+        ("gain.kd_phi", 1e300),
+    ] {
+        let i = instance();
+        i.init(0.0, None);
+        assert_eq!(i.set_reals_by(&[name], &[value]), ERROR, "{name} = {value}");
+        let e = i
+            .messages()
+            .iter()
+            .rev()
+            .find(|m| m.status == ERROR)
+            .map(|m| m.text.clone())
+            .unwrap_or_default();
+        assert!(
+            e.contains(name) && (e.contains("maximum") || e.contains("minimum")),
+            "{e}"
+        );
+    }
+    // Every gain at its maximum, every input at the bound that adds to the torque.
+    let i = instance();
+    i.init(0.0, None);
+    let mut names = Vec::new();
+    let mut vals = Vec::new();
+    for n in ["gain.kp_", "gain.kd_"] {
+        for a in ANGLES {
+            names.push(format!("{n}{a}"));
+            vals.push(if n == "gain.kp_" { 1e6 } else { 1e5 });
+        }
+    }
+    for (prefix, suffix, bound) in [
+        ("reference.", "", 4.0 * std::f64::consts::PI),
+        ("pelvis.", "", -4.0 * std::f64::consts::PI),
+        ("reference.", "_dot", 1000.0),
+        ("pelvis.", "_dot", -1000.0),
+    ] {
+        for n in self::names(prefix, suffix) {
+            names.push(n);
+            vals.push(bound);
+        }
+    }
+    for x in ["x", "y", "z"] {
+        names.push(format!("hip.torque_needed_{x}"));
+        vals.push(1e4);
+    }
+    assert_eq!(
+        i.set_reals_by(&strs(&names), &vals),
+        OK,
+        "{:?}",
+        i.messages()
+    );
+    let (s, tau) = i.get_reals_by(&["hip.torque_x", "hip.torque_y", "hip.torque_z"]);
+    assert_eq!(s, OK);
+    assert!(tau.iter().all(|t| t.is_finite()), "{tau:?}");
+}

@@ -519,6 +519,10 @@ pub const MAX_RUN_STEPS: f64 = 1e9;
 pub const MAX_JOB_STEPS: f64 = 1e11;
 /// The most rows a recorded trajectory may hold (≈ 1 GB of outputs).
 pub const MAX_RECORDED_ROWS: f64 = 2e6;
+/// Memory budget of a recorded trajectory held in memory (bytes): 512 MiB. The optimum's one
+/// recorded cycle (its springs and dampers) has one row per RK4 step, so a job whose cycle
+/// would need more is refused before any work, naming this budget.
+pub const RECORD_BUDGET_BYTES: f64 = 512.0 * 1024.0 * 1024.0;
 
 /// The pelvis angles in the order of q = (ψ, θ, φ): identifiers used in every name
 /// (`psi`, `theta`, `phi`).
@@ -587,6 +591,33 @@ impl fmt::Display for Named {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         f.write_str(&self.name())
     }
+}
+
+/// Largest |value| of a gait reference angle (pelvis rotations ψ_d, θ_d, φ_d and the leg
+/// angles; rad): π, half a turn either way. A larger angle is not a gait (a trial in degrees
+/// read as radians, a typing error).
+pub const REFERENCE_ANGLE_BOUND_RAD: f64 = std::f64::consts::PI;
+
+/// Largest |value| of a gait reference COM excursion about its mean (m): 1 m (walking moves
+/// the pelvis COM by centimetres).
+pub const REFERENCE_COM_BOUND_M: f64 = 1.0;
+
+/// The bound B of the gait reference signal `signal` (its name in the coefficient file:
+/// `*_m` a COM excursion, else an angle in rad): every value of the signal lies in [−B, B].
+pub fn reference_signal_bound(signal: &str) -> f64 {
+    if signal.ends_with("_m") {
+        REFERENCE_COM_BOUND_M
+    } else {
+        REFERENCE_ANGLE_BOUND_RAD
+    }
+}
+
+/// The range of one Fourier coefficient of a signal bounded by `bound` (its unit): the mean
+/// a0 lies in [−B, B] and a harmonic's a_k, b_k in [−2B, 2B] (|a_k| = |2∫ y cos 2πks ds| ≤ 2B),
+/// so every coefficient of a bounded signal is admissible and no coefficient is unbounded.
+pub fn reference_coefficient_range(bound: f64, mean: bool) -> Range {
+    let b = if mean { bound } else { 2.0 * bound };
+    Range::new(-b, b)
 }
 
 /// Whether `v` is a finite value in `range` (the quantity's unit), as a typed error naming the

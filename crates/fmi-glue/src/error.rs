@@ -138,6 +138,17 @@ pub enum Error {
         /// The variable's enumeration type.
         enum_type: &'static EnumType,
     },
+    /// An FMI 2.0 Boolean that is neither fmi2False (0) nor fmi2True (1): refused rather than
+    /// read as true (FMI 3.0's `bool` can hold nothing else).
+    #[error("`{name}` = {value}: a Boolean is fmi2False (0) or fmi2True (1)")]
+    NotABoolean {
+        /// The variable's name.
+        name: String,
+        /// Its value reference.
+        vr: u32,
+        /// The value given.
+        value: f64,
+    },
     /// A value below the variable's minimum.
     #[error("`{name}` = {value}{} is below its minimum {min}{}", Unit(.unit), Unit(.unit))]
     BelowMinimum {

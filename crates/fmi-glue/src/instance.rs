@@ -421,7 +421,8 @@ impl<M: FmuModel> Instance<M> {
         }
     }
 
-    /// `fmi2SetReal` / `fmi2SetInteger` / `fmi2SetBoolean` (booleans as 0/1). The call is
+    /// `fmi2SetReal` / `fmi2SetInteger` / `fmi2SetBoolean` (booleans 0 or 1, anything else
+    /// refused: [`Error::NotABoolean`]). The call is
     /// atomic: every value is checked first (type, causality, variability, min/max), then the
     /// model applies them all or, on error, none.
     pub fn set_values<T: SetValue>(
@@ -434,7 +435,15 @@ impl<M: FmuModel> Instance<M> {
         for (&vr, &val) in vrs.iter().zip(vals) {
             let v = lookup(vars, vr, family)?;
             self.check_settable(v)?;
-            v.check_value(normalize(family, val.as_f64()))?;
+            let x = val.as_f64();
+            if family == Family::Boolean && x != 0.0 && x != 1.0 {
+                return Err(Error::NotABoolean {
+                    name: v.name.clone(),
+                    vr,
+                    value: x,
+                });
+            }
+            v.check_value(normalize(family, x))?;
         }
         let values = vrs
             .iter()

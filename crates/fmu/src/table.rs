@@ -5,11 +5,14 @@ use crate::outputs::OutputId;
 use crate::params::{ParamId, Params};
 use crate::variables::{
     Access, Causality, Initial, LocalId, VarType, Variability, Variable, ANGLE_NAMES, AXES,
-    GRAVITY_M_S2, MAX_SUBJECT_MASS_KG, N_RODS, PRESET, SIDE,
+    GRAVITY_M_S2, MAX_INPUT_HIP_TORQUE_NM, MAX_INPUT_SUPPORT_FORCE_N, MAX_SUBJECT_MASS_KG, N_RODS,
+    PRESET, SIDE,
 };
 use fmi_glue::units::display_unit;
 use pelvic_core::model::gait_params::{coefficient_ids, Coefficient};
-use pelvic_core::quantity::{CaseValue, DesignValue, Named, Quantity, RodValue, Unit, ABILITY};
+use pelvic_core::quantity::{
+    self, CaseValue, DesignValue, Named, Quantity, RodValue, Unit, ABILITY,
+};
 
 /// `tunable` for values a fitted device or a running experiment may change, else `fixed`.
 fn variability_of(q: &Quantity) -> Variability {
@@ -214,8 +217,8 @@ pub(crate) fn build() -> Vec<Variable> {
             unit: Some("N.m"),
             display_unit: None,
             start: Some(0.0),
-            min: None,
-            max: None,
+            min: Some(-MAX_INPUT_HIP_TORQUE_NM),
+            max: Some(MAX_INPUT_HIP_TORQUE_NM),
             nominal: Some(10.0),
             access: Access::Input(k),
         });
@@ -233,8 +236,8 @@ pub(crate) fn build() -> Vec<Variable> {
         unit: Some("N"),
         display_unit: None,
         start: Some(0.0),
-        min: None,
-        max: None,
+        min: Some(-MAX_INPUT_SUPPORT_FORCE_N),
+        max: Some(MAX_INPUT_SUPPORT_FORCE_N),
         nominal: Some(100.0),
         access: Access::Input(3),
     });
@@ -271,7 +274,15 @@ pub(crate) fn build() -> Vec<Variable> {
                 c.unit()
             ),
             Some(c.unit()),
-            (None, None),
+            {
+                // The quantity table's bound of the signal, and of this coefficient.
+                let bound = quantity::reference_signal_bound(c.signal_name());
+                let r = quantity::reference_coefficient_range(
+                    bound,
+                    matches!(c.coefficient, Coefficient::Mean),
+                );
+                (Some(r.lower), Some(r.upper))
+            },
             None,
             ParamId::GaitCoefficient(c),
         );

@@ -32,6 +32,12 @@ pub const N_INPUTS: usize = 4;
 /// Largest subject mass accepted by [`Subject::from_mass_height`] (kg); sets the declared
 /// maximum of `device.f_g` (the subject's body weight is checked at initialization).
 pub(crate) const MAX_SUBJECT_MASS_KG: f64 = CaseValue::Mass.quantity().admissible.upper;
+/// Largest |component| of the external stance-hip torque input (N·m): fifty times a healthy
+/// stance hip's peak torque of the heaviest subject.
+pub(crate) const MAX_INPUT_HIP_TORQUE_NM: f64 = 10_000.0;
+/// Largest |value| of the extra support force input (N): ten times the heaviest subject's
+/// body weight at the FMU's gravity.
+pub(crate) const MAX_INPUT_SUPPORT_FORCE_N: f64 = 10.0 * MAX_SUBJECT_MASS_KG * GRAVITY_M_S2;
 /// Gravity of the FMU's model (m/s²), `Options::default()`.
 pub(crate) const GRAVITY_M_S2: f64 = 9.81;
 

@@ -130,6 +130,64 @@ pub const SIGNAL_NAMES: [&str; 9] = [
     "knee_flexion_rad",
 ];
 
+/// Phases at which a reference signal's bound is checked (a series of 24 harmonics is
+/// sampled 10 times per shortest period).
+const BOUND_CHECK_PHASES: usize = 240;
+
+/// Refuse a reference signal with a non-finite coefficient, a coefficient outside its range
+/// (`quantity::reference_coefficient_range`) or a value beyond its bound
+/// (`quantity::reference_signal_bound`), naming the signal and the coefficient.
+pub fn check_signal_bounds(name: &str, ser: &FourierSeries) -> Result<(), ModelError> {
+    let bound = crate::quantity::reference_signal_bound(name);
+    let unit = if name.ends_with("_m") { "m" } else { "rad" };
+    let coefficients = std::iter::once(("a0".to_string(), ser.a0, true))
+        .chain(
+            ser.a
+                .iter()
+                .enumerate()
+                .map(|(k, &v)| (format!("a[{}]", k + 1), v, false)),
+        )
+        .chain(
+            ser.b
+                .iter()
+                .enumerate()
+                .map(|(k, &v)| (format!("b[{}]", k + 1), v, false)),
+        );
+    for (which, v, mean) in coefficients {
+        let r = crate::quantity::reference_coefficient_range(bound, mean);
+        if !v.is_finite() {
+            return Err(ModelError::NotFinite {
+                name: format!("{name}.{which}"),
+                value: v,
+            });
+        }
+        if !r.contains(v) {
+            return Err(ModelError::InvalidParameter {
+                name: format!("{name}.{which}"),
+                value: v,
+                reason: format!(
+                    "a gait reference coefficient must lie in [{}, {}] {unit}",
+                    r.lower, r.upper
+                ),
+            });
+        }
+    }
+    for i in 0..BOUND_CHECK_PHASES {
+        let phase = i as f64 / BOUND_CHECK_PHASES as f64;
+        let y = ser.value(phase);
+        if y.is_nan() || y.abs() > bound {
+            return Err(ModelError::InvalidParameter {
+                name: name.into(),
+                value: y,
+                reason: format!(
+                    "the gait reference signal reaches this value at phase {phase:.3}; it must stay within ±{bound} {unit}"
+                ),
+            });
+        }
+    }
+    Ok(())
+}
+
 /// The left leg's own signals of a trial fitted without symmetrisation (hip flexion, hip
 /// adduction, knee flexion, rad, in the right stride's time base).
 pub const LEFT_LEG_SIGNAL_NAMES: [&str; 3] = [
@@ -239,16 +297,7 @@ impl GaitReference {
                     ),
                 });
             }
-            if let Some(v) = std::iter::once(&ser.a0)
-                .chain(&ser.a)
-                .chain(&ser.b)
-                .find(|v| !v.is_finite())
-            {
-                return Err(ModelError::NotFinite {
-                    name: name.clone(),
-                    value: *v,
-                });
-            }
+            check_signal_bounds(name, ser)?;
         }
         let max_h = coeffs
             .signals

@@ -127,6 +127,19 @@ impl OptimizeJob {
             self.cycles_per_evaluation(),
             quantity::MAX_JOB_STEPS,
         )?;
+        // The optimum's recorded cycle: one row per step, within the memory budget.
+        let row_bytes = std::mem::size_of::<crate::sim::Outputs>()
+            + crate::model::device::MAX_RODS
+                * std::mem::size_of::<crate::model::springs::SpringState>();
+        let bytes = (self.case.steps_per_cycle() + 1.0) * row_bytes as f64;
+        if bytes > quantity::RECORD_BUDGET_BYTES {
+            return Err(ModelError::TooMuchWork {
+                what: "the optimum's recorded cycle",
+                amount: bytes,
+                unit: "bytes of memory",
+                limit: quantity::RECORD_BUDGET_BYTES,
+            });
+        }
         Ok(())
     }
 }

@@ -27,7 +27,13 @@ impl SimContext {
         config.validate()?;
         let half = 0.5 * model.period();
         let steps = Self::steps_for(half, config.max_step_s);
-        let table = tabulate.then(|| GaitTable::new(&model, steps));
+        // Within its memory budget only (sim::table::GAIT_TABLE_BUDGET_BYTES); without it the
+        // simulators compute the same samples step by step.
+        let table = if tabulate {
+            GaitTable::new(&model, steps)
+        } else {
+            None
+        };
         // J_cap by the trapezoidal rule on a periodic integrand (spectrally accurate).
         let n = 4000;
         let period = model.period();

@@ -26,4 +26,4 @@ pub use model_exchange::{ME_ANGLE_INDICATORS, ME_STATES};
 pub use output::{Output, Outputs};
 pub use run::{CycleStats, RunSummary, Status};
 pub use simulator::{SimSnapshot, Simulator};
-pub use table::GaitTable;
+pub use table::{GaitTable, GAIT_TABLE_BUDGET_BYTES};

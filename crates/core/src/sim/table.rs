@@ -13,13 +13,31 @@ pub struct GaitTable {
     samples: Vec<TimeSample>,
 }
 
+/// The memory budget of one gait table (bytes): 256 MiB, a table of about 460 000 samples
+/// (the default step of 7.2 ms needs 600). A finer step is not tabulated: its simulators
+/// compute the same samples step by step (slower, in constant memory), so no allocation grows
+/// with 1/step.
+pub const GAIT_TABLE_BUDGET_BYTES: usize = 256 * 1024 * 1024;
+
 impl GaitTable {
-    /// Tabulate `model` with `steps_per_half` steps per half cycle.
-    pub fn new(model: &Model, steps_per_half: usize) -> GaitTable {
+    /// Bytes of the table of `steps_per_half` steps per half cycle.
+    pub fn bytes(steps_per_half: usize) -> usize {
+        steps_per_half
+            .saturating_mul(6)
+            .saturating_mul(std::mem::size_of::<TimeSample>())
+    }
+
+    /// Tabulate `model` with `steps_per_half` steps per half cycle, or `None` when the table
+    /// would exceed [`GAIT_TABLE_BUDGET_BYTES`] or the memory cannot be reserved.
+    pub fn new(model: &Model, steps_per_half: usize) -> Option<GaitTable> {
+        if Self::bytes(steps_per_half) > GAIT_TABLE_BUDGET_BYTES {
+            return None;
+        }
         let period = model.period();
         let half = 0.5 * period;
         let h = half / steps_per_half as f64;
-        let mut samples = Vec::with_capacity(2 * steps_per_half * 3);
+        let mut samples = Vec::new();
+        samples.try_reserve_exact(2 * steps_per_half * 3).ok()?;
         for j in 0..2usize {
             let side = Side::of_half_cycle(j as i64);
             let start = j as f64 * half;
@@ -35,10 +53,10 @@ impl GaitTable {
                 samples.push(model.time_sample(tb, side));
             }
         }
-        GaitTable {
+        Some(GaitTable {
             steps_per_half,
             samples,
-        }
+        })
     }
 
     /// Samples (start, middle, end) of step `k` of half cycle `half_index` (any integer; even =
@@ -48,5 +66,22 @@ impl GaitTable {
         let j = half_index.rem_euclid(2) as usize;
         let i = (j * self.steps_per_half + k) * 3;
         &self.samples[i..i + 3]
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_table_beyond_its_memory_budget_is_not_built() {
+        let model = Model::default_model();
+        // The default step: tabulated.
+        assert!(GaitTable::new(&model, 100).is_some());
+        // The smallest admissible step, 1e-6 s at T = 1.44 s: 720 000 steps per half cycle,
+        // 2.5 GB before; not tabulated now (the simulators compute the samples step by step).
+        let steps = 720_000;
+        assert!(GaitTable::bytes(steps) > GAIT_TABLE_BUDGET_BYTES);
+        assert!(GaitTable::new(&model, steps).is_none());
     }
 }
