@@ -280,3 +280,52 @@ fn an_absurd_gait_reference_coefficient_is_refused_naming_it() {
     assert!(!sweep.exists());
     let _ = std::fs::remove_dir_all(&d);
 }
+
+/// A trial in degrees under `inDegrees=no` (OpenSim's RRA/Kinematics quirk) is refused with
+/// the likely cause and the way out; `--in-degrees yes` overrides the header and fits it.
+#[test]
+fn a_trial_in_degrees_that_says_radians_is_refused_and_in_degrees_overrides_the_header() {
+    let d = temp("degrees");
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("data/raw/opensim");
+    let text = std::fs::read_to_string(root.join("subject01_walk1_ik.mot")).unwrap();
+    let ik = d.join("ik.mot");
+    std::fs::write(&ik, text.replacen("inDegrees=yes", "inDegrees=no", 1)).unwrap();
+    let grf = root.join("subject01_walk1_grf.mot");
+    refused(
+        &run(&["gait", s(&ik), "--grf", s(&grf)]),
+        &["beyond ±2π rad", "inDegrees=no", "--in-degrees yes"],
+    );
+    let o = run(&["gait", s(&ik), "--grf", s(&grf), "--in-degrees", "yes"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    // One absurd sample in an honest file is refused too, naming its line and column.
+    let mut lines: Vec<String> = text.lines().map(String::from).collect();
+    let row = lines.iter().position(|l| l.starts_with("time")).unwrap() + 5;
+    let mut cols: Vec<String> = lines[row].split_whitespace().map(String::from).collect();
+    cols[1] = "1e308".into();
+    lines[row] = cols.join("\t");
+    let bad = d.join("bad.mot");
+    std::fs::write(&bad, lines.join("\n")).unwrap();
+    refused(
+        &run(&["gait", s(&bad), "--grf", s(&grf)]),
+        &["pelvis_tilt", &format!("line {}", row + 1)],
+    );
+    let _ = std::fs::remove_dir_all(&d);
+}
+
+/// Negative numbers are values, not flags: they reach the checks that name them.
+#[test]
+fn negative_numbers_are_accepted_as_values() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("data/raw/opensim");
+    let (ik, grf) = (
+        root.join("subject01_walk1_ik.mot"),
+        root.join("subject01_walk1_grf.mot"),
+    );
+    refused(
+        &run(&["gait", s(&ik), "--grf", s(&grf), "--threshold", "-1"]),
+        &["--threshold: -1 N"],
+    );
+    refused(
+        &run(&["gait", s(&ik), "--heel-strikes", "-1,0.6"]),
+        &["heel strike at -1 s"],
+    );
+}

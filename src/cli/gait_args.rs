@@ -39,21 +39,43 @@ pub(crate) struct EventArgs {
         long,
         value_name = "T1,T2,...",
         value_delimiter = ',',
-        conflicts_with = "grf"
+        conflicts_with = "grf",
+        allow_hyphen_values = true
     )]
     heel_strikes: Option<Vec<f64>>,
     /// Heel-strike threshold of the vertical ground force (N; default 20).
-    #[arg(long, value_name = "N", requires = "grf")]
+    #[arg(
+        long,
+        value_name = "N",
+        requires = "grf",
+        allow_negative_numbers = true
+    )]
     threshold: Option<f64>,
     /// Symmetrise the trial as MODEL.md §3 (`--symmetric=false`: its own left/right halves;
     /// default on for `study`, off otherwise).
     #[arg(long, value_name = "BOOL", num_args = 0..=1, default_missing_value = "true")]
     symmetric: Option<bool>,
+    /// Whether the trial's angles are in degrees, overriding its `inDegrees` header (OpenSim's
+    /// RRA/Kinematics tools write `inDegrees=no` over degrees).
+    #[arg(long, value_name = "yes|no", value_parser = parse_yes_no)]
+    in_degrees: Option<bool>,
+}
+
+/// `yes` or `no`, as the Storage header writes it.
+fn parse_yes_no(s: &str) -> std::result::Result<bool, String> {
+    match s {
+        "yes" => Ok(true),
+        "no" => Ok(false),
+        _ => Err(format!("`{s}`: expected yes or no")),
+    }
 }
 
 impl EventArgs {
     fn is_given(&self) -> bool {
-        self.grf.is_some() || self.heel_strikes.is_some() || self.symmetric.is_some()
+        self.grf.is_some()
+            || self.heel_strikes.is_some()
+            || self.symmetric.is_some()
+            || self.in_degrees.is_some()
     }
 }
 
@@ -79,7 +101,7 @@ impl GaitArgs {
             None if self.events.is_given() => Err(TrialError::BadOption {
                 name: "gait",
                 reason:
-                    "--grf, --heel-strikes and --symmetric describe a trial given by --gait IK.mot"
+                    "--grf, --heel-strikes, --symmetric and --in-degrees describe a trial given by --gait IK.mot"
                         .into(),
             }
             .into()),
@@ -107,7 +129,10 @@ impl EventArgs {
         }
         let mut case = case_args.case();
         case.validate()?;
-        let ik = storage(ik_path)?;
+        let mut ik = storage(ik_path)?;
+        if let Some(d) = self.in_degrees {
+            ik.in_degrees = Some(d);
+        }
         let mut force = None;
         let (heel_strikes, events) = match (&self.grf, &self.heel_strikes) {
             (Some(grf_path), _) => {

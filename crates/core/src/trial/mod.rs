@@ -93,6 +93,49 @@ pub enum TrialError {
         /// The one before it (s).
         previous_s: f64,
     },
+    /// A rotational coordinate beyond ±2π rad (after the header's unit): not a gait, most
+    /// likely degrees under a header that says radians.
+    #[error("{file}, line {line}: `{column}` = {value_rad:.3} rad ({value_deg:.1}°) is beyond ±2π rad, not a gait; {hint}")]
+    ImplausibleAngle {
+        /// Which file.
+        file: &'static str,
+        /// Line (1-based).
+        line: usize,
+        /// The column.
+        column: String,
+        /// The value as read, in radians.
+        value_rad: f64,
+        /// The same in degrees.
+        value_deg: f64,
+        /// The likely cause and the way out.
+        hint: String,
+    },
+    /// A translation beyond ±10 km: not a gait.
+    #[error("{file}, line {line}: `{column}` = {value_m} m is beyond ±{limit_m} m, not a gait")]
+    ImplausibleTranslation {
+        /// Which file.
+        file: &'static str,
+        /// Line (1-based).
+        line: usize,
+        /// The column.
+        column: String,
+        /// The value (m).
+        value_m: f64,
+        /// The bound (m).
+        limit_m: f64,
+    },
+    /// A fitted angle signal whose residual against the trial's mean stride is tens of degrees.
+    #[error("the fit of `{signal}` misses the trial's mean stride by {rms_deg:.1}° RMS (more than {limit_deg}°), not a gait reference; {hint}")]
+    ImplausibleFit {
+        /// The signal.
+        signal: String,
+        /// Its residual (deg).
+        rms_deg: f64,
+        /// The bound (deg).
+        limit_deg: f64,
+        /// The likely cause and the way out.
+        hint: String,
+    },
     /// A bad option of the import.
     #[error("--{name}: {reason}")]
     BadOption {

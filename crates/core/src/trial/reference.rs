@@ -159,6 +159,29 @@ fn slope(x: &[f64], y: &[f64]) -> f64 {
     num / den
 }
 
+/// Largest |rotation| of a trial's coordinate (rad): one full turn either way. OpenSim's
+/// RRA/Kinematics tools write `inDegrees=no` over values in degrees; those exceed this at once.
+pub const MAX_TRIAL_ROTATION_RAD: f64 = std::f64::consts::TAU;
+
+/// Largest |translation| of a trial's pelvis (m): 10 km.
+pub const MAX_TRIAL_TRANSLATION_M: f64 = 10_000.0;
+
+/// Largest RMS residual of a fitted angle signal against the trial's mean stride (rad): 20°
+/// (a real trial's residual is below a degree at 8 harmonics; a trial in degrees read as
+/// radians misses by 47–61°).
+pub const MAX_FIT_RESIDUAL_RAD: f64 = 20.0 * std::f64::consts::PI / 180.0;
+
+/// The likely cause of an implausible trial and the way out.
+fn unit_hint(header_says_radians: bool) -> String {
+    if header_says_radians {
+        "the header says inDegrees=no, but the values look like degrees (OpenSim's RRA and \
+         Kinematics tools write inDegrees=no over degrees): rerun with --in-degrees yes"
+            .into()
+    } else {
+        "check the file's angles and its inDegrees header (--in-degrees yes|no overrides it)".into()
+    }
+}
+
 /// Fit the gait reference of the kinematics `ik` with the right heel strikes
 /// `heel_strikes_s` (s, every one inside the kinematics).
 pub fn fit_trial(
@@ -181,14 +204,45 @@ pub fn fit_trial(
             .map(|v| v * scale)
             .collect())
     };
+    let hint = unit_hint(ik.in_degrees == Some(false));
+    // Every measured sample bounded: rotations within ±2π rad, translations within ±10 km.
+    let plausible = |name: &str, v: Vec<f64>, rotation: bool| -> Result<Vec<f64>, TrialError> {
+        for (i, &x) in v.iter().enumerate() {
+            let line = ik.row_lines.get(i).copied().unwrap_or(0);
+            if rotation && x.abs() > MAX_TRIAL_ROTATION_RAD {
+                return Err(TrialError::ImplausibleAngle {
+                    file: FILE,
+                    line,
+                    column: name.to_string(),
+                    value_rad: x,
+                    value_deg: x.to_degrees(),
+                    hint: hint.clone(),
+                });
+            }
+            if !rotation && x.abs() > MAX_TRIAL_TRANSLATION_M {
+                return Err(TrialError::ImplausibleTranslation {
+                    file: FILE,
+                    line,
+                    column: name.to_string(),
+                    value_m: x,
+                    limit_m: MAX_TRIAL_TRANSLATION_M,
+                });
+            }
+        }
+        Ok(v)
+    };
     let mut pelvis_cols = Vec::with_capacity(6);
     for (j, name) in PELVIS_COLUMNS.iter().enumerate() {
-        pelvis_cols.push(col(name, if j < 3 { deg } else { 1.0 })?);
+        pelvis_cols.push(plausible(
+            name,
+            col(name, if j < 3 { deg } else { 1.0 })?,
+            j < 3,
+        )?);
     }
     let mut leg_cols = Vec::with_capacity(8);
     for names in LEG_COLUMNS {
         for name in names {
-            leg_cols.push(col(name, deg)?);
+            leg_cols.push(plausible(name, col(name, deg)?, true)?);
         }
     }
     let (start_s, end_s) = match (time.first(), time.last()) {
@@ -386,6 +440,14 @@ pub fn fit_trial(
             .sum::<f64>()
             / n as f64)
             .sqrt();
+        if unit == "rad" && rms > MAX_FIT_RESIDUAL_RAD {
+            return Err(TrialError::ImplausibleFit {
+                signal: name.to_string(),
+                rms_deg: rms.to_degrees(),
+                limit_deg: MAX_FIT_RESIDUAL_RAD.to_degrees().round(),
+                hint: hint.clone(),
+            });
+        }
         residual_rms.insert(name.to_string(), rms);
         signals.insert(name.to_string(), sig);
     }
