@@ -329,3 +329,58 @@ fn negative_numbers_are_accepted_as_values() {
         &["heel strike at -1 s"],
     );
 }
+
+/// `report` reads study.json as strictly as every other input: an unknown key is refused.
+#[test]
+fn report_refuses_an_unknown_key_in_study_json() {
+    let d = temp("strict-study");
+    std::fs::write(d.join("study.json"), r#"{"bogus": 1}"#).unwrap();
+    refused(
+        &run(&["report", "--study", s(&d)]),
+        &["study.json", "unknown field `bogus`"],
+    );
+    assert!(!d.join("report.md").exists());
+    let _ = std::fs::remove_dir_all(&d);
+}
+
+/// The result's `termination` is a stable word, not a Rust debug string (`Some(MaxEvals)`).
+#[test]
+fn the_results_termination_is_a_stable_word() {
+    let d = temp("termination");
+    let out = d.join("o.json");
+    let o = run(&[
+        "optimize",
+        "--evals",
+        "16",
+        "--cycles",
+        "1",
+        "--quiet",
+        "--out",
+        s(&out),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let r: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
+    assert_eq!(r["termination"], "max_evals");
+    let _ = std::fs::remove_dir_all(&d);
+}
+
+/// A `case` setting that the Fukuchi subjects set for themselves is refused naming it, not
+/// silently overridden (`stride_time_s: 1e6` was accepted and ignored).
+#[test]
+fn a_case_setting_a_subject_list_overrides_is_refused() {
+    let d = temp("override");
+    let spec = d.join("spec.json");
+    std::fs::write(
+        &spec,
+        r#"{"abilities": [0.5], "subjects": ["fukuchi"], "budget": 20, "case": {"stride_time_s": 1e6}}"#,
+    )
+    .unwrap();
+    let sweep = d.join("sweep");
+    refused(
+        &run(&["sweep", s(&spec), "--out", s(&sweep)]),
+        &["`case.stride_time_s`", "set their own"],
+    );
+    assert!(!sweep.exists());
+    let _ = std::fs::remove_dir_all(&d);
+}

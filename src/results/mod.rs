@@ -25,6 +25,7 @@ pub use validation::{GrfValidation, GrfWindow};
 
 /// Everything the study found.
 #[derive(Clone, Debug, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct StudyResult {
     /// Options used.
     pub options: StudyOptions,

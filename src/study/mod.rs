@@ -96,8 +96,9 @@ struct Setup<'a> {
 /// code changed: the numbers are the study's, the figures stay as they are).
 pub fn rewrite_report(dir: &std::path::Path) -> Result<()> {
     let path = dir.join("study.json");
-    let result: StudyResult =
-        serde_json::from_str(&crate::files::read_text(&path)?).map_err(Error::json(&path))?;
+    // Strict like every other input: an object, no key twice, no unknown key.
+    let result: StudyResult = pelvic_core::json::from_str_strict(&crate::files::read_text(&path)?)
+        .map_err(Error::strict_json(&path))?;
     let bw_n = result.options.case.context(false)?.model.body_weight_n();
     let doc = study_report(&result, bw_n);
     write_text(&dir.join("report.md"), &doc.markdown())?;

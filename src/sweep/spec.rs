@@ -11,7 +11,9 @@
 //! `objective`, `pins` and `cmaes` are copied verbatim into every job (so the sweep follows the
 //! job file's own spelling of them); `budget` is the jobs' `cmaes.max_evals` and `seeds` their
 //! `cmaes.seed`. A subject is `"fukuchi"` (the 8 subjects of the data) or an object: a `label`,
-//! `Case` overrides laid over the spec's `case`, and optionally `reference`, a gait reference
+//! `Case` overrides laid over the spec's `case` (a setting of `case` that a subject list
+//! overrides, such as the Fukuchi subjects' mass, height, stride time and speed, is refused,
+//! never silently replaced), and optionally `reference`, a gait reference
 //! file (the shape of `data/gait_reference.json`, relative to the spec's folder) loaded into the
 //! job's `case.reference` (a file written by `pelvic-assist gait --out` also gives the
 //! trial's stride time and speed, unless the subject sets them).
@@ -179,6 +181,14 @@ fn subject_case(
             Some(inner) => {
                 for key in ["stride_time_s", "belt_speed_m_s"] {
                     if let Some(v) = object.remove(key) {
+                        // The subject's own setting wins; the spec's `case` would be silently
+                        // overridden by the file's: refused, naming it.
+                        if base.contains_key(key) && !overrides.contains_key(key) {
+                            return Err(err(format!(
+                                "it sets {key} (the trial's), which overrides `case.{key}`: remove it from `case`, or set it on the subject"
+                            ))
+                            .into());
+                        }
                         case.insert(key.into(), v);
                     }
                 }
@@ -209,7 +219,20 @@ fn subjects(spec: &SweepSpec, dir: &Path) -> Result<Vec<Subject>> {
         match entry {
             Value::String(s) if s == FUKUCHI => {
                 for f in fukuchi::subjects()? {
-                    let case = subject_case(&f.label, &base, f.case_overrides(), None, dir)?;
+                    let overrides = f.case_overrides();
+                    // A setting of `case` that every Fukuchi subject sets for itself would be
+                    // silently overridden: refused, naming it.
+                    if let Some(key) = overrides.keys().find(|k| base.contains_key(*k)) {
+                        let mut own: Vec<&str> = overrides.keys().map(String::as_str).collect();
+                        own.sort_unstable();
+                        return Err(SweepError::Spec(format!(
+                            "`case.{key}`: the \"{FUKUCHI}\" subjects set their own {} (subject {}); remove it from `case`, or list the subjects as objects",
+                            own.join(", "),
+                            f.label
+                        ))
+                        .into());
+                    }
+                    let case = subject_case(&f.label, &base, overrides, None, dir)?;
                     out.push(Subject {
                         label: f.label,
                         case,

@@ -38,6 +38,43 @@ pub enum Termination {
 }
 
 impl Termination {
+    /// Every reason, in declaration order.
+    pub const ALL: [Termination; 13] = [
+        Self::TargetReached,
+        Self::MaxEvals,
+        Self::UserStop,
+        Self::RunBudget,
+        Self::TolFun,
+        Self::TolFunHist,
+        Self::TolX,
+        Self::TolUpX,
+        Self::Stagnation,
+        Self::ConditionCov,
+        Self::NoEffectAxis,
+        Self::NoEffectCoord,
+        Self::NumericalError,
+    ];
+
+    /// A stable snake_case word for files and reports (`max_evals`, `user_stop`, …), which does
+    /// not change when the enum's Rust spelling does.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Self::TargetReached => "target_reached",
+            Self::MaxEvals => "max_evals",
+            Self::UserStop => "user_stop",
+            Self::RunBudget => "run_budget",
+            Self::TolFun => "tol_fun",
+            Self::TolFunHist => "tol_fun_hist",
+            Self::TolX => "tol_x",
+            Self::TolUpX => "tol_up_x",
+            Self::Stagnation => "stagnation",
+            Self::ConditionCov => "condition_cov",
+            Self::NoEffectAxis => "no_effect_axis",
+            Self::NoEffectCoord => "no_effect_coord",
+            Self::NumericalError => "numerical_error",
+        }
+    }
+
     /// Whether this reason ends the whole optimization (as opposed to one run, which a
     /// restart strategy may follow with another).
     pub fn is_final(self) -> bool {
@@ -120,4 +157,21 @@ pub struct Progress {
     pub restart: usize,
     /// Population size of the current run.
     pub population_size: usize,
+}
+
+#[cfg(test)]
+mod termination_words {
+    use super::Termination;
+
+    #[test]
+    fn every_termination_has_its_own_snake_case_word() {
+        let words: Vec<&str> = Termination::ALL.iter().map(|t| t.as_str()).collect();
+        for w in &words {
+            assert!(w.chars().all(|c| c.is_ascii_lowercase() || c == '_'), "{w}");
+        }
+        let mut unique = words.clone();
+        unique.sort();
+        unique.dedup();
+        assert_eq!(unique.len(), words.len());
+    }
 }

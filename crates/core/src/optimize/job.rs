@@ -218,7 +218,8 @@ pub struct OptimizeResult {
     pub generations: u64,
     /// CMA-ES restarts.
     pub restarts: usize,
-    /// Why the optimizer stopped.
+    /// Why the optimizer stopped: a stable word (`max_evals`, `user_stop`, `target_reached`,
+    /// … `bipop_cmaes::Termination::as_str`; `none` when it did not say).
     pub termination: String,
     /// Stopped by the user (Ctrl-C): the best design so far.
     pub interrupted: bool,
@@ -362,7 +363,10 @@ pub fn run(
         evaluations: es.evaluations(),
         generations: es.generations(),
         restarts: es.restarts(),
-        termination: format!("{:?}", result.termination),
+        termination: result
+            .termination
+            .map_or("none", bipop_cmaes::Termination::as_str)
+            .to_string(),
         interrupted,
         wall_time_s,
         threads: rayon::current_num_threads(),
