@@ -384,3 +384,52 @@ fn a_case_setting_a_subject_list_overrides_is_refused() {
     assert!(!sweep.exists());
     let _ = std::fs::remove_dir_all(&d);
 }
+
+/// Ctrl-C during a study stops without drawing the finished case's figures (that took 8–14 s);
+/// `report --study` draws what is missing later.
+#[test]
+fn an_interrupted_study_skips_its_figures_and_report_draws_them_later() {
+    use std::io::Read;
+    use std::process::Stdio;
+    let dir = temp("study-figures");
+    let out = dir.join("study");
+    let mut child = cli()
+        .args(["study", "--quiet", "--monte-carlo", "5", "--out", s(&out)])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut stdout = child.stdout.take().unwrap();
+    let mut seen = Vec::new();
+    let mut buf = [0u8; 256];
+    while !String::from_utf8_lossy(&seen).contains("case ") {
+        let n = stdout.read(&mut buf).unwrap();
+        assert!(n > 0, "the study ended before its first case");
+        seen.extend_from_slice(&buf[..n]);
+    }
+    std::thread::sleep(std::time::Duration::from_millis(500));
+    let st = Command::new("kill")
+        .args(["-INT", &child.id().to_string()])
+        .status()
+        .unwrap();
+    assert!(st.success());
+    let mut rest = Vec::new();
+    let _ = stdout.read_to_end(&mut rest);
+    assert_eq!(child.wait().unwrap().code(), Some(130));
+    assert!(out.join("ability30_free.result.json").exists());
+    assert!(
+        !out.join("ability30_free_tracking.svg").exists(),
+        "no figure drawn after Ctrl-C"
+    );
+    let o = run(&["report", "--study", s(&out)]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    for f in [
+        "ability30_free_tracking.svg",
+        "ability30_free_tracking.png",
+        "ability30_free_convergence.svg",
+        "ability30_free.trajectory.csv",
+    ] {
+        assert!(out.join(f).exists(), "{f} drawn by report --study");
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}

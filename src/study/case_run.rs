@@ -78,18 +78,49 @@ pub(super) fn run_case(
     write_text(&path, &to_json(&path, &start_values)?)?;
     let path = dir.join(format!("{name}.result.json"));
     write_text(&path, &to_json(&path, &res)?)?;
+    // Ctrl-C: stop at once; `report --study` draws what is missing later (draw_case).
+    if stop.load(std::sync::atomic::Ordering::Relaxed) {
+        log(&format!(
+            "  {name}: trajectories and figures skipped (interrupted; `report --study` draws them)"
+        ));
+        return Ok(res);
+    }
+    draw_case(
+        dir,
+        &setup.ctx,
+        &setup.band,
+        opts.stability_cycles,
+        &name,
+        pc,
+        &res,
+        periodic,
+    )?;
+    Ok(res)
+}
+
+/// The trajectories (`<name>.trajectory.csv`, `.trajectory_<n>cycles.csv`) and figures
+/// (`<name>_tracking`, `_tracking_<n>cycles`, `_convergence`) of a case's optimum `res`.
+#[allow(clippy::too_many_arguments)]
+pub(super) fn draw_case(
+    dir: &std::path::Path,
+    ctx: &std::sync::Arc<pelvic_core::sim::SimContext>,
+    band: &crate::report::plot::Band,
+    stability_cycles: usize,
+    name: &str,
+    pc: &PaperCase,
+    res: &OptimizeResult,
+    periodic: bool,
+) -> Result<()> {
+    let period_s = ctx.model.period();
     // One recording serves both files: the first cycle is its prefix.
-    let (_, rows10, _) = record_cycles(&setup.ctx, &res.design, pc.ability, opts.stability_cycles)?;
-    let rows = first_cycle(&rows10, setup.period_s);
+    let (_, rows10, _) = record_cycles(ctx, &res.design, pc.ability, stability_cycles)?;
+    let rows = first_cycle(&rows10, period_s);
     write_text(
         &dir.join(format!("{name}.trajectory.csv")),
         &trajectory_csv(rows),
     )?;
     write_text(
-        &dir.join(format!(
-            "{name}.trajectory_{}cycles.csv",
-            opts.stability_cycles
-        )),
+        &dir.join(format!("{name}.trajectory_{}cycles.csv", stability_cycles)),
         &trajectory_csv(&rows10),
     )?;
     let title = format!(
@@ -107,16 +138,16 @@ pub(super) fn run_case(
         &format!("{name}_tracking"),
         &title,
         rows,
-        setup.period_s,
-        &setup.band,
+        period_s,
+        band,
     )?;
     tracking_figure(
         dir,
-        &format!("{name}_tracking_{}cycles", opts.stability_cycles),
-        &format!("{title}, {} cycles", opts.stability_cycles),
+        &format!("{name}_tracking_{}cycles", stability_cycles),
+        &format!("{title}, {} cycles", stability_cycles),
         &rows10,
-        setup.period_s,
-        &setup.band,
+        period_s,
+        band,
     )?;
     let (ev, bf): (Vec<f64>, Vec<f64>) = res.history.iter().map(|h| (h[0], h[1])).unzip();
     plot::plot_convergence(
@@ -125,5 +156,5 @@ pub(super) fn run_case(
         &ev,
         &bf,
     )?;
-    Ok(res)
+    Ok(())
 }

@@ -93,13 +93,38 @@ struct Setup<'a> {
 }
 
 /// Write `dir/report.md` and `dir/report.html` again from `dir/study.json` (after the report's
-/// code changed: the numbers are the study's, the figures stay as they are).
+/// code changed: the numbers are the study's, the figures stay as they are), drawing the
+/// trajectories and figures an interrupted study skipped.
 pub fn rewrite_report(dir: &std::path::Path) -> Result<()> {
     let path = dir.join("study.json");
     // Strict like every other input: an object, no key twice, no unknown key.
     let result: StudyResult = pelvic_core::json::from_str_strict(&crate::files::read_text(&path)?)
         .map_err(Error::strict_json(&path))?;
     let bw_n = result.options.case.context(false)?.model.body_weight_n();
+    // What an interrupted study skipped: the trajectories and figures of its finished cases.
+    let missing: Vec<(bool, &crate::results::PaperCase, &OptimizeResult)> = result
+        .cases
+        .iter()
+        .map(|(pc, r)| (false, pc, r))
+        .chain(result.periodic_cases.iter().map(|(pc, r)| (true, pc, r)))
+        .filter(|(_, _, r)| !dir.join(format!("{}_tracking.svg", r.job.name)).exists())
+        .collect();
+    if !missing.is_empty() {
+        let ctx = result.options.case.context(true)?;
+        let band = Band::of_case(&result.options.case);
+        for (periodic, pc, r) in missing {
+            case_run::draw_case(
+                dir,
+                &ctx,
+                &band,
+                result.options.stability_cycles,
+                &r.job.name,
+                pc,
+                r,
+                periodic,
+            )?;
+        }
+    }
     let doc = study_report(&result, bw_n);
     write_text(&dir.join("report.md"), &doc.markdown())?;
     write_text(&dir.join("report.html"), &doc.html())
