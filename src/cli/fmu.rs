@@ -4,9 +4,21 @@ use std::path::Path;
 
 use crate::error::{Error, Result};
 
-/// Write the host-only FMU to `out` (creating its folder) from the cdylib beside this
-/// executable; an archive at `out` that holds another platform is not replaced.
+/// Where `pelvic-assist fmu` writes by default (relative to the working folder): beside, never
+/// over, the portable FMU of `scripts/cross-build.sh` in `target/fmu/`.
+pub(super) const DEFAULT_OUT: &str = "target/fmu/host/PelvicAssist.fmu";
+
+/// Write the host-only FMU to `out` from the cdylib beside this executable; an archive at `out`
+/// that holds another platform is not replaced. The default folder (`target/fmu/host/`) is
+/// created; any other `--out` follows the rule for outputs: its folder must exist.
 pub(super) fn package_fmu(out: &Path) -> Result<()> {
+    if out == Path::new(DEFAULT_OUT) {
+        // The build's own folder (no user path): created with its parents.
+        let folder = Path::new(DEFAULT_OUT).parent().unwrap_or(Path::new("."));
+        std::fs::create_dir_all(folder).map_err(Error::io(folder))?;
+    }
+    // The one rule for outputs: the folder that holds the file must exist.
+    crate::files::check_output_folder(out)?;
     let exe = std::env::current_exe().map_err(Error::CurrentExe)?;
     let dir = exe.parent().ok_or(Error::ExeDir)?;
     let so = dir.join(pelvic_fmu::package::cdylib_name());
@@ -23,9 +35,6 @@ pub(super) fn package_fmu(out: &Path) -> Result<()> {
             existing: existing.iter().map(|p| p.fmi2).collect(),
             new: native,
         });
-    }
-    if let Some(parent) = out.parent().filter(|p| !p.as_os_str().is_empty()) {
-        std::fs::create_dir_all(parent).map_err(Error::io(parent))?;
     }
     pelvic_fmu::package::build_fmu(out, &so).map_err(Error::io(out))?;
     say!(

@@ -158,7 +158,7 @@ enum Command {
     /// also builds it first. The portable FMU is `bash scripts/cross-build.sh`.
     Fmu {
         /// Where to write the FMU (an archive holding other platforms is not replaced).
-        #[arg(long, value_parser = file_arg::<PathBuf>, default_value = "target/fmu/host/PelvicAssist.fmu")]
+        #[arg(long, value_parser = file_arg::<PathBuf>, default_value = fmu::DEFAULT_OUT)]
         out: PathBuf,
     },
     /// A grid of optimizations (abilities × subjects × seeds) from a spec file, on this machine

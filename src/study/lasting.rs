@@ -241,7 +241,7 @@ pub(super) fn run_case(
                 100.0 * pc.ability,
                 100.0 * res.support_fraction_bw,
             );
-            super::case_run::write_outputs(setup, &name, pc.ability, &res, &title)?;
+            super::case_run::write_outputs(setup, &name, pc.ability, &res, &title, log, stop)?;
             let tag = JobTag {
                 replicate,
                 seed,

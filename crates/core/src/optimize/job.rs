@@ -127,11 +127,45 @@ impl OptimizeJob {
             self.cycles_per_evaluation(),
             quantity::MAX_JOB_STEPS,
         )?;
+        // The optimum's recorded cycle: one row per step, within the memory budget.
+        let row_bytes = std::mem::size_of::<crate::sim::Outputs>()
+            + crate::model::device::MAX_RODS
+                * std::mem::size_of::<crate::model::springs::SpringState>();
+        let bytes = (self.case.steps_per_cycle() + 1.0) * row_bytes as f64;
+        if bytes > quantity::RECORD_BUDGET_BYTES {
+            return Err(ModelError::TooMuchWork {
+                what: "the optimum's recorded cycle",
+                amount: bytes,
+                unit: "bytes of memory",
+                limit: quantity::RECORD_BUDGET_BYTES,
+            });
+        }
         Ok(())
     }
 }
 
 impl OptimizeJob {
+    /// Check the job completely, as [`run`] does before any work: [`OptimizeJob::validate`],
+    /// the case's context (its reference), the start design (preset or file) and the pins
+    /// against the design problem. A sweep checks every job this way before it writes a file.
+    pub fn check(&self) -> Result<(), JobError> {
+        self.validate()?;
+        let ctx = self.case.context(true)?;
+        let start = Design::load(&self.start)?;
+        let problem = DesignProblem::with_dampers(
+            ctx,
+            self.ability,
+            self.objective,
+            &start,
+            &self.pins,
+            self.dampers,
+        )?;
+        if problem.free.is_empty() {
+            return Err(JobError::AllPinned);
+        }
+        Ok(())
+    }
+
     /// Gait cycles one evaluation simulates at most: the objective's cycles, or for the
     /// stable objective the cycle maps of a periodic-gait search at most (1 + 3 plain +
     /// 25 Newton iterations of 6 + 7 + a final 6) with the cycle from the reference and the one
@@ -184,7 +218,8 @@ pub struct OptimizeResult {
     pub generations: u64,
     /// CMA-ES restarts.
     pub restarts: usize,
-    /// Why the optimizer stopped.
+    /// Why the optimizer stopped: a stable word (`max_evals`, `user_stop`, `target_reached`,
+    /// … `bipop_cmaes::Termination::as_str`; `none` when it did not say).
     pub termination: String,
     /// Stopped by the user (Ctrl-C): the best design so far.
     pub interrupted: bool,
@@ -328,7 +363,10 @@ pub fn run(
         evaluations: es.evaluations(),
         generations: es.generations(),
         restarts: es.restarts(),
-        termination: format!("{:?}", result.termination),
+        termination: result
+            .termination
+            .map_or("none", bipop_cmaes::Termination::as_str)
+            .to_string(),
         interrupted,
         wall_time_s,
         threads: rayon::current_num_threads(),
