@@ -27,8 +27,13 @@ fn stored_job(design: &str) -> Result<Option<(Case, f64)>> {
     if Design::preset(design).is_some() {
         return Ok(None);
     }
-    let Ok(text) = std::fs::read_to_string(design) else {
-        return Ok(None); // Design::load names the unreadable file
+    // Bounded like every input (a regular file of at most 64 MiB); Design::load then names an
+    // unreadable one, with the cap.
+    let Ok(text) = atomic_file::read_text_bounded(
+        std::path::Path::new(design),
+        crate::files::JSON_CAP_BYTES,
+    ) else {
+        return Ok(None);
     };
     let Ok(value) = serde_json::from_str::<serde_json::Value>(&text) else {
         return Ok(None);
