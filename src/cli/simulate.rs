@@ -29,10 +29,9 @@ fn stored_job(design: &str) -> Result<Option<(Case, f64)>> {
     }
     // Bounded like every input (a regular file of at most 64 MiB); Design::load then names an
     // unreadable one, with the cap.
-    let Ok(text) = atomic_file::read_text_bounded(
-        std::path::Path::new(design),
-        crate::files::JSON_CAP_BYTES,
-    ) else {
+    let Ok(text) =
+        atomic_file::read_text_bounded(std::path::Path::new(design), crate::files::JSON_CAP_BYTES)
+    else {
         return Ok(None);
     };
     let Ok(value) = serde_json::from_str::<serde_json::Value>(&text) else {
