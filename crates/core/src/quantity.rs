@@ -519,10 +519,11 @@ pub const MAX_RUN_STEPS: f64 = 1e9;
 pub const MAX_JOB_STEPS: f64 = 1e11;
 /// The most rows a recorded trajectory may hold (≈ 1 GB of outputs).
 pub const MAX_RECORDED_ROWS: f64 = 2e6;
-/// Memory budget of a recorded trajectory held in memory (bytes): 512 MiB. The optimum's one
-/// recorded cycle (its springs and dampers) has one row per RK4 step, so a job whose cycle
-/// would need more is refused before any work, naming this budget.
-pub const RECORD_BUDGET_BYTES: f64 = 512.0 * 1024.0 * 1024.0;
+/// Memory budget of a recorded trajectory held in memory (bytes): 5e8 (500 MB, a round number
+/// because the refusal prints it as `5e8`). The optimum's one recorded cycle (its springs and
+/// dampers) has one row per RK4 step, so a job whose cycle would need more is refused before
+/// any work, naming this budget.
+pub const RECORD_BUDGET_BYTES: f64 = 5e8;
 
 /// The pelvis angles in the order of q = (ψ, θ, φ): identifiers used in every name
 /// (`psi`, `theta`, `phi`).
