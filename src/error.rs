@@ -33,6 +33,15 @@ pub enum Error {
         /// The JSON error.
         source: serde_json::Error,
     },
+    /// A result would not read back as written: a number in it is not finite (JSON has no NaN or
+    /// infinity, so serde_json would write `null`). Nothing is written.
+    #[error("{}: not written: a value is not a finite number, it would read back as null ({source})", path.display())]
+    NotFinite {
+        /// The file that was to be written.
+        path: PathBuf,
+        /// Where reading back failed.
+        source: serde_json::Error,
+    },
     /// A JSON input refused by the strict reader (not an object, a key twice, unknown keys).
     #[error("{}: {source}", path.display())]
     StrictJson {

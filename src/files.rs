@@ -57,9 +57,61 @@ pub fn to_json<T: serde::Serialize + ?Sized>(path: &Path, value: &T) -> Result<S
     serde_json::to_string_pretty(value).map_err(Error::json(path))
 }
 
+/// A result as pretty JSON, to be written to `path`, read back before it is returned: serde_json
+/// writes a NaN or an infinity as `null`, which a number field does not read back, so a
+/// non-finite number in a result is an error ([`Error::NotFinite`]) and never a file. (A NaN in
+/// an optional field reads back as "absent", which is what it means there.)
+pub fn result_json<T: serde::Serialize + serde::de::DeserializeOwned>(
+    path: &Path,
+    value: &T,
+) -> Result<String> {
+    let text = to_json(path, value)?;
+    serde_json::from_str::<T>(&text).map_err(|source| Error::NotFinite {
+        path: path.to_path_buf(),
+        source,
+    })?;
+    Ok(text)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[derive(serde::Serialize, serde::Deserialize)]
+    struct Rms {
+        rms_rad: [f64; 3],
+        support_n: f64,
+        optional_rho: Option<f64>,
+    }
+
+    #[test]
+    fn a_result_with_a_non_finite_number_is_refused_not_written_as_null() {
+        let path = Path::new("r.json");
+        let ok = Rms {
+            rms_rad: [0.1, 0.2, 0.3],
+            support_n: 500.0,
+            optional_rho: None,
+        };
+        assert!(result_json(path, &ok).is_ok());
+        for bad in [
+            Rms {
+                rms_rad: [0.1, f64::NAN, 0.3],
+                ..ok
+            },
+            Rms {
+                support_n: f64::INFINITY,
+                ..ok
+            },
+        ] {
+            let e = result_json(path, &bad).unwrap_err().to_string();
+            assert!(
+                e.contains("r.json") && e.contains("not a finite number"),
+                "{e}"
+            );
+            // The plain writer would have written null there.
+            assert!(to_json(path, &bad).unwrap().contains("null"));
+        }
+    }
 
     #[test]
     fn an_atomic_write_leaves_the_whole_file_and_no_temporary() {

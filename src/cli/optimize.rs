@@ -12,7 +12,7 @@ use pelvic_core::optimize::problem::{ObjectiveKind, ObjectiveSpec};
 
 use super::progress::{progress_bar, show, stop_flag};
 use crate::error::{Error, Result};
-use crate::files::{check_output_folder, read_text, to_json, write_text};
+use crate::files::{check_output_folder, read_text, result_json, write_text};
 use pelvic_core::case::Case;
 
 /// Options of `optimize` (each overrides the job file's field).
@@ -161,7 +161,7 @@ pub(super) fn optimize(a: OptimizeArgs, case: &Case, trial: bool) -> Result<()> 
         res.stability.cycles_completed,
         res.stability.floquet_words()
     );
-    write_text(&a.out, &to_json(&a.out, &res)?)?;
+    write_text(&a.out, &result_json(&a.out, &res)?)?;
     say!("wrote {}", a.out.display());
     if res.interrupted {
         return Err(Error::Interrupted {

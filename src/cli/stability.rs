@@ -10,7 +10,7 @@ use pelvic_core::model::Design;
 use pelvic_core::quantity::{self, Named};
 
 use crate::error::Result;
-use crate::files::{check_output_folder, to_json, write_text};
+use crate::files::{check_output_folder, result_json, write_text};
 
 /// Check `design` (preset or file) at pelvic `ability`, with the damper `damper_n_s_per_m`
 /// (N·s/m) on every rod when given; write the report to `out` if given.
@@ -105,7 +105,7 @@ pub(super) fn stability(
         );
     }
     if let Some(path) = out {
-        write_text(path, &to_json(path, &r)?)?;
+        write_text(path, &result_json(path, &r)?)?;
         say!("wrote {}", path.display());
     }
     Ok(())

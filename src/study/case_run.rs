@@ -11,7 +11,7 @@ use pelvic_core::sim::csv::trajectory_csv;
 use super::recording::{first_cycle, record_cycles, tracking_figure};
 use super::Setup;
 use crate::error::Result;
-use crate::files::{to_json, write_text};
+use crate::files::{result_json, write_text};
 use crate::report::plot;
 use crate::results::PaperCase;
 
@@ -112,9 +112,9 @@ pub(super) fn write_outputs(
     start_values.extend(res.design.structured_values());
     start_values.insert(ABILITY.structured_name(), ability);
     let path = dir.join(format!("{name}.fmu_start_values.json"));
-    write_text(&path, &to_json(&path, &start_values)?)?;
+    write_text(&path, &result_json(&path, &start_values)?)?;
     let path = dir.join(format!("{name}.result.json"));
-    write_text(&path, &to_json(&path, &res)?)?;
+    write_text(&path, &result_json(&path, res)?)?;
     if stop.load(std::sync::atomic::Ordering::Relaxed) {
         log(&format!(
             "  {name}: trajectories and figures skipped (interrupted; `report --study` draws them)"

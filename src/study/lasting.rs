@@ -20,7 +20,7 @@ use pelvic_core::sim::Simulator;
 
 use super::Setup;
 use crate::error::Result;
-use crate::files::{to_json, write_text};
+use crate::files::{result_json, write_text};
 use crate::report::plot;
 use crate::results::{LastingRow, PaperCase, SEED_STRIDE, START_DAMPING_N_S_PER_M};
 
@@ -249,7 +249,7 @@ pub(super) fn run_case(
             };
             let r = row(setup, pc, variant, &res.design, Some((&res, tag)))?;
             let path = dir.join(format!("{name}.robustness.json"));
-            write_text(&path, &to_json(&path, &r.robustness)?)?;
+            write_text(&path, &result_json(&path, &r.robustness)?)?;
             log(&format!(
                 "  seed {seed}: ρ {}, basin {}/{}, {}/{} cycles; {:.1} s",
                 r.robustness

@@ -23,7 +23,7 @@ use pelvic_core::optimize::problem::{ObjectiveKind, ObjectiveSpec};
 use pelvic_core::sim::SimContext;
 
 use crate::error::{Error, Result};
-use crate::files::{to_json, write_text};
+use crate::files::{result_json, write_text};
 use crate::report::plot::Band;
 use crate::report::study_report::study_report;
 use crate::results::{
@@ -255,7 +255,7 @@ pub fn run(
         wall_time_s: t0.elapsed().as_secs_f64(),
     };
     let path = dir.join("study.json");
-    write_text(&path, &to_json(&path, &result)?)?;
+    write_text(&path, &result_json(&path, &result)?)?;
     let doc = study_report(&result, setup.bw_n);
     write_text(&dir.join("report.md"), &doc.markdown())?;
     write_text(&dir.join("report.html"), &doc.html())?;

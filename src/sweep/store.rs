@@ -11,7 +11,7 @@ use pelvic_core::optimize::job::OptimizeResult;
 
 use super::spec::PlannedJob;
 use crate::error::{Error, Result};
-use crate::files::{to_json, write_text};
+use crate::files::{result_json, write_text};
 
 /// The folder of job files.
 pub fn jobs_dir(dir: &Path) -> PathBuf {
@@ -92,7 +92,7 @@ pub fn stored(dir: &Path, job: &PlannedJob) -> Stored {
 /// Write the result of `job` whole or not at all.
 pub fn write_result(dir: &Path, job: &PlannedJob, result: &OptimizeResult) -> Result<()> {
     let path = result_path(dir, &job.hash);
-    write_text(&path, &to_json(&path, result)?)?;
+    write_text(&path, &result_json(&path, result)?)?;
     // Read back what was written: a result that would not be taken as done on a rerun (a
     // non-finite number written as null, say) is an error now, not a job run forever.
     match stored(dir, job) {
