@@ -60,6 +60,7 @@ mod progress;
 mod simulate;
 mod stability;
 mod study;
+mod subjects_check;
 mod sweep;
 
 #[derive(Parser)]
@@ -129,6 +130,11 @@ enum Command {
         /// The same viscous damper on every rod (N·s/m), replacing the design's dampers.
         #[arg(long, value_name = "C")]
         damper: Option<f64>,
+        /// Check the one design on each subject of a list instead (`fukuchi`: the 8 subjects of
+        /// the embedded reference, each with its own gait, mass, height and stride time; the
+        /// support at the same % of each one's body weight): ρ, basin, cycles held, RMS.
+        #[arg(long, value_name = "SET")]
+        subjects: Option<subjects_check::SubjectSet>,
         /// Report JSON to write.
         #[arg(long, value_parser = file_arg::<PathBuf>)]
         out: Option<PathBuf>,
@@ -252,13 +258,14 @@ pub fn main() -> ExitCode {
             design,
             ability,
             damper,
+            subjects,
             out,
             gait,
             case,
         } => gait.case(&case, false).and_then(|c| {
             let (c, ability) =
                 simulate::stored_or_given(&design, ability, c, &case, gait.is_given())?;
-            stability::stability(&design, ability, damper, out.as_deref(), &c)
+            stability::stability(&design, ability, damper, subjects, out.as_deref(), &c)
         }),
         Command::Gait {
             ik,

@@ -18,6 +18,7 @@ pub(super) fn stability(
     design: &str,
     ability: f64,
     damper_n_s_per_m: Option<f64>,
+    subjects: Option<super::subjects_check::SubjectSet>,
     out: Option<&Path>,
     case: &Case,
 ) -> Result<()> {
@@ -33,6 +34,10 @@ pub(super) fn stability(
         quantity::check(Named::Design(rod1), rod1.admissible(0.0), c)?;
         design.rods.iter_mut().for_each(|r| r.c_n_s_per_m = c);
         say!("damper c = {c} N·s/m on every rod");
+    }
+    if let Some(super::subjects_check::SubjectSet::Fukuchi) = subjects {
+        super::subjects_check::check_subjects(&design, ability, case, out)?;
+        return Ok(());
     }
     let r = robustness::check(case, &design, ability, &RobustnessSpec::default())?;
     match &r.gait {
