@@ -48,9 +48,31 @@ where
         fill(&mut w)?;
         w.flush()?;
     }
+    set_final_mode(tmp.as_file(), path)?;
     tmp.as_file().sync_all()?;
     tmp.persist(path).map_err(|e| e.error)?;
     sync_dir(dir)
+}
+
+/// The mode of the file a write leaves: the temporary is created 0600 (private while it is
+/// written); the file it becomes keeps the mode of the regular file it replaces, else gets
+/// rw-r--r-- (0644), what a plain create under the usual umask 022 gives. A symlink at the
+/// target is not followed for this either.
+fn set_final_mode(file: &File, path: &Path) -> io::Result<()> {
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::PermissionsExt;
+        let mode = match std::fs::symlink_metadata(path) {
+            Ok(m) if m.is_file() => m.permissions().mode() & 0o7777,
+            _ => 0o644,
+        };
+        file.set_permissions(std::fs::Permissions::from_mode(mode))
+    }
+    #[cfg(not(unix))]
+    {
+        let _ = (file, path);
+        Ok(())
+    }
 }
 
 /// Write `bytes` to `path` whole or not at all ([`write_with`]).
@@ -133,6 +155,23 @@ fn too_large(cap: u64) -> io::Error {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[cfg(unix)]
+    #[test]
+    fn a_written_file_is_readable_as_a_plain_create_and_keeps_a_replaced_files_mode() {
+        use std::os::unix::fs::PermissionsExt;
+        let d = dir("mode");
+        let new = d.path().join("new.csv");
+        write(&new, b"a").unwrap();
+        let mode = |p: &Path| std::fs::metadata(p).unwrap().permissions().mode() & 0o7777;
+        assert_eq!(mode(&new), 0o644);
+        let kept = d.path().join("kept.csv");
+        std::fs::write(&kept, b"old").unwrap();
+        std::fs::set_permissions(&kept, std::fs::Permissions::from_mode(0o640)).unwrap();
+        write(&kept, b"new").unwrap();
+        assert_eq!(mode(&kept), 0o640);
+        assert_eq!(std::fs::read(&kept).unwrap(), b"new");
+    }
 
     fn dir(tag: &str) -> tempfile::TempDir {
         tempfile::Builder::new()
