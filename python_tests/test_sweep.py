@@ -227,6 +227,19 @@ def test_the_drivers_writer_never_follows_a_planted_symlink(tmp_path):
     assert names == [f".abc.json.tmp-{os.getpid()}", "abc.json"], names
 
 
+def test_the_drivers_writer_leaves_a_plain_files_mode_not_the_temporarys(tmp_path):
+    """0644 for a new file (what a plain create gives), the replaced file's own mode otherwise;
+    never the private 0600 of the temporary."""
+    new = tmp_path / "new.json"
+    driver.write_atomic(new, "{}")
+    assert new.stat().st_mode & 0o7777 == 0o644
+    kept = tmp_path / "kept.json"
+    kept.write_text("old")
+    kept.chmod(0o640)
+    driver.write_atomic(kept, "{}")
+    assert kept.stat().st_mode & 0o7777 == 0o640 and kept.read_text() == "{}"
+
+
 @pytest.mark.parametrize("sub", ["jobs", "results"])
 def test_the_driver_refuses_a_symlinked_jobs_or_results_folder(tmp_path, sub):
     elsewhere = tmp_path / "elsewhere"

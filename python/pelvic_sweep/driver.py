@@ -17,6 +17,7 @@ import argparse
 import json
 import os
 import signal
+import stat
 import sys
 import tempfile
 import threading
@@ -60,6 +61,14 @@ def write_atomic(path: Path, text: str):
         with os.fdopen(fd, "w", encoding="utf-8") as f:
             f.write(text)
             f.flush()
+            # The temporary is private (0600) while it is written; the file it becomes keeps
+            # the mode of the regular file it replaces, else 0644, as the Rust writer does.
+            try:
+                st = os.lstat(path)
+                mode = stat.S_IMODE(st.st_mode) if stat.S_ISREG(st.st_mode) else 0o644
+            except FileNotFoundError:
+                mode = 0o644
+            os.fchmod(f.fileno(), mode)
             os.fsync(f.fileno())
         os.replace(tmp, path)
         tmp = None
