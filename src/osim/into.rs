@@ -27,7 +27,7 @@ use pelvic_core::model::{Design, Model};
 use pelvic_core::trial::convention::ground_to_model;
 use pelvic_core::trial::reference::PELVIS_COM_OFFSET_M;
 
-use super::{body, constant_force, rod_names, spring, weld_joint, El, OsimError, SUPPORT};
+use super::{body, constant_force, rod_components, rod_names, El, OsimError, SUPPORT};
 
 /// The sets the device is added to.
 const SETS: [&str; 3] = ["BodySet", "JointSet", "ForceSet"];
@@ -71,28 +71,20 @@ fn components(
     } else {
         (("ground", "/ground"), base)
     };
-    for (i, (r, rod)) in design.rods.iter().zip(&device.rods).enumerate() {
-        let [mass, weld, spring_name] = rod_names(i + 1);
-        let u = Vector3::new(r.beta_rad.cos(), r.beta_rad.sin(), 0.0);
-        bodies.push(body(&mass, r.m_kg, [0.0; 3], "0 0 0 0 0 0"));
-        joints.push(weld_joint(
-            &weld,
-            pelvis,
-            on_pelvis(&(u * r.d_m_m)),
-            &format!("/bodyset/{mass}"),
-        ));
-        let a = anchor_origin + ct * rod.anchor_n;
-        forces.push(spring(
-            &spring_name,
-            anchor_body,
-            [a.x, a.y, a.z],
-            ("pelvis", pelvis),
-            on_pelvis(&rod.attach_p),
-            rod.k,
-            rod.l0,
-            rod.c,
-        ));
-    }
+    let [rod_bodies, rod_joints, rod_forces] = rod_components(
+        design,
+        device,
+        pelvis,
+        anchor_body,
+        on_pelvis,
+        |a_n: &Vector3<f64>| {
+            let a = anchor_origin + ct * a_n;
+            [a.x, a.y, a.z]
+        },
+    );
+    bodies.extend(rod_bodies);
+    joints.extend(rod_joints);
+    forces.extend(rod_forces);
     forces.push(constant_force(
         SUPPORT,
         pelvis,

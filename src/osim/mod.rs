@@ -199,6 +199,44 @@ pub fn rod_names(i: usize) -> [String; 3] {
     ]
 }
 
+/// The rods of the device, for both the stand-alone model and `--into`: for rod i, the point
+/// mass welded to the pelvis (body path `pelvis_path`) at d_m·u_i and the spring (and damper) from
+/// its anchor on `anchor_body` (name, path) to d_s·u_i. `on_pelvis` maps a point of the pelvis
+/// frame P (m) into the OpenSim pelvis body's frame, `on_anchor_body` a point of N (m) into
+/// `anchor_body`'s. Returns the bodies, joints and forces.
+pub fn rod_components(
+    design: &Design,
+    device: &Device,
+    pelvis_path: &str,
+    anchor_body: (&str, &str),
+    on_pelvis: impl Fn(&Vector3<f64>) -> [f64; 3],
+    on_anchor_body: impl Fn(&Vector3<f64>) -> [f64; 3],
+) -> [Vec<El>; 3] {
+    let (mut bodies, mut joints, mut forces) = (Vec::new(), Vec::new(), Vec::new());
+    for (i, (r, rod)) in design.rods.iter().zip(&device.rods).enumerate() {
+        let [mass, weld, spring_name] = rod_names(i + 1);
+        let u = Vector3::new(r.beta_rad.cos(), r.beta_rad.sin(), 0.0);
+        bodies.push(body(&mass, r.m_kg, [0.0; 3], "0 0 0 0 0 0"));
+        joints.push(weld_joint(
+            &weld,
+            pelvis_path,
+            on_pelvis(&(u * r.d_m_m)),
+            &format!("/bodyset/{mass}"),
+        ));
+        forces.push(spring(
+            &spring_name,
+            anchor_body,
+            on_anchor_body(&rod.anchor_n),
+            ("pelvis", pelvis_path),
+            on_pelvis(&rod.attach_p),
+            rod.k,
+            rod.l0,
+            rod.c,
+        ));
+    }
+    [bodies, joints, forces]
+}
+
 /// The support force's name.
 pub const SUPPORT: &str = "device_support";
 
@@ -395,27 +433,17 @@ pub fn standalone(
     }
 
     // The device: point masses welded at d_m·u_i, springs from ground anchors to d_s·u_i.
-    for (i, (r, rod)) in design.rods.iter().zip(&device.rods).enumerate() {
-        let [mass, weld, spring_name] = rod_names(i + 1);
-        let u = Vector3::new(r.beta_rad.cos(), r.beta_rad.sin(), 0.0);
-        bodies.push(body(&mass, r.m_kg, [0.0; 3], "0 0 0 0 0 0"));
-        joints.push(weld_joint(
-            &weld,
-            pelvis_path,
-            to_opensim(&(u * r.d_m_m)),
-            &format!("/bodyset/{mass}"),
-        ));
-        forces.push(spring(
-            &spring_name,
-            ("ground", "/ground"),
-            to_opensim(&rod.anchor_n),
-            ("pelvis", pelvis_path),
-            to_opensim(&rod.attach_p),
-            rod.k,
-            rod.l0,
-            rod.c,
-        ));
-    }
+    let [rod_bodies, rod_joints, rod_forces] = rod_components(
+        design,
+        device,
+        pelvis_path,
+        ("ground", "/ground"),
+        to_opensim,
+        to_opensim,
+    );
+    bodies.extend(rod_bodies);
+    joints.extend(rod_joints);
+    forces.extend(rod_forces);
     forces.push(constant_force(
         SUPPORT,
         pelvis_path,
