@@ -84,6 +84,14 @@ pub enum Error {
         /// Why.
         source: crate::osim::OsimError,
     },
+    /// A README's generated blocks could not be rewritten (`report --readme`): nothing written.
+    #[error("{}: {source}", path.display())]
+    ReadmeBlocks {
+        /// The README.
+        path: PathBuf,
+        /// Which block's markers are missing.
+        source: crate::report::readme_blocks::BlockError,
+    },
     /// A thread pool could not be built.
     #[error("cannot start the worker threads: {0}")]
     ThreadPool(String),

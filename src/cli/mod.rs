@@ -179,6 +179,10 @@ enum Command {
         /// The study's output directory (holding study.json).
         #[arg(long)]
         study: PathBuf,
+        /// Rewrite this README's generated blocks (between `<!-- generated: NAME` and
+        /// `<!-- end generated: NAME -->` lines) from the study instead of its report.
+        #[arg(long)]
+        readme: Option<PathBuf>,
     },
     /// The paper's study (the main job): every case, figures, report.md/html in --out.
     Study {
@@ -279,7 +283,15 @@ pub fn main() -> ExitCode {
         Command::Osim { args } => osim::osim(args),
         Command::Fmu { out } => fmu::package_fmu(&out),
         Command::Sweep { args } => sweep::sweep(args),
-        Command::Report { study } => crate::study::rewrite_report(&study)
+        Command::Report {
+            study,
+            readme: Some(readme),
+        } => crate::study::rewrite_readme(&study, &readme)
+            .map(|()| println!("wrote the generated blocks of {}", readme.display())),
+        Command::Report {
+            study,
+            readme: None,
+        } => crate::study::rewrite_report(&study)
             .map(|()| println!("wrote {}", study.join("report.md").display())),
         Command::Study {
             out,

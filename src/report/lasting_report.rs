@@ -200,15 +200,34 @@ fn range(v: impl Iterator<Item = f64>) -> String {
     }
 }
 
-/// The targets table of the damped optima over their seeds.
-fn targets(
-    d: &mut Doc,
+/// The header of the targets table ([`targets_table`]) for `seeds` seeds per case.
+pub fn targets_header(seeds: usize) -> [&'static str; 9] {
+    [
+        "case",
+        "seeds",
+        "ρ per seed",
+        "basin (fewest)",
+        "cycles (fewest)",
+        "RMS on the gait ψ/θ/φ (°), range",
+        "2× paper one-cycle RMS (°)",
+        if seeds == 1 {
+            "within 2×"
+        } else {
+            "within 2×, every seed"
+        },
+        "support (BW), range",
+    ]
+}
+
+/// The rows of the targets table of the damped optima of `cases` over their seeds, and how
+/// many cases meet every target at every seed (ρ ≤ `rho_max`, every perturbed start back, every
+/// cycle, each angle within 2× the paper optimum's one-cycle RMS). The report and the README's
+/// generated block ([`super::readme_blocks`]) both print it.
+pub fn targets_table(
     rows: &[LastingRow],
     cases: &[&str],
-    seeds: usize,
     rho_max: f64,
-    evals: Option<u64>,
-) {
+) -> (Vec<Vec<String>>, usize) {
     let mut body = Vec::new();
     let mut all_met = 0;
     for c in cases {
@@ -284,6 +303,19 @@ fn targets(
             range(damped.iter().map(|r| 100.0 * r.support_fraction_bw)) + " %",
         ]);
     }
+    (body, all_met)
+}
+
+/// The targets table of the damped optima over their seeds.
+fn targets(
+    d: &mut Doc,
+    rows: &[LastingRow],
+    cases: &[&str],
+    seeds: usize,
+    rho_max: f64,
+    evals: Option<u64>,
+) {
+    let (body, all_met) = targets_table(rows, cases, rho_max);
     if body.is_empty() {
         return;
     }
@@ -299,24 +331,7 @@ fn targets(
             "Every seed of each case's damped stable job ({seeds} per case; seed s of case k is the study's seed + k + 100 s): ρ of each seed, the smallest basin and number of cycles survived, the range of the RMS on the gait, and whether each angle is within twice the one-cycle RMS of the case's paper optimum (its first cycle from the reference start) at every seed with ρ ≤ {rho_max}."
         ));
     }
-    d.table(
-        &[
-            "case",
-            "seeds",
-            "ρ per seed",
-            "basin (fewest)",
-            "cycles (fewest)",
-            "RMS on the gait ψ/θ/φ (°), range",
-            "2× paper one-cycle RMS (°)",
-            if seeds == 1 {
-                "within 2×"
-            } else {
-                "within 2×, every seed"
-            },
-            "support (BW), range",
-        ],
-        body,
-    );
+    d.table(&targets_header(seeds), body);
     let budget = match evals {
         Some(e) if e < FULL_STABLE_EVALS && all_met < n => format!(
             " The stable jobs ran {e} evaluations each: the tracking targets need the full budget, {FULL_STABLE_EVALS} per job (`--stable-budget 10`; the README's snapshot, docs/study, meets them at most cases and seeds there)."

@@ -130,6 +130,30 @@ pub fn rewrite_report(dir: &std::path::Path) -> Result<()> {
     write_text(&dir.join("report.html"), &doc.html())
 }
 
+/// The study in `dir` (its study.json) as a README's generated blocks
+/// ([`crate::report::readme_blocks`]).
+pub fn readme_blocks(dir: &std::path::Path) -> Result<Vec<(&'static str, String)>> {
+    let path = dir.join("study.json");
+    let result: StudyResult = pelvic_core::json::from_str_strict(&crate::files::read_text(&path)?)
+        .map_err(Error::strict_json(&path))?;
+    let bw_n = result.options.case.context(false)?.model.body_weight_n();
+    Ok(crate::report::readme_blocks::blocks(&result, bw_n))
+}
+
+/// Rewrite the generated blocks of the README at `readme` from the study in `dir`; every other
+/// line stays as written, and nothing is written unless every block's markers are there.
+pub fn rewrite_readme(dir: &std::path::Path, readme: &std::path::Path) -> Result<()> {
+    let blocks = readme_blocks(dir)?;
+    let text = crate::files::read_text(readme)?;
+    let new = crate::report::readme_blocks::replace_blocks(&text, &blocks).map_err(|source| {
+        Error::ReadmeBlocks {
+            path: readme.to_path_buf(),
+            source,
+        }
+    })?;
+    write_text(readme, &new)
+}
+
 /// Run the study, writing every file into `opts.out_dir`; `log` receives progress lines.
 pub fn run(
     opts: &StudyOptions,
