@@ -39,6 +39,11 @@ fn deg2(v: f64) -> String {
     }
 }
 
+/// Three RMS errors (deg) to two decimals, as the paper prints them: `0.68° 0.40° 0.34°`.
+fn rms2(v: [f64; 3]) -> String {
+    v.map(|x| format!("{x:.2}°")).join(" ")
+}
+
 /// `RMS ψ θ φ · cycles ok · last-cycle RMS ψ θ φ` of an optimum (one cycle from the reference
 /// start; the cycles of its stability run).
 fn cell(r: &OptimizeResult) -> String {
@@ -47,7 +52,7 @@ fn cell(r: &OptimizeResult) -> String {
     let last = st.rms_deg_per_cycle.last().copied();
     format!(
         "{} · {}/{} · {}",
-        three(r.one_cycle.rms_deg),
+        rms2(r.one_cycle.rms_deg),
         st.cycles_completed,
         st.cycles,
         last.map_or("–".into(), three)
@@ -117,7 +122,7 @@ pub fn blocks(r: &StudyResult, bw_n: f64) -> Vec<(&'static str, String)> {
             ),
             format!(
                 "{} · {}/{}",
-                t2.one_cycle.rms_deg.map(deg2).join(" "),
+                rms2(t2.one_cycle.rms_deg),
                 st.cycles_completed,
                 st.cycles
             ),
