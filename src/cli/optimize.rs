@@ -54,6 +54,10 @@ pub(super) struct OptimizeArgs {
     /// at the start design's).
     #[arg(long)]
     dampers: bool,
+    /// Rods of the device searched (1 to 12, each in Table 1's box): the start design's first
+    /// n rods, padded with inactive ones (default: the start design's count, 6 for the presets).
+    #[arg(long)]
+    rods: Option<usize>,
     /// Restart strategy: none, ipop, bipop.
     #[arg(long)]
     restart: Option<String>,
@@ -131,6 +135,9 @@ fn job_of(a: &OptimizeArgs, case: &Case, trial: bool) -> Result<OptimizeJob> {
     }
     if a.dampers {
         job.dampers = true;
+    }
+    if let Some(n) = a.rods {
+        job.rods = Some(n);
     }
     if let Some(r) = &a.restart {
         job.cmaes.restart = r

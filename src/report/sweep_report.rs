@@ -3,7 +3,7 @@
 //! Floquet radius ρ (each subject at its best seed), the support per subject, and the figures.
 
 use super::document::Doc;
-use crate::sweep::summary::{ability_stats, best_seeds, Done, MeanSd};
+use crate::sweep::summary::{ability_stats, best_seeds, rod_stats, Done, MeanSd};
 use crate::sweep::Plan;
 
 /// `mean ± sd` with `d` decimals after scaling by `k`, or `–` without values.
@@ -37,6 +37,9 @@ pub fn sweep_report(plan: &Plan, done: &[Done], figures: &[(String, String)]) ->
         first.map(|j| j.start.as_str()).unwrap_or(""),
         first.map(|j| serde_json::to_string(&j.pins).unwrap_or_default()).unwrap_or_default(),
     ));
+    if !plan.rods.is_empty() {
+        rods_section(&mut d, plan, done);
+    }
     d.h(2, "Subjects");
     d.table(
         &[
@@ -61,6 +64,13 @@ pub fn sweep_report(plan: &Plan, done: &[Done], figures: &[(String, String)]) ->
             })
             .collect(),
     );
+    if plan.rods.len() > 1 {
+        for (caption, file) in figures {
+            d.img(caption, file);
+        }
+        d.p("Every job's result is `results/<hash>.json` (the `optimize --job` result of `jobs/<hash>.json`, whose bytes hash to its name); one row per job in `summary.csv`.");
+        return d;
+    }
     d.h(
         2,
         "Against ability (mean ± SD across subjects, each at its best seed)",
@@ -146,4 +156,65 @@ fn count(n: usize, stem: &str) -> String {
         (1, _) => format!("1 {stem}"),
         _ => format!("{n} {stem}s"),
     }
+}
+
+/// The section of a sweep with a rods axis: per rod count and ability, across subjects (each
+/// at its best seed), the tracking, ρ, the support and the dampers' power.
+fn rods_section(d: &mut Doc, plan: &Plan, done: &[Done]) {
+    d.h(
+        2,
+        "Against the number of rods (mean ± SD across subjects, each at its best seed)",
+    );
+    d.p("Per rod count n and ability: RMS errors over one gait cycle from the reference start (the paper's measure), degrees, and the three angles together (√((ψ² + θ² + φ²)/3)); the same over the last cycle of the stability run ('settled'); ρ the Floquet radius of the optimum's periodic gait (< 1 stable; over the subjects where one was found); 'stable' the subjects (best seed) and the seeds whose optimum is a stable periodic gait; support f_g in % of body weight; the dampers' mean dissipated power over one cycle, watts.");
+    let stats = rod_stats(plan, done);
+    let mut order: Vec<usize> = (0..stats.len()).collect();
+    order.sort_by(|&a, &b| {
+        stats[a]
+            .rods
+            .cmp(&stats[b].rods)
+            .then(stats[a].ability.total_cmp(&stats[b].ability))
+    });
+    d.table(
+        &[
+            "rods",
+            "ability",
+            "jobs",
+            "RMS ψ (°)",
+            "RMS θ (°)",
+            "RMS φ (°)",
+            "RMS, 3 angles (°)",
+            "settled (°)",
+            "ρ",
+            "stable (subjects; seeds)",
+            "support (% BW)",
+            "damper power (W)",
+        ],
+        order
+            .iter()
+            .map(|&k| {
+                let c = &stats[k];
+                vec![
+                    c.rods.to_string(),
+                    format!("{:.0} %", 100.0 * c.ability),
+                    format!("{}/{}", c.jobs_done, c.jobs),
+                    ms(&c.rms_deg[0], 1.0, 2),
+                    ms(&c.rms_deg[1], 1.0, 2),
+                    ms(&c.rms_deg[2], 1.0, 2),
+                    ms(&c.rms_combined_deg, 1.0, 2),
+                    ms(&c.rms_last_cycle_deg, 1.0, 2),
+                    if c.rho.n == 0 {
+                        "no periodic gait".into()
+                    } else {
+                        ms(&c.rho, 1.0, 3)
+                    },
+                    format!(
+                        "{}/{}; {}/{}",
+                        c.stable, c.support_bw.n, c.stable_seeds, c.jobs_done
+                    ),
+                    ms(&c.support_bw, 100.0, 1),
+                    ms(&c.damper_power_w, 1.0, 2),
+                ]
+            })
+            .collect(),
+    );
 }

@@ -1,12 +1,17 @@
-//! The sweep spec (a strict JSON object) and its grid: abilities × subjects × seeds, each an
-//! [`OptimizeJob`] named by the SHA-256 of its canonical JSON.
+//! The sweep spec (a strict JSON object) and its grid: subjects × rod counts × abilities ×
+//! seeds, each an [`OptimizeJob`] named by the SHA-256 of its canonical JSON.
 //!
 //! ```json
 //! {"name": "cohort", "abilities": [0, 0.1, 0.2], "subjects": ["fukuchi", {"label": "p1",
 //!  "mass_kg": 80, "height_m": 1.8}], "seeds": [1, 2, 3], "budget": 100000,
 //!  "objective": {"cycles": 1}, "pins": {"f_g": 206}, "cmaes": {"restart": "bipop"},
-//!  "case": {"harmonics": 8}, "start": "table2", "stability_cycles": 10}
+//!  "case": {"harmonics": 8}, "start": "table2", "stability_cycles": 10, "rods": [1, 6, 8]}
 //! ```
+//!
+//! `rods` (optional) is an axis of rod counts: each job's `rods` (the start design's first n
+//! rods, padded with inactive ones; each rod in Table 1's box), part of the job and so of its
+//! hash; its name gets `_r<n>`. Without it the jobs have the start design's count and are
+//! written (and hashed) as before the axis existed.
 //!
 //! `objective`, `pins` and `cmaes` are copied verbatim into every job (so the sweep follows the
 //! job file's own spelling of them); `budget` is the jobs' `cmaes.max_evals` and `seeds` their
@@ -24,6 +29,7 @@ use std::path::Path;
 use pelvic_core::case::Case;
 use pelvic_core::json;
 use pelvic_core::optimize::job::OptimizeJob;
+use pelvic_core::quantity::{self, Named, RunValue};
 use serde::Deserialize;
 use serde_json::{Map, Value};
 
@@ -77,6 +83,9 @@ pub struct SweepSpec {
     /// Whether the jobs search a damper per rod (`c`, N·s/m; the job file's `dampers`).
     #[serde(default)]
     pub dampers: Option<bool>,
+    /// Rod counts: one job per count (the jobs' `rods`); default the start design's count.
+    #[serde(default)]
+    pub rods: Option<Vec<usize>>,
 }
 
 fn default_name() -> String {
@@ -109,6 +118,8 @@ pub struct PlannedJob {
     pub ability: f64,
     /// Seed.
     pub seed: u64,
+    /// Rods of the job's design (its `rods`, else the start design's count).
+    pub rods: usize,
     /// The job.
     pub job: OptimizeJob,
     /// The job's canonical JSON (the bytes of `jobs/<hash>.json`).
@@ -126,7 +137,9 @@ pub struct Plan {
     pub abilities: Vec<f64>,
     /// The seeds.
     pub seeds: Vec<u64>,
-    /// Every job: subject-major, then ability, then seed.
+    /// The rod counts of the spec's `rods` axis, in its order (empty without the axis).
+    pub rods: Vec<usize>,
+    /// Every job: subject-major, then rod count, then ability, then seed.
     pub jobs: Vec<PlannedJob>,
 }
 
@@ -294,11 +307,15 @@ fn subjects(spec: &SweepSpec, dir: &Path) -> Result<Vec<Subject>> {
     Ok(out)
 }
 
-/// A job's name: `<subject>_a<ability %>_s<seed>`.
-fn job_name(subject: &str, ability: f64, seed: u64) -> String {
+/// A job's name: `<subject>_a<ability %>_s<seed>`, with a rods axis
+/// `<subject>_r<rods>_a<ability %>_s<seed>`.
+fn job_name(subject: &str, rods: Option<usize>, ability: f64, seed: u64) -> String {
     let pct = format!("{:.1}", 100.0 * ability);
     let pct = pct.strip_suffix(".0").unwrap_or(&pct);
-    format!("{subject}_a{pct}_s{seed}")
+    match rods {
+        Some(n) => format!("{subject}_r{n}_a{pct}_s{seed}"),
+        None => format!("{subject}_a{pct}_s{seed}"),
+    }
 }
 
 /// A job's canonical JSON (every field, keys sorted, no whitespace) and its SHA-256 (64 hex
@@ -315,6 +332,17 @@ pub fn job_hash(job: &OptimizeJob) -> Result<(String, String)> {
 pub fn expand(spec: &SweepSpec, dir: &Path) -> Result<Plan> {
     distinct("abilities", &spec.abilities)?;
     distinct("seeds", &spec.seeds)?;
+    let rod_axis: Vec<Option<usize>> = match &spec.rods {
+        None => vec![None],
+        Some(r) => {
+            distinct("rods", r)?;
+            for &n in r {
+                quantity::check_count(Named::Run(RunValue::Rods), n as u64)
+                    .map_err(|e| SweepError::Spec(format!("`rods`: {e}")))?;
+            }
+            r.iter().copied().map(Some).collect()
+        }
+    };
     if spec.subjects.is_empty() {
         return Err(SweepError::Spec("`subjects` is empty".into()).into());
     }
@@ -342,11 +370,13 @@ pub fn expand(spec: &SweepSpec, dir: &Path) -> Result<Plan> {
         })
         .sum();
     let count = subject_count
+        .saturating_mul(rod_axis.len())
         .saturating_mul(spec.abilities.len())
         .saturating_mul(spec.seeds.len());
     if count > MAX_JOBS {
         return Err(SweepError::Spec(format!(
-            "{count} jobs ({subject_count} subjects × {} abilities × {} seeds): at most {MAX_JOBS} per sweep",
+            "{count} jobs ({subject_count} subjects × {} rod counts × {} abilities × {} seeds): at most {MAX_JOBS} per sweep",
+            rod_axis.len(),
             spec.abilities.len(),
             spec.seeds.len()
         ))
@@ -357,54 +387,66 @@ pub fn expand(spec: &SweepSpec, dir: &Path) -> Result<Plan> {
     let mut hashes = BTreeSet::new();
     for s in &subjects {
         let case = serde_json::to_value(&s.case).map_err(crate::Error::json(dir))?;
-        for &ability in &spec.abilities {
-            for &seed in &spec.seeds {
-                let name = job_name(&s.label, ability, seed);
-                let mut job = Map::new();
-                job.insert("name".into(), name.clone().into());
-                job.insert("case".into(), case.clone());
-                job.insert("ability".into(), ability.into());
-                let mut cmaes = spec.cmaes.clone().unwrap_or_default();
-                cmaes.insert("seed".into(), seed.into());
-                if let Some(b) = spec.budget {
-                    cmaes.insert("max_evals".into(), b.into());
-                }
-                job.insert("cmaes".into(), Value::Object(cmaes));
-                let verbatim = [
-                    ("objective", spec.objective.clone()),
-                    ("pins", spec.pins.clone()),
-                    ("start", spec.start.clone().map(Value::from)),
-                    ("stability_cycles", spec.stability_cycles.map(Value::from)),
-                    ("dampers", spec.dampers.map(Value::from)),
-                ];
-                for (key, value) in verbatim {
-                    if let Some(v) = value {
-                        job.insert(key.into(), v);
+        for &rods in &rod_axis {
+            for &ability in &spec.abilities {
+                for &seed in &spec.seeds {
+                    let name = job_name(&s.label, rods, ability, seed);
+                    let mut job = Map::new();
+                    job.insert("name".into(), name.clone().into());
+                    job.insert("case".into(), case.clone());
+                    job.insert("ability".into(), ability.into());
+                    let mut cmaes = spec.cmaes.clone().unwrap_or_default();
+                    cmaes.insert("seed".into(), seed.into());
+                    if let Some(b) = spec.budget {
+                        cmaes.insert("max_evals".into(), b.into());
                     }
-                }
-                let job =
-                    OptimizeJob::from_json(&Value::Object(job).to_string()).map_err(|source| {
-                        SweepError::Job {
+                    job.insert("cmaes".into(), Value::Object(cmaes));
+                    let verbatim = [
+                        ("objective", spec.objective.clone()),
+                        ("pins", spec.pins.clone()),
+                        ("start", spec.start.clone().map(Value::from)),
+                        ("stability_cycles", spec.stability_cycles.map(Value::from)),
+                        ("dampers", spec.dampers.map(Value::from)),
+                        ("rods", rods.map(Value::from)),
+                    ];
+                    for (key, value) in verbatim {
+                        if let Some(v) = value {
+                            job.insert(key.into(), v);
+                        }
+                    }
+                    let job = OptimizeJob::from_json(&Value::Object(job).to_string()).map_err(
+                        |source| SweepError::Job {
                             name: name.clone(),
                             source,
-                        }
+                        },
+                    )?;
+                    // Completely, as `optimize --job` does (pins, start, reference, case), so a
+                    // sweep refuses a bad job before it writes any file.
+                    job.check().map_err(|source| SweepError::Checked {
+                        name: name.clone(),
+                        source: Box::new(source),
                     })?;
-                // Completely, as `optimize --job` does (pins, start, reference, case), so a
-                // sweep refuses a bad job before it writes any file.
-                job.check().map_err(|source| SweepError::Checked {
-                    name: name.clone(),
-                    source: Box::new(source),
-                })?;
-                let (canonical, hash) = job_hash(&job)?;
-                hashes.insert(hash.clone());
-                jobs.push(PlannedJob {
-                    hash,
-                    subject: s.label.clone(),
-                    ability,
-                    seed,
-                    job,
-                    canonical,
-                });
+                    let (canonical, hash) = job_hash(&job)?;
+                    hashes.insert(hash.clone());
+                    let rods = match job.rods {
+                        Some(n) => n,
+                        None => job.start_design().map(|d| d.rods.len()).map_err(|source| {
+                            SweepError::Checked {
+                                name: name.clone(),
+                                source: Box::new(source),
+                            }
+                        })?,
+                    };
+                    jobs.push(PlannedJob {
+                        hash,
+                        subject: s.label.clone(),
+                        ability,
+                        seed,
+                        rods,
+                        job,
+                        canonical,
+                    });
+                }
             }
         }
     }
@@ -418,6 +460,7 @@ pub fn expand(spec: &SweepSpec, dir: &Path) -> Result<Plan> {
         subjects,
         abilities: spec.abilities.clone(),
         seeds: spec.seeds.clone(),
+        rods: spec.rods.clone().unwrap_or_default(),
         jobs,
     })
 }

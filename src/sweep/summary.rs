@@ -4,6 +4,7 @@
 
 use std::fmt::Write as _;
 
+use pelvic_core::analysis::fabrication::total_damper_power_w;
 use pelvic_core::optimize::job::OptimizeResult;
 use pelvic_core::quantity::{ABILITY, ANGLE_IDS, SUPPORT_FORCE};
 
@@ -50,22 +51,111 @@ pub fn rho(r: &OptimizeResult) -> Option<f64> {
 /// A job with its result.
 pub type Done<'a> = (&'a PlannedJob, &'a OptimizeResult);
 
-/// Per subject (plan order) and ability (plan order): the best seed's result, if any ran.
+/// The best seed (lowest objective) of `subject` at `ability` and `rods` rods, if any ran.
+fn best_seed<'a>(done: &[Done<'a>], subject: &str, rods: usize, ability: f64) -> Option<Done<'a>> {
+    done.iter()
+        .filter(|(j, _)| j.subject == subject && j.rods == rods && j.ability == ability)
+        .min_by(|x, y| x.1.objective.total_cmp(&y.1.objective))
+        .copied()
+}
+
+/// Per subject (plan order) and ability (plan order): the best seed's result, if any ran. A
+/// sweep with a rods axis compares seeds of one rod count only: its first.
 pub fn best_seeds<'a>(plan: &Plan, done: &[Done<'a>]) -> Vec<Vec<Option<Done<'a>>>> {
+    let rods = plan
+        .rods
+        .first()
+        .copied()
+        .or_else(|| plan.jobs.first().map(|j| j.rods))
+        .unwrap_or(0);
     plan.subjects
         .iter()
         .map(|s| {
             plan.abilities
                 .iter()
-                .map(|&a| {
-                    done.iter()
-                        .filter(|(j, _)| j.subject == s.label && j.ability == a)
-                        .min_by(|x, y| x.1.objective.total_cmp(&y.1.objective))
-                        .copied()
-                })
+                .map(|&a| best_seed(done, &s.label, rods, a))
                 .collect()
         })
         .collect()
+}
+
+/// The RMS of the three angles together, √((ψ² + θ² + φ²)/3) (degrees), of per-angle RMS.
+pub fn combined_rms_deg(rms_deg: [f64; 3]) -> f64 {
+    (rms_deg.iter().map(|r| r * r).sum::<f64>() / 3.0).sqrt()
+}
+
+/// The RMS errors over the last cycle of a result's stability run (degrees): on the gait it
+/// settles to when stable; `None` when the run did not complete its cycles.
+pub fn last_cycle_rms_deg(r: &OptimizeResult) -> Option<[f64; 3]> {
+    (r.stability.cycles_completed == r.stability.cycles)
+        .then(|| r.stability.rms_deg_per_cycle.last().copied())
+        .flatten()
+}
+
+/// One (rod count, ability) cell of a sweep with a rods axis: across subjects (each at its
+/// best seed), mean ± SD.
+#[derive(Clone, Debug)]
+pub struct RodStats {
+    /// Rods of the design.
+    pub rods: usize,
+    /// Pelvic ability.
+    pub ability: f64,
+    /// Jobs of the cell with a result (every subject and seed).
+    pub jobs_done: usize,
+    /// Jobs of the cell in the plan.
+    pub jobs: usize,
+    /// Support f_g as a fraction of body weight.
+    pub support_bw: MeanSd,
+    /// One-cycle RMS errors ψ, θ, φ from the reference start (degrees).
+    pub rms_deg: [MeanSd; 3],
+    /// [`combined_rms_deg`] of the one-cycle errors (degrees).
+    pub rms_combined_deg: MeanSd,
+    /// [`combined_rms_deg`] over the last cycle of the stability run (degrees).
+    pub rms_last_cycle_deg: MeanSd,
+    /// Floquet radius ρ, over the subjects whose optimum has a periodic orbit.
+    pub rho: MeanSd,
+    /// Mean power dissipated by the dampers over one cycle from the reference start (W).
+    pub damper_power_w: MeanSd,
+    /// Subjects whose optimum is a stable periodic gait.
+    pub stable: usize,
+    /// Seeds (of every subject) whose optimum is a stable periodic gait.
+    pub stable_seeds: usize,
+}
+
+/// Per rod count (plan order) and ability (plan order) of a sweep with a rods axis (empty
+/// without one).
+pub fn rod_stats(plan: &Plan, done: &[Done]) -> Vec<RodStats> {
+    let mut out = Vec::new();
+    for &n in &plan.rods {
+        for &a in &plan.abilities {
+            let cell = |j: &PlannedJob| j.rods == n && j.ability == a;
+            let all: Vec<&OptimizeResult> =
+                done.iter().filter(|(j, _)| cell(j)).map(|d| d.1).collect();
+            let best: Vec<&OptimizeResult> = plan
+                .subjects
+                .iter()
+                .filter_map(|s| best_seed(done, &s.label, n, a).map(|d| d.1))
+                .collect();
+            let of = |f: &dyn Fn(&OptimizeResult) -> Option<f64>| {
+                MeanSd::of(best.iter().filter_map(|r| f(r)))
+            };
+            out.push(RodStats {
+                rods: n,
+                ability: a,
+                jobs_done: all.len(),
+                jobs: plan.jobs.iter().filter(|j| cell(j)).count(),
+                support_bw: of(&|r| Some(r.support_fraction_bw)),
+                rms_deg: [0, 1, 2].map(|i| of(&|r| Some(r.one_cycle.rms_deg[i]))),
+                rms_combined_deg: of(&|r| Some(combined_rms_deg(r.one_cycle.rms_deg))),
+                rms_last_cycle_deg: of(&|r| last_cycle_rms_deg(r).map(combined_rms_deg)),
+                rho: of(&|r| rho(r)),
+                damper_power_w: of(&|r| Some(total_damper_power_w(&r.dampers))),
+                stable: best.iter().filter(|r| r.stability.stable).count(),
+                stable_seeds: all.iter().filter(|r| r.stability.stable).count(),
+            });
+        }
+    }
+    out
 }
 
 /// One ability's statistics across subjects (each at its best seed).
@@ -135,7 +225,8 @@ fn cell(v: f64) -> String {
 
 /// `summary.csv`: one row per job with a result, in plan order. Column names derive from the
 /// quantities (`ability`, `f_g_N`) and the result's fields; ρ is empty without a periodic orbit,
-/// and so is any value that is not finite.
+/// and so is any value that is not finite. `rods` is the job's rod count and `damper_power_W`
+/// the dampers' mean dissipated power over one cycle from the reference start.
 pub fn summary_csv(plan: &Plan, done: &[Done]) -> String {
     let best = best_seeds(plan, done);
     let is_best = |j: &PlannedJob| best.iter().flatten().flatten().any(|b| b.0.hash == j.hash);
@@ -150,7 +241,7 @@ pub fn summary_csv(plan: &Plan, done: &[Done]) -> String {
         let _ = write!(s, ",rms_{a}_deg");
     }
     s.push_str(
-        ",cycles_completed,stability_cycles,spectral_radius,stable,evaluations,wall_time_s\n",
+        ",cycles_completed,stability_cycles,spectral_radius,stable,evaluations,wall_time_s,rods,damper_power_W\n",
     );
     for j in &plan.jobs {
         let Some((_, r)) = done.iter().find(|(d, _)| d.hash == j.hash) else {
@@ -178,13 +269,15 @@ pub fn summary_csv(plan: &Plan, done: &[Done]) -> String {
         }
         let _ = writeln!(
             s,
-            ",{},{},{},{},{},{}",
+            ",{},{},{},{},{},{},{},{}",
             r.stability.cycles_completed,
             r.stability.cycles,
             rho(r).map(cell).unwrap_or_default(),
             r.stability.stable,
             r.evaluations,
-            cell(r.wall_time_s)
+            cell(r.wall_time_s),
+            j.rods,
+            cell(total_damper_power_w(&r.dampers))
         );
     }
     s

@@ -38,10 +38,33 @@ pub struct AbilityPanel<'a> {
     pub reference: &'a [(f64, f64)],
 }
 
+/// The abscissa of [`plot_vs`]: its description, what the thin lines are, and an optional
+/// vertical mark (abscissa, legend label).
+#[derive(Debug, Clone, Copy)]
+pub struct Abscissa<'a> {
+    /// The abscissa's description, with its unit.
+    pub desc: &'a str,
+    /// The legend's name of the thin lines.
+    pub lines: &'a str,
+    /// The range always shown (the data may widen it).
+    pub span: (f64, f64),
+    /// A vertical line at this abscissa, with its legend label.
+    pub mark: Option<(f64, &'a str)>,
+}
+
+/// The abilities' abscissa (percent, 0 to 100 shown; one line per subject).
+const ABILITY_AXIS: Abscissa<'static> = Abscissa {
+    desc: "Pelvic ability (%)",
+    lines: "subjects",
+    span: (0.0, 100.0),
+    mark: None,
+};
+
 struct VsAbility<'a> {
     title: &'a str,
     subtitle: &'a str,
     reference_label: &'a str,
+    axis: Abscissa<'a>,
     x: Range<f64>,
     xs: &'a [f64],
     panels: Vec<(AbilityPanel<'a>, Range<f64>)>,
@@ -55,12 +78,15 @@ impl Figure for VsAbility<'_> {
     fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<(), FigureError> {
         let (header, body) = root.split_vertically(HEADER_H);
         let mut legend = vec![
-            (Key::Solid(GUIDE), "subjects".to_string()),
+            (Key::Solid(GUIDE), self.axis.lines.to_string()),
             (Key::Solid(ACTUAL), "mean".to_string()),
             (Key::Fill(BAND_FILL, BAND_ALPHA), "± 1 SD".to_string()),
         ];
         if self.panels.iter().any(|(p, _)| !p.reference.is_empty()) {
             legend.push((Key::Marker(DESIRED), self.reference_label.to_string()));
+        }
+        if let Some((_, label)) = self.axis.mark {
+            legend.push((Key::Solid(DESIRED), label.to_string()));
         }
         draw_header(&header, self.title, Some(self.subtitle), &legend)?;
         let areas = body.split_evenly((self.panels.len(), 1));
@@ -87,9 +113,17 @@ impl Figure for VsAbility<'_> {
                 .house_style()
                 .y_desc(p.y_desc);
             if last {
-                mesh.x_desc("Pelvic ability (%)");
+                mesh.x_desc(self.axis.desc);
             }
             mesh.draw().map_err(de)?;
+            if let Some((xm, _)) = self.axis.mark {
+                chart
+                    .draw_series(std::iter::once(PathElement::new(
+                        vec![(xm, y.start), (xm, y.end)],
+                        DESIRED.stroke_width(2),
+                    )))
+                    .map_err(de)?;
+            }
             let lo: Vec<f64> = p.mean.iter().zip(p.sd).map(|(m, s)| m - s).collect();
             let hi: Vec<f64> = p.mean.iter().zip(p.sd).map(|(m, s)| m + s).collect();
             for (run_hi, run_lo) in finite_runs(self.xs, &hi)
@@ -159,6 +193,28 @@ pub fn plot_vs_ability(
     x_pct: &[f64],
     panels: &[AbilityPanel],
 ) -> Result<(), FigureError> {
+    plot_vs(
+        path_stem,
+        title,
+        subtitle,
+        reference_label,
+        ABILITY_AXIS,
+        x_pct,
+        panels,
+    )
+}
+
+/// [`plot_vs_ability`] against any abscissa `axis` (values `x_pct`, increasing; for the rod
+/// count, the counts with one line per ability and the paper's six marked).
+pub fn plot_vs(
+    path_stem: &Path,
+    title: &str,
+    subtitle: &str,
+    reference_label: &str,
+    axis: Abscissa,
+    x_pct: &[f64],
+    panels: &[AbilityPanel],
+) -> Result<(), FigureError> {
     if x_pct.is_empty() {
         return Err(FigureError::Input("vs ability: no ability to plot".into()));
     }
@@ -196,11 +252,15 @@ pub fn plot_vs_ability(
     }
     let (x0, x1) = finite_extent(x_pct.iter().copied())
         .ok_or_else(|| FigureError::Input("vs ability: no finite ability".into()))?;
-    let x = finite_range("ability", padded(x0.min(0.0), x1.max(100.0), 0.03))?;
+    let x = finite_range(
+        axis.desc,
+        padded(x0.min(axis.span.0), x1.max(axis.span.1), 0.03),
+    )?;
     let fig = VsAbility {
         title,
         subtitle,
         reference_label,
+        axis,
         x,
         xs: x_pct,
         panels: ranged,

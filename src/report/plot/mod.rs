@@ -38,7 +38,7 @@ mod style;
 mod text;
 mod tracking;
 
-pub use ability::{plot_vs_ability, AbilityPanel};
+pub use ability::{plot_vs, plot_vs_ability, AbilityPanel, Abscissa};
 pub use band::Band;
 pub use convergence::plot_convergence;
 pub use floquet::{plot_multipliers, plot_perturbed_starts};

@@ -205,6 +205,15 @@ impl Design {
         }
     }
 
+    /// The same design with `n` rods: its first `n` rods, then inactive ones
+    /// ([`Rod::inactive`]) up to `n`; f_g unchanged. An inactive rod exerts no force and carries
+    /// no mass, so padding leaves the dynamics unchanged.
+    pub fn with_rod_count(&self, n: usize) -> Design {
+        let mut d = self.clone();
+        d.rods.resize(n, Rod::inactive());
+        d
+    }
+
     /// Number of design values, 10 per rod + f_g.
     pub fn len_for(rods: usize) -> usize {
         VALUES_PER_ROD * rods + 1

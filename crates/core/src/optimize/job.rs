@@ -50,6 +50,12 @@ pub struct OptimizeJob {
     pub cmaes: CmaesConfig,
     /// Cycles simulated for the stability report of the optimum.
     pub stability_cycles: usize,
+    /// Rods of the device searched (1 to 12, each in Table 1's box): the start design's
+    /// first n rods, padded with inactive ones ([`Design::with_rod_count`]). Absent: the start
+    /// design's own count (6 for the presets); a job without it is written (and hashed)
+    /// exactly as before the key existed.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub rods: Option<usize>,
 }
 
 impl Default for OptimizeJob {
@@ -69,6 +75,7 @@ impl Default for OptimizeJob {
                 ..CmaesConfig::default()
             },
             stability_cycles: 10,
+            rods: None,
         }
     }
 }
@@ -121,6 +128,9 @@ impl OptimizeJob {
             Named::Run(RunValue::StabilityCycles),
             self.stability_cycles as u64,
         )?;
+        if let Some(n) = self.rods {
+            quantity::check_count(Named::Run(RunValue::Rods), n as u64)?;
+        }
         self.case.check_work(
             "the optimization",
             self.cmaes.max_evals,
@@ -145,13 +155,22 @@ impl OptimizeJob {
 }
 
 impl OptimizeJob {
+    /// The start design of the search: `start` (preset or file) with `rods` rods when set.
+    pub fn start_design(&self) -> Result<Design, JobError> {
+        let d = Design::load(&self.start)?;
+        Ok(match self.rods {
+            Some(n) => d.with_rod_count(n),
+            None => d,
+        })
+    }
+
     /// Check the job completely, as [`run`] does before any work: [`OptimizeJob::validate`],
     /// the case's context (its reference), the start design (preset or file) and the pins
     /// against the design problem. A sweep checks every job this way before it writes a file.
     pub fn check(&self) -> Result<(), JobError> {
         self.validate()?;
         let ctx = self.case.context(true)?;
-        let start = Design::load(&self.start)?;
+        let start = self.start_design()?;
         let problem = DesignProblem::with_dampers(
             ctx,
             self.ability,
@@ -268,7 +287,7 @@ pub fn run(
     let t_start = Instant::now();
     job.validate()?;
     let ctx = job.case.context(true)?;
-    let start = Design::load(&job.start)?;
+    let start = job.start_design()?;
     let problem = DesignProblem::with_dampers(
         ctx.clone(),
         job.ability,
