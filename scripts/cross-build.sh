@@ -76,6 +76,12 @@ win64="$TARGET_DIR/x86_64-pc-windows-gnu/release/pelvic_fmu.dll"
 aarch64="$TARGET_DIR/aarch64-unknown-linux-gnu/release/libpelvic_fmu.so"
 cargo run --release --locked -p fmu_build -- \
   --binary "linux64=$linux64" --binary "win64=$win64" --binary "aarch64-linux=$aarch64"
+# The FMUs of 1 and 8 rods from the same libraries (python_tests/test_rods.py): only their
+# modelDescription.xml differs (docs/FMU.md, "Other rod counts").
+for n in 1 8; do
+  cargo run --release --locked -p fmu_build -- --rods "$n" \
+    --binary "linux64=$linux64" --binary "win64=$win64" --binary "aarch64-linux=$aarch64"
+done
 # The sizes, with the commit and compiler they were built with (the README points here).
 sizes="$TARGET_DIR/fmu/binary-sizes.txt"
 {

@@ -27,6 +27,12 @@
 //! * `--so PATH`: package this shared library as PelvicAssist.fmu and PelvicAssist-fmi3.fmu
 //!   instead of building one (only those are written then: the controller and the SSP need
 //!   their own build).
+//! * `--rods N`: the FMUs of a device of N rods (1 to 12; default the paper's 6), from the
+//!   same shared library (it serves every count: the archive's GUID / instantiationToken
+//!   selects N at instantiation, `pelvic_fmu::rods`): only the modelDescription.xml, the
+//!   documentation and the design resource differ. Written as `PelvicAssist-rodsN.fmu` and
+//!   `PelvicAssist-rodsN-fmi3.fmu` beside the six-rod ones (never over them); the controller's
+//!   FMUs and the SSP system, which pair with the six-rod FMU, are not written then.
 //! * `--binary PLATFORM=PATH` (repeatable): put the shared library at PATH into the
 //!   platform's folder of both archives (PLATFORM in either naming: `linux64` or
 //!   `x86_64-linux`, `win64` or `x86_64-windows`, `aarch64-linux`, ... —
@@ -41,13 +47,14 @@ use pelvic_fmu::package::{
     build_fmu_for, cdylib_name, fmi3_path, platform_names, platforms_in, with_current_variables,
     Binary, Platform, Version, CDYLIB_PACKAGE,
 };
+use pelvic_fmu::variables::N_RODS as DEFAULT_RODS;
 use pelvic_fmu::{fmi3_model_description_xml, fmi3_token, guid, model_description_xml};
 use std::io;
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode, ExitStatus};
 
-const USAGE: &str =
-    "usage: fmu_build [--write-golden] [--out PATH] [--so PATH] [--binary PLATFORM=PATH]...";
+const USAGE: &str = "usage: fmu_build [--write-golden] [--rods N] [--out PATH] [--so PATH] \
+                     [--binary PLATFORM=PATH]...";
 
 /// Why the build stopped (printed after `fmu_build: `).
 #[derive(Debug, thiserror::Error)]
@@ -125,6 +132,17 @@ enum BuildError {
         /// The new build's platform folders (FMI 2.0 names).
         new: Vec<&'static str>,
     },
+    /// A `--rods` value that is not a supported count.
+    #[error("--rods {value}: {message}")]
+    BadRods {
+        /// The value given.
+        value: String,
+        /// Why it is refused.
+        message: String,
+    },
+    /// `--write-golden` with another count than six.
+    #[error("--write-golden writes the six-rod FMU's golden files: give it without --rods")]
+    GoldenOfOtherCount,
     /// An argument that is not an option.
     #[error("unknown argument `{argument}`\n{}", USAGE)]
     UnknownArgument {
@@ -150,10 +168,36 @@ fn is_portable(binaries: &[Binary]) -> bool {
 }
 
 /// Where the FMI 2.0 pelvis FMU goes without `--out`: `<target dir>/fmu/PelvicAssist.fmu` for
-/// the portable set, `<target dir>/fmu/host/PelvicAssist.fmu` for anything less.
+/// the portable set, `<target dir>/fmu/host/PelvicAssist.fmu` for anything less; of another
+/// rod count than six `PelvicAssist-rods<n>.fmu` there.
 fn default_out(target: &Path, portable: bool) -> PathBuf {
     let fmu = target.join("fmu");
-    if portable { fmu } else { fmu.join("host") }.join("PelvicAssist.fmu")
+    let n = pelvic_fmu::rods::count();
+    let name = if n == DEFAULT_RODS {
+        "PelvicAssist.fmu".to_string()
+    } else {
+        format!("PelvicAssist-rods{n}.fmu")
+    };
+    if portable { fmu } else { fmu.join("host") }.join(name)
+}
+
+/// Select the rod count of `--rods` (before anything is described).
+fn select_rods(args: &[String]) -> Result<(), BuildError> {
+    let mut it = args.iter();
+    while let Some(a) = it.next() {
+        if a == "--rods" {
+            let value = it.next().ok_or(BuildError::Usage)?;
+            let bad = |message: String| BuildError::BadRods {
+                value: value.clone(),
+                message,
+            };
+            let n: usize = value
+                .parse()
+                .map_err(|e: std::num::ParseIntError| bad(e.to_string()))?;
+            pelvic_fmu::rods::select(n).map_err(|e| bad(e.to_string()))?;
+        }
+    }
+    Ok(())
 }
 
 /// A `map_err` for an I/O error on `path`.
@@ -265,13 +309,19 @@ fn build_cdylibs() -> Result<(PathBuf, PathBuf), BuildError> {
 }
 
 fn run(args: &[String]) -> Result<(), BuildError> {
+    select_rods(args)?;
+    let six = pelvic_fmu::rods::count() == DEFAULT_RODS;
     let mut out: Option<PathBuf> = None;
     let mut so: Option<PathBuf> = None;
     let mut binaries: Vec<Binary> = Vec::new();
     let mut it = args.iter();
     while let Some(a) = it.next() {
         match a.as_str() {
+            "--write-golden" if !six => return Err(BuildError::GoldenOfOtherCount),
             "--write-golden" => return write_golden(),
+            "--rods" => {
+                it.next();
+            }
             "--out" => out = Some(it.next().ok_or(BuildError::Usage)?.into()),
             "--so" => so = Some(it.next().ok_or(BuildError::Usage)?.into()),
             "--binary" => {
@@ -310,6 +360,10 @@ fn run(args: &[String]) -> Result<(), BuildError> {
     let (so, controller_so) = build_cdylibs()?;
     with_native(&mut binaries, &so);
     write_both(&out, &binaries, portable)?;
+    if !six {
+        // The controller and the SSP system pair with the six-rod FMU (already built).
+        return Ok(());
+    }
     let packager = target_dir().join("release").join(format!(
         "{CONTROLLER_PACKAGER}{}",
         std::env::consts::EXE_SUFFIX

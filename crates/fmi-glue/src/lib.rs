@@ -182,6 +182,16 @@ pub trait FmuModel: Sized + 'static {
     /// The rendered model descriptions and tokens, computed once: implement as
     /// `static D: OnceLock<Description> = OnceLock::new(); D.get_or_init(Description::of::<Self>)`.
     fn description() -> &'static Description;
+    /// Called by instantiation with the host's token (FMI 2.0 GUID or FMI 3.0
+    /// instantiationToken) before it is checked against [`FmuModel::description`]: a model
+    /// whose one binary serves several model descriptions (variants, such as a device's part
+    /// count) selects the variant of that token here, so that [`FmuModel::description`] and
+    /// [`FmuModel::variables`] describe it from then on. An unknown token is no error here
+    /// (the check that follows names the expected one); `Err` refuses the instantiation
+    /// with its message. The default serves one description.
+    fn select_variant(_token: &str) -> Result<(), String> {
+        Ok(())
+    }
     /// The inputs (their positions among the table's inputs, in table order) an output
     /// depends on directly (ModelStructure `dependencies`; with Model Exchange every output
     /// is also listed as depending on every continuous state).

@@ -2,14 +2,33 @@
 //! description, capabilities, units, enumeration types, log categories, default experiment),
 //! and the rendered description and GUID.
 
-use crate::variables::{PRESET, SIDE};
+use crate::rods::{in_words, PerCount};
+use crate::variables::{n_rods, preset_enum, SIDE};
 use crate::PelvisFmu;
 use fmi_glue::{Category, DefaultExperiment, EnumType, FmuModel, ModelInfo, UnitDef};
 use pelvic_core::model::gait::DEFAULT_STRIDE_TIME_S;
 use pelvic_core::sim::SimConfig;
 
-/// The enumeration types, in TypeDefinitions order.
-static ENUM_TYPES: [&EnumType; 2] = [&PRESET, &SIDE];
+/// The enumeration types of the device described now, in TypeDefinitions order.
+fn enum_types() -> &'static [&'static EnumType] {
+    static TYPES: PerCount<[&'static EnumType; 2]> = PerCount::new();
+    TYPES.get(|| [preset_enum(), &SIDE])
+}
+
+/// The model's description text for the device described now.
+fn model_text() -> &'static str {
+    static TEXT: PerCount<String> = PerCount::new();
+    TEXT.get(|| {
+        format!(
+            "Pelvis and passive pelvic assist device during treadmill walking: \
+             Newton–Euler dynamics of the pelvis (ψ, θ, φ) with {} spring–mass rod{} \
+             and body-weight support, prescribed single-support gait (Fukuchi 2018, \
+             OpenSim gait2354), fixed-step RK4 landing on every stance switch",
+            in_words(n_rods()),
+            if n_rods() == 1 { "" } else { "s" }
+        )
+    })
+}
 
 /// The units the table uses, with their SI decomposition and display units.
 pub fn unit_definitions() -> Vec<UnitDef> {
@@ -37,17 +56,14 @@ pub fn info() -> ModelInfo {
     ModelInfo {
         model_exchange: true,
         model_name: crate::MODEL_IDENTIFIER,
-        description: "Pelvis and passive pelvic assist device during treadmill walking: \
-                      Newton–Euler dynamics of the pelvis (ψ, θ, φ) with six spring–mass rods \
-                      and body-weight support, prescribed single-support gait (Fukuchi 2018, \
-                      OpenSim gait2354), fixed-step RK4 landing on every stance switch",
+        description: model_text(),
         version: env!("CARGO_PKG_VERSION"),
         license: "MIT",
         generation_tool: format!("pelvic-assist {}", env!("CARGO_PKG_VERSION")),
         can_handle_variable_communication_step_size: true,
         can_be_instantiated_only_once_per_process: false,
         units: &fmi_glue::units::SI,
-        enum_types: &ENUM_TYPES,
+        enum_types: enum_types(),
         log_category_description,
         default_experiment: DefaultExperiment {
             start_s: 0.0,

@@ -7,9 +7,7 @@ use crate::description;
 use crate::error::{PelvisError, Stage};
 use crate::snapshot::{Experiment, RunInfo, Snapshot};
 use crate::step::check_time;
-use crate::variables::{
-    variables, Access, OutputId, ParamId, Params, Variable, N_DESIGN, N_INPUTS, N_RODS,
-};
+use crate::variables::{n_rods, variables, Access, OutputId, ParamId, Params, Variable, N_INPUTS};
 use fmi_glue::{
     Category, Context, ContinuousState, Description, EventUpdate, FmuModel, Interface, Mode,
     ModelInfo, Status,
@@ -18,7 +16,7 @@ use nalgebra::Vector3;
 use pelvic_core::case::Case;
 use pelvic_core::model::ModelError;
 use pelvic_core::sim::{Outputs, SimContext, Simulator};
-use std::sync::{Arc, OnceLock};
+use std::sync::Arc;
 
 /// One FMU instance: the glue's instance around this model.
 pub type Instance = fmi_glue::Instance<PelvisFmu>;
@@ -163,9 +161,15 @@ impl FmuModel for PelvisFmu {
         description::info()
     }
 
+    /// One per rod count ([`crate::rods`]), each rendered once.
     fn description() -> &'static Description {
-        static D: OnceLock<Description> = OnceLock::new();
-        D.get_or_init(Description::of::<Self>)
+        static D: crate::rods::PerCount<Description> = crate::rods::PerCount::new();
+        D.get(Description::of::<Self>)
+    }
+
+    /// The token of an archive of n rods selects n ([`crate::rods`]).
+    fn select_variant(token: &str) -> Result<(), String> {
+        crate::rods::select_for_token(token).map_err(|e| e.to_string())
     }
 
     fn output_dependencies(access: Access) -> &'static [usize] {
@@ -236,8 +240,8 @@ impl FmuModel for PelvisFmu {
             format!(
                 "initialized at t = {} s: {} rods, f_g = {} N, ability {}",
                 self.time_s,
-                N_RODS,
-                self.params.design[N_DESIGN - 1],
+                n_rods(),
+                self.params.design.last().copied().unwrap_or(0.0),
                 self.params.ability
             )
         });

@@ -13,6 +13,8 @@
 //!   [`instance`]); [`state_io`]: its capture, restore and byte form (imports both).
 //! * [`package`]: the `.fmu` archive and its HTML documentation.
 //! * [`error`]: [`PelvisError`], the model's failures (the core's `ModelError` carried whole).
+//! * [`rods`]: the rod count an FMU describes: one library serves 1 to 12 rods, the archive's
+//!   token selecting the count at instantiation (`fmu_build --rods n`).
 //! * [`exports`]: the 44 `fmi2*` and 75 `fmi3*` C functions of the cdylib
 //!   (`fmi_glue::export_fmi2!`, `fmi_glue::export_fmi3!`), the
 //!   only module allowed `unsafe_code`.
@@ -28,6 +30,7 @@ pub mod model_exchange;
 pub mod outputs;
 pub mod package;
 pub mod params;
+pub mod rods;
 pub mod snapshot;
 pub mod state_io;
 pub mod step;

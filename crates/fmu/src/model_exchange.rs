@@ -12,15 +12,20 @@
 
 use crate::error::PelvisError;
 use crate::instance::PelvisFmu;
+use crate::rods::PerCount;
 use crate::step::check_time;
-use crate::variables::{by_name, LocalId, N_RODS};
+use crate::variables::{by_name, n_rods, LocalId, N_RODS};
 use fmi_glue::{Category, Context, ContinuousState, EventUpdate};
 use nalgebra::Vector3;
 use pelvic_core::sim::{ME_ANGLE_INDICATORS, ME_STATES};
-use std::sync::OnceLock;
 
-/// Number of event indicators: one per angle, one per rod.
+/// Number of event indicators of the default (six-rod) FMU: one per angle, one per rod.
 pub const N_INDICATORS: usize = ME_ANGLE_INDICATORS + N_RODS;
+
+/// Number of event indicators of the device described now.
+pub fn n_indicators() -> usize {
+    ME_ANGLE_INDICATORS + n_rods()
+}
 
 /// The names of the state variables, in state-vector order, and of their derivatives.
 const STATES: [(&str, &str); ME_STATES] = [
@@ -35,8 +40,8 @@ const STATES: [(&str, &str); ME_STATES] = [
 
 /// The continuous states (value references from the table).
 pub fn continuous_states() -> &'static [ContinuousState] {
-    static S: OnceLock<Vec<ContinuousState>> = OnceLock::new();
-    S.get_or_init(|| {
+    static S: PerCount<Vec<ContinuousState>> = PerCount::new();
+    S.get(|| {
         let vr = |n: &str| {
             by_name(n)
                 .expect("a state variable of the table")
@@ -54,8 +59,8 @@ pub fn continuous_states() -> &'static [ContinuousState] {
 
 /// The event-indicator variables (value references from the table).
 pub fn event_indicators() -> &'static [u32] {
-    static Z: OnceLock<Vec<u32>> = OnceLock::new();
-    Z.get_or_init(|| {
+    static Z: PerCount<Vec<u32>> = PerCount::new();
+    Z.get(|| {
         crate::variables::variables()
             .iter()
             .filter(|v| {
@@ -131,7 +136,7 @@ impl PelvisFmu {
     }
 
     fn indicator(&mut self, k: usize) -> Result<f64, PelvisError> {
-        let mut z = [0.0; N_INDICATORS];
+        let mut z = vec![0.0; n_indicators()];
         self.me_indicators(&mut z)?;
         Ok(z[k])
     }
@@ -153,7 +158,7 @@ impl PelvisFmu {
         let sim = self.me_sim()?;
         let t = sim.time();
         let half = sim.half_index_at(t);
-        let mut z = [0.0; N_INDICATORS];
+        let mut z = vec![0.0; n_indicators()];
         sim.me_event_indicators(&mut z);
         let end = sim.me_end_reason(&z).map(|e| sim.end_with(e).to_string());
         let next = sim.switch_after(half);

@@ -84,7 +84,10 @@ pub fn build_fmu_for(out_path: &Path, version: Version, binaries: &[Binary]) -> 
             documentation_html: &html,
             resources: vec![(
                 "design_table2.json".into(),
-                Design::table2().to_json().into_bytes(),
+                Design::table2()
+                    .with_rod_count(crate::variables::n_rods())
+                    .to_json()
+                    .into_bytes(),
             )],
             documentation: vec![
                 (

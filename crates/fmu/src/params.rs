@@ -3,7 +3,7 @@
 //! fixes the model and the integrator).
 
 use crate::error::PelvisError;
-use crate::variables::{variables, Access, N_DESIGN};
+use crate::variables::{n_design, n_rods, variables, Access};
 use pelvic_core::case::Case;
 use pelvic_core::model::device::{Design, PRESETS};
 use pelvic_core::model::gait_params::CoefficientId;
@@ -46,12 +46,12 @@ pub struct Params {
 }
 
 impl Default for Params {
-    /// The paper's Table 2 case: design `table2` (f_g = 675.6 N), ability 0, and
-    /// `Case::default()`.
+    /// The paper's Table 2 case: design `table2` (f_g = 675.6 N; of n rods its first n,
+    /// padded with inactive ones), ability 0, and `Case::default()`.
     fn default() -> Self {
         Params {
-            design: Design::table2().to_vec(),
-            design_set: vec![false; N_DESIGN],
+            design: Design::table2().with_rod_count(n_rods()).to_vec(),
+            design_set: vec![false; n_design()],
             preset: 0,
             ability: 0.0,
             case: Case::default(),
@@ -59,12 +59,14 @@ impl Default for Params {
     }
 }
 
-/// The design of preset item `value` (0 = table2, 1 = none).
+/// The design of preset item `value` (0 = table2, 1 = none), of the rod count described now
+/// (the preset's first n rods, padded with inactive ones).
 pub fn preset_design(value: i32) -> Option<Design> {
     usize::try_from(value)
         .ok()
         .and_then(|i| PRESETS.get(i))
         .and_then(|name| Design::preset(name))
+        .map(|d| d.with_rod_count(n_rods()))
 }
 
 impl Params {
@@ -114,10 +116,11 @@ impl Params {
     /// Check every value against the table (type, min, max) and the vector lengths: for
     /// parameters that did not come through `fmi2Set*` (a deserialized FMU state).
     pub fn validate(&self) -> Result<(), PelvisError> {
-        if self.design.len() != N_DESIGN || self.design_set.len() != N_DESIGN {
+        let expected = n_design();
+        if self.design.len() != expected || self.design_set.len() != expected {
             return Err(PelvisError::StateDesignLength {
                 got: self.design.len(),
-                expected: N_DESIGN,
+                expected,
             });
         }
         for v in variables() {

@@ -3,10 +3,10 @@
 
 use crate::outputs::OutputId;
 use crate::params::{ParamId, Params};
+use crate::variables::preset_enum;
 use crate::variables::{
     Access, Causality, Initial, LocalId, VarType, Variability, Variable, ANGLE_NAMES, AXES,
-    GRAVITY_M_S2, MAX_INPUT_HIP_TORQUE_NM, MAX_INPUT_SUPPORT_FORCE_N, MAX_SUBJECT_MASS_KG, N_RODS,
-    PRESET, SIDE,
+    GRAVITY_M_S2, MAX_INPUT_HIP_TORQUE_NM, MAX_INPUT_SUPPORT_FORCE_N, MAX_SUBJECT_MASS_KG, SIDE,
 };
 use fmi_glue::units::display_unit;
 use pelvic_core::model::gait_params::{coefficient_ids, Coefficient};
@@ -96,7 +96,7 @@ impl Builder {
 }
 
 /// Build the table (see [`crate::variables::variables`], which keeps it).
-pub(crate) fn build() -> Vec<Variable> {
+pub(crate) fn build(rods: usize) -> Vec<Variable> {
     let mut b = Builder { vars: Vec::new() };
     b.push(Variable {
         name: "time".into(),
@@ -118,12 +118,12 @@ pub(crate) fn build() -> Vec<Variable> {
     // --- Device design: the paper's 9 values per rod, then f_g (docs/MODEL.md §4, Table 1); the
     // dampers' coefficients (docs/MODEL.md §9.1) come after every other variable, so the value
     // references of the paper's FMU are unchanged. ---
-    for v in DesignValue::all(N_RODS).filter(|v| !is_damper(*v)) {
-        design_param(&mut b, v);
+    for v in DesignValue::all(rods).filter(|v| !is_damper(*v)) {
+        design_param(&mut b, v, rods);
     }
     b.param(
         "device.preset".into(),
-        VarType::Enumeration(&PRESET),
+        VarType::Enumeration(preset_enum()),
         Variability::Fixed,
         "design preset: sets every device.* design value that is not set explicitly \
          (0 = table2, 1 = none)"
@@ -243,7 +243,7 @@ pub(crate) fn build() -> Vec<Variable> {
     });
 
     // --- Outputs: the core's, in its order (the command line's CSV columns). ---
-    for o in OutputId::all(N_RODS) {
+    for o in OutputId::all(rods) {
         let ty = match o {
             OutputId::StanceSide => VarType::Enumeration(&SIDE),
             _ => VarType::Float64,
@@ -252,8 +252,8 @@ pub(crate) fn build() -> Vec<Variable> {
     }
 
     // --- Appended: the dampers (default 0 = the paper's device). ---
-    for r in 0..N_RODS {
-        design_param(&mut b, DesignValue::Rod(r, RodValue::C));
+    for r in 0..rods {
+        design_param(&mut b, DesignValue::Rod(r, RodValue::C), rods);
     }
 
     // --- Appended: the gait reference's Fourier coefficients (a patient's own gait; the
@@ -324,7 +324,7 @@ pub(crate) fn build() -> Vec<Variable> {
             LocalId::AngleMargin(j),
         );
     }
-    for i in 0..N_RODS {
+    for i in 0..rods {
         local(
             format!("device.rod[{}].length_margin", i + 1),
             format!(
@@ -345,10 +345,10 @@ fn is_damper(v: DesignValue) -> bool {
 }
 
 /// The parameter row of design value `v`.
-fn design_param(b: &mut Builder, v: DesignValue) {
+fn design_param(b: &mut Builder, v: DesignValue, rods: usize) {
     let q = v.quantity();
     let unit = Some(q.unit.symbol());
-    let id = ParamId::Design(v.index(N_RODS));
+    let id = ParamId::Design(v.index(rods));
     match v {
         DesignValue::Rod(rod, rv) => b.param(
             v.structured_name(),

@@ -12,20 +12,31 @@
 
 pub use crate::outputs::OutputId;
 pub use crate::params::{preset_design, ParamId, Params};
+use crate::rods::{self, PerCount};
 pub use fmi_glue::variables::{
     Causality, EnumType, Family, Initial, SetValue, VarType, Variability,
 };
 use pelvic_core::model::device::{Design, DEFAULT_RODS};
 use pelvic_core::quantity::{CaseValue, ABILITY};
-use std::sync::OnceLock;
 
 /// One row of this FMU's variable table.
 pub type Variable = fmi_glue::Variable<Access>;
 
-/// Number of rods of the FMU's device (the paper's six).
+/// Number of rods of the default FMU's device (the paper's six); an FMU of another count
+/// (`fmu_build --rods n`) has [`n_rods`] rods.
 pub const N_RODS: usize = DEFAULT_RODS;
-/// Number of design values: 10 per rod (the paper's 9 and the damper) + f_g.
+/// Number of design values of the default FMU: 10 per rod (the paper's 9 and the damper) + f_g.
 pub const N_DESIGN: usize = pelvic_core::quantity::VALUES_PER_ROD * N_RODS + 1;
+
+/// Number of rods of the device described now ([`crate::rods::count`]).
+pub fn n_rods() -> usize {
+    rods::count()
+}
+
+/// Number of design values of the device described now: 10 per rod + f_g.
+pub fn n_design() -> usize {
+    pelvic_core::quantity::VALUES_PER_ROD * n_rods() + 1
+}
 /// Number of real inputs.
 pub const N_INPUTS: usize = 4;
 
@@ -45,7 +56,50 @@ pub(crate) const GRAVITY_M_S2: f64 = 9.81;
 pub const ANGLE_NAMES: [&str; 3] = pelvic_core::quantity::ANGLE_IDS;
 pub(crate) const AXES: [&str; 3] = ["x", "y", "z"];
 
-/// `PelvicAssist.Preset`: the built-in design presets.
+/// `PelvicAssist.Preset` of the device described now: [`PRESET`] for six rods, else its
+/// items with the count in their descriptions.
+pub fn preset_enum() -> &'static EnumType {
+    static OTHER: PerCount<&'static EnumType> = PerCount::new();
+    let n = n_rods();
+    if n == DEFAULT_RODS {
+        return &PRESET;
+    }
+    OTHER.get(|| {
+        let items: Vec<fmi_glue::variables::EnumItem> = vec![
+            (
+                "table2",
+                0,
+                Box::leak(
+                    format!(
+                        "the paper's Table 2 optimum (no pelvic ability, f_g = 675.6 N) cut to \
+                         its first {n} rods{}",
+                        if n > DEFAULT_RODS {
+                            " and padded with inactive ones (k = 0, m = 0)"
+                        } else {
+                            ""
+                        }
+                    )
+                    .into_boxed_str(),
+                ),
+            ),
+            (
+                "none",
+                1,
+                Box::leak(
+                    format!("no device: {n} inactive rods (k = 0, m = 0) and f_g = 0")
+                        .into_boxed_str(),
+                ),
+            ),
+        ];
+        // One per count at most (12), for the life of the library.
+        Box::leak(Box::new(EnumType {
+            name: PRESET.name,
+            items: Box::leak(items.into_boxed_slice()),
+        }))
+    })
+}
+
+/// `PelvicAssist.Preset`: the built-in design presets (of six rods; [`preset_enum`]).
 pub static PRESET: EnumType = EnumType {
     name: "PelvicAssist.Preset",
     items: &[
@@ -98,10 +152,11 @@ pub enum LocalId {
     LengthMargin(usize),
 }
 
-/// The variable table, in ModelVariables order.
+/// The variable table of the device described now ([`crate::rods::count`] rods), in
+/// ModelVariables order.
 pub fn variables() -> &'static [Variable] {
-    static TABLE: OnceLock<Vec<Variable>> = OnceLock::new();
-    TABLE.get_or_init(crate::table::build)
+    static TABLES: PerCount<Vec<Variable>> = PerCount::new();
+    TABLES.get(|| crate::table::build(n_rods()))
 }
 
 /// The variable with value reference `vr`.

@@ -81,6 +81,9 @@ pub unsafe fn fmi2Instantiate<M: FmuModel>(
             };
             // SAFETY: as above.
             let guid = unsafe { text(fmuGUID) };
+            if let Some(g) = &guid {
+                M::select_variant(g)?;
+            }
             abi_common::check_token(guid, M::description().guid(), "GUID", "guid")?;
             Ok(interface)
         };

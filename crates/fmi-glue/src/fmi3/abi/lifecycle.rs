@@ -98,6 +98,9 @@ impl Instantiation {
                         .into(),
                 );
             }
+            if let Some(t) = &token {
+                M::select_variant(t)?;
+            }
             abi_common::check_token(
                 token,
                 M::description().fmi3_token(),

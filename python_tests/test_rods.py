@@ -1,0 +1,109 @@
+"""FMUs of 1 and 8 rods (`cargo run --release -p fmu_build -- --rods n`): the six-rod FMU's
+shared library with the model description of n rods. fmpy's validator and fmutool check them,
+and fmpy's runs (FMI 2.0 and 3.0 Co-Simulation) of an n-rod design agree with the command line
+`pelvic-assist simulate` of the same design file.
+
+The archives are $PELVIC_FMU_RODS1 / $PELVIC_FMU_RODS8, else PelvicAssist-rods<n>.fmu beside
+the six-rod FMU (conftest's fmu_path), their FMI 3.0 twins PelvicAssist-rods<n>-fmi3.fmu.
+"""
+
+import json
+import os
+import subprocess
+import sys
+import zipfile
+from pathlib import Path
+
+import numpy as np
+import pytest
+from fmpy import read_model_description, simulate_fmu
+from fmpy.validation import validate_fmu
+
+from conftest import STEP, STRIDE
+from test_simulation import ROD_KEYS, run_cli
+
+COUNTS = [1, 8]
+
+
+def rods_fmu(fmu_path: str, n: int, fmi3: bool = False) -> str:
+    p = os.environ.get(f"PELVIC_FMU_RODS{n}")
+    p = Path(p) if p else Path(fmu_path).with_name(f"PelvicAssist-rods{n}.fmu")
+    if fmi3:
+        p = p.with_name(p.stem + "-fmi3.fmu")
+    if not p.is_file():
+        raise FileNotFoundError(f"{p} not found: build it with `cargo run --release -p fmu_build -- --rods {n}` (or set PELVIC_FMU_RODS{n})")
+    return str(p)
+
+
+def design(fmu: str, n: int) -> dict:
+    """An n-rod design whose every rod acts: the archive's design resource (Table 2 cut to n
+    rods, or padded with inactive ones), rods past six copies of rods 1 and 2 turned round and
+    raised, a damper on the last rod, f_g = 600 N."""
+    with zipfile.ZipFile(fmu) as z:
+        d = json.loads(z.read("resources/design_table2.json"))
+    assert len(d["rods"]) == n
+    for i in range(6, n):
+        r = dict(d["rods"][i - 6])
+        r["beta_rad"] = -r["beta_rad"]
+        r["z_o_m"] += 0.2
+        d["rods"][i] = r
+    d["rods"][n - 1]["c_n_s_per_m"] = 20.0
+    d["f_g_N"] = 600.0
+    return d
+
+
+def start_values(d: dict, ability: float) -> dict:
+    start = {"device.f_g": d["f_g_N"], "subject.ability": ability}
+    for i, rod in enumerate(d["rods"]):
+        for key, name in {**ROD_KEYS, "c_n_s_per_m": "c"}.items():
+            if key in rod:
+                start[f"device.rod[{i + 1}].{name}"] = rod[key]
+    return start
+
+
+@pytest.mark.parametrize("n", COUNTS)
+@pytest.mark.parametrize("fmi3", [False, True])
+def test_rods_fmus_validate_and_describe_n_rods(fmu_path, n, fmi3):
+    p = rods_fmu(fmu_path, n, fmi3)
+    assert validate_fmu(p) == []
+    md = read_model_description(p)
+    names = {v.name for v in md.modelVariables}
+    assert {f"device.rod[{k}].{q}" for k in range(1, n + 1) for q in ("k", "c", "x_o")} <= names
+    assert f"device.rod[{n + 1}].k" not in names
+    assert f"device.rod[{n}].length" in names
+    six = read_model_description(fmu_path)
+    assert md.guid != six.guid
+    word = "six" if n == 6 else str(n)
+    assert f"with {word} spring–mass rod" in md.description
+
+
+def test_fmutool_checks_the_eight_rod_fmu(fmu_path):
+    fmutool = Path(sys.executable).parent / "fmutool"
+    assert fmutool.is_file(), "fmutool not installed: pip install -r python_tests/requirements.txt"
+    r = subprocess.run([str(fmutool), "-input", rods_fmu(fmu_path, 8), "-check"], capture_output=True, text=True, timeout=300)
+    log = r.stdout + r.stderr
+    assert r.returncode == 0, log
+    assert "seems to be compliant with FMI-2.0" in log and "No semantic error" in log, log
+
+
+@pytest.mark.parametrize("n", COUNTS)
+def test_rods_fmus_simulate_as_the_cli(fmu_path, cli_path, tmp_path, n):
+    """One FMU of each count after the other in this process (each archive loads its own copy
+    of the library), FMI 2.0 and 3.0, against `simulate --design` of the same file."""
+    fmu = rods_fmu(fmu_path, n)
+    d = design(fmu, n)
+    path = tmp_path / f"rods{n}.json"
+    path.write_text(json.dumps(d))
+    ability, cycles = 0.3, 1  # (the 1-rod design diverges in its second cycle)
+    cli = run_cli(cli_path, tmp_path, str(path), ability, None, cycles)
+    columns = ["pelvis.psi", "pelvis.theta", "pelvis.phi", "pelvis.psi_dot", "objective.value",
+               "device.moment_y", f"device.rod[{n}].length", f"device.rod[{n}].tension", "hip.force_z"]
+    for p in (fmu, rods_fmu(fmu_path, n, fmi3=True)):
+        res = simulate_fmu(p, fmi_type="CoSimulation", stop_time=cycles * STRIDE, output_interval=STEP,
+                           start_values=start_values(d, ability), output=columns)
+        assert len(res) == len(cli["time"]), p
+        np.testing.assert_allclose(res["time"], cli["time"], rtol=0, atol=1e-12)
+        for name in columns:
+            np.testing.assert_allclose(res[name], cli[name], rtol=1e-9, atol=1e-9, err_msg=f"{p}: {name}")
+    # The last rod acts: without it the run differs.
+    assert np.abs(cli[f"device.rod[{n}].tension"]).max() > 1.0
