@@ -412,4 +412,144 @@ fn the_committed_sweeps_expand_to_their_grids() {
     let cohort = sweep::plan(&root.join("cohort.json")).unwrap();
     assert_eq!(cohort.jobs.len(), 11 * 8 * 3);
     assert!(cohort.jobs.iter().all(|j| j.job.cmaes.max_evals == 100_000));
+    // The rod-count study: n = 1..8 × 30/60/90 % × 3 seeds, the stable objective with dampers.
+    let rods = sweep::plan(&root.join("rods.json")).unwrap();
+    assert_eq!(rods.jobs.len(), 8 * 3 * 3);
+    assert_eq!(rods.rods, (1..=8).collect::<Vec<_>>());
+    assert!(rods.jobs.iter().all(|j| j.job.dampers
+        && j.job.objective.kind == pelvic_core::optimize::problem::ObjectiveKind::Stable));
+}
+
+#[test]
+fn a_rods_axis_gives_a_job_per_count_with_hashes_of_their_own() {
+    let base = r#"{"abilities": [0.3, 0.6], "subjects": [{"label": "p"}], "seeds": [1, 2],
+        "objective": {"kind": "stable"}, "dampers": true"#;
+    let without = expand(&spec(&format!("{base}}}")), Path::new(".")).unwrap();
+    let with = expand(
+        &spec(&format!(r#"{base}, "rods": [1, 6, 8]}}"#)),
+        Path::new("."),
+    )
+    .unwrap();
+    assert_eq!(without.jobs.len(), 4);
+    assert!(without.rods.is_empty());
+    assert!(without
+        .jobs
+        .iter()
+        .all(|j| j.rods == 6 && j.job.rods.is_none()));
+    // A spec without the axis writes its jobs as before: no `rods` key in the hashed JSON.
+    assert!(without
+        .jobs
+        .iter()
+        .all(|j| !j.canonical.contains("\"rods\"")));
+    assert_eq!(with.jobs.len(), 3 * 4);
+    assert_eq!(with.rods, vec![1, 6, 8]);
+    // Subject-major, then rod count, then ability, then seed.
+    let names: Vec<&str> = with.jobs.iter().map(|j| j.job.name.as_str()).collect();
+    assert_eq!(
+        &names[..5],
+        [
+            "p_r1_a30_s1",
+            "p_r1_a30_s2",
+            "p_r1_a60_s1",
+            "p_r1_a60_s2",
+            "p_r6_a30_s1"
+        ]
+    );
+    for j in &with.jobs {
+        assert_eq!(j.job.rods, Some(j.rods));
+        assert_eq!(j.job.start_design().unwrap().rods.len(), j.rods);
+        assert_eq!(job_hash(&j.job).unwrap().1, j.hash);
+    }
+    // Every job its own hash: no two counts share a result file, and the 6-rod job of the
+    // axis (written with its `rods`) is not the job without it.
+    let mut hashes: Vec<&str> = with
+        .jobs
+        .iter()
+        .chain(&without.jobs)
+        .map(|j| j.hash.as_str())
+        .collect();
+    hashes.sort_unstable();
+    hashes.dedup();
+    assert_eq!(hashes.len(), 12 + 4);
+    for bad in ["[]", "[0]", "[13]", "[2, 2]"] {
+        let e = refused(&format!(r#"{base}, "rods": {bad}}}"#));
+        assert!(e.contains("rods"), "{bad}: {e}");
+    }
+}
+
+#[test]
+fn a_sweep_over_one_and_eight_rods_reports_each_count() {
+    let dir = tmp("rods");
+    let spec_path = dir.join("spec.json");
+    std::fs::write(
+        &spec_path,
+        r#"{"name": "rods-tiny", "abilities": [0.6], "subjects": [{"label": "p"}],
+            "seeds": [1], "budget": 40, "objective": {"kind": "stable"}, "dampers": true,
+            "stability_cycles": 3, "rods": [1, 8]}"#,
+    )
+    .unwrap();
+    let out = dir.join("out");
+    let o = sweep::run(
+        &spec_path,
+        &out,
+        &Engine::Local { workers: 2 },
+        &Count::default(),
+        &AtomicBool::new(false),
+    )
+    .unwrap();
+    assert_eq!((o.total, o.ran), (2, 2));
+    let plan = sweep::plan(&spec_path).unwrap();
+    let results: Vec<OptimizeResult> = plan
+        .jobs
+        .iter()
+        .map(|j| {
+            let text = std::fs::read_to_string(sweep::store::result_path(&out, &j.hash)).unwrap();
+            serde_json::from_str(&text).unwrap()
+        })
+        .collect();
+    assert_eq!(results[0].design.rods.len(), 1);
+    assert_eq!(results[1].design.rods.len(), 8);
+    // summary.csv: the rod count and the dampers' power of each job, from its result.
+    let csv = std::fs::read_to_string(out.join("summary.csv")).unwrap();
+    let header: Vec<&str> = csv.lines().next().unwrap().split(',').collect();
+    let col = |name: &str| header.iter().position(|h| *h == name).unwrap();
+    for (line, r) in csv.lines().skip(1).zip(&results) {
+        let cells: Vec<&str> = line.split(',').collect();
+        assert_eq!(cells[col("rods")], r.design.rods.len().to_string());
+        let power: f64 = cells[col("damper_power_W")].parse().unwrap();
+        let expected: f64 = r.dampers.iter().map(|d| d.mean_power_w).sum();
+        assert!((power - expected).abs() <= 1e-12 * expected.abs().max(1.0));
+        assert_eq!(
+            cells[col("support_fraction_bw")].parse::<f64>().unwrap(),
+            r.support_fraction_bw
+        );
+    }
+    // The report: a row per count with its RMS (the three angles together) and ρ; the figure.
+    let md = std::fs::read_to_string(out.join("report.md")).unwrap();
+    assert!(md.contains("Against the number of rods"), "{md}");
+    for r in &results {
+        let rms = r.one_cycle.rms_deg;
+        let combined = ((rms[0] * rms[0] + rms[1] * rms[1] + rms[2] * rms[2]) / 3.0).sqrt();
+        let row = md
+            .lines()
+            .find(|l| l.starts_with(&format!("| {} | 60 % |", r.design.rods.len())))
+            .unwrap_or_else(|| panic!("no row of {} rods:\n{md}", r.design.rods.len()));
+        assert!(
+            row.contains(&format!("{combined:.2} ± 0.00")),
+            "{row} ({combined})"
+        );
+        match r.stability.floquet_radius() {
+            Some(rho) => assert!(row.contains(&format!("{rho:.3} ± 0.000")), "{row}"),
+            None => assert!(row.contains("no periodic gait"), "{row}"),
+        }
+    }
+    assert!(!md.contains("Against ability"), "one figure, against n");
+    for ext in ["png", "svg"] {
+        let f = out.join(format!("rms_rho_vs_rods.{ext}"));
+        assert!(
+            std::fs::metadata(&f).unwrap().len() > 1000,
+            "{}",
+            f.display()
+        );
+    }
 }
