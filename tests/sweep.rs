@@ -516,6 +516,8 @@ fn a_sweep_over_one_and_eight_rods_reports_each_count() {
     for (line, r) in csv.lines().skip(1).zip(&results) {
         let cells: Vec<&str> = line.split(',').collect();
         assert_eq!(cells[col("rods")], r.design.rods.len().to_string());
+        // Each count's one seed is its cell's best (seeds are compared within a count).
+        assert_eq!(cells[col("best_seed")], "true", "{line}");
         let power: f64 = cells[col("damper_power_W")].parse().unwrap();
         let expected: f64 = r.dampers.iter().map(|d| d.mean_power_w).sum();
         assert!((power - expected).abs() <= 1e-12 * expected.abs().max(1.0));

@@ -21,8 +21,13 @@ pub fn sweep_report(plan: &Plan, done: &[Done], figures: &[(String, String)]) ->
     d.h(1, &format!("Sweep `{}`", plan.name));
     let first = plan.jobs.first().map(|j| &j.job);
     d.p(&format!(
-        "{} × {} × {} = {} optimizations; {} have results{}. Objective {}; {} evaluations per job; start `{}`; pins {}.",
+        "{} × {}{} × {} = {} optimizations; {} have results{}. Objective {}; {} evaluations per job; start `{}`; pins {}.",
         count(plan.subjects.len(), "subject"),
+        if plan.rods.is_empty() {
+            String::new()
+        } else {
+            format!("{} rod counts × ", plan.rods.len())
+        },
         count(plan.abilities.len(), "abilit"),
         count(plan.seeds.len(), "seed"),
         plan.jobs.len(),
@@ -165,7 +170,7 @@ fn rods_section(d: &mut Doc, plan: &Plan, done: &[Done]) {
         2,
         "Against the number of rods (mean ± SD across subjects, each at its best seed)",
     );
-    d.p("Per rod count n and ability: RMS errors over one gait cycle from the reference start (the paper's measure), degrees, and the three angles together (√((ψ² + θ² + φ²)/3)); the same over the last cycle of the stability run ('settled'); ρ the Floquet radius of the optimum's periodic gait (< 1 stable; over the subjects where one was found); 'stable' the subjects (best seed) and the seeds whose optimum is a stable periodic gait; support f_g in % of body weight; the dampers' mean dissipated power over one cycle, watts.");
+    d.p("Per rod count n and ability: RMS errors over one gait cycle from the reference start (the paper's measure), degrees, and the three angles together (√((ψ² + θ² + φ²)/3)); the same over the last cycle of the stability run ('settled'); ρ the Floquet radius of the optimum's periodic gait (< 1 stable; over the subjects where one was found); 'stable' the subjects (best seed) and the seeds whose optimum is a stable periodic gait; support f_g in % of body weight; the dampers' mean dissipated power over one cycle, watts; 'objective' the stable objective the best seed reached (the lowest of the cell's seeds: what picks the best seed).");
     let stats = rod_stats(plan, done);
     let mut order: Vec<usize> = (0..stats.len()).collect();
     order.sort_by(|&a, &b| {
@@ -188,6 +193,7 @@ fn rods_section(d: &mut Doc, plan: &Plan, done: &[Done]) {
             "stable (subjects; seeds)",
             "support (% BW)",
             "damper power (W)",
+            "objective",
         ],
         order
             .iter()
@@ -213,6 +219,11 @@ fn rods_section(d: &mut Doc, plan: &Plan, done: &[Done]) {
                     ),
                     ms(&c.support_bw, 100.0, 1),
                     ms(&c.damper_power_w, 1.0, 2),
+                    if c.objective.n == 0 {
+                        "–".into()
+                    } else {
+                        format!("{:.3e}", c.objective.mean)
+                    },
                 ]
             })
             .collect(),

@@ -116,6 +116,8 @@ pub struct RodStats {
     pub rho: MeanSd,
     /// Mean power dissipated by the dampers over one cycle from the reference start (W).
     pub damper_power_w: MeanSd,
+    /// The objective each subject's best seed reached.
+    pub objective: MeanSd,
     /// Subjects whose optimum is a stable periodic gait.
     pub stable: usize,
     /// Seeds (of every subject) whose optimum is a stable periodic gait.
@@ -150,6 +152,7 @@ pub fn rod_stats(plan: &Plan, done: &[Done]) -> Vec<RodStats> {
                 rms_last_cycle_deg: of(&|r| last_cycle_rms_deg(r).map(combined_rms_deg)),
                 rho: of(&|r| rho(r)),
                 damper_power_w: of(&|r| Some(total_damper_power_w(&r.dampers))),
+                objective: of(&|r| Some(r.objective)),
                 stable: best.iter().filter(|r| r.stability.stable).count(),
                 stable_seeds: all.iter().filter(|r| r.stability.stable).count(),
             });
@@ -228,8 +231,10 @@ fn cell(v: f64) -> String {
 /// and so is any value that is not finite. `rods` is the job's rod count and `damper_power_W`
 /// the dampers' mean dissipated power over one cycle from the reference start.
 pub fn summary_csv(plan: &Plan, done: &[Done]) -> String {
-    let best = best_seeds(plan, done);
-    let is_best = |j: &PlannedJob| best.iter().flatten().flatten().any(|b| b.0.hash == j.hash);
+    // The best seed of the job's own subject, rod count and ability.
+    let is_best = |j: &PlannedJob| {
+        best_seed(done, &j.subject, j.rods, j.ability).is_some_and(|b| b.0.hash == j.hash)
+    };
     let mut s = String::new();
     let _ = write!(
         s,
