@@ -98,3 +98,44 @@ fn a_host_build_goes_to_host_and_never_replaces_the_portable_fmu() {
     assert!(fmu_build(&target, &args).status.success());
     std::fs::remove_dir_all(&target).unwrap();
 }
+
+/// The modelDescription.xml of an archive.
+fn description(fmu: &Path) -> String {
+    let f = std::fs::File::open(fmu).unwrap();
+    let mut z = zip::ZipArchive::new(f).unwrap();
+    let mut s = String::new();
+    std::io::Read::read_to_string(&mut z.by_name("modelDescription.xml").unwrap(), &mut s).unwrap();
+    s
+}
+
+#[test]
+fn rods_n_writes_its_own_archives_beside_the_six_rod_ones() {
+    let target = dir("rods");
+    let [linux, ..] = libraries(&target);
+    let host = target.join("fmu/host");
+    assert!(fmu_build(&target, &["--so", &linux]).status.success());
+    let six = std::fs::read(host.join("PelvicAssist.fmu")).unwrap();
+    for n in ["1", "8"] {
+        let o = fmu_build(&target, &["--rods", n, "--so", &linux]);
+        assert!(o.status.success(), "{o:?}");
+        let fmu = host.join(format!("PelvicAssist-rods{n}.fmu"));
+        assert_eq!(folders(&fmu), ["linux64"]);
+        assert_eq!(
+            folders(&host.join(format!("PelvicAssist-rods{n}-fmi3.fmu"))),
+            ["linux64"]
+        );
+        let xml = description(&fmu);
+        assert!(xml.contains(&format!("name=\"device.rod[{n}].k\"")));
+        let past = n.parse::<usize>().unwrap() + 1;
+        assert!(!xml.contains(&format!("name=\"device.rod[{past}].k\"")));
+    }
+    // The six-rod archive is untouched, and is the default's.
+    assert_eq!(std::fs::read(host.join("PelvicAssist.fmu")).unwrap(), six);
+    assert!(description(&host.join("PelvicAssist.fmu")).contains("name=\"device.rod[6].k\""));
+    for bad in ["0", "13", "six"] {
+        let o = fmu_build(&target, &["--rods", bad, "--so", &linux]);
+        assert_eq!(o.status.code(), Some(1));
+        let e = String::from_utf8_lossy(&o.stderr);
+        assert!(e.contains("--rods") && !e.contains("panicked"), "{e}");
+    }
+}
