@@ -18,6 +18,7 @@ use crate::model::gait::{
     GaitReference, GaitSample, DEFAULT_BELT_SPEED_M_S, DEFAULT_HARMONICS, DEFAULT_STRIDE_TIME_S,
 };
 use crate::model::kinematics::{swing_leg, LegGeometry, PelvisKinematics, RelativeBody, Side};
+use crate::model::scalar::{self, Real};
 use crate::model::subject::Subject;
 use nalgebra::{Matrix3, Vector3};
 
@@ -93,13 +94,14 @@ pub struct TimeSample {
 
 /// The per-instant data of the pelvis and its device at (t, q, q̇), in the spirit of
 /// pinocchio's `Data`: computed once by [`Model::pose`] and read by forward and inverse
-/// dynamics, the hip force and the outputs.
+/// dynamics, the hip force and the outputs. The state-dependent part is in the kernel's scalar
+/// type `S` ([`Real`]); the bodies are time-only.
 #[derive(Clone, Copy, Debug)]
-pub struct Pose<'a> {
+pub struct Pose<'a, S = f64> {
     /// The time-only data of the instant (prescribed motion, τ_d, swing leg).
     pub ts: &'a TimeSample,
     /// Rotation, angular velocity and Ė_P·q̇ of the pelvis.
-    pub kin: PelvisKinematics,
+    pub kin: PelvisKinematics<S>,
     /// The bodies of S: pelvis, point masses and swing leg (P frame).
     pub bodies: MassTensors,
 }
@@ -248,54 +250,60 @@ impl Model {
 
     /// The balance τ^P = M α + b without springs: `tot` the bodies of S, `f_up_n` the
     /// upward force at G besides the upper body's weight (f_g + external), `spring_moment_p` the
-    /// springs' moment about H (P frame). Returns (M, b).
-    pub fn balance(
+    /// springs' moment about H (P frame). Returns (M, b): M is time-only, b depends on the
+    /// state (in the kernel's scalar `S`).
+    #[inline]
+    pub fn balance<S: Real>(
         &self,
         tot: &MassTensors,
         ts: &TimeSample,
-        kin: &PelvisKinematics,
+        kin: &PelvisKinematics<S>,
         f_up_n: f64,
-        spring_moment_p: Vector3<f64>,
-    ) -> (Matrix3<f64>, Vector3<f64>) {
+        spring_moment_p: Vector3<S>,
+    ) -> (Matrix3<f64>, Vector3<S>) {
         let g = self.options.gravity_m_s2;
         let rh = self.hip(ts.stance);
         let w = kin.omega_p;
-        let rt = kin.r.transpose();
-        let a_rel = rt * (ts.a_g + Vector3::new(0.0, 0.0, g));
+        let a_rel = scalar::mat_t_vec_f(&kin.r, &(ts.a_g + Vector3::new(0.0, 0.0, g)));
         let m = Matrix3::identity() * (tot.q.trace() - rh.dot(&tot.c)) - tot.q
             + tot.c * rh.transpose()
             + tot.inertia;
         let qr = tot.q - rh * tot.c.transpose();
-        let bias = (tot.c - rh * tot.m).cross(&a_rel)
-            + (qr * w).cross(&w)
-            + rh.cross(&tot.c) * w.norm_squared()
-            + (w * (tot.p1 - rh.dot(&tot.pv)) - (tot.wv - tot.pv * rh.transpose()) * w) * 2.0
-            + tot.ha
-            - rh.cross(&tot.pa)
-            + w.cross(&(tot.inertia * w))
-            + tot.lm * w
-            + tot.k0;
+        // The sum in its written order (term by term, as the f64 model always summed it).
+        let mut bias = scalar::cross_f(&(tot.c - rh * tot.m), &a_rel)
+            + scalar::cross(&scalar::f_mat_vec(&qr, &w), &w);
+        bias += scalar::scale_f(&rh.cross(&tot.c), scalar::dot(&w, &w));
+        bias += scalar::mul_f(
+            &(scalar::mul_f(&w, tot.p1 - rh.dot(&tot.pv))
+                - scalar::f_mat_vec(&(tot.wv - tot.pv * rh.transpose()), &w)),
+            2.0,
+        );
+        bias = scalar::add_f(&bias, &tot.ha);
+        bias = scalar::sub_f(&bias, &rh.cross(&tot.pa));
+        bias += scalar::cross(&w, &scalar::f_mat_vec(&tot.inertia, &w));
+        bias += scalar::f_mat_vec(&tot.lm, &w);
+        bias = scalar::add_f(&bias, &tot.k0);
         // Vertical forces at G: support f_g (+ external) up, upper-body weight down, and with the
         // option the upper body's inertial force.
         let mut f_g_n = Vector3::new(0.0, 0.0, f_up_n - self.subject.upper_body_mass_kg * g);
         if self.options.upper_body_inertia {
             f_g_n -= ts.a_g * self.subject.upper_body_mass_kg;
         }
-        let f_g_p = rt * f_g_n;
-        let b = bias - spring_moment_p + rh.cross(&f_g_p);
+        let f_g_p = scalar::mat_t_vec_f(&kin.r, &f_g_n);
+        let b = bias - spring_moment_p + scalar::cross_f(&rh, &f_g_p);
         (m, b)
     }
 
     /// The per-instant data of a device at (ts, q, q̇): built once, read by forward and
     /// inverse dynamics, the hip force and the outputs.
     #[inline]
-    pub fn pose<'a>(
+    pub fn pose<'a, S: Real>(
         &self,
         dev: &Device,
         ts: &'a TimeSample,
-        q: &Vector3<f64>,
-        qd: &Vector3<f64>,
-    ) -> Pose<'a> {
+        q: &Vector3<S>,
+        qd: &Vector3<S>,
+    ) -> Pose<'a, S> {
         let mut bodies = dev.fixed;
         bodies += &ts.swing;
         Pose {
@@ -322,14 +330,14 @@ impl Model {
 
     /// [`Model::balance_at`] with springs shorter than `min_length_m` (m) counted as collapsed.
     #[inline]
-    fn balance_at_min(
+    fn balance_at_min<S: Real>(
         &self,
         dev: &Device,
-        pose: &Pose,
+        pose: &Pose<S>,
         f_extra_n: f64,
         springs: Option<&mut [SpringState]>,
         min_length_m: f64,
-    ) -> Result<(Matrix3<f64>, Vector3<f64>), ModelError> {
+    ) -> Result<(Matrix3<f64>, Vector3<S>), ModelError> {
         let ts = pose.ts;
         let sm = self.spring_moment(
             dev,
@@ -346,19 +354,19 @@ impl Model {
 
     /// q̈ (rad/s²) from the balance (M, b) at `pose` for a stance hip torque `tau_n` (N·m, N).
     #[inline]
-    pub fn solve_at(
+    pub fn solve_at<S: Real>(
         &self,
-        pose: &Pose,
+        pose: &Pose<S>,
         m: &Matrix3<f64>,
-        b: &Vector3<f64>,
+        b: &Vector3<S>,
         tau_n: &Vector3<f64>,
-    ) -> Result<Vector3<f64>, ModelError> {
+    ) -> Result<Vector3<S>, ModelError> {
         let kin = &pose.kin;
         let singular = || ModelError::Singular { time_s: pose.ts.t };
-        let rhs = kin.r.transpose() * tau_n - b;
-        let alpha = m.try_inverse().ok_or_else(singular)? * rhs;
+        let rhs = scalar::mat_t_vec_f(&kin.r, tau_n) - b;
+        let alpha = scalar::f_mat_vec(&m.try_inverse().ok_or_else(singular)?, &rhs);
         let qdd = kin.e_p_solve(&(alpha - kin.edot_qd)).ok_or_else(singular)?;
-        if qdd.iter().all(|v| v.is_finite()) {
+        if qdd.iter().all(|v| v.re().is_finite()) {
             Ok(qdd)
         } else {
             Err(singular())
@@ -386,16 +394,16 @@ impl Model {
     /// docs/MODEL.md §4; only a length of zero, where ℓ/L has no direction, stops it there).
     #[allow(clippy::too_many_arguments)]
     #[inline]
-    pub fn forward_min(
+    pub fn forward_min<S: Real>(
         &self,
         dev: &Device,
         ts: &TimeSample,
-        q: &Vector3<f64>,
-        qd: &Vector3<f64>,
+        q: &Vector3<S>,
+        qd: &Vector3<S>,
         tau_n: &Vector3<f64>,
         f_extra_n: f64,
         min_length_m: f64,
-    ) -> Result<Vector3<f64>, ModelError> {
+    ) -> Result<Vector3<S>, ModelError> {
         let pose = self.pose(dev, ts, q, qd);
         let (m, b) = self.balance_at_min(dev, &pose, f_extra_n, None, min_length_m)?;
         self.solve_at(&pose, &m, &b, tau_n)

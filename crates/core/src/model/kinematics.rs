@@ -3,6 +3,7 @@
 
 use crate::model::gait::LegAngles;
 use crate::model::knee_lock::knee_placement_distance;
+use crate::model::scalar::Real;
 use nalgebra::{Matrix3, Vector3};
 
 /// Elementary rotation about x by `a` (rad).
@@ -39,7 +40,7 @@ pub fn rotation(q: &Vector3<f64>) -> Matrix3<f64> {
 
 /// R = Rz(ψ) Ry(θ) Rx(φ), written out from the sines and cosines of ψ, θ, φ.
 #[inline]
-fn rotation_of(sps: f64, cps: f64, sth: f64, cth: f64, sph: f64, cph: f64) -> Matrix3<f64> {
+fn rotation_of<S: Real>(sps: S, cps: S, sth: S, cth: S, sph: S, cph: S) -> Matrix3<S> {
     Matrix3::new(
         cps * cth,
         cps * sth * sph - sps * cph,
@@ -53,24 +54,26 @@ fn rotation_of(sps: f64, cps: f64, sth: f64, cth: f64, sph: f64, cph: f64) -> Ma
     )
 }
 
-/// Pelvis angles and the maps from their rates to the angular velocity.
+/// Pelvis angles and the maps from their rates to the angular velocity, in the kernel's scalar
+/// type `S` (`f64`, or [`crate::model::dual::Dual6`] for the cycle map's derivatives).
 #[derive(Clone, Copy, Debug)]
-pub struct PelvisKinematics {
+pub struct PelvisKinematics<S = f64> {
     /// R = Rz(ψ)·Ry(θ)·Rx(φ): N coordinates = R · P coordinates.
-    pub r: Matrix3<f64>,
+    pub r: Matrix3<S>,
     /// Angular velocity in P coordinates (rad/s).
-    pub omega_p: Vector3<f64>,
+    pub omega_p: Vector3<S>,
     /// Ė_P·q̇ (rad/s²): α_P = E_P·q̈ + Ė_P·q̇.
-    pub edot_qd: Vector3<f64>,
-    sin_phi: f64,
-    cos_phi: f64,
-    sin_theta: f64,
-    cos_theta: f64,
+    pub edot_qd: Vector3<S>,
+    sin_phi: S,
+    cos_phi: S,
+    sin_theta: S,
+    cos_theta: S,
 }
 
-impl PelvisKinematics {
+impl<S: Real> PelvisKinematics<S> {
     /// From q = (ψ, θ, φ) (rad) and q̇ (rad/s).
-    pub fn new(q: &Vector3<f64>, qd: &Vector3<f64>) -> Self {
+    #[inline]
+    pub fn new(q: &Vector3<S>, qd: &Vector3<S>) -> Self {
         let (sps, cps) = q.x.sin_cos();
         let (sth, cth) = q.y.sin_cos();
         let (sph, cph) = q.z.sin_cos();
@@ -98,16 +101,18 @@ impl PelvisKinematics {
     }
 
     /// E_P (columns: ψ̇, θ̇, φ̇ → ω_P).
-    pub fn e_p(&self) -> Matrix3<f64> {
+    pub fn e_p(&self) -> Matrix3<S> {
         let (sph, cph, sth, cth) = (self.sin_phi, self.cos_phi, self.sin_theta, self.cos_theta);
-        Matrix3::new(-sth, 0.0, 1.0, sph * cth, cph, 0.0, cph * cth, -sph, 0.0)
+        let (zero, one) = (S::from_f64(0.0), S::from_f64(1.0));
+        Matrix3::new(-sth, zero, one, sph * cth, cph, zero, cph * cth, -sph, zero)
     }
 
     /// q̇-space vector from a P-frame angular vector w: solves E_P·x = w.
     /// `None` at the gimbal singularity cos θ = 0.
-    pub fn e_p_solve(&self, w: &Vector3<f64>) -> Option<Vector3<f64>> {
+    #[inline]
+    pub fn e_p_solve(&self, w: &Vector3<S>) -> Option<Vector3<S>> {
         let (sph, cph, sth, cth) = (self.sin_phi, self.cos_phi, self.sin_theta, self.cos_theta);
-        if cth.abs() < 1e-9 {
+        if cth.re().abs() < 1e-9 {
             return None;
         }
         let psi = (w.y * sph + w.z * cph) / cth;

@@ -11,10 +11,12 @@ pub mod measured_grf;
 
 pub use error::ModelError;
 pub mod device;
+pub mod dual;
 pub mod dynamics;
 pub mod kinematics;
 pub mod knee_lock;
 pub mod mass;
+pub mod scalar;
 pub mod springs;
 pub mod stance_leg;
 pub mod subject;

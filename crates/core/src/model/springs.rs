@@ -7,6 +7,7 @@ use crate::model::dynamics::Model;
 use crate::model::error::ModelError;
 use crate::model::kinematics::{PelvisKinematics, Side};
 use crate::model::mass::MassTensors;
+use crate::model::scalar::{self, Real};
 use nalgebra::Vector3;
 
 /// One spring of a built device: geometry in P, anchor in N, unstretched length.
@@ -103,60 +104,68 @@ impl Model {
 
     /// Springs' and dampers' moment about the stance hip (P frame, N·m), the COM at `r_g` (m)
     /// moving at `v_g` (m/s, N frame); errors on a spring shorter than `min_length_m` (m) or of
-    /// zero length. Writes each rod's state into `out` when given.
+    /// zero length (judged on the value). Writes each rod's state (its values) into `out` when
+    /// given. Generic over the kernel's scalar ([`Real`]).
     #[allow(clippy::too_many_arguments)]
-    pub fn spring_moment(
+    #[inline]
+    pub fn spring_moment<S: Real>(
         &self,
         dev: &Device,
-        kin: &PelvisKinematics,
+        kin: &PelvisKinematics<S>,
         r_g: &Vector3<f64>,
         v_g: &Vector3<f64>,
         stance: Side,
         t_s: f64,
         mut out: Option<&mut [SpringState]>,
         min_length_m: f64,
-    ) -> Result<Vector3<f64>, ModelError> {
+    ) -> Result<Vector3<S>, ModelError> {
         let rh = self.hip(stance);
-        let rt = kin.r.transpose();
-        let v_g_p = rt * v_g;
-        let mut moment = Vector3::zeros();
+        let v_g_p = scalar::mat_t_vec_f(&kin.r, v_g);
+        let mut moment = scalar::zeros::<S>();
         for (i, rod) in dev.rods.iter().enumerate() {
             if !rod.acts() && out.is_none() {
                 continue;
             }
-            let ell = rt * (rod.anchor_n - r_g) - rod.attach_p;
-            let len = ell.norm();
+            let ell = scalar::sub_f(
+                &scalar::mat_t_vec_f(&kin.r, &(rod.anchor_n - r_g)),
+                &rod.attach_p,
+            );
+            let len = scalar::norm(&ell);
+            let len_m = len.re();
             // NaN lengths count as collapsed too; a damper needs the direction as much as a
             // spring does.
-            if rod.acts() && !(len > 0.0 && len >= min_length_m) {
+            if rod.acts() && !(len_m > 0.0 && len_m >= min_length_m) {
                 return Err(ModelError::SpringCollapsed {
                     rod: i + 1,
                     time_s: t_s,
-                    length_m: len,
+                    length_m: len_m,
                     min_length_m: self.options.spring_min_length_m,
                 });
             }
-            let tension = rod.k * (len - rod.l0);
+            let tension = (len - rod.l0) * rod.k;
             // L̇ = −(ℓ/L)·v_s, v_s = ṙ_G + ω × (R s) the attachment's velocity (P components).
             let length_rate = if rod.c == 0.0 && out.is_none() {
-                0.0
+                S::from_f64(0.0)
             } else {
-                -ell.dot(&(v_g_p + kin.omega_p.cross(&rod.attach_p))) / len
+                -scalar::dot(
+                    &ell,
+                    &(v_g_p + scalar::cross_by_f(&kin.omega_p, &rod.attach_p)),
+                ) / len
             };
-            let damper = rod.c * length_rate;
+            let damper = length_rate * rod.c;
             let f = if !rod.acts() {
-                Vector3::zeros()
+                scalar::zeros::<S>()
             } else {
                 ell * ((tension + damper) / len)
             };
-            moment += (rod.attach_p - rh).cross(&f);
+            moment += scalar::cross_f(&(rod.attach_p - rh), &f);
             if let Some(o) = out.as_deref_mut() {
                 o[i] = SpringState {
-                    length_m: len,
-                    tension_n: tension,
-                    length_rate_m_s: length_rate,
-                    damper_n: damper,
-                    force_n: kin.r * f,
+                    length_m: len_m,
+                    tension_n: tension.re(),
+                    length_rate_m_s: length_rate.re(),
+                    damper_n: damper.re(),
+                    force_n: scalar::re(&scalar::mat_vec(&kin.r, &f)),
                 };
             }
         }

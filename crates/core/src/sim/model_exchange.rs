@@ -59,7 +59,7 @@ impl Simulator {
         let ts = self.ctx.model.time_sample(self.t, side);
         let (q, qd) = (self.q, self.qd);
         let y = [q.x, q.y, q.z, qd.x, qd.y, qd.z, 0.0, 0.0, 0.0, 0.0];
-        let d = self.deriv(&ts, self.t, &y, 0.0)?;
+        let d = self.deriv10(&ts, self.t, &y, 0.0)?;
         Ok([d[0], d[1], d[2], d[3], d[4], d[5], d[6]])
     }
 

@@ -1,8 +1,10 @@
 //! Runs over whole gait cycles: the status of a run, its tracking quadratures and statistics,
 //! [`Simulator::run_cycles`].
 
+use crate::model::ModelError;
 use crate::sim::output::Outputs;
 use crate::sim::simulator::Simulator;
+use nalgebra::Matrix6;
 use serde::{Deserialize, Serialize};
 
 /// How the run stands.
@@ -96,16 +98,25 @@ impl Simulator {
     /// Run `cycles` gait cycles from the current time; per-cycle and total statistics, and the
     /// objective (docs/MODEL.md §6; per cycle for several cycles). When `record` is given, the
     /// outputs at every step end (and the start) are appended to it.
-    pub fn run_cycles(
+    pub fn run_cycles(&mut self, cycles: usize, record: Option<&mut Vec<Outputs>>) -> RunSummary {
+        self.run_cycles_with(cycles, record, None).0
+    }
+
+    /// [`Simulator::run_cycles`], returning the error that ended the run too, and, with
+    /// `tangent` (and no `record`), advancing d(q, q̇)/dx₀ through the run's steps as
+    /// [`Simulator::advance_with_tangent`] does. The summary is the same, bit for bit.
+    pub fn run_cycles_with(
         &mut self,
         cycles: usize,
         mut record: Option<&mut Vec<Outputs>>,
-    ) -> RunSummary {
+        mut tangent: Option<&mut Matrix6<f64>>,
+    ) -> (RunSummary, Option<ModelError>) {
         let period = self.ctx.model.period();
         let start = self.t;
         let q_start = self.quad;
         let mut per_cycle = Vec::with_capacity(cycles);
         let mut failure = None;
+        let mut error = None;
         if let Some(r) = record.as_deref_mut() {
             r.push(self.outputs());
         }
@@ -116,16 +127,18 @@ impl Simulator {
             let target = start + (c + 1) as f64 * period;
             let total_max = self.quad.max_err;
             self.quad.max_err = [0.0; 3];
-            let res = match record.as_deref_mut() {
-                Some(r) => self.advance_with(target, &mut |s| r.push(s.outputs())),
-                None => self.advance_to(target),
+            let res = match (record.as_deref_mut(), tangent.as_deref_mut()) {
+                (Some(r), _) => self.advance_with(target, &mut |s| r.push(s.outputs())),
+                (None, Some(t)) => self.advance_with_tangent(target, t),
+                (None, None) => self.advance_to(target),
             };
             let cycle_max = self.quad.max_err;
             for j in 0..3 {
                 self.quad.max_err[j] = total_max[j].max(cycle_max[j]);
             }
-            if res.is_err() {
+            if let Err(e) = res {
                 failure = Some(self.status.clone());
+                error = Some(e);
                 break;
             }
             per_cycle.push(Self::stats_between(&q_a, &self.quad, period, cycle_max));
@@ -140,7 +153,7 @@ impl Simulator {
             }
             Some(Status::Running) => 2.0 * self.ctx.j_cap,
         };
-        RunSummary {
+        let summary = RunSummary {
             cycles,
             duration_s,
             failure,
@@ -149,6 +162,7 @@ impl Simulator {
             per_cycle,
             final_state: self.state6(),
             last_cycle_start_state,
-        }
+        };
+        (summary, error)
     }
 }

@@ -1,16 +1,18 @@
 //! The simulator: state, stepping (RK4 landing on every stance switch), divergence and
 //! spring-collapse detection.
 
+use crate::model::dual::Dual6;
 use crate::model::dynamics::{Device, Model, TimeSample};
 use crate::model::error::ModelError;
 use crate::model::kinematics::Side;
+use crate::model::scalar::{self, Real};
 use crate::model::Design;
 use crate::quantity::{self, Named};
 use crate::sim::context::SimContext;
 use crate::sim::output::Output;
 use crate::sim::run::{Quadrature, Status};
 use crate::sim::step_check::{self, StepEvent, StepInterpolant};
-use nalgebra::Vector3;
+use nalgebra::{Matrix6, Vector3};
 use serde::{Deserialize, Serialize};
 use std::sync::Arc;
 
@@ -107,8 +109,19 @@ pub struct Simulator {
     pub(super) steps: u64,
 }
 
-const STATE: usize = 10;
-type Y = [f64; STATE];
+/// The integrated state in the kernel's scalar `S`: (q, q̇) (rad, rad/s), and the four
+/// quadratures of the objective (∫ integrand, ∫ e_j²), which are values only.
+#[derive(Clone, Copy, Debug)]
+struct Y<S> {
+    x: [S; 6],
+    quad: [f64; 4],
+}
+
+/// The values (real parts) of a state.
+#[inline(always)]
+fn re6<S: Real>(x: &[S; 6]) -> [f64; 6] {
+    x.map(|v| v.re())
+}
 
 impl Simulator {
     /// A simulator for `design` and pelvic ability `ability` ∈ [0, 1], started at `t0_s` from
@@ -303,18 +316,19 @@ impl Simulator {
         Ok(())
     }
 
-    /// The right-hand side at `y`; springs shorter than `min_length_m` (m) end the run (the
-    /// 1 mm rule at a point of the solution, 0 at a stage state).
+    /// The right-hand side at (q, q̇) = `x`: (q̇, q̈) in the kernel's scalar, and the
+    /// objective's integrands (values); springs shorter than `min_length_m` (m) end the run
+    /// (the 1 mm rule at a point of the solution, 0 at a stage state).
     #[inline]
-    pub(super) fn deriv(
+    fn deriv<S: Real>(
         &self,
         ts: &TimeSample,
         t_actual: f64,
-        y: &Y,
+        x: &[S; 6],
         min_length_m: f64,
-    ) -> Result<Y, ModelError> {
-        let q = Vector3::new(y[0], y[1], y[2]);
-        let qd = Vector3::new(y[3], y[4], y[5]);
+    ) -> Result<Y<S>, ModelError> {
+        let q = Vector3::new(x[0], x[1], x[2]);
+        let qd = Vector3::new(x[3], x[4], x[5]);
         let tau = ts.tau_d * self.ability + self.tau_ext_n;
         let qdd = self
             .ctx
@@ -335,44 +349,62 @@ impl Simulator {
                 ModelError::Singular { .. } => ModelError::Singular { time_s: t_actual },
                 other => other,
             })?;
-        let e = q - ts.q_d;
+        let e = scalar::re(&q) - ts.q_d;
         let tun = &self.ctx.config.tunnel;
-        Ok([
-            qd.x,
-            qd.y,
-            qd.z,
-            qdd.x,
-            qdd.y,
-            qdd.z,
-            tun.integrand(&e),
-            e.x * e.x,
-            e.y * e.y,
-            e.z * e.z,
-        ])
+        Ok(Y {
+            x: [qd.x, qd.y, qd.z, qdd.x, qdd.y, qdd.z],
+            quad: [tun.integrand(&e), e.x * e.x, e.y * e.y, e.z * e.z],
+        })
     }
 
     /// One RK4 step from `ta` to `tb` with time samples (start, middle, end).
-    fn rk4(&self, s: &[TimeSample], ta: f64, tb: f64, y: &Y) -> Result<Y, ModelError> {
+    #[inline]
+    fn rk4<S: Real>(
+        &self,
+        s: &[TimeSample],
+        ta: f64,
+        tb: f64,
+        y: &Y<S>,
+    ) -> Result<Y<S>, ModelError> {
         let h = tb - ta;
         let tm = ta + 0.5 * h;
-        let add = |y: &Y, k: &Y, c: f64| {
-            let mut o = *y;
-            for i in 0..6 {
-                o[i] += c * k[i];
+        let add = |y: &Y<S>, k: &Y<S>, c: f64| {
+            let mut o = y.x;
+            for (oi, ki) in o.iter_mut().zip(&k.x) {
+                *oi += *ki * c;
             }
             o
         };
         // k1 is at a point of the solution; the other stages are predictor states, which
         // never decide a collapse (docs/MODEL.md §4): the accepted step's interpolant does.
-        let k1 = self.deriv(&s[0], ta, y, self.ctx.model.options.spring_min_length_m)?;
+        let k1 = self.deriv(&s[0], ta, &y.x, self.ctx.model.options.spring_min_length_m)?;
         let k2 = self.deriv(&s[1], tm, &add(y, &k1, 0.5 * h), 0.0)?;
         let k3 = self.deriv(&s[1], tm, &add(y, &k2, 0.5 * h), 0.0)?;
         let k4 = self.deriv(&s[2], tb, &add(y, &k3, h), 0.0)?;
         let mut o = *y;
-        for i in 0..STATE {
-            o[i] += h / 6.0 * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i]);
+        let c = h / 6.0;
+        for i in 0..6 {
+            o.x[i] += (k1.x[i] + (k2.x[i] + k3.x[i]) * 2.0 + k4.x[i]) * c;
+        }
+        for i in 0..4 {
+            o.quad[i] += c * (k1.quad[i] + 2.0 * (k2.quad[i] + k3.quad[i]) + k4.quad[i]);
         }
         Ok(o)
+    }
+
+    /// The right-hand side (q̇, q̈, the objective's four integrands) at time sample `ts` and
+    /// state `y` (q, q̇ first), with springs shorter than `min_length_m` (m) collapsed.
+    pub(super) fn deriv10(
+        &self,
+        ts: &TimeSample,
+        t_actual: f64,
+        y: &[f64; 10],
+        min_length_m: f64,
+    ) -> Result<[f64; 10], ModelError> {
+        let x = [y[0], y[1], y[2], y[3], y[4], y[5]];
+        let d = self.deriv(ts, t_actual, &x, min_length_m)?;
+        let (a, b) = (d.x, d.quad);
+        Ok([a[0], a[1], a[2], a[3], a[4], a[5], b[0], b[1], b[2], b[3]])
     }
 
     /// Advance to `t_end_s` (s). Steps land on every stance switch and on `t_end_s`. A target
@@ -386,6 +418,45 @@ impl Simulator {
     pub fn advance_with(
         &mut self,
         t_end_s: f64,
+        on_step: &mut dyn FnMut(&Simulator),
+    ) -> Result<(), ModelError> {
+        let mut x = self.state6();
+        self.advance_generic(t_end_s, &mut x, on_step)
+    }
+
+    /// As [`Simulator::advance_to`], carrying the derivative of the state with respect to a
+    /// start state along: `tangent` holds d(q, q̇)/dx₀ at the current time (the identity when
+    /// x₀ is the current state) and is advanced through the same RK4 steps and stance switches
+    /// (the derivative of the discrete map; [`Dual6`] arithmetic, docs/MODEL.md §9.2). The
+    /// state's values are those [`Simulator::advance_to`] computes, bit for bit. After a failure
+    /// `tangent` is left as it was.
+    pub fn advance_with_tangent(
+        &mut self,
+        t_end_s: f64,
+        tangent: &mut Matrix6<f64>,
+    ) -> Result<(), ModelError> {
+        let s = self.state6();
+        let mut x = [Dual6::default(); 6];
+        for (i, xi) in x.iter_mut().enumerate() {
+            xi.re = s[i];
+            for j in 0..6 {
+                xi.eps[j] = tangent[(i, j)];
+            }
+        }
+        self.advance_generic(t_end_s, &mut x, &mut |_| {})?;
+        for (i, xi) in x.iter().enumerate() {
+            for j in 0..6 {
+                tangent[(i, j)] = xi.eps[j];
+            }
+        }
+        Ok(())
+    }
+
+    /// Advance from the state `x` (whose values are the current state) to `t_end_s` (s).
+    fn advance_generic<S: Real>(
+        &mut self,
+        t_end_s: f64,
+        x: &mut [S; 6],
         on_step: &mut dyn FnMut(&Simulator),
     ) -> Result<(), ModelError> {
         if let Status::Diverged { message, .. } | Status::Collapsed { message, .. } = &self.status {
@@ -419,16 +490,17 @@ impl Simulator {
             } else {
                 t_end_s
             };
-            self.integrate_segment(seg_end, j - 1, on_step)?;
+            self.integrate_segment(seg_end, j - 1, x, on_step)?;
         }
         Ok(())
     }
 
     /// Integrate from the current time to `seg_end` within half cycle `half_index`.
-    fn integrate_segment(
+    fn integrate_segment<S: Real>(
         &mut self,
         seg_end: f64,
         half_index: i64,
+        x: &mut [S; 6],
         on_step: &mut dyn FnMut(&Simulator),
     ) -> Result<(), ModelError> {
         let ctx = self.ctx.clone();
@@ -445,9 +517,10 @@ impl Simulator {
                 && (seg_end - (hs + half)).abs() <= 1e-12 * half
         });
         let mut cache: Option<TimeSample> = None;
-        let mut y: Y = [
-            self.q.x, self.q.y, self.q.z, self.qd.x, self.qd.y, self.qd.z, 0.0, 0.0, 0.0, 0.0,
-        ];
+        let mut y = Y {
+            x: *x,
+            quad: [0.0; 4],
+        };
         let limit = ctx.config.divergence_limit_rad;
         // Per rod, a lower bound of its length at the current time (unknown at the start of a
         // segment): most steps then need no trigonometry for the 1 mm rule.
@@ -493,7 +566,8 @@ impl Simulator {
                 }
             };
             // A non-finite state ends the run at the step's end.
-            if y1[..6].iter().any(|v| !v.is_finite()) {
+            let (ya, yb) = (re6(&y.x), re6(&y1.x));
+            if yb.iter().any(|v| !v.is_finite()) {
                 return Err(self.fail(ModelError::Diverged {
                     time_s: tb,
                     angle: "state",
@@ -503,7 +577,7 @@ impl Simulator {
             }
             // The continuous run over the step: an angle beyond the limit or a spring below
             // 1 mm anywhere in it, at the located time (docs/MODEL.md §4–5).
-            let ip = StepInterpolant::new(&y, &y1, &samples[0], &samples[2]);
+            let ip = StepInterpolant::new(&ya, &yb, &samples[0], &samples[2]);
             let min_len = model.options.spring_min_length_m;
             match step_check::first_event(&self.device, &ip, limit, min_len, &mut shortest) {
                 Some(StepEvent::Diverged {
@@ -533,17 +607,18 @@ impl Simulator {
                 None => {}
             }
             // Accept.
-            self.quad.objective += y1[6] - y[6];
+            self.quad.objective += y1.quad[0] - y.quad[0];
             for j in 0..3 {
-                self.quad.sq_err[j] += y1[7 + j] - y[7 + j];
+                self.quad.sq_err[j] += y1.quad[1 + j] - y.quad[1 + j];
             }
             let qd_end = &samples[2].q_d;
             for j in 0..3 {
-                self.quad.max_err[j] = self.quad.max_err[j].max((y1[j] - qd_end[j]).abs());
+                self.quad.max_err[j] = self.quad.max_err[j].max((yb[j] - qd_end[j]).abs());
             }
             y = y1;
-            self.q = Vector3::new(y[0], y[1], y[2]);
-            self.qd = Vector3::new(y[3], y[4], y[5]);
+            *x = y.x;
+            self.q = Vector3::new(yb[0], yb[1], yb[2]);
+            self.qd = Vector3::new(yb[3], yb[4], yb[5]);
             self.t = tb;
             self.steps += 1;
             on_step(self);
