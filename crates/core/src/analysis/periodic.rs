@@ -26,7 +26,7 @@ use crate::analysis::multiple_shooting::{
     self, evidence_words, MultipleShootingError, StartEvidence,
 };
 use crate::model::{Design, ModelError};
-use crate::sim::{SimContext, Simulator};
+use crate::sim::{RunSummary, SimContext, Simulator};
 use nalgebra::{Matrix6, Vector6};
 use serde::{Deserialize, Serialize};
 use std::sync::Arc;
@@ -38,8 +38,6 @@ const POLISH_RESIDUAL: f64 = 1e-7;
 /// A fresh Jacobian taken this close to x* is used as DP(x*) (rad, rad/s): its error
 /// (distance × |D²P|) stays at the forward difference's own.
 const REUSE_DISTANCE: f64 = 2e-6;
-/// Plain iterations of P tried before Newton.
-const PLAIN_ITERATIONS: usize = 3;
 /// Newton iterations at most.
 const NEWTON_ITERATIONS: usize = 25;
 /// Step halvings of the line search at most.
@@ -167,6 +165,9 @@ pub struct CycleMap {
     period_s: f64,
     limit_rad: f64,
     maps: std::cell::Cell<usize>,
+    tangents: std::cell::Cell<usize>,
+    /// The last cycle that finished: its start and its run (the tracking on it).
+    last: std::cell::RefCell<Option<(Vector6<f64>, RunSummary)>>,
 }
 
 impl CycleMap {
@@ -178,6 +179,8 @@ impl CycleMap {
             period_s: ctx.model.period(),
             limit_rad: ctx.config.divergence_limit_rad,
             maps: std::cell::Cell::new(0),
+            tangents: std::cell::Cell::new(0),
+            last: std::cell::RefCell::new(None),
         })
     }
 
@@ -186,18 +189,67 @@ impl CycleMap {
         Vector6::from_row_slice(&self.proto.state6())
     }
 
+    /// One cycle from `x`, with the tangent when `tangent` is given (the identity on entry).
+    fn run(
+        &self,
+        x: &Vector6<f64>,
+        tangent: Option<&mut Matrix6<f64>>,
+    ) -> Result<Vector6<f64>, ModelError> {
+        let mut sim = self.proto.clone();
+        sim.set_state(x.fixed_rows::<3>(0).into(), x.fixed_rows::<3>(3).into());
+        let (summary, error) = sim.run_cycles_with(1, None, tangent);
+        if let Some(e) = error {
+            return Err(e);
+        }
+        let px = Vector6::from_row_slice(&summary.final_state);
+        *self.last.borrow_mut() = Some((*x, summary));
+        Ok(px)
+    }
+
     /// P(x), or the failure of the cycle (a divergence or a collapse).
     pub fn apply(&self, x: &Vector6<f64>) -> Result<Vector6<f64>, ModelError> {
         self.maps.set(self.maps.get() + 1);
-        let mut sim = self.proto.clone();
-        sim.set_state(x.fixed_rows::<3>(0).into(), x.fixed_rows::<3>(3).into());
-        sim.advance_to(self.period_s)?;
-        Ok(Vector6::from_row_slice(&sim.state6()))
+        self.run(x, None)
     }
 
-    /// Cycle maps applied so far.
+    /// P(x) and its exact derivative DP(x): one cycle in dual numbers, the derivative of the
+    /// discrete map through the same RK4 steps and stance switches (docs/MODEL.md §9.2). P(x)
+    /// is [`CycleMap::apply`]'s, bit for bit.
+    pub fn apply_with_tangent(
+        &self,
+        x: &Vector6<f64>,
+    ) -> Result<(Vector6<f64>, Matrix6<f64>), ModelError> {
+        self.tangents.set(self.tangents.get() + 1);
+        let mut dp = Matrix6::identity();
+        let px = self.run(x, Some(&mut dp))?;
+        if dp.iter().any(|v| !v.is_finite()) {
+            return Err(ModelError::Diverged {
+                time_s: self.period_s,
+                angle: "state derivative",
+                value_deg: f64::NAN,
+                limit_deg: self.limit_rad.to_degrees(),
+            });
+        }
+        Ok((px, dp))
+    }
+
+    /// The run of the last cycle that finished, when it started at `x` (bit for bit): its
+    /// tracking statistics, as [`Simulator::run_cycles`] gives them for one cycle from `x`.
+    pub fn last_run_from(&self, x: &[f64; 6]) -> Option<RunSummary> {
+        match &*self.last.borrow() {
+            Some((at, s)) if at.as_slice() == x.as_slice() => Some(s.clone()),
+            _ => None,
+        }
+    }
+
+    /// Cycles simulated so far (plain and tangent).
     pub fn count(&self) -> usize {
-        self.maps.get()
+        self.maps.get() + self.tangents.get()
+    }
+
+    /// Cycles simulated with their tangent so far.
+    pub fn tangent_count(&self) -> usize {
+        self.tangents.get()
     }
 
     /// DP(x) by forward differences from P(x) = `px` (6 maps; see the module's step rule).
@@ -254,6 +306,18 @@ pub fn monodromy_central(
     x: &[f64; 6],
 ) -> Result<Matrix6<f64>, ModelError> {
     CycleMap::new(ctx, design, ability)?.jacobian_central(&Vector6::from_row_slice(x))
+}
+
+/// The monodromy matrix of `design` at `x` from the cycle's tangent (exact derivative of the
+/// discrete map).
+pub fn monodromy_tangent(
+    ctx: &Arc<SimContext>,
+    design: &Design,
+    ability: f64,
+    x: &[f64; 6],
+) -> Result<Matrix6<f64>, ModelError> {
+    let map = CycleMap::new(ctx, design, ability)?;
+    Ok(map.apply_with_tangent(&Vector6::from_row_slice(x))?.1)
 }
 
 /// The periodic gait of `design` at pelvic `ability` and its multipliers, or why there is none:
@@ -317,91 +381,109 @@ pub fn find_single(
 
 /// [`find_single`] on a prepared cycle map.
 pub fn find_with(map: &CycleMap) -> Result<PeriodicGait, OrbitError> {
+    find_from(map, &SearchStart::default())
+}
+
+/// Where single shooting starts: what is known of the reference start, and a warm start.
+#[derive(Clone, Debug, Default)]
+pub struct SearchStart {
+    /// P(x_d(t0)) when already computed (the caller ran the cycle from the reference start).
+    pub reference_image: Option<[f64; 6]>,
+    /// A state near the periodic gait (e.g. the gait of a nearby design): the search starts
+    /// there when its residual is below the reference start's.
+    pub warm: Option<[f64; 6]>,
+}
+
+/// Single shooting from `start`: Newton on P(x) − x with exact Jacobians (the cycle's tangent,
+/// [`CycleMap::apply_with_tangent`]), a backtracking line search on |P(x) − x| (halving up
+/// to six times) and at most 25 iterations. A trial point is simulated with its tangent
+/// while the residual is above 1e-7 (it will need a Newton step of its own); below, the next
+/// iterate is the fixed point and is simulated plain, its DP the last one when taken within
+/// 2e-6, else a tangent at x*.
+pub fn find_from(map: &CycleMap, start: &SearchStart) -> Result<PeriodicGait, OrbitError> {
     let x_ref = map.reference();
-    let mut x = x_ref;
-    let mut px = map.apply(&x).map_err(|e| OrbitError::StartFails {
+    let start_fails = |e: ModelError| OrbitError::StartFails {
         cause: e.to_string(),
         evidence: Vec::new(),
-    })?;
-    let mut r = px - x;
-    let (mut best, mut best_x) = (r.norm(), x);
+    };
     let not_found = |best: f64, best_x: &Vector6<f64>, map: &CycleMap| OrbitError::NotFound {
         smallest_residual: best,
         best_state: (*best_x).into(),
         cycle_maps: map.count(),
         evidence: Vec::new(),
     };
-    // Plain iterations while they converge well.
-    for _ in 0..PLAIN_ITERATIONS {
-        if r.norm() <= RESIDUAL_TOL {
-            break;
+    // The reference start: its image and, unless a warm start is tried, its Jacobian.
+    let (px_ref, mut j_ref) = match (start.reference_image, start.warm) {
+        (Some(p), _) => (Vector6::from_row_slice(&p), None),
+        (None, Some(_)) => (map.apply(&x_ref).map_err(start_fails)?, None),
+        (None, None) => {
+            let (p, j) = map.apply_with_tangent(&x_ref).map_err(start_fails)?;
+            (p, Some(j))
         }
-        let Ok(pp) = map.apply(&px) else { break };
-        let r_next = pp - px;
-        if r_next.norm() > 0.5 * r.norm() {
-            break;
-        }
-        (x, px, r) = (px, pp, r_next);
-        if r.norm() < best {
-            (best, best_x) = (r.norm(), x);
+    };
+    let (mut x, mut px) = (x_ref, px_ref);
+    let mut r = px - x;
+    let (mut best, mut best_x) = (r.norm(), x);
+    if let Some(w) = start.warm {
+        let xw = Vector6::from_row_slice(&w);
+        if xw.iter().all(|v| v.is_finite()) && r.norm() > RESIDUAL_TOL {
+            if let Ok((pw, jw)) = map.apply_with_tangent(&xw) {
+                if (pw - xw).norm() < r.norm() {
+                    (x, px, r, j_ref) = (xw, pw, pw - xw, Some(jw));
+                    (best, best_x) = (r.norm(), x);
+                }
+            }
         }
     }
-    // Safeguarded Newton.
-    let mut jac: Option<Matrix6<f64>> = None;
-    // The last Jacobian taken afresh, with where: near x* it is DP(x*).
-    let mut fresh: Option<(Vector6<f64>, Matrix6<f64>)> = None;
-    let mut polished = false;
+    // The Jacobian at x, and the last one taken, with where.
+    let mut jac: Option<Matrix6<f64>> = j_ref;
+    let mut last_jac: Option<(Vector6<f64>, Matrix6<f64>)> = jac.map(|j| (x, j));
     let mut iterations = 0;
     while r.norm() > RESIDUAL_TOL {
         if iterations == NEWTON_ITERATIONS {
             return Err(not_found(best, &best_x, map));
         }
         iterations += 1;
-        // Near the fixed point one fresh Jacobian: its Newton step polishes x*, and it is
-        // the monodromy matrix there.
-        let polish = !polished && r.norm() <= POLISH_RESIDUAL;
         let j = match jac {
-            Some(j) if !polish => j,
-            _ => {
-                polished |= polish;
-                let j = map
-                    .jacobian_forward(&x, &px)
+            Some(j) => j,
+            None => {
+                let (_, j) = map
+                    .apply_with_tangent(&x)
                     .map_err(|_| not_found(best, &best_x, map))?;
-                fresh = Some((x, j));
+                last_jac = Some((x, j));
                 j
             }
         };
         let Some(step) = (j - Matrix6::identity()).lu().solve(&(-r)) else {
             return Err(not_found(best, &best_x, map));
         };
+        // Far from x* the trial's Jacobian will be needed: simulate it with its tangent.
+        let with_tangent = r.norm() > POLISH_RESIDUAL;
         let mut lambda = 1.0;
         let mut accepted = None;
         for _ in 0..=HALVINGS {
             let xt = x + step * lambda;
-            if let Ok(pt) = map.apply(&xt) {
+            let trial = if with_tangent {
+                map.apply_with_tangent(&xt).map(|(p, j)| (p, Some(j)))
+            } else {
+                map.apply(&xt).map(|p| (p, None))
+            };
+            if let Ok((pt, jt)) = trial {
                 let rt = pt - xt;
                 if rt.norm() < r.norm() {
-                    accepted = Some((xt, pt, rt));
+                    accepted = Some((xt, pt, rt, jt));
                     break;
                 }
             }
             lambda *= 0.5;
         }
-        let Some((xn, pn, rn)) = accepted else {
-            if jac.is_some() {
-                jac = None; // a stale Jacobian: take a fresh one and retry
-                continue;
-            }
+        let Some((xn, pn, rn, jn)) = accepted else {
             return Err(not_found(best, &best_x, map));
         };
-        let halved = rn.norm() <= 0.5 * r.norm();
-        // Broyden's update of DP − I along the step taken, then of DP.
-        let s = xn - x;
-        let y = (pn - xn) - r;
-        let a = j - Matrix6::identity();
-        let upd = (y - a * s) * s.transpose() / s.norm_squared();
-        jac = halved.then(|| j + upd);
-        (x, px, r) = (xn, pn, rn);
+        (x, px, r, jac) = (xn, pn, rn, jn);
+        if let Some(j) = jn {
+            last_jac = Some((x, j));
+        }
         if r.norm() < best {
             (best, best_x) = (r.norm(), x);
         }
@@ -410,11 +492,16 @@ pub fn find_with(map: &CycleMap) -> Result<PeriodicGait, OrbitError> {
     if (0..3).any(|i| x[i].abs() > map.limit_rad) {
         return Err(not_found(best, &best_x, map));
     }
-    let m = match fresh {
-        Some((xf, j)) if (x - xf).norm() <= REUSE_DISTANCE => j,
-        _ => map
-            .jacobian_forward(&x, &px)
-            .map_err(|_| not_found(best, &best_x, map))?,
+    let m = match last_jac {
+        Some((xj, j)) if (x - xj).norm() <= REUSE_DISTANCE => j,
+        _ => {
+            // P(x*) again with its tangent: the same values, bit for bit.
+            let (p, j) = map
+                .apply_with_tangent(&x)
+                .map_err(|_| not_found(best, &best_x, map))?;
+            debug_assert_eq!(p, px);
+            j
+        }
     };
     let (multipliers, spectral_radius, det_dp) = multipliers_of(&m);
     let mut monodromy = [[0.0; 6]; 6];

@@ -1,0 +1,82 @@
+//! docs/MODEL.md §9.2: the cycle map's exact derivative (one cycle in dual numbers) against an
+//! independent Jacobian, central differences of the plain cycle map, on the Table 2 design and
+//! on an undamped and a damped stable optimum of the study snapshot (docs/study).
+
+use nalgebra::Vector6;
+use pelvic_core::analysis::periodic::{self, CycleMap};
+use pelvic_core::model::Design;
+use pelvic_core::sim::SimContext;
+
+fn study(name: &str) -> Design {
+    let path = format!(
+        "{}/../../docs/study/{name}.design.json",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    Design::load(&path).unwrap()
+}
+
+/// max |A − B| / max |B|.
+fn relative(a: &nalgebra::Matrix6<f64>, b: &nalgebra::Matrix6<f64>) -> f64 {
+    (a - b).amax() / b.amax()
+}
+
+#[test]
+fn the_tangent_monodromy_agrees_with_central_differences() {
+    let ctx = SimContext::default_context();
+    let cases = [
+        ("table2", Design::table2(), 0.0),
+        ("ability30_free_stable", study("ability30_free_stable"), 0.3),
+        (
+            "ability60_free_stable_dampers",
+            study("ability60_free_stable_dampers"),
+            0.6,
+        ),
+    ];
+    for (name, d, ability) in cases {
+        let map = CycleMap::new(&ctx, &d, ability).unwrap();
+        // At the reference start and, where there is one, on the periodic gait.
+        let mut points = vec![("reference", map.reference())];
+        if let Ok(g) = periodic::find_single(&ctx, &d, ability) {
+            points.push(("x*", Vector6::from_row_slice(&g.state)));
+        }
+        for (at, x) in points {
+            let (px, dp) = map.apply_with_tangent(&x).unwrap();
+            // The tangent run's values are the plain run's, bit for bit.
+            assert_eq!(px, map.apply(&x).unwrap(), "{name} at {at}");
+            let central = periodic::monodromy_central(&ctx, &d, ability, &x.into()).unwrap();
+            let rel = relative(&dp, &central);
+            eprintln!("{name} at {at}: max |DP_tangent − DP_central| / max |DP| = {rel:.2e}");
+            assert!(rel <= 1e-6, "{name} at {at}: {rel:e}");
+            assert_eq!(
+                dp,
+                periodic::monodromy_tangent(&ctx, &d, ability, &x.into()).unwrap()
+            );
+        }
+    }
+}
+
+#[test]
+fn the_exact_newton_finds_the_gait_the_differences_confirm() {
+    // The gait single shooting finds (exact Jacobians) is a fixed point of the plain map, and
+    // its monodromy matrix is the central-difference one there.
+    let ctx = SimContext::default_context();
+    let d = study("ability30_free_stable_dampers");
+    let g = periodic::find_single(&ctx, &d, 0.3).unwrap();
+    let x = Vector6::from_row_slice(&g.state);
+    let map = CycleMap::new(&ctx, &d, 0.3).unwrap();
+    assert!((map.apply(&x).unwrap() - x).norm() <= periodic::RESIDUAL_TOL);
+    let central = map.jacobian_central(&x).unwrap();
+    let dp = nalgebra::Matrix6::from_fn(|i, j| g.monodromy[i][j]);
+    assert!(
+        relative(&dp, &central) <= 1e-6,
+        "{:e}",
+        relative(&dp, &central)
+    );
+    // A warm start on the gait itself needs one tangent cycle beyond the reference's.
+    let warm = periodic::SearchStart {
+        reference_image: None,
+        warm: Some(g.state),
+    };
+    let again = periodic::find_from(&map, &warm).unwrap();
+    assert_eq!(again.state, g.state);
+}
