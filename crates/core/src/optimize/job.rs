@@ -238,6 +238,13 @@ pub struct OptimizeResult {
     pub dampers: Vec<DamperSpec>,
 }
 
+impl OptimizeResult {
+    /// Evaluations per second of wall time of the optimization (`None` for no time).
+    pub fn evaluations_per_second(&self) -> Option<f64> {
+        (self.wall_time_s > 0.0).then(|| self.evaluations as f64 / self.wall_time_s)
+    }
+}
+
 /// Why a job could not run.
 #[derive(Debug, thiserror::Error)]
 pub enum JobError {
@@ -298,6 +305,9 @@ pub fn run(
     let mut es =
         Cmaes::new(&lo, &hi, &config)?.with_constraint(move |x| feasible_problem.feasible(x));
     let mut best: Option<(Vec<f64>, f64, [f64; 3])> = None;
+    // The stable objective's warm start: the periodic gait of the best design with one, as it
+    // stood before the generation (so every thread count sees the same).
+    let mut warm: Option<[f64; 6]> = None;
     let mut history = Vec::new();
     let mut interrupted = false;
     while !es.is_finished() {
@@ -305,22 +315,26 @@ pub fn run(
         if xs.is_empty() {
             break;
         }
-        let evals: Vec<(f64, [f64; 3])> = xs
+        let evals: Vec<(f64, [f64; 3], Option<[f64; 6]>)> = xs
             .par_iter()
             .map(|x| {
-                let e = problem.evaluate(x);
+                let e = problem.evaluate_warm(x, warm.as_ref());
                 (
                     e.objective,
                     e.summary.map(|s| s.total.rms_deg).unwrap_or([f64::NAN; 3]),
+                    e.gait.map(|g| g.state),
                 )
             })
             .collect();
-        for (x, (f, rms)) in xs.iter().zip(&evals) {
+        for (x, (f, rms, gait)) in xs.iter().zip(&evals) {
             if best.as_ref().is_none_or(|b| *f < b.1) {
                 best = Some((x.clone(), *f, *rms));
+                if gait.is_some() {
+                    warm = *gait;
+                }
             }
         }
-        let costs: Vec<f64> = evals.iter().map(|(f, _)| f.max(1e-300).log10()).collect();
+        let costs: Vec<f64> = evals.iter().map(|(f, ..)| f.max(1e-300).log10()).collect();
         es.tell(&costs)?;
         let b = best.as_ref().expect("at least one evaluation");
         history.push([es.evaluations() as f64, b.1]);

@@ -188,6 +188,13 @@ impl DesignProblem {
     /// Score free values `x`. A design outside the keep-out costs J_cap·(3 + violation/r_keep),
     /// above every diverged run (≤ 2 J_cap), which costs more than every finished one.
     pub fn evaluate(&self, x: &[f64]) -> Evaluation {
+        self.evaluate_warm(x, None)
+    }
+
+    /// [`DesignProblem::evaluate`], the stable objective's orbit search warm-started at
+    /// `warm` (a state near the design's periodic gait, e.g. a nearby design's gait): tried
+    /// before the reference start when its residual is smaller. The other objectives ignore it.
+    pub fn evaluate_warm(&self, x: &[f64], warm: Option<&[f64; 6]>) -> Evaluation {
         let full = self.expand(x);
         let violation = self.keep_out_violation(&full);
         let offset = match self.spec.kind {
@@ -213,7 +220,7 @@ impl DesignProblem {
             Err(_) => return refused(1.0),
         };
         if self.spec.kind == ObjectiveKind::Stable {
-            return self.evaluate_stable(&design, sim);
+            return self.evaluate_stable(&design, sim, warm);
         }
         let summary = sim.run_cycles(self.spec.cycles, None);
         let mut penalty = 0.0;
@@ -230,9 +237,16 @@ impl DesignProblem {
     }
 
     /// The stable-design objective (docs/MODEL.md §9.3; tiers in [`StableTier`]): the cycle from
-    /// the reference start, the periodic gait, its radius, tracking over one cycle from x*.
-    /// `sim` is the design's simulator at the reference start.
-    fn evaluate_stable(&self, design: &Design, mut sim: Simulator) -> Evaluation {
+    /// the reference start, the periodic gait (its search reuses that cycle, and starts at
+    /// `warm` when that is closer), its radius, tracking over one cycle from x* (the search's
+    /// own last cycle there when it ended on x*). `sim` is the design's simulator at the
+    /// reference start.
+    fn evaluate_stable(
+        &self,
+        design: &Design,
+        mut sim: Simulator,
+        warm: Option<&[f64; 6]>,
+    ) -> Evaluation {
         let period = self.ctx.model.period();
         let (j_cap, rho_max) = (self.ctx.j_cap, self.spec.rho_max);
         let mut from_x = sim.clone();
@@ -250,17 +264,22 @@ impl DesignProblem {
             };
             return done(tier, first, None);
         }
-        let gait = match periodic::find_single(&self.ctx, design, self.ability) {
+        let no_orbit = StableTier::NoOrbit {
+            smallest_residual: f64::INFINITY,
+        };
+        let Ok(map) = periodic::CycleMap::new(&self.ctx, design, self.ability) else {
+            return done(no_orbit, first, None);
+        };
+        let start = periodic::SearchStart {
+            reference_image: Some(first.final_state),
+            warm: warm.copied(),
+        };
+        let gait = match periodic::find_from(&map, &start) {
             Ok(g) => g,
             Err(OrbitError::NotFound {
                 smallest_residual, ..
             }) => return done(StableTier::NoOrbit { smallest_residual }, first, None),
-            Err(_) => {
-                let tier = StableTier::NoOrbit {
-                    smallest_residual: f64::INFINITY,
-                };
-                return done(tier, first, None);
-            }
+            Err(_) => return done(no_orbit, first, None),
         };
         if gait.spectral_radius > rho_max {
             let tier = StableTier::Unstable {
@@ -269,11 +288,13 @@ impl DesignProblem {
             return done(tier, first, Some(gait));
         }
         let x = &gait.state;
-        from_x.set_state(
-            Vector3::new(x[0], x[1], x[2]),
-            Vector3::new(x[3], x[4], x[5]),
-        );
-        let on_gait = from_x.run_cycles(1, None);
+        let on_gait = map.last_run_from(x).unwrap_or_else(|| {
+            from_x.set_state(
+                Vector3::new(x[0], x[1], x[2]),
+                Vector3::new(x[3], x[4], x[5]),
+            );
+            from_x.run_cycles(1, None)
+        });
         let tier = match on_gait.failure {
             None => StableTier::Stable {
                 tracking: on_gait.objective,
