@@ -81,6 +81,99 @@ fn benches(c: &mut Criterion) {
             })
         },
     );
+    // The exact derivative of the cycle map (docs/MODEL.md §9.2) on the study's stable optima,
+    // undamped and damped: one plain cycle, one cycle with its tangent, and the orbit with its
+    // multipliers cold (from the reference start) and warm (from the gait of a neighbouring
+    // design, as the optimizer starts each evaluation from its best design's gait).
+    let study = |name: &str| {
+        Design::load(&format!(
+            "{}/docs/study/{name}.design.json",
+            env!("CARGO_MANIFEST_DIR")
+        ))
+        .unwrap()
+    };
+    for (label, name) in [
+        ("stable 30 % optimum", "ability30_free_stable"),
+        (
+            "stable + dampers 30 % optimum",
+            "ability30_free_stable_dampers",
+        ),
+    ] {
+        let d = study(name);
+        let mut neighbour = d.clone();
+        for r in &mut neighbour.rods {
+            r.k_n_per_m *= 1.01;
+        }
+        neighbour.f_g_n *= 1.005;
+        let warm = periodic::find_single(&ctx, &neighbour, 0.3).unwrap().state;
+        let warm_start = periodic::SearchStart {
+            reference_image: None,
+            warm: Some(warm),
+            reuse_distance: None,
+        };
+        let objective_start = periodic::SearchStart {
+            reuse_distance: Some(pelvic_core::optimize::problem::OBJECTIVE_REUSE_DISTANCE),
+            ..warm_start.clone()
+        };
+        c.bench_function(&format!("one plain cycle, {label}"), |b| {
+            let map = periodic::CycleMap::new(&ctx, &d, 0.3).unwrap();
+            let x = map.reference();
+            b.iter(|| map.apply(black_box(&x)).unwrap())
+        });
+        c.bench_function(&format!("one tangent cycle (P and DP), {label}"), |b| {
+            let map = periodic::CycleMap::new(&ctx, &d, 0.3).unwrap();
+            let x = map.reference();
+            b.iter(|| map.apply_with_tangent(black_box(&x)).unwrap())
+        });
+        c.bench_function(&format!("find_single cold, {label}"), |b| {
+            b.iter(|| {
+                periodic::find_single(&ctx, black_box(&d), 0.3)
+                    .unwrap()
+                    .spectral_radius
+            })
+        });
+        c.bench_function(
+            &format!("find_single warm (neighbour's gait), {label}"),
+            |b| {
+                b.iter(|| {
+                    let map = periodic::CycleMap::new(&ctx, black_box(&d), 0.3).unwrap();
+                    periodic::find_from(&map, &warm_start)
+                        .unwrap()
+                        .spectral_radius
+                })
+            },
+        );
+        c.bench_function(
+            &format!("find_single warm, the objective's reuse distance, {label}"),
+            |b| {
+                b.iter(|| {
+                    let map = periodic::CycleMap::new(&ctx, black_box(&d), 0.3).unwrap();
+                    periodic::find_from(&map, &objective_start)
+                        .unwrap()
+                        .spectral_radius
+                })
+            },
+        );
+        // Cycle counts of the same searches, for the README (criterion times them above).
+        let map = periodic::CycleMap::new(&ctx, &d, 0.3).unwrap();
+        periodic::find_with(&map).unwrap();
+        let cold = (map.count(), map.tangent_count());
+        let map = periodic::CycleMap::new(&ctx, &d, 0.3).unwrap();
+        periodic::find_from(&map, &warm_start).unwrap();
+        let warm_counts = (map.count(), map.tangent_count());
+        let map = periodic::CycleMap::new(&ctx, &d, 0.3).unwrap();
+        periodic::find_from(&map, &objective_start).unwrap();
+        eprintln!(
+            "{label}: cycles (of which with tangent): cold {} ({}), warm {} ({}), warm at the \
+             objective's reuse distance {} ({})",
+            cold.0,
+            cold.1,
+            warm_counts.0,
+            warm_counts.1,
+            map.count(),
+            map.tangent_count()
+        );
+    }
     let fly = SimContext::new(Model::default_model(), Default::default(), false).unwrap();
     c.bench_function("one gait cycle, table2, default step (on the fly)", |b| {
         b.iter(|| {

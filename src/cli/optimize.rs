@@ -151,8 +151,9 @@ pub(super) fn optimize(a: OptimizeArgs, case: &Case, trial: bool) -> Result<()> 
     pb.finish_and_clear();
     let r = &res.one_cycle.rms_deg;
     say!(
-        "objective {:.4e} (start {:.3e}); one-cycle RMS ψ {:.2}°, θ {:.2}°, φ {:.2}°; support {:.1} % BW; {} evaluations in {:.1} s{}",
+        "objective {:.4e} (start {:.3e}); one-cycle RMS ψ {:.2}°, θ {:.2}°, φ {:.2}°; support {:.1} % BW; {} evaluations in {:.1} s ({} evaluations per second){}",
         res.objective, res.start_objective, r[0], r[1], r[2], 100.0 * res.support_fraction_bw, res.evaluations, res.wall_time_s,
+        res.evaluations_per_second().map_or("–".into(), |v| format!("{v:.0}")),
         if res.interrupted { " (interrupted: best so far)" } else { "" }
     );
     say!(

@@ -130,6 +130,7 @@ pub fn study_report(r: &StudyResult, bw_n: f64) -> Doc {
     }
     let stable_evals = r.stable_cases.first().map(|(_, s)| s.job.cmaes.max_evals);
     super::lasting_report::section_at(&mut d, &r.lasting, o.rho_max, stable_evals);
+    throughput_section(&mut d, r);
     if let Some(t2) = &r.table2 {
         d.h(2, "The paper's Table 2 design in this model (ability 0 %)");
         d.p(&format!(
@@ -363,4 +364,65 @@ pub fn study_report(r: &StudyResult, bw_n: f64) -> Doc {
         );
     }
     d
+}
+
+/// Evaluations per second of each objective's jobs (all their evaluations over all their
+/// optimizing wall time, on this study's threads).
+fn throughput_section(d: &mut Doc, r: &StudyResult) {
+    let groups: [(&str, Vec<&OptimizeResult>); 4] = [
+        ("paper", r.cases.iter().map(|(_, s)| s).collect()),
+        (
+            "periodic",
+            r.periodic_cases.iter().map(|(_, s)| s).collect(),
+        ),
+        (
+            "stable",
+            r.stable_cases
+                .iter()
+                .map(|(_, s)| s)
+                .filter(|s| !s.job.dampers)
+                .collect(),
+        ),
+        (
+            "stable + dampers",
+            r.stable_cases
+                .iter()
+                .map(|(_, s)| s)
+                .filter(|s| s.job.dampers)
+                .collect(),
+        ),
+    ];
+    let rows: Vec<Vec<String>> = groups
+        .iter()
+        .filter(|(_, jobs)| !jobs.is_empty())
+        .map(|(name, jobs)| {
+            let evals: u64 = jobs.iter().map(|s| s.evaluations).sum();
+            let wall: f64 = jobs.iter().map(|s| s.wall_time_s).sum();
+            vec![
+                name.to_string(),
+                jobs.len().to_string(),
+                evals.to_string(),
+                format!("{wall:.1}"),
+                if wall > 0.0 {
+                    format!("{:.0}", evals as f64 / wall)
+                } else {
+                    "–".into()
+                },
+            ]
+        })
+        .collect();
+    if rows.is_empty() {
+        return;
+    }
+    d.h(2, "Optimizer throughput");
+    d.table(
+        &[
+            "objective",
+            "jobs",
+            "evaluations",
+            "wall time (s)",
+            "evaluations per second",
+        ],
+        rows,
+    );
 }

@@ -76,6 +76,7 @@ fn the_exact_newton_finds_the_gait_the_differences_confirm() {
     let warm = periodic::SearchStart {
         reference_image: None,
         warm: Some(g.state),
+        reuse_distance: None,
     };
     let again = periodic::find_from(&map, &warm).unwrap();
     assert_eq!(again.state, g.state);

@@ -33,11 +33,12 @@ use std::sync::Arc;
 
 /// The fixed-point residual the search stops at (|P(x) − x|, rad and rad/s, Euclidean).
 pub const RESIDUAL_TOL: f64 = 1e-9;
-/// Below this residual one fresh Jacobian is taken (rad, rad/s).
-const POLISH_RESIDUAL: f64 = 1e-7;
-/// A fresh Jacobian taken this close to x* is used as DP(x*) (rad, rad/s): its error
-/// (distance × |D²P|) stays at the forward difference's own.
-const REUSE_DISTANCE: f64 = 2e-6;
+/// At or below this residual the next Newton iterate is expected on x* (quadratic convergence):
+/// it is simulated without its tangent (rad, rad/s).
+const POLISH_RESIDUAL: f64 = 1e-5;
+/// An exact Jacobian taken this close to x* is used as DP(x*) (rad, rad/s): its error
+/// (distance × |D²P|) stays at the forward difference's of old, about 1e-7 relative.
+pub const REUSE_DISTANCE: f64 = 2e-6;
 /// Newton iterations at most.
 const NEWTON_ITERATIONS: usize = 25;
 /// Step halvings of the line search at most.
@@ -392,14 +393,18 @@ pub struct SearchStart {
     /// A state near the periodic gait (e.g. the gait of a nearby design): the search starts
     /// there when its residual is below the reference start's.
     pub warm: Option<[f64; 6]>,
+    /// DP(x*) may be the exact Jacobian of an iterate this close to x* (rad, rad/s; `None`:
+    /// [`REUSE_DISTANCE`]). A larger one saves the last tangent cycle at the price of an error
+    /// of about distance × |D²P| in the multipliers.
+    pub reuse_distance: Option<f64>,
 }
 
 /// Single shooting from `start`: Newton on P(x) − x with exact Jacobians (the cycle's tangent,
 /// [`CycleMap::apply_with_tangent`]), a backtracking line search on |P(x) − x| (halving up
-/// to six times) and at most 25 iterations. A trial point is simulated with its tangent
-/// while the residual is above 1e-7 (it will need a Newton step of its own); below, the next
-/// iterate is the fixed point and is simulated plain, its DP the last one when taken within
-/// 2e-6, else a tangent at x*.
+/// to six times) and at most 25 iterations. A full step is simulated with its tangent while
+/// the residual is above 1e-5 (it will need a Newton step of its own); below, the next iterate
+/// is expected on x* and is simulated plain, DP(x*) being the last exact Jacobian when taken
+/// within [`SearchStart::reuse_distance`], else a tangent at x*.
 pub fn find_from(map: &CycleMap, start: &SearchStart) -> Result<PeriodicGait, OrbitError> {
     let x_ref = map.reference();
     let start_fails = |e: ModelError| OrbitError::StartFails {
@@ -457,13 +462,13 @@ pub fn find_from(map: &CycleMap, start: &SearchStart) -> Result<PeriodicGait, Or
         let Some(step) = (j - Matrix6::identity()).lu().solve(&(-r)) else {
             return Err(not_found(best, &best_x, map));
         };
-        // Far from x* the trial's Jacobian will be needed: simulate it with its tangent.
-        let with_tangent = r.norm() > POLISH_RESIDUAL;
+        // Far from x* the full step's Jacobian will be needed: simulate it with its tangent
+        // (a shortened step's is taken when the next iteration needs it).
         let mut lambda = 1.0;
         let mut accepted = None;
-        for _ in 0..=HALVINGS {
+        for halving in 0..=HALVINGS {
             let xt = x + step * lambda;
-            let trial = if with_tangent {
+            let trial = if halving == 0 && r.norm() > POLISH_RESIDUAL {
                 map.apply_with_tangent(&xt).map(|(p, j)| (p, Some(j)))
             } else {
                 map.apply(&xt).map(|p| (p, None))
@@ -493,7 +498,7 @@ pub fn find_from(map: &CycleMap, start: &SearchStart) -> Result<PeriodicGait, Or
         return Err(not_found(best, &best_x, map));
     }
     let m = match last_jac {
-        Some((xj, j)) if (x - xj).norm() <= REUSE_DISTANCE => j,
+        Some((xj, j)) if (x - xj).norm() <= start.reuse_distance.unwrap_or(REUSE_DISTANCE) => j,
         _ => {
             // P(x*) again with its tangent: the same values, bit for bit.
             let (p, j) = map

@@ -14,6 +14,13 @@ use std::sync::Arc;
 
 pub use crate::optimize::objective::{ObjectiveKind, ObjectiveSpec, StableTier};
 
+/// The stable objective's DP(x*) may be the exact Jacobian of a Newton iterate this close to
+/// x* (rad, rad/s; see [`periodic::SearchStart::reuse_distance`]): it saves a tangent cycle
+/// per evaluation, and moves ρ by about distance × |D²P| (≲ 1e-3), far below what separates
+/// the designs the search compares. The optimum's reported stability is computed afresh at
+/// [`periodic::REUSE_DISTANCE`].
+pub const OBJECTIVE_REUSE_DISTANCE: f64 = 1e-4;
+
 /// Result of one evaluation.
 #[derive(Clone, Debug)]
 pub struct Evaluation {
@@ -273,6 +280,7 @@ impl DesignProblem {
         let start = periodic::SearchStart {
             reference_image: Some(first.final_state),
             warm: warm.copied(),
+            reuse_distance: Some(OBJECTIVE_REUSE_DISTANCE),
         };
         let gait = match periodic::find_from(&map, &start) {
             Ok(g) => g,
