@@ -4,23 +4,24 @@
 //! start, where the unstretched lengths are fixed) to the state one stride T later. A periodic
 //! gait is a fixed point x* = P(x*); its multipliers are the eigenvalues of DP(x*).
 //!
-//! Single shooting ([`find_single`], the fast path and the optimizer's) starts at the reference
-//! state x_d(t0): a few plain iterations of P
-//! (kept while each at least halves the residual: they converge at rate ρ where the gait is
-//! stable), then Newton on P(x) − x with a forward-difference Jacobian, Broyden updates between
-//! Jacobians and a backtracking line search on |P(x) − x| (halving the step up to six times; a
-//! fresh Jacobian when a step does not halve the residual, and one when the residual first
-//! falls below 1e-5, whose Newton step polishes x*). It stops at |P(x) − x| ≤ [`RESIDUAL_TOL`].
-//! DP(x*) is that last fresh Jacobian when it was taken within 1e-6 of x*, else it is taken
-//! afresh at x* (forward differences either way). [`find`] falls back on multiple shooting
-//! ([`crate::analysis::multiple_shooting`], K = 4 nodes) when single shooting finds no gait: its
-//! reach extends to strongly unstable orbits, whose error one cycle amplifies by ρ.
+//! Single shooting ([`find_single`], the fast path and the optimizer's; [`find_from`] with a
+//! known P(x_ref) or a warm start) is Newton on P(x) − x with exact Jacobians: one cycle in dual
+//! numbers ([`CycleMap::apply_with_tangent`], the derivative of the discrete map through the
+//! same RK4 steps and stance switches) gives P(x) and DP(x). A backtracking line search on
+//! |P(x) − x| halves the step up to six times; a full step far from x* (residual above 1e-5)
+//! carries its tangent, the others run plain. It stops at |P(x) − x| ≤ [`RESIDUAL_TOL`]; DP(x*)
+//! is the last exact Jacobian when it was taken within [`REUSE_DISTANCE`] of x* (or the
+//! caller's [`SearchStart::reuse_distance`]), else a tangent cycle at x*. [`find`] falls back
+//! on multiple shooting ([`crate::analysis::multiple_shooting`], K = 4 nodes) when single
+//! shooting finds no gait: its reach extends to strongly unstable orbits, whose error one cycle
+//! amplifies by ρ.
 //!
 //! Difference steps (documented rule, one per column j): forward h_j = 1e-7·(1 + |x_j|)
 //! (truncation O(h) ≈ 1e-7 relative, round-off ≈ 1e-14/h ≈ 1e-7); central h_j = 1e-5·(1 + |x_j|)
 //! (truncation O(h²) ≈ 1e-10, round-off ≈ 1e-9). The map is smooth in x: the integrator has
 //! fixed steps and no adaptive control. [`monodromy_central`] is the independent second
-//! Jacobian the tests compare against.
+//! Jacobian the tests compare the tangent ([`monodromy_tangent`]) against; the forward
+//! differences remain for the stability analysis' check at the reference start.
 
 use crate::analysis::multiple_shooting::{
     self, evidence_words, MultipleShootingError, StartEvidence,
