@@ -5,11 +5,14 @@
 //! gait is a fixed point x* = P(x*); its multipliers are the eigenvalues of DP(x*).
 //!
 //! Single shooting ([`find_single`], the fast path and the optimizer's; [`find_from`] with a
-//! known P(x_ref) or a warm start) is Newton on P(x) − x with exact Jacobians: one cycle in dual
+//! known P(x_ref) or a warm start) is a few plain iterations of P (kept while each at least
+//! halves the residual: they converge at rate ρ where the gait is stable), then Newton on
+//! P(x) − x with exact Jacobians: one cycle in dual
 //! numbers ([`CycleMap::apply_with_tangent`], the derivative of the discrete map through the
-//! same RK4 steps and stance switches) gives P(x) and DP(x). A backtracking line search on
-//! |P(x) − x| halves the step up to six times; a full step far from x* (residual above 1e-5)
-//! carries its tangent, the others run plain. It stops at |P(x) − x| ≤ [`RESIDUAL_TOL`]; DP(x*)
+//! same RK4 steps and stance switches) gives P(x) and DP(x), taken at the start, after a step
+//! that did not halve the residual and once below 1e-7; Broyden updates between them, and a
+//! backtracking line search on |P(x) − x| (up to six halvings; trial points run plain, a
+//! tangent costing 4–5 plain cycles). It stops at |P(x) − x| ≤ [`RESIDUAL_TOL`]; DP(x*)
 //! is the last exact Jacobian when it was taken within [`REUSE_DISTANCE`] of x* (or the
 //! caller's [`SearchStart::reuse_distance`]), else a tangent cycle at x*. [`find`] falls back
 //! on multiple shooting ([`crate::analysis::multiple_shooting`], K = 4 nodes) when single
@@ -34,12 +37,13 @@ use std::sync::Arc;
 
 /// The fixed-point residual the search stops at (|P(x) − x|, rad and rad/s, Euclidean).
 pub const RESIDUAL_TOL: f64 = 1e-9;
-/// At or below this residual the next Newton iterate is expected on x* (quadratic convergence):
-/// it is simulated without its tangent (rad, rad/s).
-const POLISH_RESIDUAL: f64 = 1e-5;
+/// Below this residual one exact Jacobian is taken (rad, rad/s).
+const POLISH_RESIDUAL: f64 = 1e-7;
 /// An exact Jacobian taken this close to x* is used as DP(x*) (rad, rad/s): its error
 /// (distance × |D²P|) stays at the forward difference's of old, about 1e-7 relative.
 pub const REUSE_DISTANCE: f64 = 2e-6;
+/// Plain iterations of P tried before Newton.
+const PLAIN_ITERATIONS: usize = 3;
 /// Newton iterations at most.
 const NEWTON_ITERATIONS: usize = 25;
 /// Step halvings of the line search at most.
@@ -400,12 +404,14 @@ pub struct SearchStart {
     pub reuse_distance: Option<f64>,
 }
 
-/// Single shooting from `start`: Newton on P(x) − x with exact Jacobians (the cycle's tangent,
-/// [`CycleMap::apply_with_tangent`]), a backtracking line search on |P(x) − x| (halving up
-/// to six times) and at most 25 iterations. A full step is simulated with its tangent while
-/// the residual is above 1e-5 (it will need a Newton step of its own); below, the next iterate
-/// is expected on x* and is simulated plain, DP(x*) being the last exact Jacobian when taken
-/// within [`SearchStart::reuse_distance`], else a tangent at x*.
+/// Single shooting from `start`: up to three plain iterations of P (kept while each at least
+/// halves the residual), then Newton on P(x) − x with exact Jacobians (the cycle's
+/// tangent, [`CycleMap::apply_with_tangent`]) and Broyden updates between them, a backtracking
+/// line search on |P(x) − x| (halving up to six times; trial points run plain) and at most 25
+/// iterations. An exact Jacobian is taken at the start, after a step that did not halve the
+/// residual, and once when the residual first falls below 1e-7 (its Newton step polishes x*);
+/// DP(x*) is the last exact Jacobian when it was taken within [`SearchStart::reuse_distance`]
+/// of x*, else a tangent cycle at x*.
 pub fn find_from(map: &CycleMap, start: &SearchStart) -> Result<PeriodicGait, OrbitError> {
     let x_ref = map.reference();
     let start_fails = |e: ModelError| OrbitError::StartFails {
@@ -418,15 +424,13 @@ pub fn find_from(map: &CycleMap, start: &SearchStart) -> Result<PeriodicGait, Or
         cycle_maps: map.count(),
         evidence: Vec::new(),
     };
-    // The reference start: its image and, unless a warm start is tried, its Jacobian.
-    let (px_ref, mut j_ref) = match (start.reference_image, start.warm) {
-        (Some(p), _) => (Vector6::from_row_slice(&p), None),
-        (None, Some(_)) => (map.apply(&x_ref).map_err(start_fails)?, None),
-        (None, None) => {
-            let (p, j) = map.apply_with_tangent(&x_ref).map_err(start_fails)?;
-            (p, Some(j))
-        }
+    // The reference start's image (the same values whoever computed it, so the search from
+    // it is the same too).
+    let px_ref = match start.reference_image {
+        Some(p) => Vector6::from_row_slice(&p),
+        None => map.apply(&x_ref).map_err(start_fails)?,
     };
+    let mut j_ref = None;
     let (mut x, mut px) = (x_ref, px_ref);
     let mut r = px - x;
     let (mut best, mut best_x) = (r.norm(), x);
@@ -441,55 +445,83 @@ pub fn find_from(map: &CycleMap, start: &SearchStart) -> Result<PeriodicGait, Or
             }
         }
     }
-    // The Jacobian at x, and the last one taken, with where.
+    // Plain iterations while they converge well: they approach the gait that attracts (the
+    // stable one, where there are several), at rate ρ.
+    for _ in 0..PLAIN_ITERATIONS {
+        if r.norm() <= RESIDUAL_TOL {
+            break;
+        }
+        let Ok(pp) = map.apply(&px) else { break };
+        let r_next = pp - px;
+        if r_next.norm() > 0.5 * r.norm() {
+            break;
+        }
+        (x, px, r) = (px, pp, r_next);
+        if r.norm() < best {
+            (best, best_x) = (r.norm(), x);
+        }
+    }
+    // The Jacobian in use (exact, or Broyden-updated), and the last exact one, with where.
     let mut jac: Option<Matrix6<f64>> = j_ref;
-    let mut last_jac: Option<(Vector6<f64>, Matrix6<f64>)> = jac.map(|j| (x, j));
+    let mut exact: Option<(Vector6<f64>, Matrix6<f64>)> = jac.map(|j| (x, j));
+    let mut polished = false;
     let mut iterations = 0;
     while r.norm() > RESIDUAL_TOL {
         if iterations == NEWTON_ITERATIONS {
             return Err(not_found(best, &best_x, map));
         }
         iterations += 1;
+        let exact_here = exact.as_ref().is_some_and(|(xe, _)| *xe == x);
+        // Near the fixed point one exact Jacobian: its Newton step polishes x*, and it is the
+        // monodromy matrix there.
+        let polish = !polished && r.norm() <= POLISH_RESIDUAL;
         let j = match jac {
-            Some(j) => j,
-            None => {
+            Some(j) if !polish || exact_here => {
+                polished |= polish;
+                j
+            }
+            _ => {
+                polished |= polish;
                 let (_, j) = map
                     .apply_with_tangent(&x)
                     .map_err(|_| not_found(best, &best_x, map))?;
-                last_jac = Some((x, j));
+                exact = Some((x, j));
                 j
             }
         };
+        let fresh = exact.as_ref().is_some_and(|(xe, _)| *xe == x);
         let Some(step) = (j - Matrix6::identity()).lu().solve(&(-r)) else {
             return Err(not_found(best, &best_x, map));
         };
-        // Far from x* the full step's Jacobian will be needed: simulate it with its tangent
-        // (a shortened step's is taken when the next iteration needs it).
         let mut lambda = 1.0;
         let mut accepted = None;
-        for halving in 0..=HALVINGS {
+        for _ in 0..=HALVINGS {
             let xt = x + step * lambda;
-            let trial = if halving == 0 && r.norm() > POLISH_RESIDUAL {
-                map.apply_with_tangent(&xt).map(|(p, j)| (p, Some(j)))
-            } else {
-                map.apply(&xt).map(|p| (p, None))
-            };
-            if let Ok((pt, jt)) = trial {
+            if let Ok(pt) = map.apply(&xt) {
                 let rt = pt - xt;
                 if rt.norm() < r.norm() {
-                    accepted = Some((xt, pt, rt, jt));
+                    accepted = Some((xt, pt, rt));
                     break;
                 }
             }
             lambda *= 0.5;
         }
-        let Some((xn, pn, rn, jn)) = accepted else {
+        let Some((xn, pn, rn)) = accepted else {
+            if !fresh {
+                jac = None; // a stale Jacobian: take an exact one and retry
+                continue;
+            }
             return Err(not_found(best, &best_x, map));
         };
-        (x, px, r, jac) = (xn, pn, rn, jn);
-        if let Some(j) = jn {
-            last_jac = Some((x, j));
-        }
+        let halved = rn.norm() <= 0.5 * r.norm();
+        // Broyden's update of DP − I along the step taken, then of DP; an exact Jacobian
+        // again after a step that did not halve the residual.
+        let s = xn - x;
+        let y = (pn - xn) - r;
+        let a = j - Matrix6::identity();
+        let upd = (y - a * s) * s.transpose() / s.norm_squared();
+        jac = halved.then(|| j + upd);
+        (x, px, r) = (xn, pn, rn);
         if r.norm() < best {
             (best, best_x) = (r.norm(), x);
         }
@@ -498,7 +530,7 @@ pub fn find_from(map: &CycleMap, start: &SearchStart) -> Result<PeriodicGait, Or
     if (0..3).any(|i| x[i].abs() > map.limit_rad) {
         return Err(not_found(best, &best_x, map));
     }
-    let m = match last_jac {
+    let m = match exact {
         Some((xj, j)) if (x - xj).norm() <= start.reuse_distance.unwrap_or(REUSE_DISTANCE) => j,
         _ => {
             // P(x*) again with its tangent: the same values, bit for bit.
