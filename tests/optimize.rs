@@ -259,6 +259,12 @@ fn a_small_study_writes_every_file_and_improves_on_the_start() {
     assert!(report.contains("Gaits that last"));
     every_optimum_has_its_file_set(&res, &dir, &report, opts.stability_cycles);
     report_renders_as_gfm(&report);
+    // Each objective's throughput: a row per objective run, with evaluations per second.
+    assert!(report
+        .contains("| objective | jobs | evaluations | wall time (s) | evaluations per second |"));
+    let paper_row = format!("| paper | {} |", res.cases.len());
+    assert!(report.contains(&paper_row), "{paper_row}");
+    assert!(report.contains("| stable + dampers | "));
     // No periodic gait is said in words, never as a radius of -1 or the reference's radius.
     assert!(!report.contains("-1.000") && !report.contains("no orbit"));
     // The targets need the full budget, and the report says so when they are missed.

@@ -305,9 +305,6 @@ pub fn run(
     let mut es =
         Cmaes::new(&lo, &hi, &config)?.with_constraint(move |x| feasible_problem.feasible(x));
     let mut best: Option<(Vec<f64>, f64, [f64; 3])> = None;
-    // The stable objective's warm start: the periodic gait of the best design with one, as it
-    // stood before the generation (so every thread count sees the same).
-    let mut warm: Option<[f64; 6]> = None;
     let mut history = Vec::new();
     let mut interrupted = false;
     while !es.is_finished() {
@@ -315,26 +312,25 @@ pub fn run(
         if xs.is_empty() {
             break;
         }
-        let evals: Vec<(f64, [f64; 3], Option<[f64; 6]>)> = xs
+        // Each search starts at the reference (measured: warm-starting every search of a
+        // generation at the best design's gait found other gaits for some candidates, moved
+        // the results and saved no time; `DesignProblem::evaluate_warm` keeps the option).
+        let evals: Vec<(f64, [f64; 3])> = xs
             .par_iter()
             .map(|x| {
-                let e = problem.evaluate_warm(x, warm.as_ref());
+                let e = problem.evaluate(x);
                 (
                     e.objective,
                     e.summary.map(|s| s.total.rms_deg).unwrap_or([f64::NAN; 3]),
-                    e.gait.map(|g| g.state),
                 )
             })
             .collect();
-        for (x, (f, rms, gait)) in xs.iter().zip(&evals) {
+        for (x, (f, rms)) in xs.iter().zip(&evals) {
             if best.as_ref().is_none_or(|b| *f < b.1) {
                 best = Some((x.clone(), *f, *rms));
-                if gait.is_some() {
-                    warm = *gait;
-                }
             }
         }
-        let costs: Vec<f64> = evals.iter().map(|(f, ..)| f.max(1e-300).log10()).collect();
+        let costs: Vec<f64> = evals.iter().map(|(f, _)| f.max(1e-300).log10()).collect();
         es.tell(&costs)?;
         let b = best.as_ref().expect("at least one evaluation");
         history.push([es.evaluations() as f64, b.1]);

@@ -200,7 +200,8 @@ impl DesignProblem {
 
     /// [`DesignProblem::evaluate`], the stable objective's orbit search warm-started at
     /// `warm` (a state near the design's periodic gait, e.g. a nearby design's gait): tried
-    /// before the reference start when its residual is smaller. The other objectives ignore it.
+    /// before the reference start when its residual is smaller. The optimizer's jobs do not
+    /// use it (it can land on another gait than the reference start's search). The other objectives ignore it.
     pub fn evaluate_warm(&self, x: &[f64], warm: Option<&[f64; 6]>) -> Evaluation {
         let full = self.expand(x);
         let violation = self.keep_out_violation(&full);
