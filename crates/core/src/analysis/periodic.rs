@@ -4,40 +4,44 @@
 //! start, where the unstretched lengths are fixed) to the state one stride T later. A periodic
 //! gait is a fixed point x* = P(x*); its multipliers are the eigenvalues of DP(x*).
 //!
-//! Single shooting ([`find_single`], the fast path and the optimizer's) starts at the reference
-//! state x_d(t0): a few plain iterations of P
-//! (kept while each at least halves the residual: they converge at rate ρ where the gait is
-//! stable), then Newton on P(x) − x with a forward-difference Jacobian, Broyden updates between
-//! Jacobians and a backtracking line search on |P(x) − x| (halving the step up to six times; a
-//! fresh Jacobian when a step does not halve the residual, and one when the residual first
-//! falls below 1e-5, whose Newton step polishes x*). It stops at |P(x) − x| ≤ [`RESIDUAL_TOL`].
-//! DP(x*) is that last fresh Jacobian when it was taken within 1e-6 of x*, else it is taken
-//! afresh at x* (forward differences either way). [`find`] falls back on multiple shooting
-//! ([`crate::analysis::multiple_shooting`], K = 4 nodes) when single shooting finds no gait: its
-//! reach extends to strongly unstable orbits, whose error one cycle amplifies by ρ.
+//! Single shooting ([`find_single`], the fast path and the optimizer's; [`find_from`] with a
+//! known P(x_ref) or a warm start) is a few plain iterations of P (kept while each at least
+//! halves the residual: they converge at rate ρ where the gait is stable), then Newton on
+//! P(x) − x with exact Jacobians: one cycle in dual
+//! numbers ([`CycleMap::apply_with_tangent`], the derivative of the discrete map through the
+//! same RK4 steps and stance switches) gives P(x) and DP(x), taken at the start, after a step
+//! that did not halve the residual and once below 1e-7; Broyden updates between them, and a
+//! backtracking line search on |P(x) − x| (up to six halvings; trial points run plain, a
+//! tangent costing 4–5 plain cycles). It stops at |P(x) − x| ≤ [`RESIDUAL_TOL`]; DP(x*)
+//! is the last exact Jacobian when it was taken within [`REUSE_DISTANCE`] of x* (or the
+//! caller's [`SearchStart::reuse_distance`]), else a tangent cycle at x*. [`find`] falls back
+//! on multiple shooting ([`crate::analysis::multiple_shooting`], K = 4 nodes) when single
+//! shooting finds no gait: its reach extends to strongly unstable orbits, whose error one cycle
+//! amplifies by ρ.
 //!
 //! Difference steps (documented rule, one per column j): forward h_j = 1e-7·(1 + |x_j|)
 //! (truncation O(h) ≈ 1e-7 relative, round-off ≈ 1e-14/h ≈ 1e-7); central h_j = 1e-5·(1 + |x_j|)
 //! (truncation O(h²) ≈ 1e-10, round-off ≈ 1e-9). The map is smooth in x: the integrator has
 //! fixed steps and no adaptive control. [`monodromy_central`] is the independent second
-//! Jacobian the tests compare against.
+//! Jacobian the tests compare the tangent ([`monodromy_tangent`]) against; the forward
+//! differences remain for the stability analysis' check at the reference start.
 
 use crate::analysis::multiple_shooting::{
     self, evidence_words, MultipleShootingError, StartEvidence,
 };
 use crate::model::{Design, ModelError};
-use crate::sim::{SimContext, Simulator};
+use crate::sim::{RunSummary, SimContext, Simulator};
 use nalgebra::{Matrix6, Vector6};
 use serde::{Deserialize, Serialize};
 use std::sync::Arc;
 
 /// The fixed-point residual the search stops at (|P(x) − x|, rad and rad/s, Euclidean).
 pub const RESIDUAL_TOL: f64 = 1e-9;
-/// Below this residual one fresh Jacobian is taken (rad, rad/s).
+/// Below this residual one exact Jacobian is taken (rad, rad/s).
 const POLISH_RESIDUAL: f64 = 1e-7;
-/// A fresh Jacobian taken this close to x* is used as DP(x*) (rad, rad/s): its error
-/// (distance × |D²P|) stays at the forward difference's own.
-const REUSE_DISTANCE: f64 = 2e-6;
+/// An exact Jacobian taken this close to x* is used as DP(x*) (rad, rad/s): its error
+/// (distance × |D²P|) stays at the forward difference's of old, about 1e-7 relative.
+pub const REUSE_DISTANCE: f64 = 2e-6;
 /// Plain iterations of P tried before Newton.
 const PLAIN_ITERATIONS: usize = 3;
 /// Newton iterations at most.
@@ -167,6 +171,9 @@ pub struct CycleMap {
     period_s: f64,
     limit_rad: f64,
     maps: std::cell::Cell<usize>,
+    tangents: std::cell::Cell<usize>,
+    /// The last cycle that finished: its start and its run (the tracking on it).
+    last: std::cell::RefCell<Option<(Vector6<f64>, RunSummary)>>,
 }
 
 impl CycleMap {
@@ -178,6 +185,8 @@ impl CycleMap {
             period_s: ctx.model.period(),
             limit_rad: ctx.config.divergence_limit_rad,
             maps: std::cell::Cell::new(0),
+            tangents: std::cell::Cell::new(0),
+            last: std::cell::RefCell::new(None),
         })
     }
 
@@ -186,18 +195,67 @@ impl CycleMap {
         Vector6::from_row_slice(&self.proto.state6())
     }
 
+    /// One cycle from `x`, with the tangent when `tangent` is given (the identity on entry).
+    fn run(
+        &self,
+        x: &Vector6<f64>,
+        tangent: Option<&mut Matrix6<f64>>,
+    ) -> Result<Vector6<f64>, ModelError> {
+        let mut sim = self.proto.clone();
+        sim.set_state(x.fixed_rows::<3>(0).into(), x.fixed_rows::<3>(3).into());
+        let (summary, error) = sim.run_cycles_with(1, None, tangent);
+        if let Some(e) = error {
+            return Err(e);
+        }
+        let px = Vector6::from_row_slice(&summary.final_state);
+        *self.last.borrow_mut() = Some((*x, summary));
+        Ok(px)
+    }
+
     /// P(x), or the failure of the cycle (a divergence or a collapse).
     pub fn apply(&self, x: &Vector6<f64>) -> Result<Vector6<f64>, ModelError> {
         self.maps.set(self.maps.get() + 1);
-        let mut sim = self.proto.clone();
-        sim.set_state(x.fixed_rows::<3>(0).into(), x.fixed_rows::<3>(3).into());
-        sim.advance_to(self.period_s)?;
-        Ok(Vector6::from_row_slice(&sim.state6()))
+        self.run(x, None)
     }
 
-    /// Cycle maps applied so far.
+    /// P(x) and its exact derivative DP(x): one cycle in dual numbers, the derivative of the
+    /// discrete map through the same RK4 steps and stance switches (docs/MODEL.md §9.2). P(x)
+    /// is [`CycleMap::apply`]'s, bit for bit.
+    pub fn apply_with_tangent(
+        &self,
+        x: &Vector6<f64>,
+    ) -> Result<(Vector6<f64>, Matrix6<f64>), ModelError> {
+        self.tangents.set(self.tangents.get() + 1);
+        let mut dp = Matrix6::identity();
+        let px = self.run(x, Some(&mut dp))?;
+        if dp.iter().any(|v| !v.is_finite()) {
+            return Err(ModelError::Diverged {
+                time_s: self.period_s,
+                angle: "state derivative",
+                value_deg: f64::NAN,
+                limit_deg: self.limit_rad.to_degrees(),
+            });
+        }
+        Ok((px, dp))
+    }
+
+    /// The run of the last cycle that finished, when it started at `x` (bit for bit): its
+    /// tracking statistics, as [`Simulator::run_cycles`] gives them for one cycle from `x`.
+    pub fn last_run_from(&self, x: &[f64; 6]) -> Option<RunSummary> {
+        match &*self.last.borrow() {
+            Some((at, s)) if at.as_slice() == x.as_slice() => Some(s.clone()),
+            _ => None,
+        }
+    }
+
+    /// Cycles simulated so far (plain and tangent).
     pub fn count(&self) -> usize {
-        self.maps.get()
+        self.maps.get() + self.tangents.get()
+    }
+
+    /// Cycles simulated with their tangent so far.
+    pub fn tangent_count(&self) -> usize {
+        self.tangents.get()
     }
 
     /// DP(x) by forward differences from P(x) = `px` (6 maps; see the module's step rule).
@@ -254,6 +312,18 @@ pub fn monodromy_central(
     x: &[f64; 6],
 ) -> Result<Matrix6<f64>, ModelError> {
     CycleMap::new(ctx, design, ability)?.jacobian_central(&Vector6::from_row_slice(x))
+}
+
+/// The monodromy matrix of `design` at `x` from the cycle's tangent (exact derivative of the
+/// discrete map).
+pub fn monodromy_tangent(
+    ctx: &Arc<SimContext>,
+    design: &Design,
+    ability: f64,
+    x: &[f64; 6],
+) -> Result<Matrix6<f64>, ModelError> {
+    let map = CycleMap::new(ctx, design, ability)?;
+    Ok(map.apply_with_tangent(&Vector6::from_row_slice(x))?.1)
 }
 
 /// The periodic gait of `design` at pelvic `ability` and its multipliers, or why there is none:
@@ -317,21 +387,66 @@ pub fn find_single(
 
 /// [`find_single`] on a prepared cycle map.
 pub fn find_with(map: &CycleMap) -> Result<PeriodicGait, OrbitError> {
+    find_from(map, &SearchStart::default())
+}
+
+/// Where single shooting starts: what is known of the reference start, and a warm start.
+#[derive(Clone, Debug, Default)]
+pub struct SearchStart {
+    /// P(x_d(t0)) when already computed (the caller ran the cycle from the reference start).
+    pub reference_image: Option<[f64; 6]>,
+    /// A state near the periodic gait (e.g. the gait of a nearby design): the search starts
+    /// there when its residual is below the reference start's.
+    pub warm: Option<[f64; 6]>,
+    /// DP(x*) may be the exact Jacobian of an iterate this close to x* (rad, rad/s; `None`:
+    /// [`REUSE_DISTANCE`]). A larger one saves the last tangent cycle at the price of an error
+    /// of about distance × |D²P| in the multipliers.
+    pub reuse_distance: Option<f64>,
+}
+
+/// Single shooting from `start`: up to three plain iterations of P (kept while each at least
+/// halves the residual), then Newton on P(x) − x with exact Jacobians (the cycle's
+/// tangent, [`CycleMap::apply_with_tangent`]) and Broyden updates between them, a backtracking
+/// line search on |P(x) − x| (halving up to six times; trial points run plain) and at most 25
+/// iterations. An exact Jacobian is taken at the start, after a step that did not halve the
+/// residual, and once when the residual first falls below 1e-7 (its Newton step polishes x*);
+/// DP(x*) is the last exact Jacobian when it was taken within [`SearchStart::reuse_distance`]
+/// of x*, else a tangent cycle at x*.
+pub fn find_from(map: &CycleMap, start: &SearchStart) -> Result<PeriodicGait, OrbitError> {
     let x_ref = map.reference();
-    let mut x = x_ref;
-    let mut px = map.apply(&x).map_err(|e| OrbitError::StartFails {
+    let start_fails = |e: ModelError| OrbitError::StartFails {
         cause: e.to_string(),
         evidence: Vec::new(),
-    })?;
-    let mut r = px - x;
-    let (mut best, mut best_x) = (r.norm(), x);
+    };
     let not_found = |best: f64, best_x: &Vector6<f64>, map: &CycleMap| OrbitError::NotFound {
         smallest_residual: best,
         best_state: (*best_x).into(),
         cycle_maps: map.count(),
         evidence: Vec::new(),
     };
-    // Plain iterations while they converge well.
+    // The reference start's image (the same values whoever computed it, so the search from
+    // it is the same too).
+    let px_ref = match start.reference_image {
+        Some(p) => Vector6::from_row_slice(&p),
+        None => map.apply(&x_ref).map_err(start_fails)?,
+    };
+    let mut j_ref = None;
+    let (mut x, mut px) = (x_ref, px_ref);
+    let mut r = px - x;
+    let (mut best, mut best_x) = (r.norm(), x);
+    if let Some(w) = start.warm {
+        let xw = Vector6::from_row_slice(&w);
+        if xw.iter().all(|v| v.is_finite()) && r.norm() > RESIDUAL_TOL {
+            if let Ok((pw, jw)) = map.apply_with_tangent(&xw) {
+                if (pw - xw).norm() < r.norm() {
+                    (x, px, r, j_ref) = (xw, pw, pw - xw, Some(jw));
+                    (best, best_x) = (r.norm(), x);
+                }
+            }
+        }
+    }
+    // Plain iterations while they converge well: they approach the gait that attracts (the
+    // stable one, where there are several), at rate ρ.
     for _ in 0..PLAIN_ITERATIONS {
         if r.norm() <= RESIDUAL_TOL {
             break;
@@ -346,10 +461,9 @@ pub fn find_with(map: &CycleMap) -> Result<PeriodicGait, OrbitError> {
             (best, best_x) = (r.norm(), x);
         }
     }
-    // Safeguarded Newton.
-    let mut jac: Option<Matrix6<f64>> = None;
-    // The last Jacobian taken afresh, with where: near x* it is DP(x*).
-    let mut fresh: Option<(Vector6<f64>, Matrix6<f64>)> = None;
+    // The Jacobian in use (exact, or Broyden-updated), and the last exact one, with where.
+    let mut jac: Option<Matrix6<f64>> = j_ref;
+    let mut exact: Option<(Vector6<f64>, Matrix6<f64>)> = jac.map(|j| (x, j));
     let mut polished = false;
     let mut iterations = 0;
     while r.norm() > RESIDUAL_TOL {
@@ -357,20 +471,25 @@ pub fn find_with(map: &CycleMap) -> Result<PeriodicGait, OrbitError> {
             return Err(not_found(best, &best_x, map));
         }
         iterations += 1;
-        // Near the fixed point one fresh Jacobian: its Newton step polishes x*, and it is
-        // the monodromy matrix there.
+        let exact_here = exact.as_ref().is_some_and(|(xe, _)| *xe == x);
+        // Near the fixed point one exact Jacobian: its Newton step polishes x*, and it is the
+        // monodromy matrix there.
         let polish = !polished && r.norm() <= POLISH_RESIDUAL;
         let j = match jac {
-            Some(j) if !polish => j,
+            Some(j) if !polish || exact_here => {
+                polished |= polish;
+                j
+            }
             _ => {
                 polished |= polish;
-                let j = map
-                    .jacobian_forward(&x, &px)
+                let (_, j) = map
+                    .apply_with_tangent(&x)
                     .map_err(|_| not_found(best, &best_x, map))?;
-                fresh = Some((x, j));
+                exact = Some((x, j));
                 j
             }
         };
+        let fresh = exact.as_ref().is_some_and(|(xe, _)| *xe == x);
         let Some(step) = (j - Matrix6::identity()).lu().solve(&(-r)) else {
             return Err(not_found(best, &best_x, map));
         };
@@ -388,14 +507,15 @@ pub fn find_with(map: &CycleMap) -> Result<PeriodicGait, OrbitError> {
             lambda *= 0.5;
         }
         let Some((xn, pn, rn)) = accepted else {
-            if jac.is_some() {
-                jac = None; // a stale Jacobian: take a fresh one and retry
+            if !fresh {
+                jac = None; // a stale Jacobian: take an exact one and retry
                 continue;
             }
             return Err(not_found(best, &best_x, map));
         };
         let halved = rn.norm() <= 0.5 * r.norm();
-        // Broyden's update of DP − I along the step taken, then of DP.
+        // Broyden's update of DP − I along the step taken, then of DP; an exact Jacobian
+        // again after a step that did not halve the residual.
         let s = xn - x;
         let y = (pn - xn) - r;
         let a = j - Matrix6::identity();
@@ -410,11 +530,16 @@ pub fn find_with(map: &CycleMap) -> Result<PeriodicGait, OrbitError> {
     if (0..3).any(|i| x[i].abs() > map.limit_rad) {
         return Err(not_found(best, &best_x, map));
     }
-    let m = match fresh {
-        Some((xf, j)) if (x - xf).norm() <= REUSE_DISTANCE => j,
-        _ => map
-            .jacobian_forward(&x, &px)
-            .map_err(|_| not_found(best, &best_x, map))?,
+    let m = match exact {
+        Some((xj, j)) if (x - xj).norm() <= start.reuse_distance.unwrap_or(REUSE_DISTANCE) => j,
+        _ => {
+            // P(x*) again with its tangent: the same values, bit for bit.
+            let (p, j) = map
+                .apply_with_tangent(&x)
+                .map_err(|_| not_found(best, &best_x, map))?;
+            debug_assert_eq!(p, px);
+            j
+        }
     };
     let (multipliers, spectral_radius, det_dp) = multipliers_of(&m);
     let mut monodromy = [[0.0; 6]; 6];

@@ -257,6 +257,13 @@ pub struct OptimizeResult {
     pub dampers: Vec<DamperSpec>,
 }
 
+impl OptimizeResult {
+    /// Evaluations per second of wall time of the optimization (`None` for no time).
+    pub fn evaluations_per_second(&self) -> Option<f64> {
+        (self.wall_time_s > 0.0).then(|| self.evaluations as f64 / self.wall_time_s)
+    }
+}
+
 /// Why a job could not run.
 #[derive(Debug, thiserror::Error)]
 pub enum JobError {
@@ -324,6 +331,9 @@ pub fn run(
         if xs.is_empty() {
             break;
         }
+        // Each search starts at the reference (measured: warm-starting every search of a
+        // generation at the best design's gait found other gaits for some candidates, moved
+        // the results and saved no time; `DesignProblem::evaluate_warm` keeps the option).
         let evals: Vec<(f64, [f64; 3])> = xs
             .par_iter()
             .map(|x| {
