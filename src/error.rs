@@ -113,6 +113,12 @@ pub enum Error {
         /// What was kept and what was not run.
         what: String,
     },
+    /// Options that cannot go together (what clap cannot say).
+    #[error("{0}")]
+    Usage(String),
+    /// A study folder holds no damped stable optimum to check on the subjects.
+    #[error("{}: the study has no damped stable optimum to check on the subjects (its section \"gaits that last\" did not run)", .0.display())]
+    NoDampedOptima(PathBuf),
     /// The study found no ability-0 case to analyse the sensitivity of.
     #[error("no ability-0 case")]
     NoAbilityZeroCase,

@@ -121,8 +121,8 @@ enum Command {
     /// perturbed starts, 100 cycles, ρ at ±5 % stride time and under the Table 3 tolerances.
     Stability {
         /// A preset (`table2`, `none`) or a design JSON file (also an optimizer result file).
-        #[arg(long)]
-        design: String,
+        #[arg(long, required_unless_present = "study")]
+        design: Option<String>,
         /// Pelvic ability a ∈ [0, 1] (default 0, or the ability stored in a result file given
         /// as --design, whose case is used too unless --gait or case options override it).
         #[arg(long, value_name = "A")]
@@ -135,6 +135,10 @@ enum Command {
         /// support at the same % of each one's body weight): ρ, basin, cycles held, RMS.
         #[arg(long, value_name = "SET")]
         subjects: Option<subjects_check::SubjectSet>,
+        /// With --subjects: check every damped stable optimum of this finished study folder
+        /// instead of one design, write its subjects.json and its report again.
+        #[arg(long, value_name = "DIR", requires = "subjects", conflicts_with_all = ["design", "ability", "damper", "out"])]
+        study: Option<PathBuf>,
         /// Report JSON to write.
         #[arg(long, value_parser = file_arg::<PathBuf>)]
         out: Option<PathBuf>,
@@ -215,6 +219,10 @@ enum Command {
         /// Monte Carlo samples of the sensitivity analysis.
         #[arg(long, default_value_t = 300)]
         monte_carlo: usize,
+        /// At the end, check each damped stable optimum on each subject of a set (`fukuchi`;
+        /// subjects.json and a table in the report; about 10 s per optimum).
+        #[arg(long, value_name = "SET")]
+        subjects: Option<subjects_check::SubjectSet>,
         /// No progress bars.
         #[arg(long)]
         quiet: bool,
@@ -259,10 +267,14 @@ pub fn main() -> ExitCode {
             ability,
             damper,
             subjects,
+            study,
             out,
             gait,
             case,
         } => gait.case(&case, false).and_then(|c| {
+            let (Some(design), None) = (design, &study) else {
+                return subjects_check::check_study(study.as_deref(), subjects);
+            };
             let (c, ability) =
                 simulate::stored_or_given(&design, ability, c, &case, gait.is_given())?;
             stability::stability(&design, ability, damper, subjects, out.as_deref(), &c)
@@ -292,6 +304,7 @@ pub fn main() -> ExitCode {
             stable_budget,
             stable_seeds,
             monte_carlo,
+            subjects,
             quiet,
             gait,
             case,
@@ -311,6 +324,7 @@ pub fn main() -> ExitCode {
                 stable_seeds,
                 monte_carlo_samples: monte_carlo,
                 case,
+                check_subjects: subjects.map(subjects_check::SubjectSet::core),
                 ..StudyOptions::default()
             };
             study::run_study(&opts, quiet)

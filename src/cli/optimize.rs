@@ -54,6 +54,11 @@ pub(super) struct OptimizeArgs {
     /// at the start design's).
     #[arg(long)]
     dampers: bool,
+    /// Score the stable objective on the worst subject of a set instead of the mean gait
+    /// (`fukuchi`: the 8 subjects, each with its own gait, mass, height and stride time; the
+    /// support at the same % of each one's body weight); needs `--objective stable`.
+    #[arg(long, value_name = "SET")]
+    robust: Option<super::subjects_check::SubjectSet>,
     /// Restart strategy: none, ipop, bipop.
     #[arg(long)]
     restart: Option<String>,
@@ -131,6 +136,11 @@ fn job_of(a: &OptimizeArgs, case: &Case, trial: bool) -> Result<OptimizeJob> {
     }
     if a.dampers {
         job.dampers = true;
+    }
+    if let Some(set) = a.robust {
+        job.objective.robust = Some(pelvic_core::optimize::robust::RobustSpec {
+            subjects: set.core(),
+        });
     }
     if let Some(r) = &a.restart {
         job.cmaes.restart = r

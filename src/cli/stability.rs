@@ -35,8 +35,9 @@ pub(super) fn stability(
         design.rods.iter_mut().for_each(|r| r.c_n_s_per_m = c);
         say!("damper c = {c} N·s/m on every rod");
     }
-    if let Some(super::subjects_check::SubjectSet::Fukuchi) = subjects {
-        super::subjects_check::check_subjects(&design, ability, case, out)?;
+    if let Some(set) = subjects {
+        let spec = RobustnessSpec::default();
+        super::subjects_check::check_subjects(set, &design, ability, case, &spec, out)?;
         return Ok(());
     }
     let r = robustness::check(case, &design, ability, &RobustnessSpec::default())?;

@@ -7,7 +7,8 @@
 //!   Markdown and HTML;
 //! * [`study_report`]: the study's report, built from its result, with its section
 //!   [`lasting_report`] ("gaits that last");
-//! * [`sweep_report`]: a sweep's report, built from its plan and results.
+//! * [`sweep_report`]: a sweep's report, built from its plan and results;
+//! * [`subjects_report`]: the table "one device, many patients" of both.
 //!
 //! What it may import: `pelvic_core`, the plotting crates and, for [`study_report`],
 //! [`lasting_report`] and [`sweep_report`] only, the result types: the study's from
@@ -19,4 +20,5 @@ pub mod document;
 pub mod lasting_report;
 pub mod plot;
 pub mod study_report;
+pub mod subjects_report;
 pub mod sweep_report;

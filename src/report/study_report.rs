@@ -50,6 +50,15 @@ fn gait_paragraph(case: &pelvic_core::case::Case) -> String {
 /// design, every design with its figures and springs, and the sensitivity analyses; `bw_n` is the
 /// body weight (N).
 pub fn study_report(r: &StudyResult, bw_n: f64) -> Doc {
+    study_report_with(r, bw_n, None)
+}
+
+/// [`study_report`] with the table "one device, many patients" of `subjects.json` when given.
+pub fn study_report_with(
+    r: &StudyResult,
+    bw_n: f64,
+    subjects: Option<&crate::results::StudySubjects>,
+) -> Doc {
     let o = &r.options;
     let mut d = Doc::new("pelvic-assist study");
     d.h(1, "pelvic-assist: optimal passive pelvic devices (the paper's Section V, reproduced and extended)");
@@ -130,6 +139,9 @@ pub fn study_report(r: &StudyResult, bw_n: f64) -> Doc {
     }
     let stable_evals = r.stable_cases.first().map(|(_, s)| s.job.cmaes.max_evals);
     super::lasting_report::section_at(&mut d, &r.lasting, o.rho_max, stable_evals);
+    if let Some(s) = subjects {
+        super::subjects_report::study_section(&mut d, s);
+    }
     if let Some(t2) = &r.table2 {
         d.h(2, "The paper's Table 2 design in this model (ability 0 %)");
         d.p(&format!(

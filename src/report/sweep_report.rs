@@ -134,6 +134,18 @@ pub fn sweep_report(plan: &Plan, done: &[Done], figures: &[(String, String)]) ->
     for (caption, file) in figures {
         d.img(caption, file);
     }
+    let checked: Vec<super::subjects_report::Row> = done
+        .iter()
+        .filter_map(|(j, r)| {
+            let s = r.subjects.as_ref()?;
+            Some((j.job.name.clone(), j.ability, r.support_fraction_bw, s))
+        })
+        .collect();
+    if !checked.is_empty() {
+        d.h(2, "One device, many patients: each optimum on each subject");
+        d.p(super::subjects_report::STABLE_MEANS);
+        super::subjects_report::table(&mut d, "job", &checked);
+    }
     d.p("Every job's result is `results/<hash>.json` (the `optimize --job` result of `jobs/<hash>.json`, whose bytes hash to its name); one row per job in `summary.csv`.");
     d
 }

@@ -14,6 +14,7 @@ mod analyses;
 mod cases;
 mod lasting;
 mod options;
+mod subjects;
 mod validation;
 
 pub use analyses::{MonteCarlo, OptimizeResultLite, SensitivityRow};
@@ -21,6 +22,7 @@ pub use cases::{paper_cases, PaperCase};
 pub use lasting::{LastingRow, SEED_STRIDE, START_DAMPING_N_S_PER_M};
 pub use options::{StudyOptions, DEFAULT_EVALS_PER_CASE};
 pub use pelvic_core::analysis::tolerance::{SUPPORT_TOLERANCE, TABLE3_TOLERANCE};
+pub use subjects::{DesignSubjects, StudySubjects, SUBJECTS_FILE};
 pub use validation::{GrfValidation, GrfWindow};
 
 /// Everything the study found.

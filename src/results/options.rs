@@ -50,6 +50,10 @@ pub struct StudyOptions {
     pub monte_carlo_samples: usize,
     /// Subject, gait and integrator (SI units, see [`Case`]).
     pub case: Case,
+    /// At the end, check each damped stable optimum on each subject of this set
+    /// (`subjects.json`; about 10 s per optimum); `None`: not.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub check_subjects: Option<pelvic_core::subjects::SubjectSet>,
 }
 
 impl StudyOptions {
@@ -89,6 +93,7 @@ impl Default for StudyOptions {
             stability_cycles: 10,
             monte_carlo_samples: 300,
             case: Case::default(),
+            check_subjects: None,
         }
     }
 }

@@ -52,6 +52,7 @@ pub(super) fn run_case(
             ..OptimizeJob::default().cmaes
         },
         stability_cycles: opts.stability_cycles,
+        check_subjects: None,
     };
     log(&format!(
         "case {name}: ability {:.0} %, {} evaluations",

@@ -208,6 +208,7 @@ pub(super) fn run_case(
                 ..OptimizeJob::default().cmaes
             },
             stability_cycles: opts.stability_cycles,
+            check_subjects: None,
         };
         let Some(start) = warm_start(setup, &template, &candidates)? else {
             continue;

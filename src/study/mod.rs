@@ -7,7 +7,8 @@
 //! optimize, record, files, figures), `lasting` (the section "gaits that last"), `table2` (the
 //! paper's design through this model), `sensitivity` (one at a time), `monte_carlo`,
 //! `validation` (the ground reaction against a trial's) and `recording` (the recorded runs the
-//! trajectory files and tracking figures are made from). The options, the paper's cases and
+//! trajectory files and tracking figures are made from), `subjects` (the damped optima on each
+//! subject, `subjects.json`). The options, the paper's cases and
 //! every result type it writes to `study.json` are [`crate::results`]'s; the report document is
 //! built from them by [`crate::report::study_report`].
 //!
@@ -25,7 +26,7 @@ use pelvic_core::sim::SimContext;
 use crate::error::{Error, Result};
 use crate::files::{result_json, write_text};
 use crate::report::plot::Band;
-use crate::report::study_report::study_report;
+use crate::report::study_report::study_report_with;
 use crate::results::{
     paper_cases, MonteCarlo, OptimizeResultLite, PaperCase, SensitivityRow, StudyOptions,
     StudyResult, DEFAULT_EVALS_PER_CASE,
@@ -36,6 +37,7 @@ mod lasting;
 mod monte_carlo;
 mod recording;
 mod sensitivity;
+pub mod subjects;
 mod table2;
 mod validation;
 
@@ -125,7 +127,8 @@ pub fn rewrite_report(dir: &std::path::Path) -> Result<()> {
             )?;
         }
     }
-    let doc = study_report(&result, bw_n);
+    let checked = subjects::read(dir)?;
+    let doc = study_report_with(&result, bw_n, checked.as_ref());
     write_text(&dir.join("report.md"), &doc.markdown())?;
     write_text(&dir.join("report.html"), &doc.html())
 }
@@ -202,6 +205,16 @@ pub fn run(
         }
     }
     let stopped = stop.load(Ordering::Relaxed);
+    // One device, many patients: the damped optima on each subject (`--subjects`).
+    let checked = match opts.check_subjects {
+        Some(set) if !stopped && !subjects::damped_optima(&stable_cases).is_empty() => {
+            log(&format!("the damped stable optima on each {set} subject"));
+            let s = subjects::check(set, &opts.case, &stable_cases, log)?;
+            subjects::write(dir, &s)?;
+            Some(s)
+        }
+        _ => None,
+    };
     let (table2, sensitivity, monte_carlo) = if stopped {
         not_run.extend(
             [
@@ -256,7 +269,7 @@ pub fn run(
     };
     let path = dir.join("study.json");
     write_text(&path, &result_json(&path, &result)?)?;
-    let doc = study_report(&result, setup.bw_n);
+    let doc = study_report_with(&result, setup.bw_n, checked.as_ref());
     write_text(&dir.join("report.md"), &doc.markdown())?;
     write_text(&dir.join("report.html"), &doc.html())?;
     log(&format!(

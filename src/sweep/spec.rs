@@ -5,12 +5,14 @@
 //! {"name": "cohort", "abilities": [0, 0.1, 0.2], "subjects": ["fukuchi", {"label": "p1",
 //!  "mass_kg": 80, "height_m": 1.8}], "seeds": [1, 2, 3], "budget": 100000,
 //!  "objective": {"cycles": 1}, "pins": {"f_g": 206}, "cmaes": {"restart": "bipop"},
-//!  "case": {"harmonics": 8}, "start": "table2", "stability_cycles": 10}
+//!  "case": {"harmonics": 8}, "start": "table2", "stability_cycles": 10,
+//!  "check_subjects": "fukuchi"}
 //! ```
 //!
 //! `objective`, `pins` and `cmaes` are copied verbatim into every job (so the sweep follows the
 //! job file's own spelling of them); `budget` is the jobs' `cmaes.max_evals` and `seeds` their
-//! `cmaes.seed`. A subject is `"fukuchi"` (the 8 subjects of the data) or an object: a `label`,
+//! `cmaes.seed`. `check_subjects` (copied too) checks each job's optimum on each subject of the
+//! set, one device for many patients: how many stay stable, the worst ρ and RMS. A subject is `"fukuchi"` (the 8 subjects of the data) or an object: a `label`,
 //! `Case` overrides laid over the spec's `case` (a setting of `case` that a subject list
 //! overrides, such as the Fukuchi subjects' mass, height, stride time and speed, is refused,
 //! never silently replaced), and optionally `reference`, a gait reference
@@ -77,6 +79,10 @@ pub struct SweepSpec {
     /// Whether the jobs search a damper per rod (`c`, N·s/m; the job file's `dampers`).
     #[serde(default)]
     pub dampers: Option<bool>,
+    /// Check each job's optimum on each subject of a set (`"fukuchi"`; the job file's
+    /// `check_subjects`): the summary's subjects columns.
+    #[serde(default)]
+    pub check_subjects: Option<Value>,
 }
 
 fn default_name() -> String {
@@ -376,6 +382,7 @@ pub fn expand(spec: &SweepSpec, dir: &Path) -> Result<Plan> {
                     ("start", spec.start.clone().map(Value::from)),
                     ("stability_cycles", spec.stability_cycles.map(Value::from)),
                     ("dampers", spec.dampers.map(Value::from)),
+                    ("check_subjects", spec.check_subjects.clone()),
                 ];
                 for (key, value) in verbatim {
                     if let Some(v) = value {

@@ -135,7 +135,8 @@ fn cell(v: f64) -> String {
 
 /// `summary.csv`: one row per job with a result, in plan order. Column names derive from the
 /// quantities (`ability`, `f_g_N`) and the result's fields; ρ is empty without a periodic orbit,
-/// and so is any value that is not finite.
+/// and so is any value that is not finite. With `check_subjects`, four more: subjects stable,
+/// subjects checked, the worst ρ (empty when a subject has no gait) and the worst RMS.
 pub fn summary_csv(plan: &Plan, done: &[Done]) -> String {
     let best = best_seeds(plan, done);
     let is_best = |j: &PlannedJob| best.iter().flatten().flatten().any(|b| b.0.hash == j.hash);
@@ -149,9 +150,13 @@ pub fn summary_csv(plan: &Plan, done: &[Done]) -> String {
     for a in ANGLE_IDS {
         let _ = write!(s, ",rms_{a}_deg");
     }
-    s.push_str(
-        ",cycles_completed,stability_cycles,spectral_radius,stable,evaluations,wall_time_s\n",
-    );
+    s.push_str(",cycles_completed,stability_cycles,spectral_radius,stable,evaluations,wall_time_s");
+    // The per-subject check's columns, when a job of the sweep asked for it (`check_subjects`).
+    let checked = done.iter().any(|(_, r)| r.subjects.is_some());
+    if checked {
+        s.push_str(",subjects_stable,subjects_checked,subjects_worst_rho,subjects_worst_rms_deg");
+    }
+    s.push('\n');
     for j in &plan.jobs {
         let Some((_, r)) = done.iter().find(|(d, _)| d.hash == j.hash) else {
             continue;
@@ -176,7 +181,7 @@ pub fn summary_csv(plan: &Plan, done: &[Done]) -> String {
         for v in r.one_cycle.rms_deg {
             let _ = write!(s, ",{}", cell(v));
         }
-        let _ = writeln!(
+        let _ = write!(
             s,
             ",{},{},{},{},{},{}",
             r.stability.cycles_completed,
@@ -186,6 +191,21 @@ pub fn summary_csv(plan: &Plan, done: &[Done]) -> String {
             r.evaluations,
             cell(r.wall_time_s)
         );
+        if checked {
+            // Empty cells: not checked, or no ρ (a subject without a gait) / RMS to give.
+            let _ = match &r.subjects {
+                Some(c) => write!(
+                    s,
+                    ",{},{},{},{}",
+                    c.stable_count,
+                    c.rows.len(),
+                    c.worst_rho.map(cell).unwrap_or_default(),
+                    c.worst_rms_deg.map(cell).unwrap_or_default()
+                ),
+                None => write!(s, ",,,,"),
+            };
+        }
+        s.push('\n');
     }
     s
 }

@@ -19,4 +19,5 @@ pub mod model;
 pub mod optimize;
 pub mod quantity;
 pub mod sim;
+pub mod subjects;
 pub mod trial;

@@ -87,6 +87,12 @@ pub enum ModelError {
         /// Why it is invalid.
         reason: String,
     },
+    /// The embedded data of a subject set is unreadable, or a subject's case is refused.
+    #[error("{reason}")]
+    SubjectData {
+        /// What is wrong, naming the file or the subject.
+        reason: String,
+    },
     /// A spring became shorter than the minimum length: its direction is undefined.
     #[error("spring of rod {rod} collapsed at t = {time_s:.6} s (length {length_m:.3e} m < {min_length_m} m)")]
     SpringCollapsed {

@@ -3,6 +3,7 @@
 
 use crate::analysis::fabrication::{self, DamperSpec, SpringSpec};
 use crate::analysis::stability::{self, Stability};
+use crate::analysis::subjects::{self, SubjectsSummary};
 use crate::case::Case;
 use crate::json;
 use crate::model::device::DesignFileError;
@@ -10,6 +11,7 @@ use crate::model::{Design, ModelError};
 use crate::optimize::problem::{DesignProblem, ObjectiveKind, ObjectiveSpec};
 use crate::quantity::{self, Named, RunValue};
 use crate::sim::{CycleStats, Simulator};
+use crate::subjects::SubjectSet;
 use bipop_cmaes::{Cmaes, CmaesConfig, CmaesError, RestartStrategy};
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
@@ -50,6 +52,11 @@ pub struct OptimizeJob {
     pub cmaes: CmaesConfig,
     /// Cycles simulated for the stability report of the optimum.
     pub stability_cycles: usize,
+    /// Also check the optimum on each subject of this set (`"fukuchi"`; `analysis::subjects`,
+    /// without the tolerance share): the result's `subjects`. Absent when `None`, so the other
+    /// jobs' files and hashes are unchanged.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub check_subjects: Option<SubjectSet>,
 }
 
 impl Default for OptimizeJob {
@@ -69,6 +76,7 @@ impl Default for OptimizeJob {
                 ..CmaesConfig::default()
             },
             stability_cycles: 10,
+            check_subjects: None,
         }
     }
 }
@@ -152,7 +160,8 @@ impl OptimizeJob {
         self.validate()?;
         let ctx = self.case.context(true)?;
         let start = Design::load(&self.start)?;
-        let problem = DesignProblem::with_dampers(
+        let problem = DesignProblem::for_case(
+            &self.case,
             ctx,
             self.ability,
             self.objective,
@@ -169,12 +178,17 @@ impl OptimizeJob {
     /// Gait cycles one evaluation simulates at most: the objective's cycles, or for the
     /// stable objective the cycle maps of a periodic-gait search at most (1 + 3 plain +
     /// 25 Newton iterations of 6 + 7 + a final 6) with the cycle from the reference and the one
-    /// on the gait: 337, rounded up.
+    /// on the gait: 337, rounded up; for the robust objective, that times its subjects.
     pub fn cycles_per_evaluation(&self) -> u64 {
-        match self.objective.kind {
+        let one = match self.objective.kind {
             ObjectiveKind::Stable => 340,
             _ => self.objective.cycles as u64,
-        }
+        };
+        // The robust objective: that on each subject of its set.
+        one * self
+            .objective
+            .robust
+            .map_or(1, |r| r.subjects.count() as u64)
     }
 }
 
@@ -236,6 +250,9 @@ pub struct OptimizeResult {
     /// Per damper (rods with c > 0): peak force and mean dissipated power over the cycle.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub dampers: Vec<DamperSpec>,
+    /// The optimum on each subject of the job's `check_subjects` (`None` without).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub subjects: Option<SubjectsSummary>,
 }
 
 /// Why a job could not run.
@@ -269,7 +286,8 @@ pub fn run(
     job.validate()?;
     let ctx = job.case.context(true)?;
     let start = Design::load(&job.start)?;
-    let problem = DesignProblem::with_dampers(
+    let problem = DesignProblem::for_case(
+        &job.case,
         ctx.clone(),
         job.ability,
         job.objective,
@@ -349,6 +367,14 @@ pub fn run(
     let springs = fabrication::springs(&sim, &rows);
     let dampers = fabrication::dampers(&sim, &rows);
     let stability = stability::analyze(&ctx, &design, job.ability, job.stability_cycles);
+    let subjects = match job.check_subjects {
+        Some(set) if !interrupted => {
+            let spec = subjects::light_spec();
+            let r = subjects::check(set, &job.case, &design, job.ability, &spec, &mut |_| {})?;
+            Some(r.summary(set))
+        }
+        _ => None,
+    };
     let result = es.result();
     Ok(OptimizeResult {
         job: job.clone(),
@@ -374,6 +400,7 @@ pub fn run(
         stability,
         springs,
         dampers,
+        subjects,
     })
 }
 

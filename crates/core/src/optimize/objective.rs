@@ -4,9 +4,14 @@
 //! Job file: `"objective": {"kind": "stable", "rho_max": 0.8}`, `{"kind": "periodic",
 //! "cycles": 5}`, `{"kind": "paper"}` (the default; `cycles` > 1 averages the paper's cost over
 //! several cycles). The old spelling `"periodic": true` still reads as `"kind": "periodic"`;
-//! beside another kind it is refused.
+//! beside another kind it is refused. `{"kind": "stable", "robust": {"subjects": "fukuchi"}}`
+//! scores the stable objective on the worst subject of the set (`optimize::robust`); `robust`
+//! lives inside `objective` because it changes what the objective measures, not the job, and
+//! it is refused beside any kind but `stable`.
 
 use serde::{Deserialize, Serialize};
+
+pub use crate::optimize::robust::RobustSpec;
 
 /// The objective kinds.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
@@ -58,6 +63,11 @@ pub struct ObjectiveSpec {
     /// The stable objective's margin on the Floquet radius: a periodic gait with ρ ≤ rho_max
     /// and any tracking beats every gait with ρ > rho_max.
     pub rho_max: f64,
+    /// The stable objective on the worst subject of a set instead of the mean gait
+    /// (`optimize::robust`); `None`: the job's own case. Absent from the JSON when `None`, so
+    /// the files (and a sweep's job hashes) of every other objective are unchanged.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub robust: Option<RobustSpec>,
 }
 
 impl Default for ObjectiveSpec {
@@ -66,6 +76,7 @@ impl Default for ObjectiveSpec {
             kind: ObjectiveKind::Paper,
             cycles: 1,
             rho_max: DEFAULT_RHO_MAX,
+            robust: None,
         }
     }
 }
@@ -88,6 +99,7 @@ struct ObjectiveFile {
     cycles: usize,
     rho_max: f64,
     periodic: Option<bool>,
+    robust: Option<RobustSpec>,
 }
 
 impl Default for ObjectiveFile {
@@ -98,6 +110,7 @@ impl Default for ObjectiveFile {
             cycles: d.cycles,
             rho_max: d.rho_max,
             periodic: None,
+            robust: None,
         }
     }
 }
@@ -119,10 +132,18 @@ impl TryFrom<ObjectiveFile> for ObjectiveSpec {
                 ))
             }
         };
+        if f.robust.is_some() && kind != ObjectiveKind::Stable {
+            return Err(format!(
+                "`robust` scores the stable objective on the worst subject: it needs `kind: \
+                 \"stable\"`, not `\"{}\"`",
+                OBJECTIVE_KINDS[kind as usize]
+            ));
+        }
         Ok(ObjectiveSpec {
             kind,
             cycles: f.cycles,
             rho_max: f.rho_max,
+            robust: f.robust,
         })
     }
 }

@@ -49,6 +49,9 @@ pub struct DesignProblem {
     pub lower: Vec<f64>,
     /// Upper bounds of the full vector.
     pub upper: Vec<f64>,
+    /// The robust objective's subjects (`optimize::robust`; built by
+    /// [`DesignProblem::for_case`]); `None` for every other objective.
+    pub subjects: Option<Arc<crate::optimize::robust::SubjectCases>>,
 }
 
 impl DesignProblem {
@@ -76,6 +79,13 @@ impl DesignProblem {
         pins: &BTreeMap<String, f64>,
         dampers: bool,
     ) -> Result<Self, ModelError> {
+        if spec.robust.is_some() {
+            return Err(ModelError::SubjectData {
+                reason: "the robust objective needs its subjects' base case: build the problem \
+                         with DesignProblem::for_case"
+                    .into(),
+            });
+        }
         quantity::check_admissible(Named::Ability, ability)?;
         quantity::check_count(Named::Run(RunValue::Cycles), spec.cycles as u64)?;
         quantity::check_admissible(Named::Run(RunValue::RhoMax), spec.rho_max)?;
@@ -137,6 +147,7 @@ impl DesignProblem {
             base,
             lower,
             upper,
+            subjects: None,
         })
     }
 
@@ -208,6 +219,9 @@ impl DesignProblem {
             Ok(d) => d,
             Err(_) => return refused(1.0),
         };
+        if let Some(subjects) = &self.subjects {
+            return subjects.evaluate(self, &design);
+        }
         let mut sim = match Simulator::new(self.ctx.clone(), &design, self.ability, 0.0) {
             Ok(s) => s,
             Err(_) => return refused(1.0),
@@ -232,7 +246,7 @@ impl DesignProblem {
     /// The stable-design objective (docs/MODEL.md §9.3; tiers in [`StableTier`]): the cycle from
     /// the reference start, the periodic gait, its radius, tracking over one cycle from x*.
     /// `sim` is the design's simulator at the reference start.
-    fn evaluate_stable(&self, design: &Design, mut sim: Simulator) -> Evaluation {
+    pub(crate) fn evaluate_stable(&self, design: &Design, mut sim: Simulator) -> Evaluation {
         let period = self.ctx.model.period();
         let (j_cap, rho_max) = (self.ctx.j_cap, self.spec.rho_max);
         let mut from_x = sim.clone();
