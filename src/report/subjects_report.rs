@@ -90,7 +90,7 @@ pub fn study_section(d: &mut Doc, s: &crate::results::StudySubjects) {
         .filter(|x| x.check.stable_count == x.check.rows.len())
         .count();
     d.p(&format!(
-        "Each damped stable optimum above, designed for the mean gait, checked unchanged on each of the {} {} subjects: stable on every subject for {all} of {} optima. {STABLE_MEANS}",
+        "Each damped stable optimum of the study, designed for the mean gait, checked unchanged on each of the {} subjects of the set `{}`: stable on every subject for {all} of {} optima. {STABLE_MEANS}",
         s.designs.first().map_or(0, |x| x.check.rows.len()),
         s.set,
         s.designs.len()

@@ -120,7 +120,10 @@ pub fn read(dir: &Path) -> Result<Option<StudySubjects>> {
 /// `subjects.md`: the table alone (for a folder whose report cannot be rewritten).
 fn write_markdown(dir: &Path, s: &StudySubjects) -> Result<()> {
     let mut d = Doc::new("one device, many patients");
-    d.h(1, "One device, many patients");
+    d.h(
+        1,
+        "pelvic-assist: the study's damped optima on each subject",
+    );
     crate::report::subjects_report::study_section(&mut d, s);
     write_text(&dir.join(SUBJECTS_MARKDOWN), &d.markdown())
 }
