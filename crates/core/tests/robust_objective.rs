@@ -238,3 +238,30 @@ fn a_tiny_robust_optimization_is_the_same_at_any_thread_count_and_no_worse_than_
     let again = p.evaluate(&p.free_start()).objective;
     assert_eq!(again.to_bits(), one.objective.to_bits());
 }
+
+/// A warm start better than every sample of a small budget is kept: the optimum is never worse
+/// than the start (CMA-ES does not evaluate its mean). The study's best 90 % optimum under the
+/// robust cost (seed 103) is such a start at 16 evaluations.
+#[test]
+fn a_start_better_than_every_sample_is_the_optimum() {
+    let (path, start) = study_design("ability90_free_stable_dampers_seed103");
+    let mut job = OptimizeJob {
+        name: "robust-warm".into(),
+        ability: ABILITY,
+        start: path,
+        objective: robust_spec(),
+        dampers: true,
+        stability_cycles: 1,
+        ..OptimizeJob::default()
+    };
+    job.cmaes.max_evals = 16;
+    job.cmaes.population_size = Some(8);
+    job.cmaes.seed = 5;
+    let r = job::run(&job, &mut |_| {}, &AtomicBool::new(false)).unwrap();
+    assert!(r.objective <= r.start_objective);
+    if r.objective == r.start_objective {
+        assert_eq!(r.design, start);
+    }
+    // The history never rises above the start.
+    assert!(r.history.iter().all(|h| h[1] <= r.start_objective));
+}

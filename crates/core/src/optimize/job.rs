@@ -315,7 +315,17 @@ pub fn run(
     let feasible_problem = problem.clone();
     let mut es =
         Cmaes::new(&lo, &hi, &config)?.with_constraint(move |x| feasible_problem.feasible(x));
-    let mut best: Option<(Vec<f64>, f64, [f64; 3])> = None;
+    // The start design is a candidate too (when it exists, outside the keep-out): CMA-ES never
+    // evaluates its mean, and a warm start can be better than every sample of a small budget;
+    // the optimum is then the start, never a design worse than it.
+    let start_x = problem.free_start();
+    let mut best: Option<(Vec<f64>, f64, [f64; 3])> = problem.feasible(&start_x).then(|| {
+        let rms = start_eval
+            .summary
+            .as_ref()
+            .map_or([f64::NAN; 3], |s| s.total.rms_deg);
+        (start_x, start_eval.objective, rms)
+    });
     let mut history = Vec::new();
     let mut interrupted = false;
     while !es.is_finished() {
