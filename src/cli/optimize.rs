@@ -58,6 +58,11 @@ pub(super) struct OptimizeArgs {
     /// n rods, padded with inactive ones (default: the start design's count, 6 for the presets).
     #[arg(long)]
     rods: Option<usize>,
+    /// Score the stable objective on the worst subject of a set instead of the mean gait
+    /// (`fukuchi`: the 8 subjects, each with its own gait, mass, height and stride time; the
+    /// support at the same % of each one's body weight); needs `--objective stable`.
+    #[arg(long, value_name = "SET")]
+    robust: Option<super::subjects_check::SubjectSet>,
     /// Restart strategy: none, ipop, bipop.
     #[arg(long)]
     restart: Option<String>,
@@ -138,6 +143,11 @@ fn job_of(a: &OptimizeArgs, case: &Case, trial: bool) -> Result<OptimizeJob> {
     }
     if let Some(n) = a.rods {
         job.rods = Some(n);
+    }
+    if let Some(set) = a.robust {
+        job.objective.robust = Some(pelvic_core::optimize::robust::RobustSpec {
+            subjects: set.core(),
+        });
     }
     if let Some(r) = &a.restart {
         job.cmaes.restart = r

@@ -9,6 +9,7 @@
 //!   [`lasting_report`] ("gaits that last");
 //! * [`sweep_report`]: a sweep's report, built from its plan and results;
 //! * [`readme_blocks`]: the README's generated blocks, the study snapshot's numbers.
+//! * [`subjects_report`]: the table "one device, many patients" of both.
 //!
 //! What it may import: `pelvic_core`, the plotting crates and, for [`study_report`],
 //! [`lasting_report`] and [`sweep_report`] only, the result types: the study's from
@@ -21,4 +22,5 @@ pub mod lasting_report;
 pub mod plot;
 pub mod readme_blocks;
 pub mod study_report;
+pub mod subjects_report;
 pub mod sweep_report;

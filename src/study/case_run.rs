@@ -53,6 +53,7 @@ pub(super) fn run_case(
         },
         stability_cycles: opts.stability_cycles,
         rods: None,
+        check_subjects: None,
     };
     log(&format!(
         "case {name}: ability {:.0} %, {} evaluations",

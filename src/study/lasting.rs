@@ -209,6 +209,7 @@ pub(super) fn run_case(
             },
             stability_cycles: opts.stability_cycles,
             rods: None,
+            check_subjects: None,
         };
         let Some(start) = warm_start(setup, &template, &candidates)? else {
             continue;

@@ -5,7 +5,8 @@
 //! {"name": "cohort", "abilities": [0, 0.1, 0.2], "subjects": ["fukuchi", {"label": "p1",
 //!  "mass_kg": 80, "height_m": 1.8}], "seeds": [1, 2, 3], "budget": 100000,
 //!  "objective": {"cycles": 1}, "pins": {"f_g": 206}, "cmaes": {"restart": "bipop"},
-//!  "case": {"harmonics": 8}, "start": "table2", "stability_cycles": 10, "rods": [1, 6, 8]}
+//!  "case": {"harmonics": 8}, "start": "table2", "stability_cycles": 10, "rods": [1, 6, 8],
+//!  "check_subjects": "fukuchi"}
 //! ```
 //!
 //! `rods` (optional) is an axis of rod counts: each job's `rods` (the start design's first n
@@ -15,7 +16,8 @@
 //!
 //! `objective`, `pins` and `cmaes` are copied verbatim into every job (so the sweep follows the
 //! job file's own spelling of them); `budget` is the jobs' `cmaes.max_evals` and `seeds` their
-//! `cmaes.seed`. A subject is `"fukuchi"` (the 8 subjects of the data) or an object: a `label`,
+//! `cmaes.seed`. `check_subjects` (copied too) checks each job's optimum on each subject of the
+//! set, one device for many patients: how many stay stable, the worst ρ and RMS. A subject is `"fukuchi"` (the 8 subjects of the data) or an object: a `label`,
 //! `Case` overrides laid over the spec's `case` (a setting of `case` that a subject list
 //! overrides, such as the Fukuchi subjects' mass, height, stride time and speed, is refused,
 //! never silently replaced), and optionally `reference`, a gait reference
@@ -86,6 +88,10 @@ pub struct SweepSpec {
     /// Rod counts: one job per count (the jobs' `rods`); default the start design's count.
     #[serde(default)]
     pub rods: Option<Vec<usize>>,
+    /// Check each job's optimum on each subject of a set (`"fukuchi"`; the job file's
+    /// `check_subjects`): the summary's subjects columns.
+    #[serde(default)]
+    pub check_subjects: Option<Value>,
 }
 
 fn default_name() -> String {
@@ -408,6 +414,7 @@ pub fn expand(spec: &SweepSpec, dir: &Path) -> Result<Plan> {
                         ("stability_cycles", spec.stability_cycles.map(Value::from)),
                         ("dampers", spec.dampers.map(Value::from)),
                         ("rods", rods.map(Value::from)),
+                        ("check_subjects", spec.check_subjects.clone()),
                     ];
                     for (key, value) in verbatim {
                         if let Some(v) = value {

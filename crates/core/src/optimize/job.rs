@@ -3,6 +3,7 @@
 
 use crate::analysis::fabrication::{self, DamperSpec, SpringSpec};
 use crate::analysis::stability::{self, Stability};
+use crate::analysis::subjects::{self, SubjectsSummary};
 use crate::case::Case;
 use crate::json;
 use crate::model::device::DesignFileError;
@@ -10,6 +11,7 @@ use crate::model::{Design, ModelError};
 use crate::optimize::problem::{DesignProblem, ObjectiveKind, ObjectiveSpec};
 use crate::quantity::{self, Named, RunValue};
 use crate::sim::{CycleStats, Simulator};
+use crate::subjects::SubjectSet;
 use bipop_cmaes::{Cmaes, CmaesConfig, CmaesError, RestartStrategy};
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
@@ -56,6 +58,11 @@ pub struct OptimizeJob {
     /// exactly as before the key existed.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub rods: Option<usize>,
+    /// Also check the optimum on each subject of this set (`"fukuchi"`; `analysis::subjects`,
+    /// without the tolerance share): the result's `subjects`. Absent when `None`, so the other
+    /// jobs' files and hashes are unchanged.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub check_subjects: Option<SubjectSet>,
 }
 
 impl Default for OptimizeJob {
@@ -76,6 +83,7 @@ impl Default for OptimizeJob {
             },
             stability_cycles: 10,
             rods: None,
+            check_subjects: None,
         }
     }
 }
@@ -171,7 +179,8 @@ impl OptimizeJob {
         self.validate()?;
         let ctx = self.case.context(true)?;
         let start = self.start_design()?;
-        let problem = DesignProblem::with_dampers(
+        let problem = DesignProblem::for_case(
+            &self.case,
             ctx,
             self.ability,
             self.objective,
@@ -188,12 +197,17 @@ impl OptimizeJob {
     /// Gait cycles one evaluation simulates at most: the objective's cycles, or for the
     /// stable objective the cycle maps of a periodic-gait search at most (1 + 3 plain +
     /// 25 Newton iterations of 6 + 7 + a final 6) with the cycle from the reference and the one
-    /// on the gait: 337, rounded up.
+    /// on the gait: 337, rounded up; for the robust objective, that times its subjects.
     pub fn cycles_per_evaluation(&self) -> u64 {
-        match self.objective.kind {
+        let one = match self.objective.kind {
             ObjectiveKind::Stable => 340,
             _ => self.objective.cycles as u64,
-        }
+        };
+        // The robust objective: that on each subject of its set.
+        one * self
+            .objective
+            .robust
+            .map_or(1, |r| r.subjects.count() as u64)
     }
 }
 
@@ -255,6 +269,9 @@ pub struct OptimizeResult {
     /// Per damper (rods with c > 0): peak force and mean dissipated power over the cycle.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub dampers: Vec<DamperSpec>,
+    /// The optimum on each subject of the job's `check_subjects` (`None` without).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub subjects: Option<SubjectsSummary>,
 }
 
 impl OptimizeResult {
@@ -295,7 +312,8 @@ pub fn run(
     job.validate()?;
     let ctx = job.case.context(true)?;
     let start = job.start_design()?;
-    let problem = DesignProblem::with_dampers(
+    let problem = DesignProblem::for_case(
+        &job.case,
         ctx.clone(),
         job.ability,
         job.objective,
@@ -323,7 +341,17 @@ pub fn run(
     let feasible_problem = problem.clone();
     let mut es =
         Cmaes::new(&lo, &hi, &config)?.with_constraint(move |x| feasible_problem.feasible(x));
-    let mut best: Option<(Vec<f64>, f64, [f64; 3])> = None;
+    // The start design is a candidate too (when it exists, outside the keep-out): CMA-ES never
+    // evaluates its mean, and a warm start can be better than every sample of a small budget;
+    // the optimum is then the start, never a design worse than it.
+    let start_x = problem.free_start();
+    let mut best: Option<(Vec<f64>, f64, [f64; 3])> = problem.feasible(&start_x).then(|| {
+        let rms = start_eval
+            .summary
+            .as_ref()
+            .map_or([f64::NAN; 3], |s| s.total.rms_deg);
+        (start_x, start_eval.objective, rms)
+    });
     let mut history = Vec::new();
     let mut interrupted = false;
     while !es.is_finished() {
@@ -378,6 +406,14 @@ pub fn run(
     let springs = fabrication::springs(&sim, &rows);
     let dampers = fabrication::dampers(&sim, &rows);
     let stability = stability::analyze(&ctx, &design, job.ability, job.stability_cycles);
+    let subjects = match job.check_subjects {
+        Some(set) if !interrupted => {
+            let spec = subjects::light_spec();
+            let r = subjects::check(set, &job.case, &design, job.ability, &spec, &mut |_| {})?;
+            Some(r.summary(set))
+        }
+        _ => None,
+    };
     let result = es.result();
     Ok(OptimizeResult {
         job: job.clone(),
@@ -403,6 +439,7 @@ pub fn run(
         stability,
         springs,
         dampers,
+        subjects,
     })
 }
 

@@ -56,6 +56,9 @@ pub struct DesignProblem {
     pub lower: Vec<f64>,
     /// Upper bounds of the full vector.
     pub upper: Vec<f64>,
+    /// The robust objective's subjects (`optimize::robust`; built by
+    /// [`DesignProblem::for_case`]); `None` for every other objective.
+    pub subjects: Option<Arc<crate::optimize::robust::SubjectCases>>,
 }
 
 impl DesignProblem {
@@ -83,6 +86,13 @@ impl DesignProblem {
         pins: &BTreeMap<String, f64>,
         dampers: bool,
     ) -> Result<Self, ModelError> {
+        if spec.robust.is_some() {
+            return Err(ModelError::SubjectData {
+                reason: "the robust objective needs its subjects' base case: build the problem \
+                         with DesignProblem::for_case"
+                    .into(),
+            });
+        }
         quantity::check_admissible(Named::Ability, ability)?;
         quantity::check_count(Named::Run(RunValue::Cycles), spec.cycles as u64)?;
         quantity::check_admissible(Named::Run(RunValue::RhoMax), spec.rho_max)?;
@@ -144,6 +154,7 @@ impl DesignProblem {
             base,
             lower,
             upper,
+            subjects: None,
         })
     }
 
@@ -223,6 +234,9 @@ impl DesignProblem {
             Ok(d) => d,
             Err(_) => return refused(1.0),
         };
+        if let Some(subjects) = &self.subjects {
+            return subjects.evaluate(self, &design);
+        }
         let mut sim = match Simulator::new(self.ctx.clone(), &design, self.ability, 0.0) {
             Ok(s) => s,
             Err(_) => return refused(1.0),
@@ -249,7 +263,7 @@ impl DesignProblem {
     /// `warm` when that is closer), its radius, tracking over one cycle from x* (the search's
     /// own last cycle there when it ended on x*). `sim` is the design's simulator at the
     /// reference start.
-    fn evaluate_stable(
+    pub(crate) fn evaluate_stable(
         &self,
         design: &Design,
         mut sim: Simulator,
