@@ -8,6 +8,7 @@
 
 use super::document::Doc;
 use super::lasting_report::{targets_header, targets_table};
+use super::study_report::{evaluations_per_second, jobs_by_objective};
 use crate::results::{PaperCase, StudyResult};
 use pelvic_core::optimize::job::OptimizeResult;
 
@@ -79,15 +80,9 @@ fn span_s(v: &[f64]) -> String {
     }
 }
 
-/// Evaluations per second of a set of jobs: their evaluations over their wall time.
+/// Evaluations per second of a set of jobs, for people.
 fn rate(jobs: &[&OptimizeResult]) -> String {
-    let evals: u64 = jobs.iter().map(|r| r.evaluations).sum();
-    let wall: f64 = jobs.iter().map(|r| r.wall_time_s).sum();
-    if wall > 0.0 {
-        format!("{:.0} evaluations/s", evals as f64 / wall)
-    } else {
-        "–".into()
-    }
+    evaluations_per_second(jobs).map_or("–".into(), |v| format!("{v:.0} evaluations/s"))
 }
 
 /// The blocks of the study `r` whose body weight is `bw_n` (N), named as [`BLOCK_NAMES`].
@@ -151,16 +146,7 @@ pub fn blocks(r: &StudyResult, bw_n: f64) -> Vec<(&'static str, String)> {
         r.options.rho_max
     );
     // What each part cost.
-    let paper: Vec<&OptimizeResult> = r.cases.iter().map(|(_, x)| x).collect();
-    let periodic: Vec<&OptimizeResult> = r.periodic_cases.iter().map(|(_, x)| x).collect();
-    let stable = |dampers: bool| -> Vec<&OptimizeResult> {
-        r.stable_cases
-            .iter()
-            .map(|(_, x)| x)
-            .filter(|x| x.job.dampers == dampers)
-            .collect()
-    };
-    let (undamped, damped_jobs) = (stable(false), stable(true));
+    let [(_, paper), (_, periodic), (_, undamped), (_, damped_jobs)] = jobs_by_objective(r);
     let walls = |v: &[&OptimizeResult]| v.iter().map(|x| x.wall_time_s).collect::<Vec<_>>();
     let sum = |v: &[&OptimizeResult]| v.iter().map(|x| x.wall_time_s).sum::<f64>();
     let evals = |v: &[&OptimizeResult]| v.first().map_or(0, |x| x.job.cmaes.max_evals);

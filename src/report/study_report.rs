@@ -380,30 +380,37 @@ pub fn study_report_with(
 
 /// Evaluations per second of each objective's jobs (all their evaluations over all their
 /// optimizing wall time, on this study's threads).
-fn throughput_section(d: &mut Doc, r: &StudyResult) {
-    let groups: [(&str, Vec<&OptimizeResult>); 4] = [
+/// The study's optimization jobs by objective, in the order they ran: `paper`, `periodic`,
+/// `stable` and `stable + dampers` (the report's throughput table and the README's timing line).
+pub fn jobs_by_objective(r: &StudyResult) -> [(&'static str, Vec<&OptimizeResult>); 4] {
+    let stable = |dampers: bool| {
+        r.stable_cases
+            .iter()
+            .map(|(_, s)| s)
+            .filter(|s| s.job.dampers == dampers)
+            .collect()
+    };
+    [
         ("paper", r.cases.iter().map(|(_, s)| s).collect()),
         (
             "periodic",
             r.periodic_cases.iter().map(|(_, s)| s).collect(),
         ),
-        (
-            "stable",
-            r.stable_cases
-                .iter()
-                .map(|(_, s)| s)
-                .filter(|s| !s.job.dampers)
-                .collect(),
-        ),
-        (
-            "stable + dampers",
-            r.stable_cases
-                .iter()
-                .map(|(_, s)| s)
-                .filter(|s| s.job.dampers)
-                .collect(),
-        ),
-    ];
+        ("stable", stable(false)),
+        ("stable + dampers", stable(true)),
+    ]
+}
+
+/// Evaluations per second of a set of jobs: their evaluations over their wall time (`None`
+/// without wall time).
+pub fn evaluations_per_second(jobs: &[&OptimizeResult]) -> Option<f64> {
+    let evals: u64 = jobs.iter().map(|s| s.evaluations).sum();
+    let wall: f64 = jobs.iter().map(|s| s.wall_time_s).sum();
+    (wall > 0.0).then(|| evals as f64 / wall)
+}
+
+fn throughput_section(d: &mut Doc, r: &StudyResult) {
+    let groups = jobs_by_objective(r);
     let rows: Vec<Vec<String>> = groups
         .iter()
         .filter(|(_, jobs)| !jobs.is_empty())
@@ -415,11 +422,7 @@ fn throughput_section(d: &mut Doc, r: &StudyResult) {
                 jobs.len().to_string(),
                 evals.to_string(),
                 format!("{wall:.1}"),
-                if wall > 0.0 {
-                    format!("{:.0}", evals as f64 / wall)
-                } else {
-                    "–".into()
-                },
+                evaluations_per_second(jobs).map_or("–".into(), |v| format!("{v:.0}")),
             ]
         })
         .collect();
