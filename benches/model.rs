@@ -110,6 +110,7 @@ fn benches(c: &mut Criterion) {
             reference_image: None,
             warm: Some(warm),
             reuse_distance: None,
+            shortcut: None,
         };
         let objective_start = periodic::SearchStart {
             reuse_distance: Some(pelvic_core::optimize::problem::OBJECTIVE_REUSE_DISTANCE),

@@ -77,7 +77,45 @@ fn the_exact_newton_finds_the_gait_the_differences_confirm() {
         reference_image: None,
         warm: Some(g.state),
         reuse_distance: None,
+        shortcut: None,
     };
     let again = periodic::find_from(&map, &warm).unwrap();
     assert_eq!(again.state, g.state);
+}
+
+#[test]
+fn a_jacobian_taken_near_the_gait_moves_the_radius_by_less_than_the_shortcuts_margin() {
+    // The stable objective's shortcut (periodic::TierShortcut::objective) takes an exact
+    // Jacobian up to far_distance from x* as DP(x*) when its radius lies rho_margin from ρ_max.
+    // Measured here: the radius at x* + δ, |δ| = far_distance along each axis (both signs),
+    // against the radius at x*, on an undamped and two damped optima: the change stays below
+    // a fifth of the margin, so a far Jacobian never puts a design in the wrong tier.
+    let ctx = SimContext::default_context();
+    let shortcut = periodic::TierShortcut::objective(0.8);
+    let cases = [
+        ("ability30_free_stable", 0.3),
+        ("ability60_free_stable_dampers", 0.6),
+        ("ability90_free_stable_dampers", 0.9),
+    ];
+    for (name, ability) in cases {
+        let d = study(name);
+        let g = periodic::find_single(&ctx, &d, ability).unwrap();
+        let map = CycleMap::new(&ctx, &d, ability).unwrap();
+        let x = Vector6::from_row_slice(&g.state);
+        let mut worst: f64 = 0.0;
+        for j in 0..6 {
+            for sign in [-1.0, 1.0] {
+                let mut xd = x;
+                xd[j] += sign * shortcut.far_distance;
+                let (_, dp) = map.apply_with_tangent(&xd).unwrap();
+                let rho = periodic::multipliers_of(&dp).1;
+                worst = worst.max((rho - g.spectral_radius).abs());
+            }
+        }
+        eprintln!(
+            "{name}: ρ* = {:.4}, largest |ρ(x* + δ) − ρ*| at |δ| = {:e}: {worst:.2e}",
+            g.spectral_radius, shortcut.far_distance
+        );
+        assert!(worst <= 0.2 * shortcut.rho_margin, "{name}: {worst:e}");
+    }
 }

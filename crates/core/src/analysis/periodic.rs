@@ -48,6 +48,9 @@ const PLAIN_ITERATIONS: usize = 3;
 const NEWTON_ITERATIONS: usize = 25;
 /// Step halvings of the line search at most.
 const HALVINGS: usize = 6;
+/// What one cycle with its tangent costs in plain cycles, for [`CycleMap::cost_cycles`]
+/// (criterion, benches/model.rs: 3.6–5.1 by the machine's load; the larger whole number below).
+pub const TANGENT_CYCLE_COST: usize = 4;
 
 /// Why no periodic gait was found.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -258,6 +261,11 @@ impl CycleMap {
         self.tangents.get()
     }
 
+    /// The work so far in plain cycles: a tangent cycle counts [`TANGENT_CYCLE_COST`].
+    pub fn cost_cycles(&self) -> usize {
+        self.maps.get() + TANGENT_CYCLE_COST * self.tangents.get()
+    }
+
     /// DP(x) by forward differences from P(x) = `px` (6 maps; see the module's step rule).
     pub fn jacobian_forward(
         &self,
@@ -402,6 +410,41 @@ pub struct SearchStart {
     /// [`REUSE_DISTANCE`]). A larger one saves the last tangent cycle at the price of an error
     /// of about distance × |D²P| in the multipliers.
     pub reuse_distance: Option<f64>,
+    /// The stable objective's shortcuts (`None`: the whole search, as every analysis runs it).
+    pub shortcut: Option<TierShortcut>,
+}
+
+/// How far the stable objective (docs/MODEL.md §9.3) may cut a search short: what it compares
+/// is the tier a design falls in and, inside the tiers, the tracking or ρ, not the last digits
+/// of the multipliers. The optimum's reported stability is always computed by the whole search.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TierShortcut {
+    /// The objective's margin ρ_max.
+    pub rho_max: f64,
+    /// An exact Jacobian taken up to this far from x* (rad, rad/s) is DP(x*) when its radius
+    /// lies at least [`TierShortcut::rho_margin`] from ρ_max: the tier it gives is the tier
+    /// of x* (its error, about distance × |D²P|, measured ≤ 1e-3 at 1e-3 on three optima:
+    /// `tests/tangent_monodromy.rs`).
+    pub far_distance: f64,
+    /// How far from ρ_max the radius of a far Jacobian must lie (dimensionless).
+    pub rho_margin: f64,
+    /// The search gives up (no gait; the smallest residual met so far is the tier's slope)
+    /// once it has spent this many plain cycles' worth ([`CycleMap::cost_cycles`]).
+    pub max_cost_cycles: usize,
+}
+
+impl TierShortcut {
+    /// The optimizer's: a far Jacobian up to 1e-3 from x* with ρ at least 0.05 from ρ_max;
+    /// give up after 40 cycles' worth (the 90th percentile of the searches that find a gait of
+    /// an undamped candidate; most that spend more find none).
+    pub fn objective(rho_max: f64) -> Self {
+        TierShortcut {
+            rho_max,
+            far_distance: 1e-3,
+            rho_margin: 0.05,
+            max_cost_cycles: 40,
+        }
+    }
 }
 
 /// Single shooting from `start`: up to three plain iterations of P (kept while each at least
@@ -466,15 +509,24 @@ pub fn find_from(map: &CycleMap, start: &SearchStart) -> Result<PeriodicGait, Or
     let mut exact: Option<(Vector6<f64>, Matrix6<f64>)> = jac.map(|j| (x, j));
     let mut polished = false;
     let mut iterations = 0;
+    let reuse = start.reuse_distance.unwrap_or(REUSE_DISTANCE);
+    let over_budget = |map: &CycleMap| {
+        start
+            .shortcut
+            .is_some_and(|s| map.cost_cycles() >= s.max_cost_cycles)
+    };
     while r.norm() > RESIDUAL_TOL {
-        if iterations == NEWTON_ITERATIONS {
+        if iterations == NEWTON_ITERATIONS || over_budget(map) {
             return Err(not_found(best, &best_x, map));
         }
         iterations += 1;
         let exact_here = exact.as_ref().is_some_and(|(xe, _)| *xe == x);
         // Near the fixed point one exact Jacobian: its Newton step polishes x*, and it is the
-        // monodromy matrix there.
-        let polish = !polished && r.norm() <= POLISH_RESIDUAL;
+        // monodromy matrix there (not needed when the last one is already that close).
+        let exact_near = exact
+            .as_ref()
+            .is_some_and(|(xe, _)| (x - xe).norm() <= reuse);
+        let polish = !polished && r.norm() <= POLISH_RESIDUAL && !exact_near;
         let j = match jac {
             Some(j) if !polish || exact_here => {
                 polished |= polish;
@@ -530,8 +582,15 @@ pub fn find_from(map: &CycleMap, start: &SearchStart) -> Result<PeriodicGait, Or
     if (0..3).any(|i| x[i].abs() > map.limit_rad) {
         return Err(not_found(best, &best_x, map));
     }
+    // A far Jacobian decides the tier when its radius is clearly on one side of ρ_max.
+    let far_enough = |xj: &Vector6<f64>, j: &Matrix6<f64>| {
+        start.shortcut.is_some_and(|s| {
+            (x - xj).norm() <= s.far_distance
+                && (multipliers_of(j).1 - s.rho_max).abs() >= s.rho_margin
+        })
+    };
     let m = match exact {
-        Some((xj, j)) if (x - xj).norm() <= start.reuse_distance.unwrap_or(REUSE_DISTANCE) => j,
+        Some((xj, j)) if (x - xj).norm() <= reuse || far_enough(&xj, &j) => j,
         _ => {
             // P(x*) again with its tangent: the same values, bit for bit.
             let (p, j) = map

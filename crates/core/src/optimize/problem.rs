@@ -296,6 +296,7 @@ impl DesignProblem {
             reference_image: Some(first.final_state),
             warm: warm.copied(),
             reuse_distance: Some(OBJECTIVE_REUSE_DISTANCE),
+            shortcut: Some(periodic::TierShortcut::objective(rho_max)),
         };
         let gait = match periodic::find_from(&map, &start) {
             Ok(g) => g,
