@@ -119,3 +119,51 @@ fn a_jacobian_taken_near_the_gait_moves_the_radius_by_less_than_the_shortcuts_ma
         assert!(worst <= 0.2 * shortcut.rho_margin, "{name}: {worst:e}");
     }
 }
+
+#[test]
+fn the_objectives_shortcut_search_finds_the_same_gait_in_the_same_tier_for_less() {
+    // The stable objective's search (periodic::TierShortcut::objective) against the whole
+    // search the analyses run: the same fixed point, ρ on the same side of ρ_max and within
+    // 0.01, at no more cycles' worth of work.
+    let ctx = SimContext::default_context();
+    let rho_max = 0.8;
+    let cases = [
+        ("ability30_free_stable", 0.3),
+        ("ability60_support30_stable", 0.6),
+        ("ability0_free_stable_dampers", 0.0),
+        ("ability60_free_stable_dampers", 0.6),
+        ("ability90_free_stable_dampers", 0.9),
+    ];
+    for (name, ability) in cases {
+        let d = study(name);
+        let full_map = CycleMap::new(&ctx, &d, ability).unwrap();
+        let full = periodic::find_with(&full_map).unwrap();
+        let map = CycleMap::new(&ctx, &d, ability).unwrap();
+        let start = periodic::SearchStart {
+            reuse_distance: Some(pelvic_core::optimize::problem::OBJECTIVE_REUSE_DISTANCE),
+            shortcut: Some(periodic::TierShortcut::objective(rho_max)),
+            ..Default::default()
+        };
+        let short = periodic::find_from(&map, &start).unwrap();
+        let dx =
+            (Vector6::from_row_slice(&short.state) - Vector6::from_row_slice(&full.state)).norm();
+        eprintln!(
+            "{name}: |Δx*| = {dx:.1e}, ρ {:.4} / {:.4}, cycles' worth {} / {}",
+            short.spectral_radius,
+            full.spectral_radius,
+            map.cost_cycles(),
+            full_map.cost_cycles()
+        );
+        assert!(dx <= 1e-8, "{name}: {dx:e}");
+        assert_eq!(
+            short.stable_within(rho_max),
+            full.stable_within(rho_max),
+            "{name}"
+        );
+        assert!(
+            (short.spectral_radius - full.spectral_radius).abs() <= 0.01,
+            "{name}"
+        );
+        assert!(map.cost_cycles() <= full_map.cost_cycles(), "{name}");
+    }
+}

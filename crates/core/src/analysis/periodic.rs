@@ -44,6 +44,14 @@ const POLISH_RESIDUAL: f64 = 1e-7;
 pub const REUSE_DISTANCE: f64 = 2e-6;
 /// Plain iterations of P tried before Newton.
 const PLAIN_ITERATIONS: usize = 3;
+/// The stable objective's plain iterations at most ([`TierShortcut`]): beyond
+/// [`PLAIN_ITERATIONS`], while each quarters the residual and it is above
+/// [`FAST_PLAIN_RESIDUAL`].
+const FAST_PLAIN_ITERATIONS: usize = 8;
+/// The residual where the objective's plain iterations hand over to Newton (rad, rad/s): an
+/// exact Jacobian taken there lies about residual/(1 − ρ) from x*, inside the shortcut's far
+/// distance for ρ ≤ 0.9.
+const FAST_PLAIN_RESIDUAL: f64 = 1e-4;
 /// Newton iterations at most.
 const NEWTON_ITERATIONS: usize = 25;
 /// Step halvings of the line search at most.
@@ -435,14 +443,15 @@ pub struct TierShortcut {
 
 impl TierShortcut {
     /// The optimizer's: a far Jacobian up to 1e-3 from x* with ρ at least 0.05 from ρ_max;
-    /// give up after 40 cycles' worth (the 90th percentile of the searches that find a gait of
-    /// an undamped candidate; most that spend more find none).
+    /// give up after 100 cycles' worth (the whole search of the study's undamped stable optima
+    /// spends 32–79, of a damped one about 15; of the searches of an undamped job's candidates
+    /// that find no gait, a tenth spends more than 88 and up to 178).
     pub fn objective(rho_max: f64) -> Self {
         TierShortcut {
             rho_max,
             far_distance: 1e-3,
             rho_margin: 0.05,
-            max_cost_cycles: 40,
+            max_cost_cycles: 100,
         }
     }
 }
@@ -489,14 +498,21 @@ pub fn find_from(map: &CycleMap, start: &SearchStart) -> Result<PeriodicGait, Or
         }
     }
     // Plain iterations while they converge well: they approach the gait that attracts (the
-    // stable one, where there are several), at rate ρ.
-    for _ in 0..PLAIN_ITERATIONS {
-        if r.norm() <= RESIDUAL_TOL {
+    // stable one, where there are several), at rate ρ. The objective goes on while each
+    // quarters the residual, down to FAST_PLAIN_RESIDUAL: its first exact Jacobian is then
+    // near enough x* to be DP(x*).
+    let plain_iterations = match start.shortcut {
+        Some(_) => FAST_PLAIN_ITERATIONS,
+        None => PLAIN_ITERATIONS,
+    };
+    for k in 0..plain_iterations {
+        if r.norm() <= RESIDUAL_TOL || (k >= PLAIN_ITERATIONS && r.norm() <= FAST_PLAIN_RESIDUAL) {
             break;
         }
         let Ok(pp) = map.apply(&px) else { break };
         let r_next = pp - px;
-        if r_next.norm() > 0.5 * r.norm() {
+        let rate = if k < PLAIN_ITERATIONS { 0.5 } else { 0.25 };
+        if r_next.norm() > rate * r.norm() {
             break;
         }
         (x, px, r) = (px, pp, r_next);
@@ -510,6 +526,16 @@ pub fn find_from(map: &CycleMap, start: &SearchStart) -> Result<PeriodicGait, Or
     let mut polished = false;
     let mut iterations = 0;
     let reuse = start.reuse_distance.unwrap_or(REUSE_DISTANCE);
+    // Whether an exact Jacobian taken at `xj` may be DP at `x`: within the reuse distance, or
+    // (the objective's shortcut) within the far distance with its radius clearly on one side
+    // of ρ_max.
+    let usable = |xj: &Vector6<f64>, j: &Matrix6<f64>, x: &Vector6<f64>| {
+        let d = (x - xj).norm();
+        d <= reuse
+            || start.shortcut.is_some_and(|s| {
+                d <= s.far_distance && (multipliers_of(j).1 - s.rho_max).abs() >= s.rho_margin
+            })
+    };
     let over_budget = |map: &CycleMap| {
         start
             .shortcut
@@ -523,9 +549,7 @@ pub fn find_from(map: &CycleMap, start: &SearchStart) -> Result<PeriodicGait, Or
         let exact_here = exact.as_ref().is_some_and(|(xe, _)| *xe == x);
         // Near the fixed point one exact Jacobian: its Newton step polishes x*, and it is the
         // monodromy matrix there (not needed when the last one is already that close).
-        let exact_near = exact
-            .as_ref()
-            .is_some_and(|(xe, _)| (x - xe).norm() <= reuse);
+        let exact_near = exact.as_ref().is_some_and(|(xe, je)| usable(xe, je, &x));
         let polish = !polished && r.norm() <= POLISH_RESIDUAL && !exact_near;
         let j = match jac {
             Some(j) if !polish || exact_here => {
@@ -582,15 +606,8 @@ pub fn find_from(map: &CycleMap, start: &SearchStart) -> Result<PeriodicGait, Or
     if (0..3).any(|i| x[i].abs() > map.limit_rad) {
         return Err(not_found(best, &best_x, map));
     }
-    // A far Jacobian decides the tier when its radius is clearly on one side of ρ_max.
-    let far_enough = |xj: &Vector6<f64>, j: &Matrix6<f64>| {
-        start.shortcut.is_some_and(|s| {
-            (x - xj).norm() <= s.far_distance
-                && (multipliers_of(j).1 - s.rho_max).abs() >= s.rho_margin
-        })
-    };
     let m = match exact {
-        Some((xj, j)) if (x - xj).norm() <= reuse || far_enough(&xj, &j) => j,
+        Some((xj, j)) if usable(&xj, &j, &x) => j,
         _ => {
             // P(x*) again with its tangent: the same values, bit for bit.
             let (p, j) = map
