@@ -366,7 +366,10 @@ impl Model {
         let rhs = scalar::mat_t_vec_f(&kin.r, tau_n) - b;
         let alpha = scalar::f_mat_vec(&m.try_inverse().ok_or_else(singular)?, &rhs);
         let qdd = kin.e_p_solve(&(alpha - kin.edot_qd)).ok_or_else(singular)?;
-        if qdd.iter().all(|v| v.re().is_finite()) {
+        if qdd
+            .iter()
+            .all(|v| v.find_value(|x| !x.is_finite()).is_none())
+        {
             Ok(qdd)
         } else {
             Err(singular())

@@ -112,7 +112,7 @@ impl<S: Real> PelvisKinematics<S> {
     #[inline]
     pub fn e_p_solve(&self, w: &Vector3<S>) -> Option<Vector3<S>> {
         let (sph, cph, sth, cth) = (self.sin_phi, self.cos_phi, self.sin_theta, self.cos_theta);
-        if cth.re().abs() < 1e-9 {
+        if cth.find_value(|c| c.abs() < 1e-9).is_some() {
             return None;
         }
         let psi = (w.y * sph + w.z * cph) / cth;

@@ -15,6 +15,7 @@ pub mod dual;
 pub mod dynamics;
 pub mod kinematics;
 pub mod knee_lock;
+pub mod lanes;
 pub mod mass;
 pub mod scalar;
 pub mod springs;

@@ -1,9 +1,12 @@
 //! The scalar type of the state-dependent kernel (docs/MODEL.md §9.2): the pelvis kinematics
 //! from (q, q̇), the springs' and dampers' moment, the balance b, the 3×3 solves and the RK4
 //! stage arithmetic are written once, generic over [`Real`]. Its instances are `f64` (every
-//! simulation) and [`Dual6`] (the same computation carrying six tangent directions: the
-//! derivative of the cycle map through the same steps). Time-only data (mass tensors,
-//! prescribed COM motion, τ_d) stays `f64`.
+//! simulation), [`Dual6`] (the same computation carrying six tangent directions: the
+//! derivative of the cycle map through the same steps) and [`F64x4`] (four start states of
+//! one design in lockstep). Time-only data (mass tensors, prescribed COM motion, τ_d) stays
+//! `f64`.
+//!
+//! [`F64x4`]: crate::model::lanes::F64x4
 //!
 //! The vector helpers below sum in the order nalgebra's own `f64` operations do (`dot`,
 //! `norm`, matrix × vector, `cross`), so the `f64` instance computes bit for bit what the model
@@ -14,7 +17,8 @@ use nalgebra::{Matrix3, Vector3};
 use std::fmt::Debug;
 use std::ops::{Add, AddAssign, Div, DivAssign, Mul, MulAssign, Neg, Sub, SubAssign};
 
-/// A scalar of the state-dependent kernel: `f64` or [`Dual6`].
+/// A scalar of the state-dependent kernel: `f64`, [`Dual6`] or
+/// [`F64x4`](crate::model::lanes::F64x4).
 pub trait Real:
     Copy
     + Debug
@@ -38,6 +42,15 @@ pub trait Real:
     fn from_f64(v: f64) -> Self;
     /// The value (the real part).
     fn re(self) -> f64;
+    /// The first value for which `pred` holds, if any: the kernel's value tests (a collapsed
+    /// spring, the gimbal singularity, a non-finite q̈) ask it, so that a type carrying
+    /// several values ([`F64x4`](crate::model::lanes::F64x4)) fails when any of them does.
+    /// For one value: `re` if `pred(re)`.
+    #[inline(always)]
+    fn find_value(self, pred: impl Fn(f64) -> bool) -> Option<f64> {
+        let v = self.re();
+        pred(v).then_some(v)
+    }
     /// (sin, cos).
     fn sin_cos(self) -> (Self, Self);
     /// Square root.

@@ -131,16 +131,17 @@ impl Model {
                 &rod.attach_p,
             );
             let len = scalar::norm(&ell);
-            let len_m = len.re();
             // NaN lengths count as collapsed too; a damper needs the direction as much as a
             // spring does.
-            if rod.acts() && !(len_m > 0.0 && len_m >= min_length_m) {
-                return Err(ModelError::SpringCollapsed {
-                    rod: i + 1,
-                    time_s: t_s,
-                    length_m: len_m,
-                    min_length_m: self.options.spring_min_length_m,
-                });
+            if rod.acts() {
+                if let Some(len_m) = len.find_value(|l| !(l > 0.0 && l >= min_length_m)) {
+                    return Err(ModelError::SpringCollapsed {
+                        rod: i + 1,
+                        time_s: t_s,
+                        length_m: len_m,
+                        min_length_m: self.options.spring_min_length_m,
+                    });
+                }
             }
             let tension = (len - rod.l0) * rod.k;
             // L̇ = −(ℓ/L)·v_s, v_s = ṙ_G + ω × (R s) the attachment's velocity (P components).
@@ -161,7 +162,7 @@ impl Model {
             moment += scalar::cross_f(&(rod.attach_p - rh), &f);
             if let Some(o) = out.as_deref_mut() {
                 o[i] = SpringState {
-                    length_m: len_m,
+                    length_m: len.re(),
                     tension_n: tension.re(),
                     length_rate_m_s: length_rate.re(),
                     damper_n: damper.re(),

@@ -12,6 +12,7 @@
 mod config;
 mod context;
 pub mod csv;
+mod lanes;
 mod model_exchange;
 mod output;
 mod run;
