@@ -42,6 +42,40 @@ fn benches(c: &mut Criterion) {
         c.bench_function(&format!("1 lockstep cycle of 4 lanes, {label}"), |b| {
             b.iter(|| sim.run_cycle_lanes(*black_box(&starts)).map(|r| r.unwrap()))
         });
+        // A forward-difference Jacobian at x0 (CycleMap::jacobian_forward: P(x0) and six
+        // columns, 7 maps) against the same 7 maps as two lockstep calls (one lane spare),
+        // and against the exact tangent cycle (Dual6) the Newton iteration uses.
+        let x = Vector6::from(x0);
+        c.bench_function(
+            &format!("P + forward-difference DP, 7 plain maps, {label}"),
+            |b| {
+                b.iter(|| {
+                    let px = map.apply(black_box(&x)).unwrap();
+                    map.jacobian_forward(&x, &px).unwrap()
+                })
+            },
+        );
+        c.bench_function(
+            &format!("P + forward-difference DP, 2 lockstep calls, {label}"),
+            |b| {
+                b.iter(|| {
+                    let x0 = *black_box(&x0);
+                    let mut pts = [x0; 8];
+                    for j in 0..6 {
+                        pts[j + 1][j] += 1e-7 * (1.0 + x0[j].abs());
+                    }
+                    let a = sim.run_cycle_lanes([pts[0], pts[1], pts[2], pts[3]]);
+                    let b = sim.run_cycle_lanes([pts[4], pts[5], pts[6], pts[7]]);
+                    let p: Vec<[f64; 6]> = a.into_iter().chain(b).map(|r| r.unwrap()).collect();
+                    nalgebra::Matrix6::from_fn(|i, j| {
+                        (p[j + 1][i] - p[0][i]) / (pts[j + 1][j] - x0[j])
+                    })
+                })
+            },
+        );
+        c.bench_function(&format!("P + exact DP, 1 tangent cycle, {label}"), |b| {
+            b.iter(|| map.apply_with_tangent(black_box(&x)).unwrap())
+        });
     }
 }
 
