@@ -107,3 +107,97 @@ def test_rods_fmus_simulate_as_the_cli(fmu_path, cli_path, tmp_path, n):
             np.testing.assert_allclose(res[name], cli[name], rtol=1e-9, atol=1e-9, err_msg=f"{p}: {name}")
     # The last rod acts: without it the run differs.
     assert np.abs(cli[f"device.rod[{n}].tension"]).max() > 1.0
+
+
+def cli_converged(cli_path, tmp_path, design_path, ability, cycles):
+    """`simulate` of the design file with RK4 at max_step 1e-4 s (its error is then ~1e-12 rad
+    per cycle, as in test_model_exchange.py), its rows at the output grid STEP."""
+    out = tmp_path / "cli-fine.csv"
+    subprocess.run([cli_path, "simulate", "--design", str(design_path), "--ability", str(ability), "--cycles",
+                    str(cycles), "--max-step", "1e-4", "--out", str(out)], check=True, capture_output=True, text=True)
+    with open(out) as f:
+        header = f.readline().strip().split(",")
+    data = np.loadtxt(out, delimiter=",", skiprows=1, ndmin=2)
+    t = data[:, 0]
+    k = np.round(t / STEP)
+    keep = np.isclose(t, k * STEP, rtol=0, atol=1e-9)
+    return {name: data[keep, j] for j, name in enumerate(header)}
+
+
+@pytest.mark.parametrize("n", COUNTS)
+@pytest.mark.parametrize("fmi3", [False, True])
+def test_rods_fmus_model_exchange_with_cvode_agrees_with_the_cli(fmu_path, cli_path, tmp_path, n, fmi3):
+    """Model Exchange of the n-rod FMU (FMI 2.0 and 3.0): its description offers it with 7
+    states and 3 + n event indicators, and fmpy's CVode (rtol 1e-10) on it agrees with
+    `simulate --max-step 1e-4` of the same design file to 1e-7 rad at every output point (1e-9 rad seen)."""
+    fmu = rods_fmu(fmu_path, n, fmi3)
+    md = read_model_description(fmu)
+    assert md.modelExchange is not None and md.modelExchange.modelIdentifier == "PelvicAssist"
+    assert md.numberOfContinuousStates == 7
+    # One per angle (the divergence limit), one per rod (the 1 mm collapse).
+    indicators = md.numberOfEventIndicators if not fmi3 else len(md.eventIndicators)
+    assert indicators == 3 + n
+    d = design(rods_fmu(fmu_path, n), n)
+    path = tmp_path / f"rods{n}.json"
+    path.write_text(json.dumps(d))
+    ability, cycles = 0.3, 1  # (the 1-rod design diverges in its second cycle)
+    cli = cli_converged(cli_path, tmp_path, path, ability, cycles)
+    assert len(cli["time"]) == round(cycles * STRIDE / STEP) + 1
+    angles = ["pelvis.psi", "pelvis.theta", "pelvis.phi"]
+    res = simulate_fmu(fmu, fmi_type="ModelExchange", stop_time=cycles * STRIDE, relative_tolerance=1e-10,
+                       output_interval=STEP, start_values=start_values(d, ability),
+                       output=angles + ["objective.value"])
+    # The rows at the output grid (fmpy also records each event's time twice).
+    t = res["time"]
+    k = np.round(t / STEP)
+    keep = np.isclose(t, k * STEP, rtol=0, atol=1e-9)
+    _, first = np.unique(k[keep], return_index=True)
+    res = res[keep][first]
+    assert len(res) == len(cli["time"])
+    np.testing.assert_allclose(res["time"], cli["time"], rtol=0, atol=1e-9)
+    worst = max(np.abs(res[a] - cli[a]).max() for a in angles)
+    print(f"{n} rods, FMI {'3.0' if fmi3 else '2.0'}: CVode on ME vs simulate --max-step 1e-4: {worst:.3e} rad")
+    assert worst <= 1e-7
+    assert max(np.abs(cli[a]).max() for a in angles) > 0.01
+    assert res["objective.value"][-1] == pytest.approx(cli["objective.value"][-1], rel=1e-6)
+
+
+@pytest.mark.parametrize("fmi3", [False, True])
+def test_a_rods_fmus_model_exchange_refuses_another_counts_token(fmu_path, fmu3_path, tmp_path, capfd, fmi3):
+    """A copy of the library that serves the 8-rod FMU (its Model Exchange instance made with
+    that archive's token) refuses a Model Exchange instance of the six-rod token: no instance,
+    one message naming both counts, and the first instance still runs."""
+    from fmpy.fmi2 import FMU2Model
+    from fmpy.fmi3 import FMU3Model
+
+    fmu = rods_fmu(fmu_path, 8, fmi3)
+    md = read_model_description(fmu)
+    six = read_model_description(fmu3_path if fmi3 else fmu_path)
+    with zipfile.ZipFile(fmu) as z:
+        z.extractall(tmp_path)
+    token, other = (md.instantiationToken, six.instantiationToken) if fmi3 else (md.guid, six.guid)
+    kind = FMU3Model if fmi3 else FMU2Model
+    make = lambda guid, name: kind(guid=guid, unzipDirectory=str(tmp_path), modelIdentifier="PelvicAssist",
+                                   instanceName=name)
+    first = make(token, "eight")
+    first.instantiate()
+    second = make(other, "six")
+    with pytest.raises(Exception, match="instantiate"):
+        second.instantiate()
+    printed = capfd.readouterr().out
+    lines = [l for l in printed.splitlines() if "already serves" in l]
+    assert len(lines) == 1 and "the FMU of 8 rods" in lines[0] and "6 rods" in lines[0], printed
+    assert "panic" not in printed.lower(), printed
+    # The first instance is unharmed: it initializes and gives its derivatives.
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    if fmi3:
+        first.enterInitializationMode(startTime=0.0)
+        first.exitInitializationMode()
+        assert np.isfinite(first.getFloat64([vr["pelvis.psi"]])[0])
+    else:
+        first.setupExperiment(startTime=0.0)
+        first.enterInitializationMode()
+        first.exitInitializationMode()
+        assert np.isfinite(first.getReal([vr["pelvis.psi"]])[0])
+    first.terminate()
+    first.freeInstance()
