@@ -65,6 +65,11 @@ PATH="$VENV/bin:$HOME/.cargo/bin:$PATH" \
   PELVIC_FMU="$TARGET_DIR/fmu/PelvicAssist.fmu" \
   cargo-zigbuild test --release --locked --target aarch64-unknown-linux-gnu.2.17 \
   -p pelvic-fmu --test fmu_abi --test fmu_strict
+# The 1-rod FMU of cross-build.sh (the same binary, its description) likewise (fmu_rods).
+PATH="$VENV/bin:$HOME/.cargo/bin:$PATH" \
+  CARGO_TARGET_AARCH64_UNKNOWN_LINUX_GNU_RUNNER="qemu-aarch64 -L /usr/aarch64-linux-gnu" \
+  PELVIC_FMU="$TARGET_DIR/fmu/PelvicAssist.fmu" PELVIC_FMU_RODS1="$TARGET_DIR/fmu/PelvicAssist-rods1.fmu" \
+  cargo-zigbuild test --release --locked --target aarch64-unknown-linux-gnu.2.17 -p pelvic-fmu --test fmu_rods
 
 step "the FMU's Rust C-ABI tests on win64 under Wine"
 # cargo's runner is scripts/wine-runner.sh (Wine with the test-only ProcessPrng stand-in);
@@ -74,6 +79,11 @@ CARGO_TARGET_X86_64_PC_WINDOWS_GNU_LINKER=x86_64-w64-mingw32-gcc \
   PELVIC_FMU="$TARGET_DIR/fmu/PelvicAssist.fmu" \
   cargo test --release --locked --target x86_64-pc-windows-gnu \
   -p pelvic-fmu --test fmu_abi --test fmu_strict
+# The 8-rod FMU of cross-build.sh (the same binary, its description) likewise (fmu_rods).
+CARGO_TARGET_X86_64_PC_WINDOWS_GNU_LINKER=x86_64-w64-mingw32-gcc \
+  CARGO_TARGET_X86_64_PC_WINDOWS_GNU_RUNNER="$PWD/scripts/wine-runner.sh" \
+  PELVIC_FMU="$TARGET_DIR/fmu/PelvicAssist.fmu" PELVIC_FMU_RODS8="$TARGET_DIR/fmu/PelvicAssist-rods8.fmu" \
+  cargo test --release --locked --target x86_64-pc-windows-gnu -p pelvic-fmu --test fmu_rods
 
 step "a second Rust host: the fmi crate (crates.io) runs both FMUs' Co-Simulation over 10 cycles, OK only"
 # (bindgen in fmi-sys needs libclang at build time: scripts/cross-build.sh installs it.)

@@ -5,31 +5,32 @@
 
 mod support;
 
-use pelvic_core::model::device::Rod;
-use pelvic_core::model::Design;
 use pelvic_core::sim::{SimContext, Simulator};
 use pelvic_fmu::rods;
 use pelvic_fmu::variables::{self as table, Access};
 use support::*;
 
-/// An n-rod design whose every rod acts: Table 2's first rods, beyond six copies of rods 1
-/// and 2 with other directions and heights, a damper on the last rod.
-fn design(n: usize) -> Design {
-    let t = Design::table2();
-    let mut d = t.with_rod_count(n);
-    for i in 6..n {
-        let mut r: Rod = t.rods[i - 6];
-        r.beta_rad = -r.beta_rad;
-        r.z_o_m += 0.2;
-        d.rods[i] = r;
+/// The counts tested: those of the `$PELVIC_FMU_RODS<n>` set (n = 1, 8), if any (one
+/// multi-platform archive per emulated platform keeps that run short), else 1 and 8.
+fn counts() -> Vec<usize> {
+    let given: Vec<usize> = [1, 8]
+        .into_iter()
+        .filter(|n| env_path(&format!("PELVIC_FMU_RODS{n}")).is_some())
+        .collect();
+    if given.is_empty() {
+        vec![1, 8]
+    } else {
+        given
     }
-    d.rods[n - 1].c_n_s_per_m = 20.0;
-    d.f_g_n = 600.0;
-    d
 }
 
-/// The n-rod FMU packaged by this test from the tested library.
+/// The n-rod FMU: `$PELVIC_FMU_RODS<n>` when set (the multi-platform archive of
+/// scripts/cross-build.sh, under Wine and qemu), else packaged by this test from the tested
+/// library.
 fn rods_fmu(n: usize) -> Fmu {
+    if let Some(p) = env_path(&format!("PELVIC_FMU_RODS{n}")) {
+        return Fmu::load(&p);
+    }
     let so = fmu().so.clone();
     let out = fmu()
         .path
@@ -42,7 +43,7 @@ fn rods_fmu(n: usize) -> Fmu {
 fn one_and_eight_rod_fmus_run_as_the_library_and_refuse_another_count() {
     let six_guid = fmu().guid.clone();
     let ability = 0.3;
-    for n in [1, 8] {
+    for n in counts() {
         let f = rods_fmu(n);
         // Its description is the table of n rods, its GUID that table's.
         assert_eq!(
@@ -58,7 +59,7 @@ fn one_and_eight_rod_fmus_run_as_the_library_and_refuse_another_count() {
         assert!(!f.by_name.contains_key(&format!("device.rod[{}].k", n + 1)));
         assert!(f.by_name.contains_key(&format!("device.rod[{n}].length")));
         // The design as start values, then one cycle against the library's simulator.
-        let d = design(n);
+        let d = rods_design(n);
         let inst = f.instance(&format!("rods{n}"));
         let mut start = d.structured_values();
         start.insert("subject.ability".into(), ability);
@@ -115,6 +116,26 @@ fn one_and_eight_rod_fmus_run_as_the_library_and_refuse_another_count() {
         assert!(
             log.contains(&format!("already serves the FMU of {n} rods")),
             "{log}"
+        );
+        // So is a Model Exchange instance of it: one message, no panic.
+        let e = f
+            .instantiate(Some("six-me"), MODEL_EXCHANGE, Some(&six_guid), false)
+            .err()
+            .expect("another count's GUID is refused for Model Exchange too");
+        let texts: Vec<String> = e.lock().unwrap().iter().map(|m| m.text.clone()).collect();
+        let refusals: Vec<&String> = texts
+            .iter()
+            .filter(|t| t.contains("already serves"))
+            .collect();
+        assert_eq!(refusals.len(), 1, "{texts:?}");
+        assert!(
+            refusals[0].contains(&format!("the FMU of {n} rods; an FMU of 6 rods"))
+                && !refusals[0].contains('\n'),
+            "{texts:?}"
+        );
+        assert!(
+            !texts.iter().any(|t| t.to_lowercase().contains("panic")),
+            "{texts:?}"
         );
     }
 }

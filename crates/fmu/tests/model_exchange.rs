@@ -9,11 +9,14 @@ use fmi_glue::{EventUpdate, Family, Instance, Interface, LogSink, Status};
 use pelvic_core::case::Case;
 use pelvic_core::model::Design;
 use pelvic_core::sim::{SimContext, Simulator, ME_STATES};
-use pelvic_fmu::model_exchange::N_INDICATORS;
+use pelvic_fmu::model_exchange::n_indicators;
+use pelvic_fmu::rods;
 use pelvic_fmu::variables::{by_name, design_start_values};
 use pelvic_fmu::PelvisFmu;
 use std::cell::RefCell;
 use std::rc::Rc;
+
+mod support;
 
 type Log = Rc<RefCell<Vec<String>>>;
 
@@ -92,7 +95,7 @@ fn host_run(i: &mut Instance<PelvisFmu>, max_step_s: f64, stop_s: f64) -> HostRu
     i.enter_continuous_time_mode().unwrap();
     let mut x = [0.0; ME_STATES];
     i.get_continuous_states(&mut x).unwrap();
-    let mut z = [0.0; N_INDICATORS];
+    let mut z = vec![0.0; n_indicators()];
     i.get_event_indicators(&mut z).unwrap();
     assert!(z.iter().all(|v| *v > 0.0), "{z:?}");
     let mut run = HostRun {
@@ -207,6 +210,56 @@ fn rk4_on_the_simulator_grid_reproduces_the_simulator() {
                 "{name}: event at {a} s, switch at {b} s"
             );
         }
+    }
+}
+
+/// The same host on the Model Exchange interface of 1 and 8 rods (the tables of n rods, as
+/// an archive of `fmu_build --rods n` selects at instantiation; here [`rods::describing`] on
+/// this thread): one cycle of an n-rod design whose every rod acts, at 30 % ability (the
+/// 1-rod design diverges in its second cycle), against the simulator of that design, ≤ 1e-12
+/// rad at every step, with 3 + n event indicators and the one stance switch; without its
+/// last rod's spring the simulator's run differs (the comparison sees every rod).
+#[test]
+fn model_exchange_of_one_and_eight_rods_reproduces_the_simulator() {
+    let period = Case::default().stride_time_s;
+    let max_step = Case::default().max_step_s;
+    for n in [1, 8] {
+        rods::describing(n, || {
+            assert_eq!(n_indicators(), 3 + n);
+            assert!(by_name(&format!("device.rod[{n}].k")).is_some());
+            assert!(by_name(&format!("device.rod[{}].k", n + 1)).is_none());
+            let design = support::rods_design(n);
+            let ability = 0.3;
+            let (mut i, _) = me_instance(&design, ability);
+            let host = host_run(&mut i, max_step, period);
+            let (reference, ended) = simulator_run(&design, ability, period);
+            assert_eq!((ended, host.ended_s), (None, None), "{n} rods");
+            assert_eq!(host.steps.len(), reference.len(), "{n} rods: the same grid");
+            let mut worst = 0.0f64;
+            for ((th, qh), (ts, qs)) in host.steps.iter().zip(&reference) {
+                assert_eq!(th, ts, "{n} rods: the same step times");
+                for j in 0..3 {
+                    worst = worst.max((qh[j] - qs[j]).abs());
+                }
+            }
+            println!("{n} rods: largest angle difference over a cycle {worst:.3e} rad");
+            assert!(worst <= 1e-12, "{n} rods: {worst:e} rad");
+            assert_eq!(host.events_s.len(), 1, "{n} rods: {:?}", host.events_s);
+            assert!((host.events_s[0] - 0.5 * period).abs() < 1e-12);
+            let mut without = design.clone();
+            without.rods[n - 1].k_n_per_m = 0.0;
+            let (other, _) = simulator_run(&without, ability, period);
+            let apart = other
+                .iter()
+                .zip(&reference)
+                .flat_map(|((_, a), (_, b))| (0..3).map(move |j| (a[j] - b[j]).abs()))
+                .fold(0.0f64, f64::max);
+            println!("{n} rods: without rod {n} {apart:e} rad");
+            assert!(
+                apart > 1e-6,
+                "{n} rods: rod {n} changes nothing ({apart:e} rad)"
+            );
+        });
     }
 }
 

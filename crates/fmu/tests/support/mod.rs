@@ -6,10 +6,12 @@
 //! the release cdylib is built (`cargo build --release -p pelvic-fmu --lib`, skipped when it
 //! is newer than its inputs) and packaged with the library's own packaging code into
 //! `<target>/fmu-test/<test binary>/PelvicAssist.fmu`. Also here: what only the pelvis tests
-//! use (a watchdog for calls that used to hang, forging serialized states).
+//! use (a watchdog for calls that used to hang, forging serialized states,
+//! the n-rod design of the rod-count tests).
 #![allow(dead_code)]
 
 pub use fmu_test_host::*;
+use pelvic_core::model::Design;
 use std::path::{Path, PathBuf};
 use std::sync::OnceLock;
 
@@ -160,4 +162,20 @@ pub fn replace_f64(bytes: &[u8], from: f64, to: f64) -> (Vec<u8>, usize) {
         }
     }
     (out, n)
+}
+
+/// An n-rod design whose every rod acts: Table 2's first rods, beyond six copies of rods 1
+/// and 2 with other directions and heights, a damper on the last rod.
+pub fn rods_design(n: usize) -> Design {
+    let t = Design::table2();
+    let mut d = t.with_rod_count(n);
+    for i in 6..n {
+        let mut r: pelvic_core::model::device::Rod = t.rods[i - 6];
+        r.beta_rad = -r.beta_rad;
+        r.z_o_m += 0.2;
+        d.rods[i] = r;
+    }
+    d.rods[n - 1].c_n_s_per_m = 20.0;
+    d.f_g_n = 600.0;
+    d
 }
