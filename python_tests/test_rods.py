@@ -201,3 +201,19 @@ def test_a_rods_fmus_model_exchange_refuses_another_counts_token(fmu_path, fmu3_
         assert np.isfinite(first.getReal([vr["pelvis.psi"]])[0])
     first.terminate()
     first.freeInstance()
+
+
+@pytest.mark.parametrize("n", COUNTS)
+def test_rods_fmus_carry_the_six_rod_fmus_binaries(fmu_path, fmu3_path, n):
+    """Each platform's library in the n-rod archives (FMI 2.0 and 3.0) is the six-rod archive's,
+    byte for byte: the six-rod FMUs' runs of every binary where it runs (test_platforms.py,
+    test_fmi3_platforms.py: Co-Simulation and Model Exchange natively, under Wine and under
+    qemu) are runs of these binaries too; what differs per count, the table the token selects,
+    is run on the emulated platforms by crates/fmu/tests/fmu_rods.rs (scripts/test-all.sh)."""
+    for six, rods in ((fmu_path, rods_fmu(fmu_path, n)), (fmu3_path, rods_fmu(fmu_path, n, fmi3=True))):
+        with zipfile.ZipFile(six) as a, zipfile.ZipFile(rods) as b:
+            bins = sorted(x for x in a.namelist() if x.startswith("binaries/"))
+            assert bins == sorted(x for x in b.namelist() if x.startswith("binaries/")), rods
+            assert len(bins) >= 1
+            for x in bins:
+                assert a.read(x) == b.read(x), f"{rods}: {x}"
