@@ -5,6 +5,7 @@
 
 mod support;
 
+use pelvic_core::model::device::DEFAULT_RODS;
 use pelvic_core::sim::{SimContext, Simulator};
 use pelvic_fmu::rods;
 use pelvic_fmu::variables::{self as table, Access};
@@ -41,7 +42,9 @@ fn rods_fmu(n: usize) -> Fmu {
 
 #[test]
 fn one_and_eight_rod_fmus_run_as_the_library_and_refuse_another_count() {
-    let six_guid = fmu().guid.clone();
+    // The six-rod FMU's GUID (its golden file checks it), without loading that archive: under
+    // qemu, unpacking it would be most of this test's time.
+    let six_guid = rods::describing(DEFAULT_RODS, || pelvic_fmu::guid().to_string());
     let ability = 0.3;
     for n in counts() {
         let f = rods_fmu(n);
