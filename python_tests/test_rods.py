@@ -1,7 +1,8 @@
 """FMUs of 1 and 8 rods (`cargo run --release -p fmu_build -- --rods n`): the six-rod FMU's
 shared library with the model description of n rods. fmpy's validator and fmutool check them,
 and fmpy's runs (FMI 2.0 and 3.0 Co-Simulation) of an n-rod design agree with the command line
-`pelvic-assist simulate` of the same design file.
+`pelvic-assist simulate` of the same design file, fmpy's CVode on their Model Exchange with
+`simulate --max-step 1e-4` of it.
 
 The archives are $PELVIC_FMU_RODS1 / $PELVIC_FMU_RODS8, else PelvicAssist-rods<n>.fmu beside
 the six-rod FMU (conftest's fmu_path), their FMI 3.0 twins PelvicAssist-rods<n>-fmi3.fmu.
