@@ -114,7 +114,13 @@ fn benches(c: &mut Criterion) {
         };
         let objective_start = periodic::SearchStart {
             reuse_distance: Some(pelvic_core::optimize::problem::OBJECTIVE_REUSE_DISTANCE),
+            shortcut: Some(periodic::TierShortcut::objective(0.8)),
             ..warm_start.clone()
+        };
+        // The stable objective's own search: from the reference start, with its shortcuts.
+        let objective_cold = periodic::SearchStart {
+            warm: None,
+            ..objective_start.clone()
         };
         c.bench_function(&format!("one plain cycle, {label}"), |b| {
             let map = periodic::CycleMap::new(&ctx, &d, 0.3).unwrap();
@@ -145,7 +151,18 @@ fn benches(c: &mut Criterion) {
             },
         );
         c.bench_function(
-            &format!("find_single warm, the objective's reuse distance, {label}"),
+            &format!("the stable objective's search cold (shortcuts), {label}"),
+            |b| {
+                b.iter(|| {
+                    let map = periodic::CycleMap::new(&ctx, black_box(&d), 0.3).unwrap();
+                    periodic::find_from(&map, &objective_cold)
+                        .unwrap()
+                        .spectral_radius
+                })
+            },
+        );
+        c.bench_function(
+            &format!("find_single warm, the objective's shortcuts, {label}"),
             |b| {
                 b.iter(|| {
                     let map = periodic::CycleMap::new(&ctx, black_box(&d), 0.3).unwrap();
@@ -163,14 +180,19 @@ fn benches(c: &mut Criterion) {
         periodic::find_from(&map, &warm_start).unwrap();
         let warm_counts = (map.count(), map.tangent_count());
         let map = periodic::CycleMap::new(&ctx, &d, 0.3).unwrap();
+        periodic::find_from(&map, &objective_cold).unwrap();
+        let objective_counts = (map.count(), map.tangent_count());
+        let map = periodic::CycleMap::new(&ctx, &d, 0.3).unwrap();
         periodic::find_from(&map, &objective_start).unwrap();
         eprintln!(
-            "{label}: cycles (of which with tangent): cold {} ({}), warm {} ({}), warm at the \
-             objective's reuse distance {} ({})",
+            "{label}: cycles (of which with tangent): cold {} ({}), warm {} ({}), the \
+             objective's cold {} ({}), warm with the objective's shortcuts {} ({})",
             cold.0,
             cold.1,
             warm_counts.0,
             warm_counts.1,
+            objective_counts.0,
+            objective_counts.1,
             map.count(),
             map.tangent_count()
         );

@@ -549,8 +549,9 @@ pub fn find_from(map: &CycleMap, start: &SearchStart) -> Result<PeriodicGait, Or
         let exact_here = exact.as_ref().is_some_and(|(xe, _)| *xe == x);
         // Near the fixed point one exact Jacobian: its Newton step polishes x*, and it is the
         // monodromy matrix there (not needed when the last one is already that close).
-        let exact_near = exact.as_ref().is_some_and(|(xe, je)| usable(xe, je, &x));
-        let polish = !polished && r.norm() <= POLISH_RESIDUAL && !exact_near;
+        let polish = !polished
+            && r.norm() <= POLISH_RESIDUAL
+            && !exact.as_ref().is_some_and(|(xe, je)| usable(xe, je, &x));
         let j = match jac {
             Some(j) if !polish || exact_here => {
                 polished |= polish;
