@@ -5,11 +5,10 @@
 
 use crate::model::dynamics::TimeSample;
 use crate::model::error::ModelError;
-use crate::model::kinematics::Side;
 use crate::model::lanes::{F64x4, LANES};
-use crate::sim::context::SimContext;
 use crate::sim::run::Status;
 use crate::sim::step_check::{self, StepInterpolant};
+use crate::sim::table::SegmentSteps;
 use crate::sim::Simulator;
 use nalgebra::Vector3;
 
@@ -95,44 +94,12 @@ impl Simulator {
     fn lockstep_segment(&self, ta0: f64, seg_end: f64, half_index: i64, x: &mut X4) -> Option<()> {
         let ctx = &self.ctx;
         let model = &ctx.model;
-        let half = 0.5 * model.period();
-        let n = SimContext::steps_for(seg_end - ta0, ctx.config.max_step_s);
-        let h = (seg_end - ta0) / n as f64;
-        let side = Side::of_half_cycle(half_index);
-        let hs = half_index as f64 * half;
-        let on_grid = ctx.table.as_ref().filter(|tb| {
-            tb.steps_per_half == n
-                && (ta0 - hs).abs() <= 1e-12 * half
-                && (seg_end - (hs + half)).abs() <= 1e-12 * half
-        });
-        let mut cache: Option<TimeSample> = None;
+        let mut grid = SegmentSteps::new(ctx, ta0, seg_end, half_index);
         let limit = ctx.config.divergence_limit_rad;
         let min_len = model.options.spring_min_length_m;
         let mut shortest = [(); LANES].map(|_| vec![f64::NEG_INFINITY; self.device.rods.len()]);
-        for k in 0..n {
-            let ta = ta0 + k as f64 * h;
-            let tb = if k + 1 == n {
-                seg_end
-            } else {
-                ta0 + (k + 1) as f64 * h
-            };
-            let fly;
-            let samples: &[TimeSample] = match on_grid {
-                Some(tb_) => tb_.step(half_index, k),
-                None => {
-                    let s0 = match cache.take() {
-                        Some(c) if c.t == ta => c,
-                        _ => model.time_sample(ta, side),
-                    };
-                    fly = [
-                        s0,
-                        model.time_sample(ta + 0.5 * (tb - ta), side),
-                        model.time_sample(tb, side),
-                    ];
-                    cache = Some(fly[2]);
-                    &fly
-                }
-            };
+        for k in 0..grid.steps() {
+            let (ta, tb, samples) = grid.step(k);
             let x1 = self.rk4_lanes(samples, ta, tb, x).ok()?;
             for (l, sh) in shortest.iter_mut().enumerate() {
                 let (ya, yb) = (x.map(|v| v.lane(l)), x1.map(|v| v.lane(l)));
@@ -196,6 +163,7 @@ impl Simulator {
 mod tests {
     use super::*;
     use crate::model::{Design, Model};
+    use crate::sim::context::SimContext;
     use crate::sim::SimConfig;
     use std::sync::Arc;
 

@@ -4,7 +4,6 @@
 use crate::model::dual::Dual6;
 use crate::model::dynamics::{Device, Model, TimeSample};
 use crate::model::error::ModelError;
-use crate::model::kinematics::Side;
 use crate::model::scalar::{self, Real};
 use crate::model::Design;
 use crate::quantity::{self, Named};
@@ -12,6 +11,7 @@ use crate::sim::context::SimContext;
 use crate::sim::output::Output;
 use crate::sim::run::{Quadrature, Status};
 use crate::sim::step_check::{self, StepEvent, StepInterpolant};
+use crate::sim::table::SegmentSteps;
 use nalgebra::{Matrix6, Vector3};
 use serde::{Deserialize, Serialize};
 use std::sync::Arc;
@@ -505,18 +505,7 @@ impl Simulator {
     ) -> Result<(), ModelError> {
         let ctx = self.ctx.clone();
         let model = &ctx.model;
-        let half = 0.5 * model.period();
-        let ta0 = self.t;
-        let n = SimContext::steps_for(seg_end - ta0, ctx.config.max_step_s);
-        let h = (seg_end - ta0) / n as f64;
-        let side = Side::of_half_cycle(half_index);
-        let hs = half_index as f64 * half;
-        let on_grid = ctx.table.as_ref().filter(|tb| {
-            tb.steps_per_half == n
-                && (ta0 - hs).abs() <= 1e-12 * half
-                && (seg_end - (hs + half)).abs() <= 1e-12 * half
-        });
-        let mut cache: Option<TimeSample> = None;
+        let mut grid = SegmentSteps::new(&ctx, self.t, seg_end, half_index);
         let mut y = Y {
             x: *x,
             quad: [0.0; 4],
@@ -525,30 +514,8 @@ impl Simulator {
         // Per rod, a lower bound of its length at the current time (unknown at the start of a
         // segment): most steps then need no trigonometry for the 1 mm rule.
         let mut shortest = vec![f64::NEG_INFINITY; self.device.rods.len()];
-        for k in 0..n {
-            let ta = ta0 + k as f64 * h;
-            let tb = if k + 1 == n {
-                seg_end
-            } else {
-                ta0 + (k + 1) as f64 * h
-            };
-            let fly;
-            let samples: &[TimeSample] = match on_grid {
-                Some(tb_) => tb_.step(half_index, k),
-                None => {
-                    let s0 = match cache.take() {
-                        Some(c) if c.t == ta => c,
-                        _ => model.time_sample(ta, side),
-                    };
-                    fly = [
-                        s0,
-                        model.time_sample(ta + 0.5 * (tb - ta), side),
-                        model.time_sample(tb, side),
-                    ];
-                    cache = Some(fly[2]);
-                    &fly
-                }
-            };
+        for k in 0..grid.steps() {
+            let (ta, tb, samples) = grid.step(k);
             let y1 = match self.rk4(samples, ta, tb, &y) {
                 Ok(v) => v,
                 Err(e) => {

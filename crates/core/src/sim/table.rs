@@ -2,6 +2,7 @@
 
 use crate::model::dynamics::{Model, TimeSample};
 use crate::model::kinematics::Side;
+use crate::sim::context::SimContext;
 
 /// [`TimeSample`]s of one gait cycle on the canonical grid: each half cycle (right stance from
 /// 0, left stance from T/2) in `steps_per_half` equal RK4 steps, three samples per step (start,
@@ -66,6 +67,80 @@ impl GaitTable {
         let j = half_index.rem_euclid(2) as usize;
         let i = (j * self.steps_per_half + k) * 3;
         &self.samples[i..i + 3]
+    }
+}
+
+/// The RK4 steps of one segment from `ta0_s` to `end_s` inside half cycle `half_index` (no
+/// stance switch inside) and their time samples (start, middle, end): the gait table's when the
+/// segment is that whole half cycle on the table's grid, else computed step by step, each
+/// step's end sample reused as the next one's start. The one step grid of the simulator and of
+/// its lockstep runs.
+pub struct SegmentSteps<'a> {
+    model: &'a Model,
+    table: Option<&'a GaitTable>,
+    ta0_s: f64,
+    end_s: f64,
+    h_s: f64,
+    steps: usize,
+    half_index: i64,
+    side: Side,
+    fly: Option<[TimeSample; 3]>,
+}
+
+impl<'a> SegmentSteps<'a> {
+    /// The steps of `ctx`'s integrator (at most `max_step_s` each, equal) from `ta0_s` to
+    /// `end_s` (s) in half cycle `half_index` (even = right stance).
+    pub fn new(ctx: &'a SimContext, ta0_s: f64, end_s: f64, half_index: i64) -> Self {
+        let model = &ctx.model;
+        let half = 0.5 * model.period();
+        let steps = SimContext::steps_for(end_s - ta0_s, ctx.config.max_step_s);
+        let hs = half_index as f64 * half;
+        let table = ctx.table.as_ref().filter(|tb| {
+            tb.steps_per_half == steps
+                && (ta0_s - hs).abs() <= 1e-12 * half
+                && (end_s - (hs + half)).abs() <= 1e-12 * half
+        });
+        SegmentSteps {
+            model,
+            table,
+            ta0_s,
+            end_s,
+            h_s: (end_s - ta0_s) / steps as f64,
+            steps,
+            half_index,
+            side: Side::of_half_cycle(half_index),
+            fly: None,
+        }
+    }
+
+    /// How many steps.
+    pub fn steps(&self) -> usize {
+        self.steps
+    }
+
+    /// Step `k` (< [`SegmentSteps::steps`]): its start and end times (s) and its samples.
+    #[inline]
+    pub fn step(&mut self, k: usize) -> (f64, f64, &[TimeSample]) {
+        let ta = self.ta0_s + k as f64 * self.h_s;
+        let tb = if k + 1 == self.steps {
+            self.end_s
+        } else {
+            self.ta0_s + (k + 1) as f64 * self.h_s
+        };
+        if let Some(table) = self.table {
+            return (ta, tb, table.step(self.half_index, k));
+        }
+        let (model, side) = (self.model, self.side);
+        let s0 = match self.fly.take() {
+            Some(f) if f[2].t == ta => f[2],
+            _ => model.time_sample(ta, side),
+        };
+        let fly = self.fly.insert([
+            s0,
+            model.time_sample(ta + 0.5 * (tb - ta), side),
+            model.time_sample(tb, side),
+        ]);
+        (ta, tb, fly)
     }
 }
 
