@@ -54,14 +54,29 @@ def results(out: Path) -> dict:
     return r
 
 
+# This session's temporary folder: every sweep of these tests writes under it, so a
+# pelvic-assist process whose command names it is ours (a user's own run on the same machine,
+# e.g. a study, is not; an orphaned job of ours still is, whoever its parent now is).
+_BASETEMP = ""
+
+
+@pytest.fixture(scope="module", autouse=True)
+def _our_folder(tmp_path_factory):
+    global _BASETEMP
+    _BASETEMP = str(tmp_path_factory.getbasetemp().resolve())
+
+
 def ours(cli: str, what: str = "") -> list:
-    """Running processes of this pelvic-assist executable (`what`: a word of their command)."""
+    """Running processes of this pelvic-assist executable working in this session's temporary
+    folder (`what`: a word of their command)."""
     exe = os.path.realpath(cli)
     found = []
     for p in psutil.process_iter(["exe", "cmdline", "status"]):
         try:
             if p.info["exe"] == exe and p.info["status"] != psutil.STATUS_ZOMBIE:
-                if not what or what in (p.info["cmdline"] or []):
+                args = p.info["cmdline"] or []
+                mine = any(_BASETEMP in os.path.realpath(a) or _BASETEMP in a for a in args)
+                if mine and (not what or what in args):
                     found.append(p)
         except psutil.Error:
             pass
