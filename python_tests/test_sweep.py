@@ -54,29 +54,30 @@ def results(out: Path) -> dict:
     return r
 
 
-# This session's temporary folder: every sweep of these tests writes under it, so a
-# pelvic-assist process whose command names it is ours (a user's own run on the same machine,
-# e.g. a study, is not; an orphaned job of ours still is, whoever its parent now is).
-_BASETEMP = ""
+# Every process these tests start carries this mark in its environment (the sweeps, the
+# cluster's workers and the jobs they run inherit it), so a pelvic-assist process that has it
+# is ours, whoever its parent now is (an orphaned job too); a user's own run on the same
+# machine, e.g. a study beside the tests, is not.
+_MARK = ("PELVIC_TEST_SWEEP_SESSION", f"{os.getpid()}-{time.time_ns()}")
 
 
 @pytest.fixture(scope="module", autouse=True)
-def _our_folder(tmp_path_factory):
-    global _BASETEMP
-    _BASETEMP = str(tmp_path_factory.getbasetemp().resolve())
+def _mark_our_processes():
+    os.environ[_MARK[0]] = _MARK[1]
+    yield
+    os.environ.pop(_MARK[0], None)
 
 
 def ours(cli: str, what: str = "") -> list:
-    """Running processes of this pelvic-assist executable working in this session's temporary
-    folder (`what`: a word of their command)."""
+    """Running processes of this pelvic-assist executable started by these tests (their
+    environment carries `_MARK`; `what`: a word of their command)."""
     exe = os.path.realpath(cli)
     found = []
     for p in psutil.process_iter(["exe", "cmdline", "status"]):
         try:
             if p.info["exe"] == exe and p.info["status"] != psutil.STATUS_ZOMBIE:
                 args = p.info["cmdline"] or []
-                mine = any(_BASETEMP in os.path.realpath(a) or _BASETEMP in a for a in args)
-                if mine and (not what or what in args):
+                if p.environ().get(_MARK[0]) == _MARK[1] and (not what or what in args):
                     found.append(p)
         except psutil.Error:
             pass
