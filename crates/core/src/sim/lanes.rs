@@ -8,7 +8,7 @@ use crate::model::error::ModelError;
 use crate::model::lanes::{F64x4, LANES};
 use crate::sim::run::Status;
 use crate::sim::step_check::{self, StepInterpolant};
-use crate::sim::table::SegmentSteps;
+use crate::sim::table::{self, SegmentSteps};
 use crate::sim::Simulator;
 use nalgebra::Vector3;
 
@@ -62,25 +62,14 @@ impl Simulator {
     /// The four states at `t_end_s` (s, > the current time), or `None` when any lane fails.
     /// The segments and steps are those of [`Simulator::advance_to`].
     fn lockstep_to(&self, t_end_s: f64, starts: &[[f64; 6]; LANES]) -> Option<[[f64; 6]; LANES]> {
-        const TOL: f64 = 1e-9;
         let mut x: X4 = [F64x4::default(); 6];
         for (i, xi) in x.iter_mut().enumerate() {
             *xi = F64x4(starts.map(|s| s[i]));
         }
         let half = 0.5 * self.ctx.model.period();
         let mut t = self.t;
-        while t < t_end_s - TOL {
-            let mut j = (t / half).floor() as i64 + 1;
-            if (j as f64 * half) <= t + TOL {
-                j += 1;
-            }
-            let switch = j as f64 * half;
-            let seg_end = if switch < t_end_s - TOL {
-                switch
-            } else {
-                t_end_s
-            };
-            self.lockstep_segment(t, seg_end, j - 1, &mut x)?;
+        while let Some((seg_end, half_index)) = table::next_segment(t, t_end_s, half) {
+            self.lockstep_segment(t, seg_end, half_index, &mut x)?;
             t = seg_end;
         }
         let mut out = [[0.0; 6]; LANES];

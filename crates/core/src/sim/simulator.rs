@@ -11,7 +11,7 @@ use crate::sim::context::SimContext;
 use crate::sim::output::Output;
 use crate::sim::run::{Quadrature, Status};
 use crate::sim::step_check::{self, StepEvent, StepInterpolant};
-use crate::sim::table::SegmentSteps;
+use crate::sim::table::{self, SegmentSteps};
 use nalgebra::{Matrix6, Vector3};
 use serde::{Deserialize, Serialize};
 use std::sync::Arc;
@@ -470,27 +470,16 @@ impl Simulator {
                 value: t_end_s,
             });
         }
-        const TOL: f64 = 1e-9;
-        if t_end_s < self.t - TOL {
+
+        if t_end_s < self.t - table::SEGMENT_TOL_S {
             return Err(ModelError::TimeBackwards {
                 from_s: self.t,
                 to_s: t_end_s,
             });
         }
         let half = 0.5 * self.ctx.model.period();
-        while self.t < t_end_s - TOL {
-            // Next switch strictly after t (switch times are exact multiples of T/2).
-            let mut j = (self.t / half).floor() as i64 + 1;
-            if (j as f64 * half) <= self.t + TOL {
-                j += 1;
-            }
-            let switch = j as f64 * half;
-            let seg_end = if switch < t_end_s - TOL {
-                switch
-            } else {
-                t_end_s
-            };
-            self.integrate_segment(seg_end, j - 1, x, on_step)?;
+        while let Some((seg_end, half_index)) = table::next_segment(self.t, t_end_s, half) {
+            self.integrate_segment(seg_end, half_index, x, on_step)?;
         }
         Ok(())
     }

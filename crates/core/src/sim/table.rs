@@ -87,6 +87,29 @@ pub struct SegmentSteps<'a> {
     fly: Option<[TimeSample; 3]>,
 }
 
+/// Time tolerance of the segment boundaries (s): a time this close to a stance switch is on it.
+pub const SEGMENT_TOL_S: f64 = 1e-9;
+
+/// The segment that starts at `t_s` on the way to `t_end_s` (s), with stance switches every
+/// `half_s` (T/2, exact multiples): its end (the next switch strictly after `t_s`, or `t_end_s`)
+/// and its half cycle's index; `None` once `t_s` has reached `t_end_s`.
+pub fn next_segment(t_s: f64, t_end_s: f64, half_s: f64) -> Option<(f64, i64)> {
+    if t_s >= t_end_s - SEGMENT_TOL_S {
+        return None;
+    }
+    let mut j = (t_s / half_s).floor() as i64 + 1;
+    if (j as f64 * half_s) <= t_s + SEGMENT_TOL_S {
+        j += 1;
+    }
+    let switch = j as f64 * half_s;
+    let end = if switch < t_end_s - SEGMENT_TOL_S {
+        switch
+    } else {
+        t_end_s
+    };
+    Some((end, j - 1))
+}
+
 impl<'a> SegmentSteps<'a> {
     /// The steps of `ctx`'s integrator (at most `max_step_s` each, equal) from `ta0_s` to
     /// `end_s` (s) in half cycle `half_index` (even = right stance).
