@@ -10,14 +10,16 @@
 //! P(x) − x with exact Jacobians: one cycle in dual
 //! numbers ([`CycleMap::apply_with_tangent`], the derivative of the discrete map through the
 //! same RK4 steps and stance switches) gives P(x) and DP(x), taken at the start, after a step
-//! that did not halve the residual and once below 1e-7; Broyden updates between them, and a
+//! that did not halve the residual and once below 1e-7 (unless one already lies within the
+//! reuse distance); Broyden updates between them, and a
 //! backtracking line search on |P(x) − x| (up to six halvings; trial points run plain, a
 //! tangent costing 4–5 plain cycles). It stops at |P(x) − x| ≤ [`RESIDUAL_TOL`]; DP(x*)
 //! is the last exact Jacobian when it was taken within [`REUSE_DISTANCE`] of x* (or the
 //! caller's [`SearchStart::reuse_distance`]), else a tangent cycle at x*. [`find`] falls back
 //! on multiple shooting ([`crate::analysis::multiple_shooting`], K = 4 nodes) when single
 //! shooting finds no gait: its reach extends to strongly unstable orbits, whose error one cycle
-//! amplifies by ρ.
+//! amplifies by ρ. The stable objective's search cuts short where a design's tier is already
+//! decided ([`TierShortcut`]); every analysis runs the whole search.
 //!
 //! Difference steps (documented rule, one per column j): forward h_j = 1e-7·(1 + |x_j|)
 //! (truncation O(h) ≈ 1e-7 relative, round-off ≈ 1e-14/h ≈ 1e-7); central h_j = 1e-5·(1 + |x_j|)
@@ -461,9 +463,11 @@ impl TierShortcut {
 /// tangent, [`CycleMap::apply_with_tangent`]) and Broyden updates between them, a backtracking
 /// line search on |P(x) − x| (halving up to six times; trial points run plain) and at most 25
 /// iterations. An exact Jacobian is taken at the start, after a step that did not halve the
-/// residual, and once when the residual first falls below 1e-7 (its Newton step polishes x*);
-/// DP(x*) is the last exact Jacobian when it was taken within [`SearchStart::reuse_distance`]
-/// of x*, else a tangent cycle at x*.
+/// residual, and once when the residual first falls below 1e-7 (its Newton step polishes x*)
+/// unless the last one may already serve as DP there; DP(x*) is the last exact Jacobian when
+/// it was taken within [`SearchStart::reuse_distance`] of x* (or, with
+/// [`SearchStart::shortcut`], within its far distance and clear of ρ_max), else a tangent
+/// cycle at x*.
 pub fn find_from(map: &CycleMap, start: &SearchStart) -> Result<PeriodicGait, OrbitError> {
     let x_ref = map.reference();
     let start_fails = |e: ModelError| OrbitError::StartFails {
