@@ -446,8 +446,9 @@ pub struct TierShortcut {
 impl TierShortcut {
     /// The optimizer's: a far Jacobian up to 1e-3 from x* with ρ at least 0.05 from ρ_max;
     /// give up after 100 cycles' worth (the whole search of the study's undamped stable optima
-    /// spends 32–79, of a damped one about 15; of the searches of an undamped job's candidates
-    /// that find no gait, a tenth spends more than 88 and up to 178).
+    /// spends 25–56, 32–79 in the previous snapshot, of a damped one about 15; of the searches
+    /// of an undamped job's candidates that find no gait, a tenth spends more than 88 and up
+    /// to 178).
     pub fn objective(rho_max: f64) -> Self {
         TierShortcut {
             rho_max,
