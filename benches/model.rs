@@ -132,69 +132,35 @@ fn benches(c: &mut Criterion) {
             let x = map.reference();
             b.iter(|| map.apply_with_tangent(black_box(&x)).unwrap())
         });
-        c.bench_function(&format!("find_single cold, {label}"), |b| {
-            b.iter(|| {
-                periodic::find_single(&ctx, black_box(&d), 0.3)
-                    .unwrap()
-                    .spectral_radius
-            })
-        });
-        c.bench_function(
-            &format!("find_single warm (neighbour's gait), {label}"),
-            |b| {
+        // The searches, each timed by criterion and its cycle counts printed for the README:
+        // the whole search cold (find_single's) and warm, the objective's cold and warm.
+        let searches = [
+            ("find_single cold", periodic::SearchStart::default()),
+            ("find_single warm (neighbour's gait)", warm_start),
+            (
+                "the stable objective's search cold (shortcuts)",
+                objective_cold,
+            ),
+            (
+                "find_single warm, the objective's shortcuts",
+                objective_start,
+            ),
+        ];
+        let mut counts = Vec::new();
+        for (row, start) in &searches {
+            c.bench_function(&format!("{row}, {label}"), |b| {
                 b.iter(|| {
                     let map = periodic::CycleMap::new(&ctx, black_box(&d), 0.3).unwrap();
-                    periodic::find_from(&map, &warm_start)
-                        .unwrap()
-                        .spectral_radius
+                    periodic::find_from(&map, start).unwrap().spectral_radius
                 })
-            },
-        );
-        c.bench_function(
-            &format!("the stable objective's search cold (shortcuts), {label}"),
-            |b| {
-                b.iter(|| {
-                    let map = periodic::CycleMap::new(&ctx, black_box(&d), 0.3).unwrap();
-                    periodic::find_from(&map, &objective_cold)
-                        .unwrap()
-                        .spectral_radius
-                })
-            },
-        );
-        c.bench_function(
-            &format!("find_single warm, the objective's shortcuts, {label}"),
-            |b| {
-                b.iter(|| {
-                    let map = periodic::CycleMap::new(&ctx, black_box(&d), 0.3).unwrap();
-                    periodic::find_from(&map, &objective_start)
-                        .unwrap()
-                        .spectral_radius
-                })
-            },
-        );
-        // Cycle counts of the same searches, for the README (criterion times them above).
-        let map = periodic::CycleMap::new(&ctx, &d, 0.3).unwrap();
-        periodic::find_with(&map).unwrap();
-        let cold = (map.count(), map.tangent_count());
-        let map = periodic::CycleMap::new(&ctx, &d, 0.3).unwrap();
-        periodic::find_from(&map, &warm_start).unwrap();
-        let warm_counts = (map.count(), map.tangent_count());
-        let map = periodic::CycleMap::new(&ctx, &d, 0.3).unwrap();
-        periodic::find_from(&map, &objective_cold).unwrap();
-        let objective_counts = (map.count(), map.tangent_count());
-        let map = periodic::CycleMap::new(&ctx, &d, 0.3).unwrap();
-        periodic::find_from(&map, &objective_start).unwrap();
+            });
+            let map = periodic::CycleMap::new(&ctx, &d, 0.3).unwrap();
+            periodic::find_from(&map, start).unwrap();
+            counts.push(format!("{row} {} ({})", map.count(), map.tangent_count()));
+        }
         eprintln!(
-            "{label}: cycles (of which with tangent): cold {} ({}), warm {} ({}), the \
-             objective's cold {} ({}), warm with the objective's shortcuts {} ({})",
-            cold.0,
-            cold.1,
-            warm_counts.0,
-            warm_counts.1,
-            objective_counts.0,
-            objective_counts.1,
-            map.count(),
-            map.tangent_count()
+            "{label}: cycles (of which with tangent): {}",
+            counts.join(", ")
         );
     }
     let fly = SimContext::new(Model::default_model(), Default::default(), false).unwrap();
