@@ -109,11 +109,9 @@ fn benches(c: &mut Criterion) {
         let warm_start = periodic::SearchStart {
             reference_image: None,
             warm: Some(warm),
-            reuse_distance: None,
             shortcut: None,
         };
         let objective_start = periodic::SearchStart {
-            reuse_distance: Some(pelvic_core::optimize::problem::OBJECTIVE_REUSE_DISTANCE),
             shortcut: Some(periodic::TierShortcut::objective(0.8)),
             ..warm_start.clone()
         };

@@ -76,7 +76,6 @@ fn the_exact_newton_finds_the_gait_the_differences_confirm() {
     let warm = periodic::SearchStart {
         reference_image: None,
         warm: Some(g.state),
-        reuse_distance: None,
         shortcut: None,
     };
     let again = periodic::find_from(&map, &warm).unwrap();
@@ -140,7 +139,6 @@ fn the_objectives_shortcut_search_finds_the_same_gait_in_the_same_tier_for_less(
         let full = periodic::find_with(&full_map).unwrap();
         let map = CycleMap::new(&ctx, &d, ability).unwrap();
         let start = periodic::SearchStart {
-            reuse_distance: Some(pelvic_core::optimize::problem::OBJECTIVE_REUSE_DISTANCE),
             shortcut: Some(periodic::TierShortcut::objective(rho_max)),
             ..Default::default()
         };

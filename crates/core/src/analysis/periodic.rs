@@ -15,7 +15,7 @@
 //! backtracking line search on |P(x) − x| (up to six halvings; trial points run plain, a
 //! tangent costing 4–5 plain cycles). It stops at |P(x) − x| ≤ [`RESIDUAL_TOL`]; DP(x*)
 //! is the last exact Jacobian when it was taken within [`REUSE_DISTANCE`] of x* (or the
-//! caller's [`SearchStart::reuse_distance`]), else a tangent cycle at x*. [`find`] falls back
+//! objective's [`TierShortcut::reuse_distance`]), else a tangent cycle at x*. [`find`] falls back
 //! on multiple shooting ([`crate::analysis::multiple_shooting`], K = 4 nodes) when single
 //! shooting finds no gait: its reach extends to strongly unstable orbits, whose error one cycle
 //! amplifies by ρ. The stable objective's search cuts short where a design's tier is already
@@ -416,10 +416,6 @@ pub struct SearchStart {
     /// A state near the periodic gait (e.g. the gait of a nearby design): the search starts
     /// there when its residual is below the reference start's.
     pub warm: Option<[f64; 6]>,
-    /// DP(x*) may be the exact Jacobian of an iterate this close to x* (rad, rad/s; `None`:
-    /// [`REUSE_DISTANCE`]). A larger one saves the last tangent cycle at the price of an error
-    /// of about distance × |D²P| in the multipliers.
-    pub reuse_distance: Option<f64>,
     /// The stable objective's shortcuts (`None`: the whole search, as every analysis runs it).
     pub shortcut: Option<TierShortcut>,
 }
@@ -431,6 +427,11 @@ pub struct SearchStart {
 pub struct TierShortcut {
     /// The objective's margin ρ_max.
     pub rho_max: f64,
+    /// DP(x*) may be the exact Jacobian of an iterate this close to x* (rad, rad/s), whatever
+    /// its radius (the analyses': [`REUSE_DISTANCE`]). It saves the last tangent cycle at the
+    /// price of an error of about distance × |D²P| in the multipliers (≲ 1e-3 at 1e-4), far
+    /// below what separates the designs the objective compares.
+    pub reuse_distance: f64,
     /// An exact Jacobian taken up to this far from x* (rad, rad/s) is DP(x*) when its radius
     /// lies at least [`TierShortcut::rho_margin`] from ρ_max: the tier it gives is the tier
     /// of x* (its error, about distance × |D²P|, measured ≤ 1e-3 at 1e-3 on three optima:
@@ -444,7 +445,8 @@ pub struct TierShortcut {
 }
 
 impl TierShortcut {
-    /// The optimizer's: a far Jacobian up to 1e-3 from x* with ρ at least 0.05 from ρ_max;
+    /// The optimizer's: an exact Jacobian up to 1e-4 from x* is DP(x*), and a far one up to
+    /// 1e-3 from x* when its ρ lies at least 0.05 from ρ_max;
     /// give up after 100 cycles' worth (the whole search of the study's undamped stable optima
     /// spends 25–56, 32–79 in the previous snapshot, of a damped one about 15; of the searches
     /// of an undamped job's candidates that find no gait, a tenth spends more than 88 and up
@@ -452,6 +454,7 @@ impl TierShortcut {
     pub fn objective(rho_max: f64) -> Self {
         TierShortcut {
             rho_max,
+            reuse_distance: 1e-4,
             far_distance: 1e-3,
             rho_margin: 0.05,
             max_cost_cycles: 100,
@@ -466,9 +469,8 @@ impl TierShortcut {
 /// iterations. An exact Jacobian is taken at the start, after a step that did not halve the
 /// residual, and once when the residual first falls below 1e-7 (its Newton step polishes x*)
 /// unless the last one may already serve as DP there; DP(x*) is the last exact Jacobian when
-/// it was taken within [`SearchStart::reuse_distance`] of x* (or, with
-/// [`SearchStart::shortcut`], within its far distance and clear of ρ_max), else a tangent
-/// cycle at x*.
+/// it was taken within [`REUSE_DISTANCE`] of x* (or, with [`SearchStart::shortcut`], within
+/// its reuse distance, or its far distance and clear of ρ_max), else a tangent cycle at x*.
 pub fn find_from(map: &CycleMap, start: &SearchStart) -> Result<PeriodicGait, OrbitError> {
     let x_ref = map.reference();
     let start_fails = |e: ModelError| OrbitError::StartFails {
@@ -530,7 +532,7 @@ pub fn find_from(map: &CycleMap, start: &SearchStart) -> Result<PeriodicGait, Or
     let mut exact: Option<(Vector6<f64>, Matrix6<f64>)> = jac.map(|j| (x, j));
     let mut polished = false;
     let mut iterations = 0;
-    let reuse = start.reuse_distance.unwrap_or(REUSE_DISTANCE);
+    let reuse = start.shortcut.map_or(REUSE_DISTANCE, |s| s.reuse_distance);
     // Whether an exact Jacobian taken at `xj` may be DP at `x`: within the reuse distance, or
     // (the objective's shortcut) within the far distance with its radius clearly on one side
     // of ρ_max.

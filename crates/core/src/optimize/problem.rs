@@ -14,13 +14,6 @@ use std::sync::Arc;
 
 pub use crate::optimize::objective::{ObjectiveKind, ObjectiveSpec, StableTier};
 
-/// The stable objective's DP(x*) may be the exact Jacobian of a Newton iterate this close to
-/// x* (rad, rad/s; see [`periodic::SearchStart::reuse_distance`]): it saves a tangent cycle
-/// per evaluation, and moves ρ by about distance × |D²P| (≲ 1e-3), far below what separates
-/// the designs the search compares. The optimum's reported stability is computed afresh at
-/// [`periodic::REUSE_DISTANCE`].
-pub const OBJECTIVE_REUSE_DISTANCE: f64 = 1e-4;
-
 /// Result of one evaluation.
 #[derive(Clone, Debug)]
 pub struct Evaluation {
@@ -295,7 +288,6 @@ impl DesignProblem {
         let start = periodic::SearchStart {
             reference_image: Some(first.final_state),
             warm: warm.copied(),
-            reuse_distance: Some(OBJECTIVE_REUSE_DISTANCE),
             shortcut: Some(periodic::TierShortcut::objective(rho_max)),
         };
         let gait = match periodic::find_from(&map, &start) {
