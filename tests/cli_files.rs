@@ -4,27 +4,15 @@
 //! a symlinked `jobs/` or `results/`, and every command refuses an output whose folder is
 //! missing.
 
+mod common;
+
+use common::{cli, run, stderr};
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
-fn cli() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_pelvic-assist"))
-}
-
-fn run(args: &[&str]) -> Output {
-    cli().args(args).output().expect("run the command line")
-}
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
-}
-
 /// A fresh, empty folder for one test.
 fn temp(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("pelvic-files-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
+    common::fresh_dir("files", name)
 }
 
 /// A refusal: exit status 1, no panic, a message holding every one of `what`.

@@ -1,25 +1,16 @@
 //! The command line refuses absurd input before any work, names the value, its unit and its
 //! range, ends quietly on a closed stdout, and stops at once on Ctrl-C with status 130.
 
+mod common;
+
+use common::{cli, run, stderr};
 use std::io::Read;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output, Stdio};
 use std::time::{Duration, Instant};
 
-fn cli() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_pelvic-assist"))
-}
-
-fn run(args: &[&str]) -> Output {
-    cli().args(args).output().expect("run the command line")
-}
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
-}
-
 fn temp(name: &str) -> PathBuf {
-    std::env::temp_dir().join(format!("pelvic-limits-{}-{name}", std::process::id()))
+    common::temp_path("limits", name)
 }
 
 /// A refusal: exit status 1, no panic, one line naming `what` and `range`.

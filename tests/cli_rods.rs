@@ -2,17 +2,13 @@
 //! rod and the run is that of the library), `optimize --rods N` (the stable objective with
 //! dampers, a tiny budget), `stability` (the Table 3 tolerances per rod) and a refused count.
 
+mod common;
+
+use common::run;
 use pelvic_core::model::Design;
 use pelvic_core::sim::{SimContext, Simulator};
 use std::path::PathBuf;
-use std::process::{Command, Output};
-
-fn run(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_pelvic-assist"))
-        .args(args)
-        .output()
-        .expect("run the command line")
-}
+use std::process::Output;
 
 fn ok(o: &Output) -> String {
     let e = String::from_utf8_lossy(&o.stderr);
@@ -21,10 +17,7 @@ fn ok(o: &Output) -> String {
 }
 
 fn temp(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("pelvic-rods-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
+    common::fresh_dir("rods", name)
 }
 
 #[test]

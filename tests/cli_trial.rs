@@ -2,18 +2,14 @@
 //! writes the reference with its FMU start values; `simulate --gait … --out-mot` writes an
 //! OpenSim motion that reads back; bad trials get one-line errors, exit 1 and no file.
 
+mod common;
+
+use common::run;
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::process::Output;
 
 use pelvic_core::case::Case;
 use pelvic_core::trial::Storage;
-
-fn run(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_pelvic-assist"))
-        .args(args)
-        .output()
-        .expect("run the command line")
-}
 
 fn trial(name: &str) -> String {
     Path::new(env!("CARGO_MANIFEST_DIR"))
@@ -24,7 +20,7 @@ fn trial(name: &str) -> String {
 }
 
 fn temp(name: &str) -> PathBuf {
-    std::env::temp_dir().join(format!("pelvic-trial-{}-{name}", std::process::id()))
+    common::temp_path("trial", name)
 }
 
 fn refused(o: &Output, want: &str) {
