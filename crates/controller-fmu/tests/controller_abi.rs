@@ -247,13 +247,7 @@ fn inputs_and_gains_are_bounded_and_the_torque_is_never_infinite() {
         let i = instance();
         i.init(0.0, None);
         assert_eq!(i.set_reals_by(&[name], &[value]), ERROR, "{name} = {value}");
-        let e = i
-            .messages()
-            .iter()
-            .rev()
-            .find(|m| m.status == ERROR)
-            .map(|m| m.text.clone())
-            .unwrap_or_default();
+        let e = i.last_error();
         assert!(
             e.contains(name) && (e.contains("maximum") || e.contains("minimum")),
             "{e}"

@@ -330,6 +330,18 @@ impl Inst<'_> {
         self.log.lock().unwrap().clone()
     }
 
+    /// The text of the last message logged with status fmi2Error ("" when none was).
+    pub fn last_error(&self) -> String {
+        self.log
+            .lock()
+            .unwrap()
+            .iter()
+            .rev()
+            .find(|m| m.status == ERROR)
+            .map(|m| m.text.clone())
+            .unwrap_or_default()
+    }
+
     /// Whether some message contains `text`.
     pub fn logged(&self, text: &str) -> bool {
         self.log

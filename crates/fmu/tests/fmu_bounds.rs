@@ -7,15 +7,6 @@ mod support;
 
 use support::*;
 
-fn last_error(i: &Inst) -> String {
-    i.messages()
-        .iter()
-        .rev()
-        .find(|m| m.status == ERROR)
-        .map(|m| m.text.clone())
-        .unwrap_or_default()
-}
-
 #[test]
 fn every_gait_coefficient_is_bounded_as_the_quantity_table_says() {
     let f = fmu();
@@ -46,7 +37,7 @@ fn every_gait_coefficient_is_bounded_as_the_quantity_table_says() {
                 i.set_real_by(name, edge),
                 OK,
                 "{name} = {edge}: {}",
-                last_error(&i)
+                i.last_error()
             );
             // Refused: the instance goes to the Error state; fmi2Reset brings it back.
             assert_eq!(
@@ -70,7 +61,7 @@ fn an_absurd_gait_coefficient_is_refused_naming_it() {
         let i = fmu().instance("coef");
         assert_eq!(i.setup(0.0, None), OK);
         assert_eq!(i.set_real_by(name, value), ERROR, "{name} = {value}");
-        let e = last_error(&i);
+        let e = i.last_error();
         assert!(
             e.contains(name) && (e.contains("maximum") || e.contains("minimum")),
             "{e}"
@@ -89,7 +80,7 @@ fn absurd_inputs_are_refused_naming_the_input() {
         ("input.hip_torque_y", 1e5),
     ] {
         assert_eq!(i.set_real_by(name, value), ERROR, "{name} = {value}");
-        let e = last_error(&i);
+        let e = i.last_error();
         assert!(e.contains(name), "{e}");
         assert_eq!(i.reset(), OK);
         i.init(0.0, None);
@@ -109,9 +100,9 @@ fn a_boolean_other_than_0_or_1_is_refused() {
         assert_eq!(i.setup(0.0, None), OK);
         assert_eq!(i.set_boolean(&[vr], &[bad]), ERROR, "{bad}");
         assert!(
-            last_error(&i).contains("fmi2True (1)"),
+            i.last_error().contains("fmi2True (1)"),
             "{}",
-            last_error(&i)
+            i.last_error()
         );
         // Nothing was set: still false.
         assert_eq!(i.get_boolean(&[vr]), (OK, vec![0]));

@@ -14,15 +14,6 @@ use support::*;
 /// Far longer than any of these children needs (< 1 s), far shorter than the old hangs.
 const WATCHDOG: Duration = Duration::from_secs(120);
 
-fn last_error(i: &Inst) -> String {
-    i.messages()
-        .iter()
-        .rev()
-        .find(|m| m.status == ERROR)
-        .map(|m| m.text.clone())
-        .unwrap_or_default()
-}
-
 #[test]
 fn start_time_5e16_is_refused_and_nothing_hangs() {
     with_watchdog(
@@ -38,7 +29,7 @@ fn start_time_5e16_is_refused_and_nothing_hangs() {
                 i.do_step(5e16, 10.0);
             }
             assert_eq!(s, ERROR, "{:?}", i.messages());
-            let e = last_error(&i);
+            let e = i.last_error();
             assert!(
                 e.contains("startTime = 50000000000000000 s")
                     && e.contains("[-1000000, 1000000] s"),
@@ -62,16 +53,16 @@ fn start_time_minus_1e17_is_refused_and_nothing_hangs() {
                 i.do_step(-1e17, 0.01);
             }
             assert_eq!(s, ERROR, "{:?}", i.messages());
-            assert!(last_error(&i).contains("startTime = -100000000000000000 s"));
+            assert!(i.last_error().contains("startTime = -100000000000000000 s"));
             // The edge of the range is fine, and a step may not leave it.
             let j = fmu().instance("edge");
             j.init(1e6 - 0.5, None);
             assert_eq!(j.do_step(1e6 - 0.5, 0.25), OK, "{:?}", j.messages());
             assert_eq!(j.do_step(1e6 - 0.25, 0.5), ERROR);
-            assert!(last_error(&j).contains("outside the admissible range"));
+            assert!(j.last_error().contains("outside the admissible range"));
             let k = fmu().instance("stop");
             assert_eq!(k.setup(0.0, Some(1e7)), ERROR);
-            assert!(last_error(&k).contains("stopTime = 10000000 s"));
+            assert!(k.last_error().contains("stopTime = 10000000 s"));
         },
     );
 }
@@ -87,7 +78,7 @@ fn a_step_needing_1e9_rk4_steps_is_refused_before_any_work() {
             i.init(0.0, None);
             let theta = i.real("pelvis.theta");
             assert_eq!(i.do_step(0.0, 1000.0), ERROR, "{:?}", i.messages());
-            let e = last_error(&i);
+            let e = i.last_error();
             assert!(
                 e.contains("communicationStepSize = 1000 s")
                     && e.contains("solver.max_step = 0.000001 s")
@@ -183,7 +174,7 @@ fn a_state_with_nan_in_a_pelvis_angle_is_refused() {
     let j = fmu().instance("victim");
     let mut s: State = std::ptr::null_mut();
     let status = j.deserialize(&forged, &mut s);
-    let e = last_error(&j);
+    let e = j.last_error();
     assert_eq!(status, ERROR, "{:?}", j.messages());
     assert!(
         e.contains("pelvis.theta") && e.contains("non-finite"),
@@ -214,7 +205,7 @@ fn a_state_at_minus_1e17_s_is_refused_and_nothing_hangs() {
                 j.do_step(-1e17, 0.01);
             }
             assert_eq!(status, ERROR);
-            let e = last_error(&j);
+            let e = j.last_error();
             assert!(
                 e.contains("-100000000000000000 s") && e.contains("admissible range"),
                 "{e}"
@@ -234,7 +225,7 @@ fn a_state_of_another_version_is_refused_naming_both() {
         let mut b = bytes.clone();
         b[12..16].copy_from_slice(&v.to_le_bytes());
         assert_eq!(j.deserialize(&b, &mut s), ERROR);
-        let e = last_error(&j);
+        let e = j.last_error();
         assert!(
             e.contains(&format!(
                 "serialized state version {v} is {word} than this FMU's state version {ours}"
@@ -247,7 +238,9 @@ fn a_state_of_another_version_is_refused_naming_both() {
     let mut b = bytes.clone();
     b[8..12].copy_from_slice(&1u32.to_le_bytes());
     assert_eq!(j.deserialize(&b, &mut s), ERROR);
-    assert!(last_error(&j).contains("format 1 is older than this FMU's format 2"));
+    assert!(j
+        .last_error()
+        .contains("format 1 is older than this FMU's format 2"));
 }
 
 /// docs/FMU.md lists exactly the functions the FMU accepts after an `fmi2Error`.
