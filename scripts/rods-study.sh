@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The rod-count question (docs/rods/README.md): the sweep of sweeps/rods.json (the stable
 # objective with dampers, n = 1..8 rods, abilities 30/60/90 %, seeds 1/101/201), then its
-# report, summary and figure copied into docs/rods/.
+# report, summary and figure copied into docs/rods/ and the README's table printed
+# (scripts/rods-table.py).
 #
 # Usage: bash scripts/rods-study.sh [SWEEP_DIR]   (after `cargo build --release`)
 #   SWEEP_DIR   the sweep folder (jobs/, results/; default target/rods-study); a rerun resumes
@@ -33,4 +34,5 @@ for f in report.md report.html summary.csv rms_rho_vs_rods.png rms_rho_vs_rods.s
   cp "$out/$f" "docs/rods/$f"
 done
 cp "$out/rods.json" docs/rods/spec.json
-echo "rods-study: docs/rods/report.md"
+echo "rods-study: docs/rods/report.md; the table of docs/rods/README.md:"
+python3 scripts/rods-table.py docs/rods/summary.csv
