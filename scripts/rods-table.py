@@ -42,6 +42,10 @@ def main(path):
         best = sorted(
             (r for r in jobs if r["best_seed"] == "true"), key=lambda r: float(r["ability"])
         )
+        label = f"**{n}** (paper)" if n == 6 else str(n)
+        if not best:
+            print(f"| {label} | no job with a result | | | | | | |")
+            continue
         rms = [rms3(r) for r in best]
         rho = [float(r["spectral_radius"]) for r in best]
         stable = sum(r["stable"] == "true" for r in jobs)
@@ -49,7 +53,6 @@ def main(path):
         power = [float(r["damper_power_W"]) for r in best]
         objective = [float(r["objective"]) for r in best]
         worst = max(rms3(r) for r in jobs)
-        label = f"**{n}** (paper)" if n == 6 else str(n)
         print(
             f"| {label} | {span(rms, lambda v: f'{v:.1f}')} (mean {sum(rms) / len(rms):.1f}) "
             f"| {span(rho, lambda v: f'{v:.2f}')} | {stable}/{len(jobs)} | {support} "
