@@ -84,7 +84,7 @@ fn benches(c: &mut Criterion) {
     // The exact derivative of the cycle map (docs/MODEL.md §9.2) on the study's stable optima,
     // undamped and damped: one plain cycle, one cycle with its tangent, and the orbit with its
     // multipliers cold (from the reference start) and warm (from the gait of a neighbouring
-    // design, as the optimizer starts each evaluation from its best design's gait).
+    // design, with and without its monodromy matrix as the first Jacobian).
     let study = |name: &str| {
         Design::load(&format!(
             "{}/docs/study/{name}.design.json",
@@ -100,20 +100,27 @@ fn benches(c: &mut Criterion) {
         ),
     ] {
         let d = study(name);
-        let mut neighbour = d.clone();
-        for r in &mut neighbour.rods {
-            r.k_n_per_m *= 1.01;
-        }
-        neighbour.f_g_n *= 1.005;
-        let warm = periodic::find_single(&ctx, &neighbour, 0.3).unwrap().state;
-        let warm_start = periodic::SearchStart {
-            reference_image: None,
-            warm: Some(warm),
-            shortcut: None,
+        // Neighbouring designs: every spring stiffer by 1 % (or 1e-4), the support by half that.
+        let neighbour_gait = |eps: f64| {
+            let mut n = d.clone();
+            for r in &mut n.rods {
+                r.k_n_per_m *= 1.0 + eps;
+            }
+            n.f_g_n *= 1.0 + eps / 2.0;
+            periodic::find_single(&ctx, &n, 0.3).unwrap()
         };
+        let (near, nearer) = (neighbour_gait(1e-2), neighbour_gait(1e-4));
+        let warm = |g: &periodic::PeriodicGait, with_dp: bool| periodic::SearchStart {
+            warm: Some(periodic::WarmStart {
+                state: g.state,
+                monodromy: with_dp.then_some(g.monodromy),
+            }),
+            ..Default::default()
+        };
+        let warm_start = warm(&near, false);
         let objective_start = periodic::SearchStart {
             shortcut: Some(periodic::TierShortcut::objective(0.8)),
-            ..warm_start.clone()
+            ..warm(&near, true)
         };
         // The stable objective's own search: from the reference start, with its shortcuts.
         let objective_cold = periodic::SearchStart {
@@ -136,11 +143,19 @@ fn benches(c: &mut Criterion) {
             ("find_single cold", periodic::SearchStart::default()),
             ("find_single warm (neighbour's gait)", warm_start),
             (
+                "find_single warm (neighbour's gait and DP)",
+                warm(&near, true),
+            ),
+            (
+                "find_single warm (gait and DP of a neighbour 1e-4 away)",
+                warm(&nearer, true),
+            ),
+            (
                 "the stable objective's search cold (shortcuts)",
                 objective_cold,
             ),
             (
-                "find_single warm, the objective's shortcuts",
+                "find_single warm (neighbour's gait and DP), the objective's shortcuts",
                 objective_start,
             ),
         ];

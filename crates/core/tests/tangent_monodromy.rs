@@ -72,14 +72,19 @@ fn the_exact_newton_finds_the_gait_the_differences_confirm() {
         "{:e}",
         relative(&dp, &central)
     );
-    // A warm start on the gait itself needs one tangent cycle beyond the reference's.
+    // A warm start on the gait itself is the gait, found by one tangent cycle there.
     let warm = periodic::SearchStart {
         reference_image: None,
-        warm: Some(g.state),
+        warm: Some(periodic::WarmStart {
+            state: g.state,
+            monodromy: None,
+        }),
         shortcut: None,
     };
+    let map = CycleMap::new(&ctx, &d, 0.3).unwrap();
     let again = periodic::find_from(&map, &warm).unwrap();
     assert_eq!(again.state, g.state);
+    assert_eq!((map.count(), map.tangent_count()), (1, 1));
 }
 
 #[test]
@@ -163,5 +168,100 @@ fn the_objectives_shortcut_search_finds_the_same_gait_in_the_same_tier_for_less(
             "{name}"
         );
         assert!(map.cost_cycles() <= full_map.cost_cycles(), "{name}");
+    }
+}
+
+/// `d` with every spring stiffer by the factor 1 + `eps` and the support larger by 1 + eps/2.
+fn neighbour(d: &Design, eps: f64) -> Design {
+    let mut n = d.clone();
+    for r in &mut n.rods {
+        r.k_n_per_m *= 1.0 + eps;
+    }
+    n.f_g_n *= 1.0 + eps / 2.0;
+    n
+}
+
+#[test]
+fn a_warm_start_from_a_neighbours_gait_and_monodromy_finds_the_gait_with_one_tangent_cycle() {
+    // The whole search (the analyses' rules: DP(x*) an exact Jacobian within 2e-6 of x*) started
+    // at a neighbouring design's gait with its DP as the first Jacobian, against the search from
+    // the reference start: the same gait, the same monodromy (both exact, within 1e-6
+    // relative), one tangent cycle, and less work. A neighbour 1e-4 away in its springs (its
+    // gait lies 2e-4–3e-3 from this one's) costs at most 3 plain cycles besides: the warm
+    // start's, one step with the neighbour's DP, and the one after the tangent's Newton step.
+    let ctx = SimContext::default_context();
+    let cases = [
+        ("ability30_free_stable", 0.3),
+        ("ability30_free_stable_dampers", 0.3),
+        ("ability60_free_stable_dampers", 0.6),
+        ("ability90_free_stable", 0.9),
+    ];
+    for (name, ability) in cases {
+        let d = study(name);
+        let cold_map = CycleMap::new(&ctx, &d, ability).unwrap();
+        let cold = periodic::find_with(&cold_map).unwrap();
+        let cold_dp = nalgebra::Matrix6::from_fn(|i, j| cold.monodromy[i][j]);
+        for eps in [1e-4, 1e-2] {
+            let near = periodic::find_single(&ctx, &neighbour(&d, eps), ability).unwrap();
+            let map = CycleMap::new(&ctx, &d, ability).unwrap();
+            let start = periodic::SearchStart {
+                warm: Some(periodic::WarmStart::from(&near)),
+                ..Default::default()
+            };
+            let warm = periodic::find_from(&map, &start).unwrap();
+            let dx = (Vector6::from_row_slice(&warm.state) - Vector6::from_row_slice(&cold.state))
+                .norm();
+            let dp = nalgebra::Matrix6::from_fn(|i, j| warm.monodromy[i][j]);
+            let plain = map.count() - map.tangent_count();
+            eprintln!(
+                "{name}, neighbour {eps:e}: gaits {:.1e} apart; |Δx*| = {dx:.1e}, DP {:.1e}, \
+                 cycles {plain} plain + {} tangent against {} + {}",
+                (Vector6::from_row_slice(&near.state) - Vector6::from_row_slice(&cold.state))
+                    .norm(),
+                relative(&dp, &cold_dp),
+                map.tangent_count(),
+                cold_map.count() - cold_map.tangent_count(),
+                cold_map.tangent_count()
+            );
+            assert!(dx <= 1e-8, "{name}, {eps:e}: {dx:e}");
+            assert!(relative(&dp, &cold_dp) <= 1e-6, "{name}, {eps:e}");
+            assert_eq!(map.tangent_count(), 1, "{name}, {eps:e}");
+            assert!(
+                map.cost_cycles() < cold_map.cost_cycles(),
+                "{name}, {eps:e}"
+            );
+            if eps == 1e-4 {
+                assert!(plain <= 3, "{name}: {plain} plain cycles");
+            }
+        }
+    }
+}
+
+#[test]
+fn a_warm_start_that_fails_hands_over_to_the_reference_start() {
+    // A warm start whose cycle diverges, or that is not a state at all, costs at most its one
+    // cycle: the search then runs from the reference start and finds its gait bit for bit.
+    let ctx = SimContext::default_context();
+    let d = study("ability30_free_stable_dampers");
+    let cold_map = CycleMap::new(&ctx, &d, 0.3).unwrap();
+    let cold = periodic::find_with(&cold_map).unwrap();
+    let identity: [[f64; 6]; 6] =
+        std::array::from_fn(|i| std::array::from_fn(|j| f64::from(i == j)));
+    let starts = [
+        // far beyond the divergence limit's reach: the first cycle fails
+        ([1.0, -1.0, 1.0, 40.0, -40.0, 40.0], Some(identity), 1),
+        ([1.0, -1.0, 1.0, 40.0, -40.0, 40.0], None, 1),
+        ([f64::NAN, 0.0, 0.0, 0.0, 0.0, 0.0], Some(identity), 0),
+    ];
+    for (state, monodromy, spent) in starts {
+        let map = CycleMap::new(&ctx, &d, 0.3).unwrap();
+        let start = periodic::SearchStart {
+            warm: Some(periodic::WarmStart { state, monodromy }),
+            ..Default::default()
+        };
+        let g = periodic::find_from(&map, &start).unwrap();
+        assert_eq!(g.state, cold.state);
+        assert_eq!(g.monodromy, cold.monodromy);
+        assert_eq!(map.count(), cold_map.count() + spent, "{state:?}");
     }
 }

@@ -5,8 +5,9 @@
 //! gait is a fixed point x* = P(x*); its multipliers are the eigenvalues of DP(x*).
 //!
 //! Single shooting ([`find_single`], the fast path and the optimizer's; [`find_from`] with a
-//! known P(x_ref) or a warm start) is a few plain iterations of P (kept while each at least
-//! halves the residual: they converge at rate ρ where the gait is stable), then Newton on
+//! known P(x_ref) or a warm start) is, from the reference start, a few plain iterations of P
+//! (kept while each at least halves the residual: they converge at rate ρ where the gait is
+//! stable), then Newton on
 //! P(x) − x with exact Jacobians: one cycle in dual
 //! numbers ([`CycleMap::apply_with_tangent`], the derivative of the discrete map through the
 //! same RK4 steps and stance switches) gives P(x) and DP(x), taken at the start, after a step
@@ -15,7 +16,12 @@
 //! backtracking line search on |P(x) − x| (up to six halvings; trial points run plain, a
 //! tangent costing 4–5 plain cycles). It stops at |P(x) − x| ≤ [`RESIDUAL_TOL`]; DP(x*)
 //! is the last exact Jacobian when it was taken within [`REUSE_DISTANCE`] of x* (or the
-//! objective's [`TierShortcut::reuse_distance`]), else a tangent cycle at x*. [`find`] falls back
+//! objective's [`TierShortcut::reuse_distance`]), else a tangent cycle at x*. From a warm start
+//! ([`WarmStart`], e.g. a nearby design's gait and its DP) Newton begins at once, its first
+//! Jacobian the warm start's, and a full step shorter than the reuse distance runs its trial
+//! point with the tangent, so that the one exact Jacobian is taken where it is DP(x*): about 2
+//! plain cycles and one tangent from a gait 1e-3 away, and the reference start only when that
+//! finds no gait. [`find`] falls back
 //! on multiple shooting ([`crate::analysis::multiple_shooting`], K = 4 nodes) when single
 //! shooting finds no gait: its reach extends to strongly unstable orbits, whose error one cycle
 //! amplifies by ρ. The stable objective's search cuts short where a design's tier is already
@@ -413,11 +419,33 @@ pub fn find_with(map: &CycleMap) -> Result<PeriodicGait, OrbitError> {
 pub struct SearchStart {
     /// P(x_d(t0)) when already computed (the caller ran the cycle from the reference start).
     pub reference_image: Option<[f64; 6]>,
-    /// A state near the periodic gait (e.g. the gait of a nearby design): the search starts
-    /// there when its residual is below the reference start's.
-    pub warm: Option<[f64; 6]>,
+    /// A start near the periodic gait (e.g. the gait of a nearby design): the search starts
+    /// there, and from the reference start only when it finds no gait from it.
+    pub warm: Option<WarmStart>,
     /// The stable objective's shortcuts (`None`: the whole search, as every analysis runs it).
     pub shortcut: Option<TierShortcut>,
+}
+
+/// A warm start: a state near the gait sought and, when known, a Jacobian near DP there.
+#[derive(Clone, Debug, PartialEq)]
+pub struct WarmStart {
+    /// The state to start from (rad, rad/s): e.g. a nearby design's x*.
+    pub state: [f64; 6],
+    /// DP at that state for that nearby design (row-major, as
+    /// [`PeriodicGait::monodromy`]): the search's first Jacobian, so that it starts with a
+    /// plain cycle and takes its first exact Jacobian only where that can serve as DP(x*).
+    /// `None`: the first cycle is a tangent one.
+    pub monodromy: Option<[[f64; 6]; 6]>,
+}
+
+impl From<&PeriodicGait> for WarmStart {
+    /// A gait (typically of a nearby design) as a warm start, its monodromy matrix included.
+    fn from(g: &PeriodicGait) -> Self {
+        WarmStart {
+            state: g.state,
+            monodromy: Some(g.monodromy),
+        }
+    }
 }
 
 /// How far the stable objective (docs/MODEL.md §9.3) may cut a search short: what it compares
@@ -462,8 +490,12 @@ impl TierShortcut {
     }
 }
 
-/// Single shooting from `start`: up to three plain iterations of P (kept while each at least
-/// halves the residual), then Newton on P(x) − x with exact Jacobians (the cycle's
+/// Single shooting from `start`. From a warm start ([`SearchStart::warm`]) first: Newton at
+/// once (its first Jacobian the warm start's, else an exact one there), whose full steps
+/// shorter than the reuse distance run their trial point with its tangent, so that the exact
+/// Jacobian is taken where it can serve as DP(x*); from the reference start when that finds
+/// no gait. From the reference start: up to three plain iterations of P (kept while each at
+/// least halves the residual), then Newton on P(x) − x with exact Jacobians (the cycle's
 /// tangent, [`CycleMap::apply_with_tangent`]) and Broyden updates between them, a backtracking
 /// line search on |P(x) − x| (halving up to six times; trial points run plain) and at most 25
 /// iterations. An exact Jacobian is taken at the start, after a step that did not halve the
@@ -472,38 +504,51 @@ impl TierShortcut {
 /// it was taken within [`REUSE_DISTANCE`] of x* (or, with [`SearchStart::shortcut`], within
 /// its reuse distance, or its far distance and clear of ρ_max), else a tangent cycle at x*.
 pub fn find_from(map: &CycleMap, start: &SearchStart) -> Result<PeriodicGait, OrbitError> {
+    if let Some(w) = &start.warm {
+        if let Some(gait) = search_warm(map, w, start) {
+            return Ok(gait);
+        }
+    }
+    search_cold(map, start)
+}
+
+/// The search from a warm start, or `None` when it finds no gait (the caller then starts from
+/// the reference; the cycles spent here stay counted).
+fn search_warm(map: &CycleMap, w: &WarmStart, start: &SearchStart) -> Option<PeriodicGait> {
+    let x = Vector6::from_row_slice(&w.state);
+    if x.iter().any(|v| !v.is_finite()) {
+        return None;
+    }
+    let mut s = match w.monodromy {
+        Some(m) => {
+            let jac = Matrix6::from_fn(|i, j| m[i][j]);
+            if jac.iter().any(|v| !v.is_finite()) {
+                return None;
+            }
+            Search::new(x, map.apply(&x).ok()?, Some(jac), None)
+        }
+        None => {
+            let (px, jac) = map.apply_with_tangent(&x).ok()?;
+            Search::new(x, px, Some(jac), Some((x, jac)))
+        }
+    };
+    s.newton(map, start, true).ok()?;
+    s.finish(map, start).ok()
+}
+
+/// The search from the reference start (the module documentation's).
+fn search_cold(map: &CycleMap, start: &SearchStart) -> Result<PeriodicGait, OrbitError> {
     let x_ref = map.reference();
-    let start_fails = |e: ModelError| OrbitError::StartFails {
-        cause: e.to_string(),
-        evidence: Vec::new(),
-    };
-    let not_found = |best: f64, best_x: &Vector6<f64>, map: &CycleMap| OrbitError::NotFound {
-        smallest_residual: best,
-        best_state: (*best_x).into(),
-        cycle_maps: map.count(),
-        evidence: Vec::new(),
-    };
     // The reference start's image (the same values whoever computed it, so the search from
     // it is the same too).
     let px_ref = match start.reference_image {
         Some(p) => Vector6::from_row_slice(&p),
-        None => map.apply(&x_ref).map_err(start_fails)?,
+        None => map.apply(&x_ref).map_err(|e| OrbitError::StartFails {
+            cause: e.to_string(),
+            evidence: Vec::new(),
+        })?,
     };
-    let mut j_ref = None;
-    let (mut x, mut px) = (x_ref, px_ref);
-    let mut r = px - x;
-    let (mut best, mut best_x) = (r.norm(), x);
-    if let Some(w) = start.warm {
-        let xw = Vector6::from_row_slice(&w);
-        if xw.iter().all(|v| v.is_finite()) && r.norm() > RESIDUAL_TOL {
-            if let Ok((pw, jw)) = map.apply_with_tangent(&xw) {
-                if (pw - xw).norm() < r.norm() {
-                    (x, px, r, j_ref) = (xw, pw, pw - xw, Some(jw));
-                    (best, best_x) = (r.norm(), x);
-                }
-            }
-        }
-    }
+    let mut s = Search::new(x_ref, px_ref, None, None);
     // Plain iterations while they converge well: they approach the gait that attracts (the
     // stable one, where there are several), at rate ρ. The objective goes on while each
     // quarters the residual, down to FAST_PLAIN_RESIDUAL: its first exact Jacobian is then
@@ -513,136 +558,216 @@ pub fn find_from(map: &CycleMap, start: &SearchStart) -> Result<PeriodicGait, Or
         None => PLAIN_ITERATIONS,
     };
     for k in 0..plain_iterations {
-        if r.norm() <= RESIDUAL_TOL || (k >= PLAIN_ITERATIONS && r.norm() <= FAST_PLAIN_RESIDUAL) {
+        let r = s.r.norm();
+        if r <= RESIDUAL_TOL || (k >= PLAIN_ITERATIONS && r <= FAST_PLAIN_RESIDUAL) {
             break;
         }
-        let Ok(pp) = map.apply(&px) else { break };
-        let r_next = pp - px;
+        let Ok(pp) = map.apply(&s.px) else { break };
+        let r_next = pp - s.px;
         let rate = if k < PLAIN_ITERATIONS { 0.5 } else { 0.25 };
-        if r_next.norm() > rate * r.norm() {
+        if r_next.norm() > rate * r {
             break;
         }
-        (x, px, r) = (px, pp, r_next);
-        if r.norm() < best {
-            (best, best_x) = (r.norm(), x);
+        s.moved_to(s.px, pp);
+    }
+    s.newton(map, start, false)?;
+    s.finish(map, start)
+}
+
+/// A single-shooting search under way: the iterate, its image and residual, the Jacobians
+/// known, and the best iterate met.
+struct Search {
+    x: Vector6<f64>,
+    px: Vector6<f64>,
+    /// P(x) − x (rad, rad/s).
+    r: Vector6<f64>,
+    /// The Jacobian in use (exact, Broyden-updated, or a warm start's).
+    jac: Option<Matrix6<f64>>,
+    /// The last exact Jacobian and where it was taken.
+    exact: Option<(Vector6<f64>, Matrix6<f64>)>,
+    /// The smallest |P(x) − x| met (rad, rad/s) and where.
+    best: (f64, Vector6<f64>),
+}
+
+impl Search {
+    fn new(
+        x: Vector6<f64>,
+        px: Vector6<f64>,
+        jac: Option<Matrix6<f64>>,
+        exact: Option<(Vector6<f64>, Matrix6<f64>)>,
+    ) -> Self {
+        let r = px - x;
+        Search {
+            x,
+            px,
+            r,
+            jac,
+            exact,
+            best: (r.norm(), x),
         }
     }
-    // The Jacobian in use (exact, or Broyden-updated), and the last exact one, with where.
-    let mut jac: Option<Matrix6<f64>> = j_ref;
-    let mut exact: Option<(Vector6<f64>, Matrix6<f64>)> = jac.map(|j| (x, j));
-    let mut polished = false;
-    let mut iterations = 0;
-    let reuse = start.shortcut.map_or(REUSE_DISTANCE, |s| s.reuse_distance);
-    // Whether an exact Jacobian taken at `xj` may be DP at `x`: within the reuse distance, or
-    // (the objective's shortcut) within the far distance with its radius clearly on one side
-    // of ρ_max.
-    let usable = |xj: &Vector6<f64>, j: &Matrix6<f64>, x: &Vector6<f64>| {
+
+    /// The search moves to `x` with image `px`.
+    fn moved_to(&mut self, x: Vector6<f64>, px: Vector6<f64>) {
+        (self.x, self.px, self.r) = (x, px, px - x);
+        if self.r.norm() < self.best.0 {
+            self.best = (self.r.norm(), x);
+        }
+    }
+
+    fn not_found(&self, map: &CycleMap) -> OrbitError {
+        OrbitError::NotFound {
+            smallest_residual: self.best.0,
+            best_state: self.best.1.into(),
+            cycle_maps: map.count(),
+            evidence: Vec::new(),
+        }
+    }
+
+    /// Whether an exact Jacobian taken at `xj` may be DP at `x`: within the reuse distance,
+    /// or (the objective's shortcut) within the far distance with its radius clearly on one
+    /// side of ρ_max.
+    fn usable(start: &SearchStart, xj: &Vector6<f64>, j: &Matrix6<f64>, x: &Vector6<f64>) -> bool {
         let d = (x - xj).norm();
-        d <= reuse
+        d <= reuse_distance(start)
             || start.shortcut.is_some_and(|s| {
                 d <= s.far_distance && (multipliers_of(j).1 - s.rho_max).abs() >= s.rho_margin
             })
-    };
-    let over_budget = |map: &CycleMap| {
-        start
-            .shortcut
-            .is_some_and(|s| map.cost_cycles() >= s.max_cost_cycles)
-    };
-    while r.norm() > RESIDUAL_TOL {
-        if iterations == NEWTON_ITERATIONS || over_budget(map) {
-            return Err(not_found(best, &best_x, map));
-        }
-        iterations += 1;
-        let exact_here = exact.as_ref().is_some_and(|(xe, _)| *xe == x);
-        // Near the fixed point one exact Jacobian: its Newton step polishes x*, and it is the
-        // monodromy matrix there (not needed when the last one is already that close).
-        let polish = !polished
-            && r.norm() <= POLISH_RESIDUAL
-            && !exact.as_ref().is_some_and(|(xe, je)| usable(xe, je, &x));
-        let j = match jac {
-            Some(j) if !polish || exact_here => {
-                polished |= polish;
-                j
-            }
-            _ => {
-                polished |= polish;
-                let (_, j) = map
-                    .apply_with_tangent(&x)
-                    .map_err(|_| not_found(best, &best_x, map))?;
-                exact = Some((x, j));
-                j
-            }
+    }
+
+    /// Newton on P(x) − x down to [`RESIDUAL_TOL`] (the doc of [`find_from`]); with
+    /// `tangent_trials`, a full step shorter than the reuse distance runs its trial point with
+    /// its tangent when no exact Jacobian held could serve there.
+    fn newton(
+        &mut self,
+        map: &CycleMap,
+        start: &SearchStart,
+        tangent_trials: bool,
+    ) -> Result<(), OrbitError> {
+        let over_budget = |map: &CycleMap| {
+            start
+                .shortcut
+                .is_some_and(|s| map.cost_cycles() >= s.max_cost_cycles)
         };
-        let fresh = exact.as_ref().is_some_and(|(xe, _)| *xe == x);
-        let Some(step) = (j - Matrix6::identity()).lu().solve(&(-r)) else {
-            return Err(not_found(best, &best_x, map));
+        let usable_at = |exact: &Option<(Vector6<f64>, Matrix6<f64>)>, x: &Vector6<f64>| {
+            exact
+                .as_ref()
+                .is_some_and(|(xe, je)| Self::usable(start, xe, je, x))
         };
-        let mut lambda = 1.0;
-        let mut accepted = None;
-        for _ in 0..=HALVINGS {
-            let xt = x + step * lambda;
-            if let Ok(pt) = map.apply(&xt) {
-                let rt = pt - xt;
-                if rt.norm() < r.norm() {
-                    accepted = Some((xt, pt, rt));
-                    break;
+        let mut polished = false;
+        let mut iterations = 0;
+        while self.r.norm() > RESIDUAL_TOL {
+            if iterations == NEWTON_ITERATIONS || over_budget(map) {
+                return Err(self.not_found(map));
+            }
+            iterations += 1;
+            let x = self.x;
+            let exact_here = self.exact.as_ref().is_some_and(|(xe, _)| *xe == x);
+            // Near the fixed point one exact Jacobian: its Newton step polishes x*, and it is
+            // the monodromy matrix there (not needed when the last one is already that close).
+            let polish =
+                !polished && self.r.norm() <= POLISH_RESIDUAL && !usable_at(&self.exact, &x);
+            let j = match self.jac {
+                Some(j) if !polish || exact_here => {
+                    polished |= polish;
+                    j
                 }
+                _ => {
+                    polished |= polish;
+                    let (_, j) = map
+                        .apply_with_tangent(&x)
+                        .map_err(|_| self.not_found(map))?;
+                    self.exact = Some((x, j));
+                    j
+                }
+            };
+            let fresh = self.exact.as_ref().is_some_and(|(xe, _)| *xe == x);
+            let Some(step) = (j - Matrix6::identity()).lu().solve(&(-self.r)) else {
+                return Err(self.not_found(map));
+            };
+            let mut lambda = 1.0;
+            let mut accepted = None;
+            for _ in 0..=HALVINGS {
+                let xt = x + step * lambda;
+                let with_tangent = tangent_trials
+                    && lambda == 1.0
+                    && step.norm() <= reuse_distance(start)
+                    && !usable_at(&self.exact, &xt);
+                let trial = if with_tangent {
+                    map.apply_with_tangent(&xt).map(|(p, jt)| (p, Some(jt)))
+                } else {
+                    map.apply(&xt).map(|p| (p, None))
+                };
+                if let Ok((pt, jt)) = trial {
+                    if (pt - xt).norm() < self.r.norm() {
+                        accepted = Some((xt, pt, jt));
+                        break;
+                    }
+                }
+                lambda *= 0.5;
             }
-            lambda *= 0.5;
-        }
-        let Some((xn, pn, rn)) = accepted else {
-            if !fresh {
-                jac = None; // a stale Jacobian: take an exact one and retry
+            let Some((xn, pn, jn)) = accepted else {
+                if !fresh {
+                    self.jac = None; // a stale Jacobian: take an exact one and retry
+                    continue;
+                }
+                return Err(self.not_found(map));
+            };
+            let r = self.r;
+            self.moved_to(xn, pn);
+            if let Some(jn) = jn {
+                (self.jac, self.exact) = (Some(jn), Some((xn, jn)));
                 continue;
             }
-            return Err(not_found(best, &best_x, map));
+            // Broyden's update of DP − I along the step taken, then of DP; an exact Jacobian
+            // again after a step that did not halve the residual.
+            let halved = self.r.norm() <= 0.5 * r.norm();
+            let s = xn - x;
+            let y = self.r - r;
+            let a = j - Matrix6::identity();
+            let upd = (y - a * s) * s.transpose() / s.norm_squared();
+            self.jac = halved.then(|| j + upd);
+        }
+        Ok(())
+    }
+
+    /// The gait at the converged iterate: no gait beyond the divergence limit; DP(x*) the last
+    /// exact Jacobian when it may serve there, else a tangent cycle at x*.
+    fn finish(self, map: &CycleMap, start: &SearchStart) -> Result<PeriodicGait, OrbitError> {
+        let x = self.x;
+        if (0..3).any(|i| x[i].abs() > map.limit_rad) {
+            return Err(self.not_found(map));
+        }
+        let m = match &self.exact {
+            Some((xj, j)) if Self::usable(start, xj, j, &x) => *j,
+            _ => {
+                // P(x*) again with its tangent: the same values, bit for bit.
+                let (p, j) = map
+                    .apply_with_tangent(&x)
+                    .map_err(|_| self.not_found(map))?;
+                debug_assert_eq!(p, self.px);
+                j
+            }
         };
-        let halved = rn.norm() <= 0.5 * r.norm();
-        // Broyden's update of DP − I along the step taken, then of DP; an exact Jacobian
-        // again after a step that did not halve the residual.
-        let s = xn - x;
-        let y = (pn - xn) - r;
-        let a = j - Matrix6::identity();
-        let upd = (y - a * s) * s.transpose() / s.norm_squared();
-        jac = halved.then(|| j + upd);
-        (x, px, r) = (xn, pn, rn);
-        if r.norm() < best {
-            (best, best_x) = (r.norm(), x);
-        }
+        let (multipliers, spectral_radius, det_dp) = multipliers_of(&m);
+        Ok(PeriodicGait {
+            state: x.into(),
+            residual: self.r.norm(),
+            offset_from_reference: (x - map.reference()).norm(),
+            monodromy: std::array::from_fn(|i| std::array::from_fn(|j| m[(i, j)])),
+            multipliers,
+            spectral_radius,
+            det_dp,
+            cycle_maps: map.count(),
+            shooting_nodes: 1,
+        })
     }
-    // A fixed point beyond the divergence limit is no gait.
-    if (0..3).any(|i| x[i].abs() > map.limit_rad) {
-        return Err(not_found(best, &best_x, map));
-    }
-    let m = match exact {
-        Some((xj, j)) if usable(&xj, &j, &x) => j,
-        _ => {
-            // P(x*) again with its tangent: the same values, bit for bit.
-            let (p, j) = map
-                .apply_with_tangent(&x)
-                .map_err(|_| not_found(best, &best_x, map))?;
-            debug_assert_eq!(p, px);
-            j
-        }
-    };
-    let (multipliers, spectral_radius, det_dp) = multipliers_of(&m);
-    let mut monodromy = [[0.0; 6]; 6];
-    for (i, row) in monodromy.iter_mut().enumerate() {
-        for (j, v) in row.iter_mut().enumerate() {
-            *v = m[(i, j)];
-        }
-    }
-    Ok(PeriodicGait {
-        state: x.into(),
-        residual: r.norm(),
-        offset_from_reference: (x - x_ref).norm(),
-        monodromy,
-        multipliers,
-        spectral_radius,
-        det_dp,
-        cycle_maps: map.count(),
-        shooting_nodes: 1,
-    })
+}
+
+/// The distance within which an exact Jacobian is DP(x*) (rad, rad/s): the objective's, else
+/// [`REUSE_DISTANCE`].
+fn reuse_distance(start: &SearchStart) -> f64 {
+    start.shortcut.map_or(REUSE_DISTANCE, |s| s.reuse_distance)
 }
 
 #[cfg(test)]

@@ -359,9 +359,11 @@ pub fn run(
         if xs.is_empty() {
             break;
         }
-        // Each search starts at the reference (measured: warm-starting every search of a
-        // generation at the best design's gait found other gaits for some candidates, moved
-        // the results and saved no time; `DesignProblem::evaluate_warm` keeps the option).
+        // Each search starts at the reference. Measured (README: Speed): warm-starting every
+        // search of a generation at the previous one's best gait and its DP saves about a
+        // tenth of the cycles (the candidates' gaits lie a median 0.3–0.75 from it), scores
+        // some candidates on other gaits and saved no time over a job;
+        // `DesignProblem::evaluate_warm` keeps the option.
         let evals: Vec<(f64, [f64; 3])> = xs
             .par_iter()
             .map(|x| {

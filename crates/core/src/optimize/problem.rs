@@ -203,10 +203,11 @@ impl DesignProblem {
     }
 
     /// [`DesignProblem::evaluate`], the stable objective's orbit search warm-started at
-    /// `warm` (a state near the design's periodic gait, e.g. a nearby design's gait): tried
-    /// before the reference start when its residual is smaller. The optimizer's jobs do not
-    /// use it (it can land on another gait than the reference start's search). The other objectives ignore it.
-    pub fn evaluate_warm(&self, x: &[f64], warm: Option<&[f64; 6]>) -> Evaluation {
+    /// `warm` (a state near the design's periodic gait, e.g. a nearby design's gait and its
+    /// monodromy matrix): the search starts there, and from the reference start only when it
+    /// finds no gait from it. The optimizer's jobs do not use it (it can land on another gait
+    /// than the reference start's search). The other objectives ignore it.
+    pub fn evaluate_warm(&self, x: &[f64], warm: Option<&periodic::WarmStart>) -> Evaluation {
         let full = self.expand(x);
         let violation = self.keep_out_violation(&full);
         let offset = match self.spec.kind {
@@ -260,7 +261,7 @@ impl DesignProblem {
         &self,
         design: &Design,
         mut sim: Simulator,
-        warm: Option<&[f64; 6]>,
+        warm: Option<&periodic::WarmStart>,
     ) -> Evaluation {
         let period = self.ctx.model.period();
         let (j_cap, rho_max) = (self.ctx.j_cap, self.spec.rho_max);
@@ -287,7 +288,7 @@ impl DesignProblem {
         };
         let start = periodic::SearchStart {
             reference_image: Some(first.final_state),
-            warm: warm.copied(),
+            warm: warm.cloned(),
             shortcut: Some(periodic::TierShortcut::objective(rho_max)),
         };
         let gait = match periodic::find_from(&map, &start) {
