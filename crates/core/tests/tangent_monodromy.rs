@@ -1,6 +1,8 @@
 //! docs/MODEL.md §9.2: the cycle map's exact derivative (one cycle in dual numbers) against an
 //! independent Jacobian, central differences of the plain cycle map, on the Table 2 design and
-//! on an undamped and a damped stable optimum of the study snapshot (docs/study).
+//! on an undamped and a damped stable optimum of the study snapshot (docs/study); and the
+//! searches that use it: the stable objective's shortcuts and the warm start from a
+//! neighbouring design's gait, each against the whole search from the reference start.
 
 use nalgebra::Vector6;
 use pelvic_core::analysis::periodic::{self, CycleMap};
@@ -18,6 +20,18 @@ fn study(name: &str) -> Design {
 /// max |A − B| / max |B|.
 fn relative(a: &nalgebra::Matrix6<f64>, b: &nalgebra::Matrix6<f64>) -> f64 {
     (a - b).amax() / b.amax()
+}
+
+/// Single shooting on `d` at `ability` from `start`: the gait and the cycle map it ran on (its
+/// cycle counts).
+fn search(
+    ctx: &std::sync::Arc<SimContext>,
+    d: &Design,
+    ability: f64,
+    start: &periodic::SearchStart,
+) -> (periodic::PeriodicGait, CycleMap) {
+    let map = CycleMap::new(ctx, d, ability).unwrap();
+    (periodic::find_from(&map, start).unwrap(), map)
 }
 
 #[test]
@@ -140,14 +154,12 @@ fn the_objectives_shortcut_search_finds_the_same_gait_in_the_same_tier_for_less(
     ];
     for (name, ability) in cases {
         let d = study(name);
-        let full_map = CycleMap::new(&ctx, &d, ability).unwrap();
-        let full = periodic::find_with(&full_map).unwrap();
-        let map = CycleMap::new(&ctx, &d, ability).unwrap();
+        let (full, full_map) = search(&ctx, &d, ability, &Default::default());
         let start = periodic::SearchStart {
             shortcut: Some(periodic::TierShortcut::objective(rho_max)),
             ..Default::default()
         };
-        let short = periodic::find_from(&map, &start).unwrap();
+        let (short, map) = search(&ctx, &d, ability, &start);
         let dx =
             (Vector6::from_row_slice(&short.state) - Vector6::from_row_slice(&full.state)).norm();
         eprintln!(
@@ -198,17 +210,15 @@ fn a_warm_start_from_a_neighbours_gait_and_monodromy_finds_the_gait_with_one_tan
     ];
     for (name, ability) in cases {
         let d = study(name);
-        let cold_map = CycleMap::new(&ctx, &d, ability).unwrap();
-        let cold = periodic::find_with(&cold_map).unwrap();
+        let (cold, cold_map) = search(&ctx, &d, ability, &Default::default());
         let cold_dp = nalgebra::Matrix6::from_fn(|i, j| cold.monodromy[i][j]);
         for eps in [1e-4, 1e-2] {
             let near = periodic::find_single(&ctx, &neighbour(&d, eps), ability).unwrap();
-            let map = CycleMap::new(&ctx, &d, ability).unwrap();
             let start = periodic::SearchStart {
                 warm: Some(periodic::WarmStart::from(&near)),
                 ..Default::default()
             };
-            let warm = periodic::find_from(&map, &start).unwrap();
+            let (warm, map) = search(&ctx, &d, ability, &start);
             let dx = (Vector6::from_row_slice(&warm.state) - Vector6::from_row_slice(&cold.state))
                 .norm();
             let dp = nalgebra::Matrix6::from_fn(|i, j| warm.monodromy[i][j]);
@@ -239,29 +249,41 @@ fn a_warm_start_from_a_neighbours_gait_and_monodromy_finds_the_gait_with_one_tan
 
 #[test]
 fn a_warm_start_that_fails_hands_over_to_the_reference_start() {
-    // A warm start whose cycle diverges, or that is not a state at all, costs at most its one
-    // cycle: the search then runs from the reference start and finds its gait bit for bit.
+    // A warm start whose cycle diverges, that is not a state at all, or whose DP leaves Newton
+    // no step (DP = I: DP − I singular; a non-finite entry) costs at most its one cycle: the
+    // search then runs from the reference start and finds its gait bit for bit.
     let ctx = SimContext::default_context();
     let d = study("ability30_free_stable_dampers");
-    let cold_map = CycleMap::new(&ctx, &d, 0.3).unwrap();
-    let cold = periodic::find_with(&cold_map).unwrap();
+    let (cold, cold_map) = search(&ctx, &d, 0.3, &Default::default());
     let identity: [[f64; 6]; 6] =
         std::array::from_fn(|i| std::array::from_fn(|j| f64::from(i == j)));
+    let mut not_finite = cold.monodromy;
+    not_finite[2][4] = f64::INFINITY;
+    let far = [1.0, -1.0, 1.0, 40.0, -40.0, 40.0];
+    let near = neighbour_gait_state(&ctx, &d);
     let starts = [
-        // far beyond the divergence limit's reach: the first cycle fails
-        ([1.0, -1.0, 1.0, 40.0, -40.0, 40.0], Some(identity), 1),
-        ([1.0, -1.0, 1.0, 40.0, -40.0, 40.0], None, 1),
+        // the first cycle from here fails (it leaves the divergence limit)
+        (far, Some(identity), 1),
+        (far, None, 1),
         ([f64::NAN, 0.0, 0.0, 0.0, 0.0, 0.0], Some(identity), 0),
+        (near, Some(identity), 1),
+        (near, Some(not_finite), 0),
     ];
     for (state, monodromy, spent) in starts {
-        let map = CycleMap::new(&ctx, &d, 0.3).unwrap();
         let start = periodic::SearchStart {
             warm: Some(periodic::WarmStart { state, monodromy }),
             ..Default::default()
         };
-        let g = periodic::find_from(&map, &start).unwrap();
+        let (g, map) = search(&ctx, &d, 0.3, &start);
         assert_eq!(g.state, cold.state);
         assert_eq!(g.monodromy, cold.monodromy);
         assert_eq!(map.count(), cold_map.count() + spent, "{state:?}");
     }
+}
+
+/// The gait of `d`'s neighbour with springs 1 % stiffer (rad, rad/s).
+fn neighbour_gait_state(ctx: &std::sync::Arc<SimContext>, d: &Design) -> [f64; 6] {
+    periodic::find_single(ctx, &neighbour(d, 1e-2), 0.3)
+        .unwrap()
+        .state
 }
