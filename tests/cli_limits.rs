@@ -351,6 +351,25 @@ fn the_stability_check_and_the_objective_kinds_refuse_bad_input() {
         "`rho_max` = 3",
         "[0.001, 1]",
     );
+    // The warm start belongs to the stable objective, on the job's own case.
+    for args in [
+        &["optimize", "--warm-start", "--evals", "10"][..],
+        &[
+            "optimize",
+            "--objective",
+            "stable",
+            "--robust",
+            "fukuchi",
+            "--warm-start",
+            "--evals",
+            "10",
+        ],
+    ] {
+        let o = run(args);
+        assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+        let e = stderr(&o);
+        assert!(e.contains("`warm_start`") && e.lines().count() == 1, "{e}");
+    }
     refused(
         &run(&[
             "study",

@@ -63,6 +63,11 @@ pub(super) struct OptimizeArgs {
     /// support at the same % of each one's body weight); needs `--objective stable`.
     #[arg(long, value_name = "SET")]
     robust: Option<super::subjects_check::SubjectSet>,
+    /// Start each orbit search of the stable objective at the previous generation's best gait
+    /// (its x* and DP) once that gait is stable within the margin; from the reference start
+    /// when none is found there. Needs `--objective stable`, not `--robust`.
+    #[arg(long)]
+    warm_start: bool,
     /// Restart strategy: none, ipop, bipop.
     #[arg(long)]
     restart: Option<String>,
@@ -149,6 +154,10 @@ fn job_of(a: &OptimizeArgs, case: &Case, trial: bool) -> Result<OptimizeJob> {
             subjects: set.core(),
         });
     }
+    if a.warm_start {
+        job.objective.warm_start = true;
+    }
+    job.objective.check().map_err(Error::Usage)?;
     if let Some(r) = &a.restart {
         job.cmaes.restart = r
             .parse::<RestartStrategy>()

@@ -157,4 +157,28 @@ fn the_job_file_spells_the_objective_kind() {
     // Written and read back, the same.
     let text = serde_json::to_string(&job).unwrap();
     assert_eq!(OptimizeJob::from_json(&text).unwrap(), job);
+    // The warm start is the stable objective's, on the job's own case; absent from the file
+    // unless asked for (the other jobs' files and hashes stay as they were).
+    assert!(!text.contains("warm_start"), "{text}");
+    let job =
+        OptimizeJob::from_json(r#"{"objective": {"kind": "stable", "warm_start": true}}"#).unwrap();
+    assert!(job.objective.warm_start);
+    let text = serde_json::to_string(&job).unwrap();
+    assert!(text.contains(r#""warm_start":true"#), "{text}");
+    assert_eq!(OptimizeJob::from_json(&text).unwrap(), job);
+    for (objective, words) in [
+        (
+            r#"{"kind": "paper", "warm_start": true}"#,
+            "needs `kind: \"stable\"`",
+        ),
+        (
+            r#"{"kind": "stable", "warm_start": true, "robust": {"subjects": "fukuchi"}}"#,
+            "do not go together",
+        ),
+    ] {
+        let e = OptimizeJob::from_json(&format!(r#"{{"objective": {objective}}}"#))
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("warm_start") && e.contains(words), "{e}");
+    }
 }

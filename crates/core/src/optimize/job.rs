@@ -2,13 +2,16 @@
 //! out), the ask/tell loop evaluating each generation in parallel, and the result.
 
 use crate::analysis::fabrication::{self, DamperSpec, SpringSpec};
+use crate::analysis::periodic::WarmStart;
 use crate::analysis::stability::{self, Stability};
 use crate::analysis::subjects::{self, SubjectsSummary};
 use crate::case::Case;
 use crate::json;
 use crate::model::device::DesignFileError;
 use crate::model::{Design, ModelError};
-use crate::optimize::problem::{DesignProblem, ObjectiveKind, ObjectiveSpec};
+use crate::optimize::problem::{
+    DesignProblem, Evaluation, ObjectiveKind, ObjectiveSpec, StableTier,
+};
 use crate::quantity::{self, Named, RunValue};
 use crate::sim::{CycleStats, Simulator};
 use crate::subjects::SubjectSet;
@@ -354,20 +357,37 @@ pub fn run(
     });
     let mut history = Vec::new();
     let mut interrupted = false;
+    // The stable objective's warm start (`ObjectiveSpec::warm_start`; by default every search
+    // starts at the reference): the gait of the best candidate of the last generation that
+    // had one stable within the margin (at first the start design's, when it has one). Chosen
+    // once the whole generation is scored, so the results do not depend on the thread count.
+    let mut warm: Option<WarmStart> = match (&start_eval.tier, &start_eval.gait) {
+        (Some(StableTier::Stable { .. }), Some(g)) if job.objective.warm_start => {
+            Some(WarmStart::from(g))
+        }
+        _ => None,
+    };
     while !es.is_finished() {
         let xs = es.ask();
         if xs.is_empty() {
             break;
         }
-        // Each search starts at the reference. Measured (README: Speed): warm-starting every
-        // search of a generation at the previous one's best gait and its DP saves about a
-        // tenth of the cycles (the candidates' gaits lie a median 0.3–0.75 from it), scores
-        // some candidates on other gaits and saved no time over a job;
-        // `DesignProblem::evaluate_warm` keeps the option.
-        let evals: Vec<(f64, [f64; 3])> = xs
+        let scored: Vec<Evaluation> = xs
             .par_iter()
-            .map(|x| {
-                let e = problem.evaluate(x);
+            .map(|x| problem.evaluate_warm(x, warm.as_ref()))
+            .collect();
+        if job.objective.warm_start {
+            let stable = scored
+                .iter()
+                .filter(|e| matches!(e.tier, Some(StableTier::Stable { .. })))
+                .min_by(|a, b| a.objective.total_cmp(&b.objective));
+            if let Some(g) = stable.and_then(|e| e.gait.as_ref()) {
+                warm = Some(WarmStart::from(g));
+            }
+        }
+        let evals: Vec<(f64, [f64; 3])> = scored
+            .into_iter()
+            .map(|e| {
                 (
                     e.objective,
                     e.summary.map(|s| s.total.rms_deg).unwrap_or([f64::NAN; 3]),

@@ -68,6 +68,14 @@ pub struct ObjectiveSpec {
     /// the files (and a sweep's job hashes) of every other objective are unchanged.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub robust: Option<RobustSpec>,
+    /// The stable objective's orbit searches start at the previous generation's best gait
+    /// (its x* and DP) once that gait is stable within the margin, and from the reference
+    /// start only when none is found from there (`periodic::WarmStart`; default `false`: every
+    /// search starts at the reference). Measured on a 30 000-evaluation job with dampers: a
+    /// quarter fewer cycles per evaluation, 99.9 % of the candidates scored the same (README:
+    /// Speed). Absent from the JSON when `false`, so other jobs' files and hashes are unchanged.
+    #[serde(skip_serializing_if = "std::ops::Not::not")]
+    pub warm_start: bool,
 }
 
 impl Default for ObjectiveSpec {
@@ -77,6 +85,7 @@ impl Default for ObjectiveSpec {
             cycles: 1,
             rho_max: DEFAULT_RHO_MAX,
             robust: None,
+            warm_start: false,
         }
     }
 }
@@ -89,6 +98,33 @@ impl ObjectiveSpec {
             ..ObjectiveSpec::default()
         }
     }
+
+    /// Whether the options go together, in words when they do not: `robust` and
+    /// `warm_start` belong to the stable objective, and a warm start to the job's own case
+    /// (each subject of `robust` has its own gait).
+    pub fn check(&self) -> Result<(), String> {
+        let kind = OBJECTIVE_KINDS[self.kind as usize];
+        if self.robust.is_some() && self.kind != ObjectiveKind::Stable {
+            return Err(format!(
+                "`robust` scores the stable objective on the worst subject: it needs `kind: \
+                 \"stable\"`, not `\"{kind}\"`"
+            ));
+        }
+        if self.warm_start && self.kind != ObjectiveKind::Stable {
+            return Err(format!(
+                "`warm_start` starts the stable objective's orbit searches at the last \
+                 generation's best gait: it needs `kind: \"stable\"`, not `\"{kind}\"`"
+            ));
+        }
+        if self.warm_start && self.robust.is_some() {
+            return Err(
+                "`warm_start` and `robust` do not go together: each subject of the \
+                        robust objective has its own gait"
+                    .into(),
+            );
+        }
+        Ok(())
+    }
 }
 
 /// The job-file form: every field optional, the old `periodic` flag accepted.
@@ -100,6 +136,7 @@ struct ObjectiveFile {
     rho_max: f64,
     periodic: Option<bool>,
     robust: Option<RobustSpec>,
+    warm_start: bool,
 }
 
 impl Default for ObjectiveFile {
@@ -111,6 +148,7 @@ impl Default for ObjectiveFile {
             rho_max: d.rho_max,
             periodic: None,
             robust: None,
+            warm_start: d.warm_start,
         }
     }
 }
@@ -132,19 +170,15 @@ impl TryFrom<ObjectiveFile> for ObjectiveSpec {
                 ))
             }
         };
-        if f.robust.is_some() && kind != ObjectiveKind::Stable {
-            return Err(format!(
-                "`robust` scores the stable objective on the worst subject: it needs `kind: \
-                 \"stable\"`, not `\"{}\"`",
-                OBJECTIVE_KINDS[kind as usize]
-            ));
-        }
-        Ok(ObjectiveSpec {
+        let spec = ObjectiveSpec {
             kind,
             cycles: f.cycles,
             rho_max: f.rho_max,
             robust: f.robust,
-        })
+            warm_start: f.warm_start,
+        };
+        spec.check()?;
+        Ok(spec)
     }
 }
 
