@@ -227,6 +227,10 @@ enum Command {
         /// subjects.json and a table in the report; about 10 s per optimum).
         #[arg(long, value_name = "SET")]
         subjects: Option<subjects_check::SubjectSet>,
+        /// Start the stable jobs' orbit searches at the last generation's best stable gait
+        /// (as `optimize --warm-start`; the snapshot's study starts them at the reference).
+        #[arg(long)]
+        warm_start: bool,
         /// No progress bars.
         #[arg(long)]
         quiet: bool,
@@ -317,6 +321,7 @@ pub fn main() -> ExitCode {
             stable_seeds,
             monte_carlo,
             subjects,
+            warm_start,
             quiet,
             gait,
             case,
@@ -337,6 +342,7 @@ pub fn main() -> ExitCode {
                 monte_carlo_samples: monte_carlo,
                 case,
                 check_subjects: subjects.map(subjects_check::SubjectSet::core),
+                warm_start,
                 ..StudyOptions::default()
             };
             study::run_study(&opts, quiet)

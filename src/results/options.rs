@@ -54,6 +54,11 @@ pub struct StudyOptions {
     /// (`subjects.json`; about 10 s per optimum); `None`: not.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub check_subjects: Option<pelvic_core::subjects::SubjectSet>,
+    /// The stable jobs' orbit searches start at the last generation's best stable gait
+    /// (`ObjectiveSpec::warm_start`); `false` (the default, and the snapshot's): at the
+    /// reference. Absent from study.json when `false`.
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub warm_start: bool,
 }
 
 impl StudyOptions {
@@ -94,6 +99,7 @@ impl Default for StudyOptions {
             monte_carlo_samples: 300,
             case: Case::default(),
             check_subjects: None,
+            warm_start: false,
         }
     }
 }

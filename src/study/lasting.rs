@@ -197,6 +197,7 @@ pub(super) fn run_case(
             pins: pc.pins(setup.bw_n),
             objective: ObjectiveSpec {
                 rho_max: opts.rho_max,
+                warm_start: opts.warm_start,
                 ..ObjectiveSpec::of(ObjectiveKind::Stable)
             },
             dampers,
