@@ -205,8 +205,8 @@ impl DesignProblem {
     /// [`DesignProblem::evaluate`], the stable objective's orbit search warm-started at
     /// `warm` (a state near the design's periodic gait, e.g. a nearby design's gait and its
     /// monodromy matrix): the search starts there, and from the reference start only when it
-    /// finds no gait from it. The optimizer's jobs do not use it (it can land on another gait
-    /// than the reference start's search). The other objectives ignore it.
+    /// finds no gait from it. A job uses it with [`ObjectiveSpec::warm_start`] (it can land on
+    /// another gait than the reference start's search). The other objectives ignore it.
     pub fn evaluate_warm(&self, x: &[f64], warm: Option<&periodic::WarmStart>) -> Evaluation {
         let full = self.expand(x);
         let violation = self.keep_out_violation(&full);
@@ -254,7 +254,7 @@ impl DesignProblem {
 
     /// The stable-design objective (docs/MODEL.md §9.3; tiers in [`StableTier`]): the cycle from
     /// the reference start, the periodic gait (its search reuses that cycle, and starts at
-    /// `warm` when that is closer), its radius, tracking over one cycle from x* (the search's
+    /// `warm` when given), its radius, tracking over one cycle from x* (the search's
     /// own last cycle there when it ended on x*). `sim` is the design's simulator at the
     /// reference start.
     pub(crate) fn evaluate_stable(
