@@ -4,6 +4,8 @@
 //! scaled by body weight here), its job-file spelling and refusals, and a tiny robust
 //! optimization: the same at 1 and 2 threads, and no worse than its start.
 
+mod threads;
+
 use std::collections::BTreeMap;
 use std::sync::atomic::AtomicBool;
 
@@ -206,11 +208,7 @@ fn a_tiny_robust_optimization_is_the_same_at_any_thread_count_and_no_worse_than_
     job.cmaes.seed = 3;
     let stop = AtomicBool::new(false);
     let run = |threads: usize| {
-        rayon::ThreadPoolBuilder::new()
-            .num_threads(threads)
-            .build()
-            .unwrap()
-            .install(|| job::run(&job, &mut |_| {}, &stop).unwrap())
+        threads::on_threads(threads, || job::run(&job, &mut |_| {}, &stop).unwrap())
     };
     let one = run(1);
     let two = run(2);

@@ -2,6 +2,8 @@
 //! tolerances): what it reports for a damped stable gait and an undamped unstable one, the box
 //! of its starts, and the same report whatever the thread count.
 
+mod threads;
+
 use pelvic_core::analysis::robustness::{self, RobustnessSpec};
 use pelvic_core::case::Case;
 use pelvic_core::model::Design;
@@ -46,11 +48,9 @@ fn a_damped_gait_holds_and_an_undamped_one_does_not_whatever_the_threads() {
     let case = Case::default();
     let damped = design("ability30_free", 30.0);
     let run = |threads: usize| {
-        rayon::ThreadPoolBuilder::new()
-            .num_threads(threads)
-            .build()
-            .unwrap()
-            .install(|| robustness::check(&case, &damped, 0.3, &spec).unwrap())
+        threads::on_threads(threads, || {
+            robustness::check(&case, &damped, 0.3, &spec).unwrap()
+        })
     };
     let (one, two) = (run(1), run(2));
     assert_eq!(one, two, "bit-identical across thread counts");

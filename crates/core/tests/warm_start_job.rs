@@ -2,6 +2,8 @@
 //! §9.2): each generation's orbit searches start at the last generation's best stable gait.
 //! Checked against the reference start's scoring and across thread counts.
 
+mod threads;
+
 use pelvic_core::model::Design;
 use pelvic_core::optimize::job::{self, OptimizeJob, OptimizeResult};
 use pelvic_core::optimize::problem::{DesignProblem, ObjectiveKind, ObjectiveSpec};
@@ -34,11 +36,9 @@ fn job(warm_start: bool, start: &std::path::Path) -> OptimizeJob {
 }
 
 fn run(job: &OptimizeJob, threads: usize) -> OptimizeResult {
-    rayon::ThreadPoolBuilder::new()
-        .num_threads(threads)
-        .build()
-        .unwrap()
-        .install(|| job::run(job, &mut |_| {}, &AtomicBool::new(false)).unwrap())
+    threads::on_threads(threads, || {
+        job::run(job, &mut |_| {}, &AtomicBool::new(false)).unwrap()
+    })
 }
 
 /// The start design's file (removed on drop).
