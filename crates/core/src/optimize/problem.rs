@@ -28,6 +28,9 @@ pub struct Evaluation {
     pub gait: Option<PeriodicGait>,
     /// The stable objective's tier (`None` for the other objectives).
     pub tier: Option<StableTier>,
+    /// Simulated at the problem's search step ([`DesignProblem::with_search_step`]); `false`
+    /// at the case's step, and for designs refused before simulating.
+    pub at_search_step: bool,
 }
 
 /// A design problem: which values are free, their bounds, and how a design is scored.
@@ -52,7 +55,24 @@ pub struct DesignProblem {
     /// The robust objective's subjects (`optimize::robust`; built by
     /// [`DesignProblem::for_case`]); `None` for every other objective.
     pub subjects: Option<Arc<crate::optimize::robust::SubjectCases>>,
+    /// The search step's context ([`DesignProblem::with_search_step`]): the same model at a
+    /// larger integrator step, used for each candidate that it resolves
+    /// ([`SEARCH_MAX_H_RATE`]); `None`: every candidate at `ctx`'s step.
+    pub search_ctx: Option<Arc<SimContext>>,
 }
+
+/// The largest h·|λ|_bound at which a candidate runs at the search step
+/// ([`DesignProblem::with_search_step`]), with h the search step (s) and |λ|_bound the bound on
+/// its fastest linear rate (1/s, `Simulator::fastest_rate_bound_per_s`, 1.0–1.4× above the
+/// largest |λ| on the study's optima): 2. RK4 is stable to |hλ| ≈ 2.8. Measured at a search
+/// step of 14.4 ms (twice the default) on 577 designs around the study's 15 damped stable
+/// optima (each free value moved by up to a quarter of its box), the stable objective at the
+/// two steps: below h·|λ|_bound = 2.5 the same tier for every design, the objective within
+/// 3.6e-4 relative (1.6e-3 for diverged runs, whose failure time moves) and ρ within 1e-4;
+/// from 2.5 on, tiers flip and costs differ by orders of magnitude. On the 20 stable optima
+/// themselves: ρ within 1e-4 wherever admitted; the one refused (h·|λ|_bound 4.1) has ρ
+/// 0.3296 against 0.3423 at 7.2 ms, and at 18 ms it diverges.
+pub const SEARCH_MAX_H_RATE: f64 = 2.0;
 
 impl DesignProblem {
     /// A damper-free problem ([`DesignProblem::with_dampers`] with `dampers` false): the
@@ -148,7 +168,53 @@ impl DesignProblem {
             lower,
             upper,
             subjects: None,
+            search_ctx: None,
         })
+    }
+
+    /// The problem with its candidates run at the larger step `search_ctx` (the same model
+    /// and settings, another `max_step_s`) wherever that step resolves them: RK4 at the search
+    /// step h on a candidate whose fastest-rate bound is |λ|_bound when h·|λ|_bound ≤
+    /// [`SEARCH_MAX_H_RATE`], at `ctx`'s step otherwise (or when the bound cannot be taken).
+    /// Its scores differ from `ctx`'s by the integrator's error at h (on the study's optima
+    /// ≤ 6e-4 relative in the paper's objective at twice the default step): a job scores
+    /// its optimum again at `ctx`'s step.
+    pub fn with_search_step(self, search_ctx: Arc<SimContext>) -> Self {
+        DesignProblem {
+            search_ctx: Some(search_ctx),
+            ..self
+        }
+    }
+
+    /// The problem with every candidate at `ctx`'s step (its search step removed).
+    pub fn at_case_step(&self) -> Self {
+        DesignProblem {
+            search_ctx: None,
+            ..self.clone()
+        }
+    }
+
+    /// Whether `sim` runs at the search step.
+    fn at_search_step(&self, sim: &Simulator) -> bool {
+        self.search_ctx
+            .as_ref()
+            .is_some_and(|c| Arc::ptr_eq(c, sim.context()))
+    }
+
+    /// The simulator of `design` at the reference start: at the search step when the problem
+    /// has one that resolves the design ([`DesignProblem::with_search_step`]), else at
+    /// `ctx`'s step.
+    fn simulator(&self, design: &Design) -> Result<Simulator, ModelError> {
+        if let Some(coarse) = &self.search_ctx {
+            let sim = Simulator::new(coarse.clone(), design, self.ability, 0.0)?;
+            let resolves = sim
+                .fastest_rate_bound_per_s()
+                .is_ok_and(|rate| crate::sim::step_resolves(coarse, rate, SEARCH_MAX_H_RATE));
+            if resolves {
+                return Ok(sim);
+            }
+        }
+        Simulator::new(self.ctx.clone(), design, self.ability, 0.0)
     }
 
     /// Bounds of the free values.
@@ -220,6 +286,7 @@ impl DesignProblem {
             periodic_penalty: 0.0,
             gait: None,
             tier: None,
+            at_search_step: false,
         };
         if violation > 0.0 {
             return refused(violation / KEEP_OUT_RADIUS_M);
@@ -231,7 +298,7 @@ impl DesignProblem {
         if let Some(subjects) = &self.subjects {
             return subjects.evaluate(self, &design);
         }
-        let mut sim = match Simulator::new(self.ctx.clone(), &design, self.ability, 0.0) {
+        let mut sim = match self.simulator(&design) {
             Ok(s) => s,
             Err(_) => return refused(1.0),
         };
@@ -249,6 +316,7 @@ impl DesignProblem {
             periodic_penalty: penalty,
             gait: None,
             tier: None,
+            at_search_step: self.at_search_step(&sim),
         }
     }
 
@@ -263,8 +331,12 @@ impl DesignProblem {
         mut sim: Simulator,
         warm: Option<&periodic::WarmStart>,
     ) -> Evaluation {
-        let period = self.ctx.model.period();
-        let (j_cap, rho_max) = (self.ctx.j_cap, self.spec.rho_max);
+        // The candidate's context: the search step's or the case's (`simulator`); the
+        // same model, period and J_cap.
+        let ctx = sim.context().clone();
+        let at_search_step = self.at_search_step(&sim);
+        let period = ctx.model.period();
+        let (j_cap, rho_max) = (ctx.j_cap, self.spec.rho_max);
         let mut from_x = sim.clone();
         let first = sim.run_cycles(1, None);
         let done = |tier: StableTier, summary: RunSummary, gait: Option<PeriodicGait>| Evaluation {
@@ -273,6 +345,7 @@ impl DesignProblem {
             periodic_penalty: 0.0,
             gait,
             tier: Some(tier),
+            at_search_step,
         };
         if first.failure.is_some() {
             let tier = StableTier::Diverged {
@@ -283,7 +356,7 @@ impl DesignProblem {
         let no_orbit = StableTier::NoOrbit {
             smallest_residual: f64::INFINITY,
         };
-        let Ok(map) = periodic::CycleMap::new(&self.ctx, design, self.ability) else {
+        let Ok(map) = periodic::CycleMap::new(&ctx, design, self.ability) else {
             return done(no_orbit, first, None);
         };
         let start = periodic::SearchStart {

@@ -73,6 +73,7 @@ impl SubjectCases {
                     periodic_penalty: 0.0,
                     gait: None,
                     tier: None,
+                    at_search_step: false,
                 };
             };
             let mut e = s.problem.evaluate_stable(&d, sim, None);
@@ -88,6 +89,7 @@ impl SubjectCases {
             periodic_penalty: 0.0,
             gait: None,
             tier: None,
+            at_search_step: false,
         })
     }
 }

@@ -18,6 +18,7 @@ mod output;
 mod run;
 mod simulator;
 mod step_check;
+mod stiffness;
 mod table;
 
 pub use crate::model::dynamics::TimeSample;
@@ -27,4 +28,5 @@ pub use model_exchange::{ME_ANGLE_INDICATORS, ME_STATES};
 pub use output::{Output, Outputs};
 pub use run::{CycleStats, RunSummary, Status};
 pub use simulator::{SimSnapshot, Simulator};
+pub use stiffness::{rate_bound_per_s, step_resolves, RATE_SAMPLES};
 pub use table::{GaitTable, GAIT_TABLE_BUDGET_BYTES};
