@@ -370,6 +370,28 @@ fn the_stability_check_and_the_objective_kinds_refuse_bad_input() {
         let e = stderr(&o);
         assert!(e.contains("`warm_start`") && e.lines().count() == 1, "{e}");
     }
+    // The search step: inside its bounds, not below the case's step, not with `robust`.
+    refused(
+        &run(&["optimize", "--search-step", "1e-9", "--evals", "10"]),
+        "`search_step` = 0.000000001 s",
+        "[0.000001, 0.1] s",
+    );
+    refused(
+        &run(&["optimize", "--search-step", "0.001", "--evals", "10"]),
+        "`search_step`",
+        "smaller than the case's max_step",
+    );
+    refused(
+        &run(&[
+            "study",
+            "--search-step",
+            "1e-9",
+            "--out",
+            temp("study-step").to_str().unwrap(),
+        ]),
+        "`search_step` = 0.000000001 s",
+        "[0.000001, 0.1] s",
+    );
     refused(
         &run(&[
             "study",

@@ -231,6 +231,10 @@ enum Command {
         /// (as `optimize --warm-start`; the snapshot's study starts them at the reference).
         #[arg(long)]
         warm_start: bool,
+        /// The search step of every optimization (s; as `optimize --search-step`): the
+        /// candidates it resolves run at it, each optimum is scored again at the case's step.
+        #[arg(long, value_name = "S")]
+        search_step: Option<f64>,
         /// No progress bars.
         #[arg(long)]
         quiet: bool,
@@ -322,6 +326,7 @@ pub fn main() -> ExitCode {
             monte_carlo,
             subjects,
             warm_start,
+            search_step,
             quiet,
             gait,
             case,
@@ -343,6 +348,7 @@ pub fn main() -> ExitCode {
                 case,
                 check_subjects: subjects.map(subjects_check::SubjectSet::core),
                 warm_start,
+                search_step_s: search_step,
                 ..StudyOptions::default()
             };
             study::run_study(&opts, quiet)

@@ -68,6 +68,11 @@ pub(super) struct OptimizeArgs {
     /// when none is found there. Needs `--objective stable`, not `--robust`.
     #[arg(long)]
     warm_start: bool,
+    /// The search step (s; e.g. 0.0144, twice the default step): each candidate whose
+    /// fastest linear rate it resolves runs at this RK4 step, the others at the case's; the
+    /// optimum is scored again at the case's step (docs/MODEL.md, "Search step").
+    #[arg(long, value_name = "S")]
+    search_step: Option<f64>,
     /// Restart strategy: none, ipop, bipop.
     #[arg(long)]
     restart: Option<String>,
@@ -157,6 +162,9 @@ fn job_of(a: &OptimizeArgs, case: &Case, trial: bool) -> Result<OptimizeJob> {
     if a.warm_start {
         job.objective.warm_start = true;
     }
+    if let Some(h) = a.search_step {
+        job.search_step_s = Some(h);
+    }
     job.objective.check().map_err(Error::Usage)?;
     if let Some(r) = &a.restart {
         job.cmaes.restart = r
@@ -182,6 +190,13 @@ pub(super) fn optimize(a: OptimizeArgs, case: &Case, trial: bool) -> Result<()> 
         res.evaluations_per_second().map_or("–".into(), |v| format!("{v:.0}")),
         if res.interrupted { " (interrupted: best so far)" } else { "" }
     );
+    if let Some(s) = &res.search {
+        say!(
+            "search at a {:.1} ms step ({:.0} % of the evaluations; the others at the case's {:.1} ms): its best {:.4e}; its {} latest improvements scored again at the case's step: the optimum is {}",
+            s.step_s * 1e3, 100.0 * s.share_at_search_step, job.case.max_step_s * 1e3, s.objective, s.rescored,
+            if s.rescored_rank == 0 { "the search's best".to_string() } else { format!("improvement {} before it", s.rescored_rank) }
+        );
+    }
     say!(
         "stability over {} cycles: {} completed, Floquet radius: {}",
         res.stability.cycles,

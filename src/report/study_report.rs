@@ -68,6 +68,26 @@ pub fn study_report_with(
         r.cases.first().map(|c| c.1.job.cmaes.max_evals).unwrap_or(0), o.budget, o.seed, r.wall_time_s, rayon::current_num_threads()
     ));
     d.p(&gait_paragraph(&o.case));
+    let search_share = |set: &[(PaperCase, OptimizeResult)]| {
+        set.iter()
+            .filter_map(|(_, res)| res.search.as_ref().map(|s| s.share_at_search_step))
+            .collect::<Vec<f64>>()
+    };
+    if let Some(h) = o.search_step_s {
+        let shares: Vec<f64> = [&r.cases, &r.periodic_cases, &r.stable_cases]
+            .into_iter()
+            .flat_map(|set| search_share(set))
+            .collect();
+        let (lo, hi) = shares
+            .iter()
+            .fold((1.0f64, 0.0f64), |(a, b), &v| (a.min(v), b.max(v)));
+        d.p(&format!(
+            "Search step {:.1} ms (`--search-step`, docs/MODEL.md \"Search step\"): each optimizer ran the candidates whose fastest linear mode that step resolves at it ({}), the others at the case's {:.1} ms; every optimum, and every number below, is scored again at the case's step.",
+            h * 1e3,
+            if shares.is_empty() { "no job ran".to_string() } else { format!("{:.0}–{:.0} % of each job's evaluations", 100.0 * lo, 100.0 * hi) },
+            o.case.max_step_s * 1e3
+        ));
+    }
     if let Some(not_run) = &r.interrupted {
         d.p(&format!(
             "**Interrupted (Ctrl-C).** The cases below ran (one stopped early keeps the best design found when it was stopped: `interrupted` in its result file); not run: {}.",

@@ -59,6 +59,11 @@ pub struct StudyOptions {
     /// reference. Absent from study.json when `false`.
     #[serde(default, skip_serializing_if = "std::ops::Not::not")]
     pub warm_start: bool,
+    /// The search step of every optimization of the study (s; `OptimizeJob::search_step_s`):
+    /// the candidates it resolves run at it, each optimum is scored again at the case's step.
+    /// `None`: the case's step throughout. Absent from study.json when `None`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub search_step_s: Option<f64>,
 }
 
 impl StudyOptions {
@@ -79,6 +84,15 @@ impl StudyOptions {
             Named::Run(RunValue::MonteCarloSamples),
             self.monte_carlo_samples as u64,
         )?;
+        if let Some(h) = self.search_step_s {
+            // As every job checks it (its bounds, not below the case's step).
+            pelvic_core::optimize::job::OptimizeJob {
+                case: self.case.clone(),
+                search_step_s: Some(h),
+                ..Default::default()
+            }
+            .validate()?;
+        }
         Ok(())
     }
 }
@@ -100,6 +114,7 @@ impl Default for StudyOptions {
             case: Case::default(),
             check_subjects: None,
             warm_start: false,
+            search_step_s: None,
         }
     }
 }

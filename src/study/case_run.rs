@@ -54,6 +54,7 @@ pub(super) fn run_case(
         stability_cycles: opts.stability_cycles,
         rods: None,
         check_subjects: None,
+        search_step_s: opts.search_step_s,
     };
     log(&format!(
         "case {name}: ability {:.0} %, {} evaluations",

@@ -211,6 +211,7 @@ pub(super) fn run_case(
             stability_cycles: opts.stability_cycles,
             rods: None,
             check_subjects: None,
+            search_step_s: opts.search_step_s,
         };
         let Some(start) = warm_start(setup, &template, &candidates)? else {
             continue;

@@ -494,9 +494,11 @@ pub enum RunValue {
     StableSeeds,
     /// Rods of the device an optimization searches (a job's `rods`, `optimize --rods`).
     Rods,
+    /// The optimizer's search step (s): the largest RK4 step of the candidates it resolves.
+    SearchStep,
 }
 
-const RUN_QUANTITIES: [Quantity; 10] = [
+const RUN_QUANTITIES: [Quantity; 11] = [
     setting("cycles", "cycles", Unit::One, 1.0, 1000.0, "run", "gait cycles simulated (1000 cycles ≈ 24 min of walking: a recorded run of that length holds about 200 000 rows)"),
     setting("evaluations", "evaluations", Unit::One, 1.0, 1e8, "run", "evaluations of the objective over all restarts (1e8 ≈ 8 h of one-cycle runs on one core)"),
     setting("population", "λ", Unit::One, 2.0, 10_000.0, "run", "population size of the optimizer's first run (default 4 + ⌊3 ln n⌋)"),
@@ -507,6 +509,7 @@ const RUN_QUANTITIES: [Quantity; 10] = [
     setting("rho_max", "ρ_max", Unit::One, 1e-3, 1.0, "run", "the stable objective's margin on the Floquet radius: a periodic gait with ρ ≤ ρ_max beats every gait with ρ > ρ_max (default 0.8)"),
     setting("stable_seeds", "seeds", Unit::One, 1.0, 100.0, "run", "seeds the study runs its damped stable-objective job with, one job each (default 1; the report shows their spread)"),
     setting("rods", "n", Unit::One, 1.0, crate::model::device::MAX_RODS as f64, "run", "rods of the device an optimization searches, each in Table 1's box: the start design's first n rods, padded with inactive ones (default the start design's own count; the paper's is 6)"),
+    setting("search_step", "h_search", Unit::S, 1e-6, 0.1, "run", "largest RK4 step of the optimizer's search, for each candidate it resolves (h_search·|λ|_bound ≤ 2; the others at the case's step), not below the case's step; the optimum is scored again at the case's step (default: the case's step)"),
 ];
 
 impl RunValue {

@@ -93,6 +93,13 @@ pub enum ModelError {
         /// What is wrong, naming the file or the subject.
         reason: String,
     },
+    /// A job's options that do not go together (e.g. a warm start outside the stable
+    /// objective), in words.
+    #[error("{reason}")]
+    Options {
+        /// Which options, and why.
+        reason: String,
+    },
     /// A spring became shorter than the minimum length: its direction is undefined.
     #[error("spring of rod {rod} collapsed at t = {time_s:.6} s (length {length_m:.3e} m < {min_length_m} m)")]
     SpringCollapsed {

@@ -66,7 +66,20 @@ pub struct OptimizeJob {
     /// jobs' files and hashes are unchanged.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub check_subjects: Option<SubjectSet>,
+    /// The search step h_search (s; `quantity::RunValue::SearchStep`): the largest RK4 step of
+    /// every candidate it resolves (`DesignProblem::with_search_step`; the others run at the
+    /// case's `max_step_s`), not below the case's step. The optimum is scored again at the
+    /// case's step: the result's numbers are the case's, its `search` says what the search
+    /// saw. Absent (the default): every candidate at the case's step, and the job is written
+    /// (and hashed) as before the key existed.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub search_step_s: Option<f64>,
 }
+
+/// Improvements of the best design (the latest ones) that a job with a search step scores
+/// again at the case's step, keeping the best there: the search presses its optimum against
+/// the stable objective's margin ρ_max, where the case's step can put it just outside.
+pub const RESCORED_IMPROVEMENTS: usize = 8;
 
 impl Default for OptimizeJob {
     fn default() -> Self {
@@ -87,6 +100,7 @@ impl Default for OptimizeJob {
             stability_cycles: 10,
             rods: None,
             check_subjects: None,
+            search_step_s: None,
         }
     }
 }
@@ -141,6 +155,30 @@ impl OptimizeJob {
         )?;
         if let Some(n) = self.rods {
             quantity::check_count(Named::Run(RunValue::Rods), n as u64)?;
+        }
+        self.objective
+            .check()
+            .map_err(|reason| ModelError::Options { reason })?;
+        if let Some(h) = self.search_step_s {
+            let q = Named::Run(RunValue::SearchStep);
+            quantity::check_admissible(q, h)?;
+            if h < self.case.max_step_s {
+                return Err(ModelError::InvalidParameter {
+                    name: q.to_string(),
+                    value: h,
+                    reason: format!(
+                        "the search step must not be smaller than the case's max_step ({} s)",
+                        self.case.max_step_s
+                    ),
+                });
+            }
+            if self.objective.robust.is_some() {
+                return Err(ModelError::Options {
+                    reason: "`search_step_s` and the objective's `robust` do not go together: \
+                             each subject of the robust objective runs at its own case's step"
+                        .into(),
+                });
+            }
         }
         self.case.check_work(
             "the optimization",
@@ -275,6 +313,27 @@ pub struct OptimizeResult {
     /// The optimum on each subject of the job's `check_subjects` (`None` without).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub subjects: Option<SubjectsSummary>,
+    /// What the search at the job's `search_step_s` saw (`None` without one). The fields
+    /// above are the case's step's: the optimum and the start scored again there.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub search: Option<SearchReport>,
+}
+
+/// The search step's side of a job run with `search_step_s`.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct SearchReport {
+    /// The search step (s).
+    pub step_s: f64,
+    /// Share of the evaluations run at the search step (the others' designs it does not
+    /// resolve ran at the case's step).
+    pub share_at_search_step: f64,
+    /// The search's best objective, as the search scored it (of improvement 0 below).
+    pub objective: f64,
+    /// Improvements of the best design scored again at the case's step (the latest
+    /// [`RESCORED_IMPROVEMENTS`] at most); the optimum is the best of them there.
+    pub rescored: usize,
+    /// Which of them is the optimum: 0 the search's own best, 1 the improvement before it, …
+    pub rescored_rank: usize,
 }
 
 impl OptimizeResult {
@@ -327,6 +386,17 @@ pub fn run(
     if problem.free.is_empty() {
         return Err(JobError::AllPinned);
     }
+    // The search step's context (the same case at the larger step), when asked for.
+    let problem = match job.search_step_s {
+        Some(h) => {
+            let coarse = Case {
+                max_step_s: h,
+                ..job.case.clone()
+            };
+            problem.with_search_step(coarse.context(true)?)
+        }
+        None => problem,
+    };
     let (lo, hi) = problem.free_bounds();
     let mut x0 = problem.free_start();
     // A start inside the keep-out has its free anchor coordinates moved out radially (an anchor
@@ -355,6 +425,9 @@ pub fn run(
             .map_or([f64::NAN; 3], |s| s.total.rms_deg);
         (start_x, start_eval.objective, rms)
     });
+    // The latest improvements of `best` (oldest first), for the rescoring at the case's step.
+    let mut improvements: Vec<Vec<f64>> = best.iter().map(|b| b.0.clone()).collect();
+    let (mut evaluated, mut at_search_step) = (0u64, 0u64);
     let mut history = Vec::new();
     let mut interrupted = false;
     // The stable objective's warm start (`ObjectiveSpec::warm_start`; by default every search
@@ -376,6 +449,8 @@ pub fn run(
             .par_iter()
             .map(|x| problem.evaluate_warm(x, warm.as_ref()))
             .collect();
+        evaluated += scored.len() as u64;
+        at_search_step += scored.iter().filter(|e| e.at_search_step).count() as u64;
         if job.objective.warm_start {
             let stable = scored
                 .iter()
@@ -397,6 +472,10 @@ pub fn run(
         for (x, (f, rms)) in xs.iter().zip(&evals) {
             if best.as_ref().is_none_or(|b| *f < b.1) {
                 best = Some((x.clone(), *f, *rms));
+                if improvements.len() == RESCORED_IMPROVEMENTS {
+                    improvements.remove(0);
+                }
+                improvements.push(x.clone());
             }
         }
         let costs: Vec<f64> = evals.iter().map(|(f, _)| f.max(1e-300).log10()).collect();
@@ -419,7 +498,38 @@ pub fn run(
         }
     }
     let wall_time_s = t_start.elapsed().as_secs_f64();
-    let (bx, bf, _) = best.ok_or(JobError::NoEvaluation)?;
+    let (mut bx, mut bf, _) = best.ok_or(JobError::NoEvaluation)?;
+    let mut start_objective = start_eval.objective;
+    // With a search step: the latest improvements scored again at the case's step, newest
+    // first, the best there (the first of equal ones) is the optimum.
+    let search = match job.search_step_s {
+        Some(step_s) => {
+            let fine = problem.at_case_step();
+            let rescored: Vec<f64> = improvements
+                .par_iter()
+                .rev()
+                .map(|x| fine.evaluate(x).objective)
+                .collect();
+            let (rank, f) = rescored
+                .iter()
+                .enumerate()
+                .min_by(|a, b| a.1.total_cmp(b.1))
+                .map(|(i, f)| (i, *f))
+                .ok_or(JobError::NoEvaluation)?;
+            let search_objective = bf;
+            bx = improvements[improvements.len() - 1 - rank].clone();
+            bf = f;
+            start_objective = fine.evaluate(&problem.free_start()).objective;
+            Some(SearchReport {
+                step_s,
+                share_at_search_step: at_search_step as f64 / evaluated.max(1) as f64,
+                objective: search_objective,
+                rescored: rescored.len(),
+                rescored_rank: rank,
+            })
+        }
+        None => None,
+    };
     let design = problem.design(&bx);
     // The paper's one-cycle view of the optimum, its trajectory and its springs.
     let mut sim = Simulator::new(ctx.clone(), &design, job.ability, 0.0)?;
@@ -442,7 +552,7 @@ pub fn run(
         support_fraction_bw: design.f_g_n / ctx.model.body_weight_n(),
         design,
         objective: bf,
-        start_objective: start_eval.objective,
+        start_objective,
         one_cycle: CycleStats {
             objective: one.objective,
             ..one.total
@@ -462,6 +572,7 @@ pub fn run(
         springs,
         dampers,
         subjects,
+        search,
     })
 }
 
