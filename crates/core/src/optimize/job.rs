@@ -317,6 +317,12 @@ pub struct OptimizeResult {
     /// above are the case's step's: the optimum and the start scored again there.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub search: Option<SearchReport>,
+    /// The optimum's periodic gait as the stable objective scored it (its x* and DP; `None`
+    /// for the other objectives or without a gait). Not written: with the warm start it is
+    /// where the checks that follow start their orbit search
+    /// ([`crate::analysis::robustness::check_warm`]).
+    #[serde(skip)]
+    pub gait: Option<WarmStart>,
 }
 
 /// The search step's side of a job run with `search_step_s`.
@@ -425,9 +431,15 @@ pub fn run(
             .map_or([f64::NAN; 3], |s| s.total.rms_deg);
         (start_x, start_eval.objective, rms)
     });
-    // The latest improvements of `best` (oldest first), for the rescoring at the case's step.
-    let mut improvements: Vec<Vec<f64>> = best.iter().map(|b| b.0.clone()).collect();
+    // The latest improvements of `best` (oldest first) and their gaits, for the rescoring at
+    // the case's step.
+    let mut improvements: Vec<(Vec<f64>, Option<WarmStart>)> = best
+        .iter()
+        .map(|b| (b.0.clone(), start_eval.gait.as_ref().map(WarmStart::from)))
+        .collect();
     let (mut evaluated, mut at_search_step) = (0u64, 0u64);
+    // The best design's periodic gait (the stable objective's), for its stability check.
+    let mut best_gait: Option<WarmStart> = start_eval.gait.as_ref().map(WarmStart::from);
     let mut history = Vec::new();
     let mut interrupted = false;
     // The stable objective's warm start (`ObjectiveSpec::warm_start`; by default every search
@@ -460,23 +472,24 @@ pub fn run(
                 warm = Some(WarmStart::from(g));
             }
         }
-        let evals: Vec<(f64, [f64; 3])> = scored
-            .into_iter()
-            .map(|e| {
-                (
-                    e.objective,
-                    e.summary.map(|s| s.total.rms_deg).unwrap_or([f64::NAN; 3]),
-                )
-            })
-            .collect();
-        for (x, (f, rms)) in xs.iter().zip(&evals) {
-            if best.as_ref().is_none_or(|b| *f < b.1) {
-                best = Some((x.clone(), *f, *rms));
-                if improvements.len() == RESCORED_IMPROVEMENTS {
-                    improvements.remove(0);
+        let mut evals: Vec<(f64, [f64; 3])> = Vec::with_capacity(scored.len());
+        for (x, e) in xs.iter().zip(&scored) {
+            let rms = e
+                .summary
+                .as_ref()
+                .map_or([f64::NAN; 3], |s| s.total.rms_deg);
+            let f = e.objective;
+            if best.as_ref().is_none_or(|b| f < b.1) {
+                best = Some((x.clone(), f, rms));
+                best_gait = e.gait.as_ref().map(WarmStart::from);
+                if problem.search_ctx.is_some() {
+                    if improvements.len() == RESCORED_IMPROVEMENTS {
+                        improvements.remove(0);
+                    }
+                    improvements.push((x.clone(), e.gait.as_ref().map(WarmStart::from)));
                 }
-                improvements.push(x.clone());
             }
+            evals.push((f, rms));
         }
         let costs: Vec<f64> = evals.iter().map(|(f, _)| f.max(1e-300).log10()).collect();
         es.tell(&costs)?;
@@ -501,23 +514,30 @@ pub fn run(
     let (mut bx, mut bf, _) = best.ok_or(JobError::NoEvaluation)?;
     let mut start_objective = start_eval.objective;
     // With a search step: the latest improvements scored again at the case's step, newest
-    // first, the best there (the first of equal ones) is the optimum.
+    // first, the best there (the first of equal ones) is the optimum. With the warm start
+    // each orbit search starts at the gait the search found for it (a design may have more
+    // than one periodic gait, and the warm start is how the search found this one).
     let search = match job.search_step_s {
         Some(step_s) => {
             let fine = problem.at_case_step();
-            let rescored: Vec<f64> = improvements
+            let warm_start = job.objective.warm_start;
+            let rescored: Vec<Evaluation> = improvements
                 .par_iter()
                 .rev()
-                .map(|x| fine.evaluate(x).objective)
+                .map(|(x, gait)| {
+                    let warm = gait.as_ref().filter(|_| warm_start);
+                    fine.evaluate_warm(x, warm)
+                })
                 .collect();
             let (rank, f) = rescored
                 .iter()
                 .enumerate()
-                .min_by(|a, b| a.1.total_cmp(b.1))
-                .map(|(i, f)| (i, *f))
+                .min_by(|a, b| a.1.objective.total_cmp(&b.1.objective))
+                .map(|(i, e)| (i, e.objective))
                 .ok_or(JobError::NoEvaluation)?;
+            best_gait = rescored[rank].gait.as_ref().map(WarmStart::from);
             let search_objective = bf;
-            bx = improvements[improvements.len() - 1 - rank].clone();
+            bx = improvements[improvements.len() - 1 - rank].0.clone();
             bf = f;
             start_objective = fine.evaluate(&problem.free_start()).objective;
             Some(SearchReport {
@@ -537,7 +557,12 @@ pub fn run(
     let one = sim.run_cycles(1, Some(&mut rows));
     let springs = fabrication::springs(&sim, &rows);
     let dampers = fabrication::dampers(&sim, &rows);
-    let stability = stability::analyze(&ctx, &design, job.ability, job.stability_cycles);
+    // With the warm start, the stability check's orbit search starts at the optimum's gait:
+    // a design can have several periodic gaits, and the one the objective scored is the one
+    // to report (from the reference start Newton may find another).
+    let gait = best_gait;
+    let warm = gait.as_ref().filter(|_| job.objective.warm_start);
+    let stability = stability::analyze_warm(&ctx, &design, job.ability, job.stability_cycles, warm);
     let subjects = match job.check_subjects {
         Some(set) if !interrupted => {
             let spec = subjects::light_spec();
@@ -573,6 +598,7 @@ pub fn run(
         dampers,
         subjects,
         search,
+        gait,
     })
 }
 
