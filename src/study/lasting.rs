@@ -68,7 +68,12 @@ fn row(
         seed: setup.opts.seed,
         ..RobustnessSpec::default()
     };
-    let robustness = robustness::check(&setup.opts.case, design, pc.ability, &spec)?;
+    // A warm-started job's optimum: its gait sought where the job's objective found it.
+    let warm = job
+        .as_ref()
+        .and_then(|(j, _)| j.gait.as_ref())
+        .filter(|_| setup.opts.warm_start);
+    let robustness = robustness::check_warm(&setup.opts.case, design, pc.ability, &spec, warm)?;
     let gait = robustness
         .gait
         .as_ref()

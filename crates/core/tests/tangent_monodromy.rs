@@ -287,3 +287,52 @@ fn neighbour_gait_state(ctx: &std::sync::Arc<SimContext>, d: &Design) -> [f64; 6
         .unwrap()
         .state
 }
+
+/// The stable gait of `tests/data/two_gaits.design.json` (rad, rad/s; its README).
+const TWO_GAITS_STABLE_STATE: [f64; 6] = [
+    0.1533907355099489,
+    -0.5951170192024704,
+    -0.07490202640369711,
+    0.688218370543965,
+    0.3160166241828226,
+    -0.5187135549781128,
+];
+
+#[test]
+fn find_warm_reports_the_gait_it_is_started_at() {
+    // A design with two periodic gaits: Newton from the reference start finds an unstable
+    // one; started near the stable one (the gait a warm-started optimizer scored),
+    // `find_warm` and the stability check report that one.
+    let ctx = SimContext::default_context();
+    let d = Design::load(&format!(
+        "{}/tests/data/two_gaits.design.json",
+        env!("CARGO_MANIFEST_DIR")
+    ))
+    .unwrap();
+    let from_reference = periodic::find(&ctx, &d, 0.0).unwrap();
+    let near: [f64; 6] = std::array::from_fn(|i| TWO_GAITS_STABLE_STATE[i] * (1.0 + 1e-3));
+    let warm = periodic::WarmStart {
+        state: near,
+        monodromy: None,
+    };
+    let stable = periodic::find_warm(&ctx, &d, 0.0, Some(&warm)).unwrap();
+    // Both are fixed points of the same cycle map, far apart.
+    let map = CycleMap::new(&ctx, &d, 0.0).unwrap();
+    for g in [&from_reference, &stable] {
+        let x = Vector6::from_row_slice(&g.state);
+        assert!((map.apply(&x).unwrap() - x).amax() < 1e-8);
+    }
+    let apart = (Vector6::from_row_slice(&stable.state)
+        - Vector6::from_row_slice(&from_reference.state))
+    .amax();
+    assert!(apart > 0.1, "{apart}");
+    assert!(stable.spectral_radius < 0.8 && from_reference.spectral_radius > 1.0);
+    // Without a warm start, `find`'s gait; the stability check follows its warm start.
+    let none = periodic::find_warm(&ctx, &d, 0.0, None).unwrap();
+    assert_eq!(none.state, from_reference.state);
+    let checked = pelvic_core::analysis::stability::analyze_warm(&ctx, &d, 0.0, 1, Some(&warm));
+    assert_eq!(checked.spectral_radius, stable.spectral_radius);
+    assert!(checked.stable);
+    let plain = pelvic_core::analysis::stability::analyze(&ctx, &d, 0.0, 1);
+    assert_eq!(plain.spectral_radius, from_reference.spectral_radius);
+}

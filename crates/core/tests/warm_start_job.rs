@@ -96,6 +96,9 @@ fn a_warm_started_job_scores_its_optimum_as_the_reference_start_does_on_any_thre
         one.objective
     );
     assert!(one.objective <= ctx_cap(&warm), "not in the stable tier");
+    // The result's stability check reports the gait the objective scored.
+    assert!(one.gait.is_some());
+    assert!(one.stability.stable && one.stability.spectral_radius <= warm.objective.rho_max);
     // And the option is in use: the cold job's searches end on other last bits.
     assert!(
         one.objective < one.start_objective,

@@ -398,6 +398,24 @@ pub fn find(
     }
 }
 
+/// [`find`], started at `warm` when given: the gait single shooting finds from there, else
+/// (no gait from it, or no `warm`) [`find`]'s. A design can have several periodic gaits; this
+/// is how an analysis reports the one an optimizer's warm-started search scored.
+pub fn find_warm(
+    ctx: &Arc<SimContext>,
+    design: &Design,
+    ability: f64,
+    warm: Option<&WarmStart>,
+) -> Result<PeriodicGait, OrbitError> {
+    if let Some(w) = warm {
+        let map = CycleMap::new(ctx, design, ability)?;
+        if let Some(gait) = search_warm(&map, w, &SearchStart::default()) {
+            return Ok(gait);
+        }
+    }
+    find(ctx, design, ability)
+}
+
 /// Single shooting only (the module documentation's search): the fast path, and the
 /// optimizer's objective, whose cost and results it keeps.
 pub fn find_single(

@@ -175,9 +175,23 @@ pub fn check(
     ability: f64,
     spec: &RobustnessSpec,
 ) -> Result<Robustness, ModelError> {
+    check_warm(case, design, ability, spec, None)
+}
+
+/// [`check`], the design's gait sought from `warm` first when given
+/// ([`periodic::find_warm`]: the gait an optimizer's warm-started search scored; a design can
+/// have several). The stride-time variants and the tolerance samples are other designs and
+/// cases: their gaits are sought from the reference start.
+pub fn check_warm(
+    case: &Case,
+    design: &Design,
+    ability: f64,
+    spec: &RobustnessSpec,
+    warm: Option<&periodic::WarmStart>,
+) -> Result<Robustness, ModelError> {
     let ctx = case.context(true)?;
     let proto = Simulator::new(ctx.clone(), design, ability, 0.0)?;
-    let found = periodic::find(&ctx, design, ability);
+    let found = periodic::find_warm(&ctx, design, ability, warm);
     let (gait, orbit_error) = match found {
         Ok(g) => (Some(g), None),
         Err(e) => (None, Some(e.to_string())),

@@ -58,6 +58,18 @@ impl Stability {
 
 /// Simulate `cycles` cycles from the reference start and analyse the cycle map.
 pub fn analyze(ctx: &Arc<SimContext>, design: &Design, ability: f64, cycles: usize) -> Stability {
+    analyze_warm(ctx, design, ability, cycles, None)
+}
+
+/// [`analyze`], the orbit search started at `warm` when given (the gait an optimizer's warm
+/// start scored: [`periodic::find_warm`]).
+pub fn analyze_warm(
+    ctx: &Arc<SimContext>,
+    design: &Design,
+    ability: f64,
+    cycles: usize,
+    warm: Option<&periodic::WarmStart>,
+) -> Stability {
     let mut rms = Vec::new();
     let mut diverged_at_s = None;
     if let Ok(mut sim) = Simulator::new(ctx.clone(), design, ability, 0.0) {
@@ -67,7 +79,7 @@ pub fn analyze(ctx: &Arc<SimContext>, design: &Design, ability: f64, cycles: usi
     }
     // The periodic gait (analysis::periodic); without one, the multipliers of the cycle map
     // at the reference start, for scale.
-    let found = periodic::find(ctx, design, ability);
+    let found = periodic::find_warm(ctx, design, ability, warm);
     let (m, residual, offset, det_dp) = match &found {
         Ok(g) => (
             Some(Matrix6::from_fn(|i, j| g.monodromy[i][j])),
