@@ -64,6 +64,25 @@ fn benches(c: &mut Criterion) {
             })
         },
     );
+    // The search step (docs/MODEL.md, "Search step"): a cycle at twice the default step, and
+    // the bound on a design's fastest rate that decides whether a candidate runs there.
+    let coarse = pelvic_core::case::Case {
+        max_step_s: 0.0144,
+        ..pelvic_core::case::Case::default()
+    }
+    .context(true)
+    .unwrap();
+    c.bench_function("one gait cycle, 30 % optimum, search step 14.4 ms", |b| {
+        b.iter(|| {
+            let mut sim = Simulator::new(coarse.clone(), black_box(&opt), 0.3, 0.0).unwrap();
+            sim.run_cycles(1, None).objective
+        })
+    });
+    let at_coarse = Simulator::new(coarse.clone(), &damped, 0.3, 0.0).unwrap();
+    c.bench_function(
+        "fastest-rate bound, 30 % optimum + 30 N·s/m dampers",
+        |b| b.iter(|| black_box(&at_coarse).fastest_rate_bound_per_s().unwrap()),
+    );
     c.bench_function("orbit + multipliers, 30 % optimum", |b| {
         b.iter(|| {
             periodic::find(&ctx, black_box(&opt), 0.3)
