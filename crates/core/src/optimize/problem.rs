@@ -177,7 +177,7 @@ impl DesignProblem {
     /// step h on a candidate whose fastest-rate bound is |λ|_bound when h·|λ|_bound ≤
     /// [`SEARCH_MAX_H_RATE`], at `ctx`'s step otherwise (or when the bound cannot be taken).
     /// Its scores differ from `ctx`'s by the integrator's error at h (on the study's optima
-    /// ≤ 6e-4 relative in the paper's objective at twice the default step): a job scores
+    /// ≤ 6.4e-4 relative in the paper's objective at twice the default step): a job scores
     /// its optimum again at `ctx`'s step.
     pub fn with_search_step(self, search_ctx: Arc<SimContext>) -> Self {
         DesignProblem {
