@@ -82,7 +82,7 @@ pub fn study_report_with(
             .iter()
             .fold((1.0f64, 0.0f64), |(a, b), &v| (a.min(v), b.max(v)));
         d.p(&format!(
-            "Search step {:.1} ms (`--search-step`, docs/MODEL.md \"Search step\"): each optimizer ran the candidates whose fastest linear mode that step resolves at it ({}), the others at the case's {:.1} ms; every optimum, and every number below, is scored again at the case's step.",
+            "Search step {:.1} ms (`--search-step`, docs/MODEL.md \"Search step\"): each optimizer ran the candidates whose fastest linear mode that step resolves at it ({}), the others at the case's {:.1} ms. Every optimum is scored again at the case's step, and every number below is the case's step's (the convergence figures show the search's own scores).",
             h * 1e3,
             if shares.is_empty() { "no job ran".to_string() } else { format!("{:.0}–{:.0} % of each job's evaluations", 100.0 * lo, 100.0 * hi) },
             o.case.max_step_s * 1e3
