@@ -1,7 +1,7 @@
 //! How fast a design's fastest linear mode can be: a bound on the largest |λ| (1/s) of the
 //! right-hand side's Jacobian J = ∂(q̇, q̈)/∂(q, q̇) along the reference motion. RK4 resolves a
 //! mode only while h·|λ| stays well inside its stability region (|hλ| ≲ 2.8), so the
-//! optimizer's coarse search step (`optimize::problem::SearchFidelity`) is used only for
+//! optimizer's search step (`DesignProblem::with_search_step`) is used only for
 //! designs whose bound allows it (docs/MODEL.md, "Search step").
 //!
 //! J = [[0, I], [A, B]] with A = ∂q̈/∂q (1/s²) and B = ∂q̈/∂q̇ (1/s), exact (the kernel in
@@ -74,15 +74,16 @@ impl Simulator {
             let half = (t_s / (0.5 * period)).floor() as i64;
             // The gait table's sample at the step nearest below t_s when there is a table (the
             // optimizer's case; the instants only need to be spread over the cycle).
-            let (a, b) = match table {
+            let ts = match table {
                 Some(tab) => {
                     let into_half = t_s / (0.5 * period) - half as f64;
                     let step = ((into_half * tab.steps_per_half as f64) as usize)
                         .min(tab.steps_per_half - 1);
-                    self.blocks_at(&tab.step(half, step)[0])?
+                    tab.step(half, step)[0]
                 }
-                None => self.rhs_jacobian_blocks(t_s)?,
+                None => self.model().time_sample(t_s, Side::of_half_cycle(half)),
             };
+            let (a, b) = self.blocks_at(&ts)?;
             rate = rate.max(rate_bound_per_s(&a, &b));
         }
         if rate.is_finite() {
