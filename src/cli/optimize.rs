@@ -191,9 +191,14 @@ pub(super) fn optimize(a: OptimizeArgs, case: &Case, trial: bool) -> Result<()> 
         if res.interrupted { " (interrupted: best so far)" } else { "" }
     );
     if let Some(s) = &res.search {
+        let shares: Vec<String> = s
+            .steps
+            .iter()
+            .map(|l| format!("{:.1} ms: {:.0} %", l.step_s * 1e3, 100.0 * l.share))
+            .collect();
         say!(
-            "search at a {:.1} ms step ({:.0} % of the evaluations; the others at the case's {:.1} ms): its best {:.4e}; its {} latest improvements scored again at the case's step: the optimum is {}",
-            s.step_s * 1e3, 100.0 * s.share_at_search_step, job.case.max_step_s * 1e3, s.objective, s.rescored,
+            "search at a {:.1} ms step ({} of the evaluations; the others at the case's {:.1} ms): its best {:.4e}; its {} latest improvements scored again at the case's step: the optimum is {}",
+            s.step_s * 1e3, shares.join(", "), job.case.max_step_s * 1e3, s.objective, s.rescored,
             if s.rescored_rank == 0 { "the search's best".to_string() } else { format!("improvement {} before it", s.rescored_rank) }
         );
     }

@@ -178,8 +178,8 @@ fn each_candidate_runs_at_the_step_that_resolves_it() {
             at_search.evaluate(&x),
             mixed.evaluate(&x),
         );
-        assert!(!e_case.at_search_step && !e_search.at_search_step);
-        assert_eq!(e_mixed.at_search_step, expect_search_step);
+        assert!(e_case.search_level.is_none() && e_search.search_level.is_none());
+        assert_eq!(e_mixed.search_level.is_some(), expect_search_step);
         let same = if expect_search_step {
             &e_search
         } else {
@@ -190,6 +190,44 @@ fn each_candidate_runs_at_the_step_that_resolves_it() {
         assert_eq!(
             mixed.at_case_step().evaluate(&x).objective.to_bits(),
             e_case.objective.to_bits()
+        );
+    }
+}
+
+#[test]
+fn a_ladder_runs_each_candidate_at_the_largest_step_that_resolves_it() {
+    // The ladder's steps in closed form: the search step, then the multiples of the case's.
+    assert_eq!(job::search_ladder_s(0.0144, 0.0072), vec![0.0144]);
+    let three = job::search_ladder_s(3.0 * 0.0072, 0.0072);
+    assert_eq!(three.len(), 2);
+    assert_eq!(three[1], 2.0 * 0.0072);
+    let odd = job::search_ladder_s(0.05, 0.0072);
+    assert_eq!(odd.len(), 6, "{odd:?}");
+    assert_eq!(odd[0], 0.05);
+    assert!(odd.windows(2).all(|w| w[0] > w[1]) && odd[5] == 2.0 * 0.0072);
+    assert_eq!(job::search_ladder_s(0.0072, 0.0072), vec![0.0072]);
+    // Steps of 30 and 20 ms: Table 2's device (|λ|_bound ≈ 9 /s) runs at 30 ms; the far
+    // dampers (≈ 85 /s: h·|λ|_bound ≈ 2.6 at 30 ms, 1.7 at 20 ms) at 20 ms.
+    let (fine, top) = contexts(0.03);
+    let (_, middle) = contexts(0.02);
+    let spec = ObjectiveSpec::of(ObjectiveKind::Stable);
+    let pins = BTreeMap::new();
+    for (design, level, ctx) in [
+        (Design::table2(), 0, top.clone()),
+        (far_dampers(), 1, middle.clone()),
+    ] {
+        let at_case =
+            DesignProblem::with_dampers(fine.clone(), 0.3, spec, &design, &pins, true).unwrap();
+        let alone = DesignProblem::with_dampers(ctx, 0.3, spec, &design, &pins, true).unwrap();
+        let ladder = at_case
+            .clone()
+            .with_search_steps(vec![top.clone(), middle.clone()]);
+        let x = at_case.free_start();
+        let e = ladder.evaluate(&x);
+        assert_eq!(e.search_level, Some(level));
+        assert_eq!(
+            e.objective.to_bits(),
+            alone.evaluate(&x).objective.to_bits()
         );
     }
 }
@@ -222,6 +260,9 @@ fn a_job_searches_at_the_search_step_and_reports_the_case_step() {
     let search = r.search.clone().expect("a search step was set");
     assert_eq!(search.step_s, SEARCH_STEP_S);
     assert!(search.share_at_search_step > 0.5, "{search:?}");
+    let shares: f64 = search.steps.iter().map(|l| l.share).sum();
+    assert_eq!(search.steps.len(), 1);
+    assert!((shares - search.share_at_search_step).abs() < 1e-12);
     assert!(search.rescored >= 1 && search.rescored <= job::RESCORED_IMPROVEMENTS);
     // The reported objective is the design's at the case's step, scored afresh.
     let at_case = DesignProblem::new(

@@ -67,13 +67,26 @@ pub struct OptimizeJob {
     #[serde(skip_serializing_if = "Option::is_none")]
     pub check_subjects: Option<SubjectSet>,
     /// The search step h_search (s; `quantity::RunValue::SearchStep`): the largest RK4 step of
-    /// every candidate it resolves (`DesignProblem::with_search_step`; the others run at the
-    /// case's `max_step_s`), not below the case's step. The optimum is scored again at the
+    /// every candidate it resolves, not below the case's step. A candidate it does not resolve
+    /// runs at the largest multiple of the case's step below it that does ([`search_ladder_s`],
+    /// `DesignProblem::with_search_steps`), else at the case's `max_step_s`. The optimum is scored again at the
     /// case's step: the result's numbers are the case's, its `search` says what the search
     /// saw. Absent (the default): every candidate at the case's step, and the job is written
     /// (and hashed) as before the key existed.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub search_step_s: Option<f64>,
+}
+
+/// The search steps of a job (s), largest first: `search_step_s`, then each multiple m·h of
+/// the case's step h = `case_step_s` below it (m ≥ 2, descending); e.g. 21.6 and 14.4 ms for
+/// 21.6 ms over 7.2 ms, 14.4 ms alone for 14.4 ms. A candidate runs at the first that resolves
+/// it (`DesignProblem::with_search_steps`).
+pub fn search_ladder_s(search_step_s: f64, case_step_s: f64) -> Vec<f64> {
+    let mut steps = vec![search_step_s];
+    // The largest multiple strictly below the search step (1e-9 relative: 3 × 7.2 ms is 21.6 ms).
+    let top = ((search_step_s / case_step_s) * (1.0 - 1e-9)).floor() as u64;
+    steps.extend((2..=top).rev().map(|m| m as f64 * case_step_s));
+    steps
 }
 
 /// Improvements of the best design (the latest ones) that a job with a search step scores
@@ -330,9 +343,13 @@ pub struct OptimizeResult {
 pub struct SearchReport {
     /// The search step (s).
     pub step_s: f64,
-    /// Share of the evaluations run at the search step (the others' designs it does not
-    /// resolve ran at the case's step).
+    /// Share of the evaluations run at one of the search steps (the others' designs none
+    /// resolves ran at the case's step).
     pub share_at_search_step: f64,
+    /// Per search step of the ladder ([`search_ladder_s`], largest first): the step (s) and
+    /// the share of the evaluations run at it. Absent from results written before the ladder.
+    #[serde(default)]
+    pub steps: Vec<StepShare>,
     /// The search's best objective, as the search scored it (of improvement 0 below).
     pub objective: f64,
     /// Improvements of the best design scored again at the case's step (the latest
@@ -340,6 +357,15 @@ pub struct SearchReport {
     pub rescored: usize,
     /// Which of them is the optimum: 0 the search's own best, 1 the improvement before it, …
     pub rescored_rank: usize,
+}
+
+/// A search step and the share of a job's evaluations run at it.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct StepShare {
+    /// The RK4 step (s).
+    pub step_s: f64,
+    /// Share of the job's evaluations run at it (0–1).
+    pub share: f64,
 }
 
 impl OptimizeResult {
@@ -392,16 +418,24 @@ pub fn run(
     if problem.free.is_empty() {
         return Err(JobError::AllPinned);
     }
-    // The search step's context (the same case at the larger step), when asked for.
-    let problem = match job.search_step_s {
-        Some(h) => {
-            let coarse = Case {
-                max_step_s: h,
-                ..job.case.clone()
-            };
-            problem.with_search_step(coarse.context(true)?)
-        }
-        None => problem,
+    // The search steps' contexts (the same case at the larger steps), when asked for.
+    let ladder = job
+        .search_step_s
+        .map_or_else(Vec::new, |h| search_ladder_s(h, job.case.max_step_s));
+    let problem = if ladder.is_empty() {
+        problem
+    } else {
+        let ctxs = ladder
+            .iter()
+            .map(|&h| {
+                Case {
+                    max_step_s: h,
+                    ..job.case.clone()
+                }
+                .context(true)
+            })
+            .collect::<Result<Vec<_>, _>>()?;
+        problem.with_search_steps(ctxs)
     };
     let (lo, hi) = problem.free_bounds();
     let mut x0 = problem.free_start();
@@ -437,7 +471,9 @@ pub fn run(
         .iter()
         .map(|b| (b.0.clone(), start_eval.gait.as_ref().map(WarmStart::from)))
         .collect();
-    let (mut evaluated, mut at_search_step) = (0u64, 0u64);
+    let mut evaluated = 0u64;
+    // Evaluations per search step of the ladder.
+    let mut at_step = vec![0u64; ladder.len()];
     // The best design's periodic gait (the stable objective's), for its stability check.
     let mut best_gait: Option<WarmStart> = start_eval.gait.as_ref().map(WarmStart::from);
     let mut history = Vec::new();
@@ -462,7 +498,9 @@ pub fn run(
             .map(|x| problem.evaluate_warm(x, warm.as_ref()))
             .collect();
         evaluated += scored.len() as u64;
-        at_search_step += scored.iter().filter(|e| e.at_search_step).count() as u64;
+        for level in scored.iter().filter_map(|e| e.search_level) {
+            at_step[level] += 1;
+        }
         if job.objective.warm_start {
             let stable = scored
                 .iter()
@@ -482,7 +520,7 @@ pub fn run(
             if best.as_ref().is_none_or(|b| f < b.1) {
                 best = Some((x.clone(), f, rms));
                 best_gait = e.gait.as_ref().map(WarmStart::from);
-                if problem.search_ctx.is_some() {
+                if !ladder.is_empty() {
                     if improvements.len() == RESCORED_IMPROVEMENTS {
                         improvements.remove(0);
                     }
@@ -542,7 +580,15 @@ pub fn run(
             start_objective = fine.evaluate(&problem.free_start()).objective;
             Some(SearchReport {
                 step_s,
-                share_at_search_step: at_search_step as f64 / evaluated.max(1) as f64,
+                share_at_search_step: at_step.iter().sum::<u64>() as f64 / evaluated.max(1) as f64,
+                steps: ladder
+                    .iter()
+                    .zip(&at_step)
+                    .map(|(&step_s, &n)| StepShare {
+                        step_s,
+                        share: n as f64 / evaluated.max(1) as f64,
+                    })
+                    .collect(),
                 objective: search_objective,
                 rescored: rescored.len(),
                 rescored_rank: rank,

@@ -28,9 +28,10 @@ pub struct Evaluation {
     pub gait: Option<PeriodicGait>,
     /// The stable objective's tier (`None` for the other objectives).
     pub tier: Option<StableTier>,
-    /// Simulated at the problem's search step ([`DesignProblem::with_search_step`]); `false`
-    /// at the case's step, and for designs refused before simulating.
-    pub at_search_step: bool,
+    /// The search step it was simulated at: the index into the problem's
+    /// [`DesignProblem::search_ctxs`] (0 the largest step); `None` at the case's step, and
+    /// for designs refused before simulating.
+    pub search_level: Option<usize>,
 }
 
 /// A design problem: which values are free, their bounds, and how a design is scored.
@@ -55,10 +56,11 @@ pub struct DesignProblem {
     /// The robust objective's subjects (`optimize::robust`; built by
     /// [`DesignProblem::for_case`]); `None` for every other objective.
     pub subjects: Option<Arc<crate::optimize::robust::SubjectCases>>,
-    /// The search step's context ([`DesignProblem::with_search_step`]): the same model at a
-    /// larger integrator step, used for each candidate that it resolves
-    /// ([`SEARCH_MAX_H_RATE`]); `None`: every candidate at `ctx`'s step.
-    pub search_ctx: Option<Arc<SimContext>>,
+    /// The search steps' contexts ([`DesignProblem::with_search_steps`]), largest step first:
+    /// the same model at larger integrator steps; each candidate runs at the first that
+    /// resolves it ([`SEARCH_MAX_H_RATE`]), else at `ctx`'s step. Empty: every candidate at
+    /// `ctx`'s step.
+    pub search_ctxs: Vec<Arc<SimContext>>,
 }
 
 /// The largest h·|λ|_bound at which a candidate runs at the search step
@@ -168,7 +170,7 @@ impl DesignProblem {
             lower,
             upper,
             subjects: None,
-            search_ctx: None,
+            search_ctxs: Vec::new(),
         })
     }
 
@@ -180,38 +182,55 @@ impl DesignProblem {
     /// ≤ 6.4e-4 relative in the paper's objective at twice the default step): a job scores
     /// its optimum again at `ctx`'s step.
     pub fn with_search_step(self, search_ctx: Arc<SimContext>) -> Self {
+        self.with_search_steps(vec![search_ctx])
+    }
+
+    /// [`DesignProblem::with_search_step`] with a ladder of search steps `search_ctxs`,
+    /// largest step first: each candidate runs at the first step that resolves it
+    /// (h·|λ|_bound ≤ [`SEARCH_MAX_H_RATE`], the bound taken once, at the largest step's
+    /// instants), else at `ctx`'s step. A stiff candidate that the largest step does not
+    /// resolve then still runs at an intermediate step rather than the case's.
+    pub fn with_search_steps(self, search_ctxs: Vec<Arc<SimContext>>) -> Self {
         DesignProblem {
-            search_ctx: Some(search_ctx),
+            search_ctxs,
             ..self
         }
     }
 
-    /// The problem with every candidate at `ctx`'s step (its search step removed).
+    /// The problem with every candidate at `ctx`'s step (its search steps removed).
     pub fn at_case_step(&self) -> Self {
         DesignProblem {
-            search_ctx: None,
+            search_ctxs: Vec::new(),
             ..self.clone()
         }
     }
 
-    /// Whether `sim` runs at the search step.
-    fn at_search_step(&self, sim: &Simulator) -> bool {
-        self.search_ctx
-            .as_ref()
-            .is_some_and(|c| Arc::ptr_eq(c, sim.context()))
+    /// The search step `sim` runs at (its index in [`DesignProblem::search_ctxs`]), `None` at
+    /// the case's.
+    fn search_level(&self, sim: &Simulator) -> Option<usize> {
+        self.search_ctxs
+            .iter()
+            .position(|c| Arc::ptr_eq(c, sim.context()))
     }
 
-    /// The simulator of `design` at the reference start: at the search step when the problem
-    /// has one that resolves the design ([`DesignProblem::with_search_step`]), else at
-    /// `ctx`'s step.
+    /// The simulator of `design` at the reference start: at the largest search step that
+    /// resolves the design ([`DesignProblem::with_search_steps`]), else at `ctx`'s step.
     fn simulator(&self, design: &Design) -> Result<Simulator, ModelError> {
-        if let Some(coarse) = &self.search_ctx {
-            let sim = Simulator::new(coarse.clone(), design, self.ability, 0.0)?;
-            let resolves = sim
-                .fastest_rate_bound_per_s()
-                .is_ok_and(|rate| crate::sim::step_resolves(coarse, rate, SEARCH_MAX_H_RATE));
-            if resolves {
-                return Ok(sim);
+        if let Some(coarsest) = self.search_ctxs.first() {
+            let sim = Simulator::new(coarsest.clone(), design, self.ability, 0.0)?;
+            if let Ok(rate) = sim.fastest_rate_bound_per_s() {
+                let resolving = self
+                    .search_ctxs
+                    .iter()
+                    .position(|c| crate::sim::step_resolves(c, rate, SEARCH_MAX_H_RATE));
+                match resolving {
+                    Some(0) => return Ok(sim),
+                    Some(i) => {
+                        let ctx = self.search_ctxs[i].clone();
+                        return Simulator::new(ctx, design, self.ability, 0.0);
+                    }
+                    None => {}
+                }
             }
         }
         Simulator::new(self.ctx.clone(), design, self.ability, 0.0)
@@ -286,7 +305,7 @@ impl DesignProblem {
             periodic_penalty: 0.0,
             gait: None,
             tier: None,
-            at_search_step: false,
+            search_level: None,
         };
         if violation > 0.0 {
             return refused(violation / KEEP_OUT_RADIUS_M);
@@ -316,7 +335,7 @@ impl DesignProblem {
             periodic_penalty: penalty,
             gait: None,
             tier: None,
-            at_search_step: self.at_search_step(&sim),
+            search_level: self.search_level(&sim),
         }
     }
 
@@ -334,7 +353,7 @@ impl DesignProblem {
         // The candidate's context: the search step's or the case's (`simulator`); the
         // same model, period and J_cap.
         let ctx = sim.context().clone();
-        let at_search_step = self.at_search_step(&sim);
+        let search_level = self.search_level(&sim);
         let period = ctx.model.period();
         let (j_cap, rho_max) = (ctx.j_cap, self.spec.rho_max);
         let mut from_x = sim.clone();
@@ -345,7 +364,7 @@ impl DesignProblem {
             periodic_penalty: 0.0,
             gait,
             tier: Some(tier),
-            at_search_step,
+            search_level,
         };
         if first.failure.is_some() {
             let tier = StableTier::Diverged {

@@ -73,7 +73,7 @@ impl SubjectCases {
                     periodic_penalty: 0.0,
                     gait: None,
                     tier: None,
-                    at_search_step: false,
+                    search_level: None,
                 };
             };
             let mut e = s.problem.evaluate_stable(&d, sim, None);
@@ -89,7 +89,7 @@ impl SubjectCases {
             periodic_penalty: 0.0,
             gait: None,
             tier: None,
-            at_search_step: false,
+            search_level: None,
         })
     }
 }
