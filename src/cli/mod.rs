@@ -227,14 +227,21 @@ enum Command {
         /// subjects.json and a table in the report; about 10 s per optimum).
         #[arg(long, value_name = "SET")]
         subjects: Option<subjects_check::SubjectSet>,
-        /// Start the stable jobs' orbit searches at the last generation's best stable gait
-        /// (as `optimize --warm-start`; the snapshot's study starts them at the reference).
+        /// Start every stable job's orbit searches at the reference (by default, as
+        /// `optimize --warm-start`, at the last generation's best stable gait).
         #[arg(long)]
+        no_warm_start: bool,
+        /// Accepted for scripts written when the warm start was not the default.
+        #[arg(long, hide = true, conflicts_with = "no_warm_start")]
         warm_start: bool,
         /// The search step of every optimization (s; as `optimize --search-step`): the
-        /// candidates it resolves run at it, each optimum is scored again at the case's step.
-        #[arg(long, value_name = "S")]
+        /// candidates it resolves run at it, each optimum is scored again at the case's step
+        /// (default: three times the case's step, 21.6 ms at the default 7.2 ms).
+        #[arg(long, value_name = "S", conflicts_with = "no_search_step")]
         search_step: Option<f64>,
+        /// Every optimization at the case's step throughout (no search step).
+        #[arg(long)]
+        no_search_step: bool,
         /// No progress bars.
         #[arg(long)]
         quiet: bool,
@@ -325,8 +332,10 @@ pub fn main() -> ExitCode {
             stable_seeds,
             monte_carlo,
             subjects,
-            warm_start,
+            no_warm_start,
+            warm_start: _,
             search_step,
+            no_search_step,
             quiet,
             gait,
             case,
@@ -345,10 +354,14 @@ pub fn main() -> ExitCode {
                 stable_budget,
                 stable_seeds,
                 monte_carlo_samples: monte_carlo,
-                case,
                 check_subjects: subjects.map(subjects_check::SubjectSet::core),
-                warm_start,
-                search_step_s: search_step,
+                warm_start: !no_warm_start,
+                search_step_s: if no_search_step {
+                    None
+                } else {
+                    search_step.or_else(|| StudyOptions::default_search_step_s(&case))
+                },
+                case,
                 ..StudyOptions::default()
             };
             study::run_study(&opts, quiet)

@@ -20,7 +20,7 @@ mod validation;
 pub use analyses::{MonteCarlo, OptimizeResultLite, SensitivityRow};
 pub use cases::{paper_cases, PaperCase};
 pub use lasting::{LastingRow, SEED_STRIDE, START_DAMPING_N_S_PER_M};
-pub use options::{StudyOptions, DEFAULT_EVALS_PER_CASE};
+pub use options::{StudyOptions, DEFAULT_EVALS_PER_CASE, STUDY_SEARCH_STEPS};
 pub use pelvic_core::analysis::tolerance::{SUPPORT_TOLERANCE, TABLE3_TOLERANCE};
 pub use subjects::{DesignSubjects, StudySubjects, SUBJECTS_FILE};
 pub use validation::{GrfValidation, GrfWindow};

@@ -15,6 +15,14 @@ fn one_seed() -> usize {
     1
 }
 
+/// The study's search step by default, in case steps: 3 (21.6 ms at the default 7.2 ms; its
+/// ladder 21.6 then 14.4 ms, `pelvic_core::optimize::job::search_ladder_s`). Measured on 580
+/// designs around the snapshot's 20 stable optima (each free value moved by up to a quarter of
+/// its box): every design the rule admits at 21.6 ms has the tier it has at 7.2 ms, the
+/// objective within 3.3e-3 relative and ρ within 5e-4; at 4 steps (28.8 ms) tiers flip and the
+/// objective moves by 1e-2 (docs/MODEL.md, "Search step").
+pub const STUDY_SEARCH_STEPS: f64 = 3.0;
+
 /// Evaluations per case at `--budget 1`.
 pub const DEFAULT_EVALS_PER_CASE: u64 = 100_000;
 
@@ -55,18 +63,29 @@ pub struct StudyOptions {
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub check_subjects: Option<pelvic_core::subjects::SubjectSet>,
     /// The stable jobs' orbit searches start at the last generation's best stable gait
-    /// (`ObjectiveSpec::warm_start`); `false` (the default, and the snapshot's): at the
-    /// reference. Absent from study.json when `false`.
+    /// (`ObjectiveSpec::warm_start`; the default); `false`: at the reference. Absent from
+    /// study.json when `false` (as in studies made before it was the default).
     #[serde(default, skip_serializing_if = "std::ops::Not::not")]
     pub warm_start: bool,
     /// The search step of every optimization of the study (s; `OptimizeJob::search_step_s`):
     /// the candidates it resolves run at it, each optimum is scored again at the case's step.
-    /// `None`: the case's step throughout. Absent from study.json when `None`.
+    /// By default [`STUDY_SEARCH_STEPS`] times the case's step; `None`: the case's step
+    /// throughout. Absent from study.json when `None` (as in studies made before the default).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub search_step_s: Option<f64>,
 }
 
 impl StudyOptions {
+    /// The study's default search step for `case` (s): [`STUDY_SEARCH_STEPS`] times its step,
+    /// `None` when that lies outside the search step's admissible range (a case step above
+    /// a third of its 0.1 s bound).
+    pub fn default_search_step_s(case: &Case) -> Option<f64> {
+        let h = STUDY_SEARCH_STEPS * case.max_step_s;
+        quantity::check_admissible(Named::Run(RunValue::SearchStep), h)
+            .is_ok()
+            .then_some(h)
+    }
+
     /// Check every setting against its admissible range, before any work or file: the case,
     /// the budget scale, the periodic and stability cycles, the Monte Carlo samples.
     pub fn validate(&self) -> Result<()> {
@@ -111,10 +130,10 @@ impl Default for StudyOptions {
             stable_seeds: 1,
             stability_cycles: 10,
             monte_carlo_samples: 300,
+            search_step_s: Self::default_search_step_s(&Case::default()),
             case: Case::default(),
             check_subjects: None,
-            warm_start: false,
-            search_step_s: None,
+            warm_start: true,
         }
     }
 }
