@@ -68,25 +68,8 @@ pub fn study_report_with(
         r.cases.first().map(|c| c.1.job.cmaes.max_evals).unwrap_or(0), o.budget, o.seed, r.wall_time_s, rayon::current_num_threads()
     ));
     d.p(&gait_paragraph(&o.case));
-    let search_share = |set: &[(PaperCase, OptimizeResult)]| {
-        set.iter()
-            .filter_map(|(_, res)| res.search.as_ref().map(|s| s.share_at_search_step))
-            .collect::<Vec<f64>>()
-    };
     if let Some(h) = o.search_step_s {
-        let shares: Vec<f64> = [&r.cases, &r.periodic_cases, &r.stable_cases]
-            .into_iter()
-            .flat_map(|set| search_share(set))
-            .collect();
-        let (lo, hi) = shares
-            .iter()
-            .fold((1.0f64, 0.0f64), |(a, b), &v| (a.min(v), b.max(v)));
-        d.p(&format!(
-            "Search step {:.1} ms (`--search-step`, docs/MODEL.md \"Search step\"): each optimizer ran the candidates whose fastest linear mode that step resolves at it ({}), the others at the case's {:.1} ms. Every optimum is scored again at the case's step, and every number below is the case's step's (the convergence figures show the search's own scores).",
-            h * 1e3,
-            if shares.is_empty() { "no job ran".to_string() } else { format!("{:.0}–{:.0} % of each job's evaluations", 100.0 * lo, 100.0 * hi) },
-            o.case.max_step_s * 1e3
-        ));
+        d.p(&search_step_paragraph(r, h));
     }
     if let Some(not_run) = &r.interrupted {
         d.p(&format!(
@@ -460,4 +443,61 @@ fn throughput_section(d: &mut Doc, r: &StudyResult) {
         ],
         rows,
     );
+}
+
+/// The study's search step `h` (s) in words: the ladder, the share of each job's evaluations
+/// run at each of its steps (their range over the jobs), and that every number is the case's
+/// step's.
+fn search_step_paragraph(r: &StudyResult, h: f64) -> String {
+    let o = &r.options;
+    let reports: Vec<&pelvic_core::optimize::job::SearchReport> =
+        [&r.cases, &r.periodic_cases, &r.stable_cases]
+            .into_iter()
+            .flat_map(|set| set.iter().filter_map(|(_, res)| res.search.as_ref()))
+            .collect();
+    let range = |v: &[f64]| {
+        let (lo, hi) = v
+            .iter()
+            .fold((1.0f64, 0.0f64), |(a, b), &x| (a.min(x), b.max(x)));
+        let (lo, hi) = (format!("{:.0}", 100.0 * lo), format!("{:.0}", 100.0 * hi));
+        if lo == hi {
+            format!("{hi} %")
+        } else {
+            format!("{lo}–{hi} %")
+        }
+    };
+    let ladder = pelvic_core::optimize::job::search_ladder_s(h, o.case.max_step_s);
+    let shares = if reports.is_empty() {
+        "no job ran".to_string()
+    } else {
+        let mut parts = vec![format!(
+            "{} of each job's evaluations at one of them",
+            range(
+                &reports
+                    .iter()
+                    .map(|s| s.share_at_search_step)
+                    .collect::<Vec<_>>()
+            )
+        )];
+        if ladder.len() > 1 {
+            for (i, step) in ladder.iter().enumerate() {
+                let v: Vec<f64> = reports
+                    .iter()
+                    .filter_map(|s| s.steps.get(i).map(|l| l.share))
+                    .collect();
+                if !v.is_empty() {
+                    parts.push(format!("{} at {:.1} ms", range(&v), step * 1e3));
+                }
+            }
+        }
+        parts.join("; ")
+    };
+    let steps: Vec<String> = ladder.iter().map(|s| format!("{:.1}", s * 1e3)).collect();
+    format!(
+        "Search step {:.1} ms (`--search-step`; by default three case steps, `--no-search-step` for none; docs/MODEL.md \"Search step\"): each optimizer ran each candidate at the largest of the steps {} ms whose RK4 resolves its fastest linear mode ({}), the others at the case's {:.1} ms. Every optimum is scored again at the case's step, and every number below is the case's step's (the convergence figures show the search's own scores).",
+        h * 1e3,
+        steps.join(", "),
+        shares,
+        o.case.max_step_s * 1e3
+    )
 }
