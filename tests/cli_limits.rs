@@ -392,6 +392,24 @@ fn the_stability_check_and_the_objective_kinds_refuse_bad_input() {
         "`search_step` = 0.000000001 s",
         "[0.000001, 0.1] s",
     );
+    // The study's search step is on by default: turning it off and setting it do not go
+    // together (clap's usage error, exit code 2), and nothing is written.
+    let out = temp("study-no-step");
+    let o = run(&[
+        "study",
+        "--no-search-step",
+        "--search-step",
+        "0.0216",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    let e = stderr(&o);
+    assert_eq!(o.status.code(), Some(2), "{e}");
+    assert!(
+        e.contains("cannot be used with") && !e.contains("panicked"),
+        "{e}"
+    );
+    assert!(!out.exists());
     refused(
         &run(&[
             "study",
