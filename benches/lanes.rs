@@ -13,7 +13,7 @@ fn benches(c: &mut Criterion) {
     let ctx = SimContext::default_context();
     let study = |name: &str| {
         Design::load(&format!(
-            "{}/docs/study/{name}.design.json",
+            "{}/crates/core/tests/data/study-b5a582c/{name}.design.json",
             env!("CARGO_MANIFEST_DIR")
         ))
         .unwrap()

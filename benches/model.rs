@@ -106,7 +106,7 @@ fn benches(c: &mut Criterion) {
     // design, with and without its monodromy matrix as the first Jacobian).
     let study = |name: &str| {
         Design::load(&format!(
-            "{}/docs/study/{name}.design.json",
+            "{}/crates/core/tests/data/study-b5a582c/{name}.design.json",
             env!("CARGO_MANIFEST_DIR")
         ))
         .unwrap()

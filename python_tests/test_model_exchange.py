@@ -4,7 +4,8 @@ root finding), against the FMU's Co-Simulation (its fixed-step RK4) over 10 gait
 Both must be converged for the comparison to mean anything: the Table 2 orbit is unstable, so
 it amplifies any truncation error. CVode runs at rtol 1e-10 and CS at solver.max_step = 1e-4 s
 (RK4's error is then ~1e-12 rad per cycle); they must then agree to 1e-6 rad at every output
-point. A damped stable optimum of docs/study is checked the same way. The time events (the
+point. A damped stable optimum of the b5a582c study snapshot
+(crates/core/tests/data/study-b5a582c) is checked the same way. The time events (the
 stance switches) and a divergence (an event indicator ending the run) are checked too."""
 
 import json
@@ -20,7 +21,7 @@ from test_simulation import ROD_KEYS
 CYCLES = 10
 ANGLES = ["pelvis.psi", "pelvis.theta", "pelvis.phi"]
 GRID = STRIDE / 200  # s, the output grid (the default RK4 step)
-DAMPED = ROOT / "docs" / "study" / "ability30_free_stable_dampers.design.json"
+DAMPED = ROOT / "crates" / "core" / "tests" / "data" / "study-b5a582c" / "ability30_free_stable_dampers.design.json"
 
 
 def design_start_values(path):

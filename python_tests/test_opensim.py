@@ -4,7 +4,7 @@ wheel, Simbody underneath), an implementation independent of the project's:
 * loading: `osim` and `osim --into` outputs load, initSystem() succeeds, no warning beyond the
   user's model's missing-geometry notes;
 * forces: along a 10-cycle `simulate` run of the Table 2 design and of a damped stable optimum
-  of docs/study, OpenSim's spring lengths, tensions and rates and the device's net force and
+  of the b5a582c study snapshot (crates/core/tests/data/study-b5a582c), OpenSim's spring lengths, tensions and rates and the device's net force and
   moment about G equal the CSV's (1e-9 relative);
 * inverse dynamics: OpenSim's InverseDynamicsSolver on the stand-alone model with q, q̇, q̈
   from the CSV gives the generalized forces of the stance hip's loads, τ_h + (R ρ_H) × F_h about
@@ -33,7 +33,7 @@ TRIAL_GRF = ROOT / "data" / "raw" / "opensim" / "subject01_walk1_grf.mot"
 STRIDE = 1.44  # s, the default stride time
 HARMONICS = 8
 HIP = np.array([0.0835, 0.0, -0.0661])  # right hip centre in P (m), docs/MODEL.md §2
-DAMPED = ROOT / "docs" / "study" / "ability0_free_stable_dampers.design.json"
+DAMPED = ROOT / "crates" / "core" / "tests" / "data" / "study-b5a582c" / "ability0_free_stable_dampers.design.json"
 # C: OpenSim ground (X forward, Y up, Z right) -> N (X right, Y forward, Z up).
 C = np.array([[0.0, 0.0, 1.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]])
 

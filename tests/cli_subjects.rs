@@ -7,7 +7,8 @@ use pelvic_core::case::Case;
 use pelvic_core::model::gait::GaitCoefficients;
 use pelvic_core::model::Design;
 
-const DESIGN: &str = "docs/study/ability30_free_stable_dampers.design.json";
+const DESIGN: &str =
+    "crates/core/tests/data/study-b5a582c/ability30_free_stable_dampers.design.json";
 const ABILITY: f64 = 0.3;
 
 #[test]

@@ -73,7 +73,8 @@ fn study_folder() -> PathBuf {
     let _ = std::fs::remove_dir_all(&dir);
     std::fs::create_dir_all(&dir).unwrap();
     // A real damped stable job's result (tiny budget), its design then set to each optimum.
-    let design_path = |n: &str| format!("{ROOT}/docs/study/{n}.design.json");
+    let design_path =
+        |n: &str| format!("{ROOT}/crates/core/tests/data/study-b5a582c/{n}.design.json");
     let mut j = OptimizeJob {
         name: "ability30_free_stable_dampers".into(),
         ability: 0.3,

@@ -16,7 +16,7 @@ fn tmp(name: &str) -> PathBuf {
 
 fn spec(check: &str) -> String {
     let start = format!(
-        "{}/docs/study/ability30_free_stable_dampers.design.json",
+        "{}/crates/core/tests/data/study-b5a582c/ability30_free_stable_dampers.design.json",
         env!("CARGO_MANIFEST_DIR")
     );
     format!(

@@ -12,7 +12,7 @@ use std::sync::Arc;
 
 fn study(name: &str) -> Design {
     let path = format!(
-        "{}/../../docs/study/{name}.design.json",
+        "{}/tests/data/study-b5a582c/{name}.design.json",
         env!("CARGO_MANIFEST_DIR")
     );
     Design::load(&path).unwrap()

@@ -23,7 +23,7 @@ const ABILITY: f64 = 0.9;
 
 fn study_design(name: &str) -> (String, Design) {
     let path = format!(
-        "{}/../../docs/study/{name}.design.json",
+        "{}/tests/data/study-b5a582c/{name}.design.json",
         env!("CARGO_MANIFEST_DIR")
     );
     let d = Design::load(&path).unwrap();

@@ -1,6 +1,6 @@
 //! docs/MODEL.md §9.2: the cycle map's exact derivative (one cycle in dual numbers) against an
 //! independent Jacobian, central differences of the plain cycle map, on the Table 2 design and
-//! on an undamped and a damped stable optimum of the study snapshot (docs/study); and the
+//! on an undamped and a damped stable optimum of the b5a582c study snapshot (tests/data/study-b5a582c); and the
 //! searches that use it: the stable objective's shortcuts and the warm start from a
 //! neighbouring design's gait, each against the whole search from the reference start.
 
@@ -11,7 +11,7 @@ use pelvic_core::sim::SimContext;
 
 fn study(name: &str) -> Design {
     let path = format!(
-        "{}/../../docs/study/{name}.design.json",
+        "{}/tests/data/study-b5a582c/{name}.design.json",
         env!("CARGO_MANIFEST_DIR")
     );
     Design::load(&path).unwrap()

@@ -52,7 +52,7 @@ impl Drop for StartFile {
 
 fn start_file() -> StartFile {
     let mut d = Design::load(&format!(
-        "{}/../../docs/study/ability30_free_stable_dampers.design.json",
+        "{}/tests/data/study-b5a582c/ability30_free_stable_dampers.design.json",
         env!("CARGO_MANIFEST_DIR")
     ))
     .unwrap();

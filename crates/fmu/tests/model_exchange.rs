@@ -166,13 +166,13 @@ fn simulator_run(
 fn stable_damped_design() -> Design {
     let path = concat!(
         env!("CARGO_MANIFEST_DIR"),
-        "/../../docs/study/ability30_free_stable_dampers.design.json"
+        "/../core/tests/data/study-b5a582c/ability30_free_stable_dampers.design.json"
     );
     Design::load(path).unwrap()
 }
 
 /// ≤ 1e-12 rad against the simulator over 10 cycles, at every step, for the Table 2 design
-/// and a damped stable optimum of docs/study; the time events are the 20 stance switches.
+/// and a damped stable optimum of the b5a582c study snapshot (core/tests/data/study-b5a582c); the time events are the 20 stance switches.
 #[test]
 fn rk4_on_the_simulator_grid_reproduces_the_simulator() {
     let period = Case::default().stride_time_s;
