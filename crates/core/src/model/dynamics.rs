@@ -13,6 +13,7 @@
 //! vertical forces at G. Forward dynamics solves this 3×3 system for α, inverse dynamics
 //! evaluates it; q̈ = E_P⁻¹(α − Ė_P q̇).
 
+use crate::model::device::MAX_RODS;
 use crate::model::error::ModelError;
 use crate::model::gait::{
     GaitReference, GaitSample, DEFAULT_BELT_SPEED_M_S, DEFAULT_HARMONICS, DEFAULT_STRIDE_TIME_S,
@@ -104,6 +105,93 @@ pub struct Pose<'a, S = f64> {
     pub kin: PelvisKinematics<S>,
     /// The bodies of S: pelvis, point masses and swing leg (P frame).
     pub bodies: MassTensors,
+}
+
+/// The time-only terms of the balance (★) of the bodies of S at one instant (P frame): M and
+/// the combinations of the mass tensors with the stance hip r_H that b needs. Computed once per
+/// instant ([`BalanceTerms::new`]), each exactly as the balance writes it, and read by every
+/// right-hand side at that instant.
+#[derive(Clone, Copy, Debug)]
+pub struct BalanceTerms {
+    /// Stance hip joint centre r_H (m, P frame).
+    pub hip_p: Vector3<f64>,
+    /// M = (tr Q − r_H·c)·1 − Q + c r_Hᵀ + ΣI (kg·m²): τ^P = M α + b.
+    pub m: Matrix3<f64>,
+    /// a_G + g e_z: the prescribed COM acceleration with gravity (m/s², N frame).
+    pub a_up_n: Vector3<f64>,
+    /// Q − r_H cᵀ (kg·m²).
+    pub qr: Matrix3<f64>,
+    /// c − r_H m (kg·m).
+    pub c_rel: Vector3<f64>,
+    /// r_H × c (kg·m²).
+    pub hip_x_c: Vector3<f64>,
+    /// p₁ − r_H·p_v (kg·m²/s).
+    pub p1_rel: f64,
+    /// W_v − p_v r_Hᵀ (kg·m²/s).
+    pub wv_rel: Matrix3<f64>,
+    /// r_H × p_a (N·m).
+    pub hip_x_pa: Vector3<f64>,
+    /// The upper body's inertial force m_u·a_G (N, N frame), subtracted at G with
+    /// [`Options::upper_body_inertia`].
+    pub upper_inertial_n: Vector3<f64>,
+}
+
+impl BalanceTerms {
+    /// The terms of the bodies `tot` at time sample `ts` of `model`.
+    #[inline]
+    pub fn new(model: &Model, tot: &MassTensors, ts: &TimeSample) -> Self {
+        let g = model.options.gravity_m_s2;
+        let rh = model.hip(ts.stance);
+        BalanceTerms {
+            hip_p: rh,
+            m: Matrix3::identity() * (tot.q.trace() - rh.dot(&tot.c)) - tot.q
+                + tot.c * rh.transpose()
+                + tot.inertia,
+            a_up_n: ts.a_g + Vector3::new(0.0, 0.0, g),
+            qr: tot.q - rh * tot.c.transpose(),
+            c_rel: tot.c - rh * tot.m,
+            hip_x_c: rh.cross(&tot.c),
+            p1_rel: tot.p1 - rh.dot(&tot.pv),
+            wv_rel: tot.wv - tot.pv * rh.transpose(),
+            hip_x_pa: rh.cross(&tot.pa),
+            upper_inertial_n: ts.a_g * model.subject.upper_body_mass_kg,
+        }
+    }
+}
+
+/// The time-only data of one rod at an instant.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct RodInstant {
+    /// A_i − r_G: the anchor relative to the pelvis COM (m, N frame).
+    pub anchor_rel_n: Vector3<f64>,
+    /// s_i − r_H: the attachment relative to the stance hip (m, P frame).
+    pub attach_rel_hip_p: Vector3<f64>,
+}
+
+/// The per-instant data of a device at one time sample, in the spirit of pinocchio's `Data`
+/// (the [`Model`] stays read-only): everything of the right-hand side that depends on the
+/// device and the time only, not on the state (q, q̇). Built once per distinct instant by
+/// [`Model::instant`] and read by [`Model::forward_at`] at every stage there (an RK4 step needs
+/// two new instants, its middle and its end, the end being the next step's start).
+#[derive(Clone, Debug)]
+pub struct Instant<'a> {
+    /// The device.
+    pub dev: &'a Device,
+    /// Time of the sample (s).
+    pub t: f64,
+    /// Pelvis COM position r_G (m, N frame).
+    pub r_g: Vector3<f64>,
+    /// Pelvis COM velocity (m/s, N frame).
+    pub v_g: Vector3<f64>,
+    /// The bodies of S: the device's fixed tensors plus the swing leg's (P frame).
+    pub bodies: MassTensors,
+    /// The time-only terms of the balance.
+    pub terms: BalanceTerms,
+    /// M⁻¹ (1/(kg·m²)), `None` where M is singular (an error of the forward dynamics there).
+    pub m_inv: Option<Matrix3<f64>>,
+    /// The first [`MAX_RODS`] rods' time-only data (a hand-built device with more rods has the
+    /// rest computed where they are read).
+    pub rods: [RodInstant; MAX_RODS],
 }
 
 impl Model {
@@ -261,25 +349,37 @@ impl Model {
         f_up_n: f64,
         spring_moment_p: Vector3<S>,
     ) -> (Matrix3<f64>, Vector3<S>) {
+        let terms = BalanceTerms::new(self, tot, ts);
+        let b = self.balance_bias(tot, &terms, kin, f_up_n, spring_moment_p);
+        (terms.m, b)
+    }
+
+    /// b of the balance τ^P = M α + b (N·m, P frame) from the bodies `tot` and their time-only
+    /// `terms` at the state `kin`, with `f_up_n` and `spring_moment_p` as in
+    /// [`Model::balance`].
+    #[inline]
+    fn balance_bias<S: Real>(
+        &self,
+        tot: &MassTensors,
+        terms: &BalanceTerms,
+        kin: &PelvisKinematics<S>,
+        f_up_n: f64,
+        spring_moment_p: Vector3<S>,
+    ) -> Vector3<S> {
         let g = self.options.gravity_m_s2;
-        let rh = self.hip(ts.stance);
+        let rh = terms.hip_p;
         let w = kin.omega_p;
-        let a_rel = scalar::mat_t_vec_f(&kin.r, &(ts.a_g + Vector3::new(0.0, 0.0, g)));
-        let m = Matrix3::identity() * (tot.q.trace() - rh.dot(&tot.c)) - tot.q
-            + tot.c * rh.transpose()
-            + tot.inertia;
-        let qr = tot.q - rh * tot.c.transpose();
+        let a_rel = scalar::mat_t_vec_f(&kin.r, &terms.a_up_n);
         // The sum in its written order (term by term, as the f64 model always summed it).
-        let mut bias = scalar::cross_f(&(tot.c - rh * tot.m), &a_rel)
-            + scalar::cross(&scalar::f_mat_vec(&qr, &w), &w);
-        bias += scalar::scale_f(&rh.cross(&tot.c), scalar::dot(&w, &w));
+        let mut bias = scalar::cross_f(&terms.c_rel, &a_rel)
+            + scalar::cross(&scalar::f_mat_vec(&terms.qr, &w), &w);
+        bias += scalar::scale_f(&terms.hip_x_c, scalar::dot(&w, &w));
         bias += scalar::mul_f(
-            &(scalar::mul_f(&w, tot.p1 - rh.dot(&tot.pv))
-                - scalar::f_mat_vec(&(tot.wv - tot.pv * rh.transpose()), &w)),
+            &(scalar::mul_f(&w, terms.p1_rel) - scalar::f_mat_vec(&terms.wv_rel, &w)),
             2.0,
         );
         bias = scalar::add_f(&bias, &tot.ha);
-        bias = scalar::sub_f(&bias, &rh.cross(&tot.pa));
+        bias = scalar::sub_f(&bias, &terms.hip_x_pa);
         bias += scalar::cross(&w, &scalar::f_mat_vec(&tot.inertia, &w));
         bias += scalar::f_mat_vec(&tot.lm, &w);
         bias = scalar::add_f(&bias, &tot.k0);
@@ -287,11 +387,47 @@ impl Model {
         // option the upper body's inertial force.
         let mut f_g_n = Vector3::new(0.0, 0.0, f_up_n - self.subject.upper_body_mass_kg * g);
         if self.options.upper_body_inertia {
-            f_g_n -= ts.a_g * self.subject.upper_body_mass_kg;
+            f_g_n -= terms.upper_inertial_n;
         }
         let f_g_p = scalar::mat_t_vec_f(&kin.r, &f_g_n);
-        let b = bias - spring_moment_p + scalar::cross_f(&rh, &f_g_p);
-        (m, b)
+        bias - spring_moment_p + scalar::cross_f(&rh, &f_g_p)
+    }
+
+    /// The per-instant data of device `dev` at time sample `ts` ([`Instant`]): its bodies,
+    /// M and M⁻¹, the balance's time-only terms and the rods' relative positions.
+    #[inline]
+    pub fn instant<'a>(&self, dev: &'a Device, ts: &TimeSample) -> Instant<'a> {
+        let mut bodies = dev.fixed;
+        bodies += &ts.swing;
+        self.instant_of_bodies(dev, ts, bodies)
+    }
+
+    /// [`Model::instant`] with the bodies of S given (those of a [`Pose`]).
+    #[inline]
+    fn instant_of_bodies<'a>(
+        &self,
+        dev: &'a Device,
+        ts: &TimeSample,
+        bodies: MassTensors,
+    ) -> Instant<'a> {
+        let terms = BalanceTerms::new(self, &bodies, ts);
+        let mut rods = [RodInstant::default(); MAX_RODS];
+        for (r, rod) in rods.iter_mut().zip(&dev.rods) {
+            *r = RodInstant {
+                anchor_rel_n: rod.anchor_n - ts.r_g,
+                attach_rel_hip_p: rod.attach_p - terms.hip_p,
+            };
+        }
+        Instant {
+            dev,
+            t: ts.t,
+            r_g: ts.r_g,
+            v_g: ts.v_g,
+            bodies,
+            m_inv: terms.m.try_inverse(),
+            terms,
+            rods,
+        }
     }
 
     /// The per-instant data of a device at (ts, q, q̇): built once, read by forward and
@@ -338,18 +474,26 @@ impl Model {
         springs: Option<&mut [SpringState]>,
         min_length_m: f64,
     ) -> Result<(Matrix3<f64>, Vector3<S>), ModelError> {
-        let ts = pose.ts;
-        let sm = self.spring_moment(
-            dev,
-            &pose.kin,
-            &ts.r_g,
-            &ts.v_g,
-            ts.stance,
-            ts.t,
-            springs,
-            min_length_m,
-        )?;
-        Ok(self.balance(&pose.bodies, ts, &pose.kin, dev.f_g_n + f_extra_n, sm))
+        let inst = self.instant_of_bodies(dev, pose.ts, pose.bodies);
+        let b = self.balance_bias_at(&inst, &pose.kin, f_extra_n, springs, min_length_m)?;
+        Ok((inst.terms.m, b))
+    }
+
+    /// b of the balance at instant `inst` and state `kin` with the extra upward force
+    /// `f_extra_n` (N); each spring's state is written into `springs` when given, springs shorter
+    /// than `min_length_m` (m) are collapsed (an error).
+    #[inline]
+    fn balance_bias_at<S: Real>(
+        &self,
+        inst: &Instant,
+        kin: &PelvisKinematics<S>,
+        f_extra_n: f64,
+        springs: Option<&mut [SpringState]>,
+        min_length_m: f64,
+    ) -> Result<Vector3<S>, ModelError> {
+        let sm = self.spring_moment(inst, kin, springs, min_length_m)?;
+        let f_up_n = inst.dev.f_g_n + f_extra_n;
+        Ok(self.balance_bias(&inst.bodies, &inst.terms, kin, f_up_n, sm))
     }
 
     /// q̈ (rad/s²) from the balance (M, b) at `pose` for a stance hip torque `tau_n` (N·m, N).
@@ -361,10 +505,25 @@ impl Model {
         b: &Vector3<S>,
         tau_n: &Vector3<f64>,
     ) -> Result<Vector3<S>, ModelError> {
-        let kin = &pose.kin;
         let singular = || ModelError::Singular { time_s: pose.ts.t };
+        let m_inv = m.try_inverse().ok_or_else(singular)?;
+        self.solve_with_inverse(pose.ts.t, &pose.kin, &m_inv, b, tau_n)
+    }
+
+    /// q̈ (rad/s²) at time `t_s` (s, for the error) and state `kin` from M⁻¹ `m_inv`
+    /// (1/(kg·m²)) and b (N·m) for a stance hip torque `tau_n` (N·m, N frame).
+    #[inline]
+    fn solve_with_inverse<S: Real>(
+        &self,
+        t_s: f64,
+        kin: &PelvisKinematics<S>,
+        m_inv: &Matrix3<f64>,
+        b: &Vector3<S>,
+        tau_n: &Vector3<f64>,
+    ) -> Result<Vector3<S>, ModelError> {
+        let singular = || ModelError::Singular { time_s: t_s };
         let rhs = scalar::mat_t_vec_f(&kin.r, tau_n) - b;
-        let alpha = scalar::f_mat_vec(&m.try_inverse().ok_or_else(singular)?, &rhs);
+        let alpha = scalar::f_mat_vec(m_inv, &rhs);
         let qdd = kin.e_p_solve(&(alpha - kin.edot_qd)).ok_or_else(singular)?;
         if qdd
             .iter()
@@ -407,9 +566,33 @@ impl Model {
         f_extra_n: f64,
         min_length_m: f64,
     ) -> Result<Vector3<S>, ModelError> {
-        let pose = self.pose(dev, ts, q, qd);
-        let (m, b) = self.balance_at_min(dev, &pose, f_extra_n, None, min_length_m)?;
-        self.solve_at(&pose, &m, &b, tau_n)
+        let inst = self.instant(dev, ts);
+        self.forward_at(&inst, q, qd, tau_n, f_extra_n, min_length_m)
+    }
+
+    /// [`Model::forward_min`] at the per-instant data `inst` of its device and time sample
+    /// (built once by [`Model::instant`] and shared by every stage at that instant): q̈
+    /// (rad/s²) at the state (q, q̇) (rad, rad/s) for a stance hip torque `tau_n` (N·m, N
+    /// frame) and an extra upward force at G `f_extra_n` (N), springs shorter than
+    /// `min_length_m` (m) collapsed. Bit for bit what `forward_min` computes, with the same
+    /// errors in the same order (a collapsed spring before a singular M).
+    #[inline]
+    pub fn forward_at<S: Real>(
+        &self,
+        inst: &Instant,
+        q: &Vector3<S>,
+        qd: &Vector3<S>,
+        tau_n: &Vector3<f64>,
+        f_extra_n: f64,
+        min_length_m: f64,
+    ) -> Result<Vector3<S>, ModelError> {
+        let kin = PelvisKinematics::new(q, qd);
+        let b = self.balance_bias_at(inst, &kin, f_extra_n, None, min_length_m)?;
+        let m_inv = inst
+            .m_inv
+            .as_ref()
+            .ok_or(ModelError::Singular { time_s: inst.t })?;
+        self.solve_with_inverse(inst.t, &kin, m_inv, &b, tau_n)
     }
 
     /// Inverse dynamics: the stance hip torque τ_h (N·m, N frame) that produces q̈.

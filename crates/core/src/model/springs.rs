@@ -3,9 +3,9 @@
 //! to mass tensors, and the rods' forces and moment.
 
 use crate::model::device::Design;
-use crate::model::dynamics::Model;
+use crate::model::dynamics::{Instant, Model, RodInstant};
 use crate::model::error::ModelError;
-use crate::model::kinematics::{PelvisKinematics, Side};
+use crate::model::kinematics::PelvisKinematics;
 use crate::model::mass::MassTensors;
 use crate::model::scalar::{self, Real};
 use nalgebra::Vector3;
@@ -102,32 +102,35 @@ impl Model {
         })
     }
 
-    /// Springs' and dampers' moment about the stance hip (P frame, N·m), the COM at `r_g` (m)
-    /// moving at `v_g` (m/s, N frame); errors on a spring shorter than `min_length_m` (m) or of
-    /// zero length (judged on the value). Writes each rod's state (its values) into `out` when
-    /// given. Generic over the kernel's scalar ([`Real`]).
-    #[allow(clippy::too_many_arguments)]
+    /// Springs' and dampers' moment about the stance hip (P frame, N·m) of the device of
+    /// instant `inst` (its COM position and velocity, the rods' time-only data) with the pelvis
+    /// at `kin`; errors on a spring shorter than `min_length_m` (m) or of zero length (judged on
+    /// the value). Writes each rod's state (its values) into `out` when given. Generic over the
+    /// kernel's scalar ([`Real`]).
     #[inline]
     pub fn spring_moment<S: Real>(
         &self,
-        dev: &Device,
+        inst: &Instant,
         kin: &PelvisKinematics<S>,
-        r_g: &Vector3<f64>,
-        v_g: &Vector3<f64>,
-        stance: Side,
-        t_s: f64,
         mut out: Option<&mut [SpringState]>,
         min_length_m: f64,
     ) -> Result<Vector3<S>, ModelError> {
-        let rh = self.hip(stance);
-        let v_g_p = scalar::mat_t_vec_f(&kin.r, v_g);
+        let dev = inst.dev;
+        let v_g_p = scalar::mat_t_vec_f(&kin.r, &inst.v_g);
         let mut moment = scalar::zeros::<S>();
         for (i, rod) in dev.rods.iter().enumerate() {
             if !rod.acts() && out.is_none() {
                 continue;
             }
+            let rel = match inst.rods.get(i) {
+                Some(r) => *r,
+                None => RodInstant {
+                    anchor_rel_n: rod.anchor_n - inst.r_g,
+                    attach_rel_hip_p: rod.attach_p - inst.terms.hip_p,
+                },
+            };
             let ell = scalar::sub_f(
-                &scalar::mat_t_vec_f(&kin.r, &(rod.anchor_n - r_g)),
+                &scalar::mat_t_vec_f(&kin.r, &rel.anchor_rel_n),
                 &rod.attach_p,
             );
             let len = scalar::norm(&ell);
@@ -137,7 +140,7 @@ impl Model {
                 if let Some(len_m) = len.find_value(|l| !(l > 0.0 && l >= min_length_m)) {
                     return Err(ModelError::SpringCollapsed {
                         rod: i + 1,
-                        time_s: t_s,
+                        time_s: inst.t,
                         length_m: len_m,
                         min_length_m: self.options.spring_min_length_m,
                     });
@@ -159,7 +162,7 @@ impl Model {
             } else {
                 ell * ((tension + damper) / len)
             };
-            moment += scalar::cross_f(&(rod.attach_p - rh), &f);
+            moment += scalar::cross_f(&rel.attach_rel_hip_p, &f);
             if let Some(o) = out.as_deref_mut() {
                 o[i] = SpringState {
                     length_m: len.re(),
