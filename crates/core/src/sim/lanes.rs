@@ -3,10 +3,10 @@
 //! only, so the four lanes take the same steps; the per-step checks (a non-finite state, the
 //! divergence limit and the 1 mm rule on each lane's interpolant) are made lane by lane.
 
-use crate::model::dynamics::TimeSample;
 use crate::model::error::ModelError;
 use crate::model::lanes::{F64x4, LANES};
 use crate::sim::run::Status;
+use crate::sim::simulator::Stage;
 use crate::sim::step_check::{self, StepInterpolant};
 use crate::sim::table::{self, SegmentSteps};
 use crate::sim::Simulator;
@@ -87,9 +87,19 @@ impl Simulator {
         let limit = ctx.config.divergence_limit_rad;
         let min_len = model.options.spring_min_length_m;
         let mut shortest = [(); LANES].map(|_| vec![f64::NEG_INFINITY; self.device.rods.len()]);
+        // The end instant of the step before, the start of this one (as in
+        // `integrate_segment`).
+        let mut carried: Option<Stage> = None;
         for k in 0..grid.steps() {
             let (ta, tb, samples) = grid.step(k);
-            let x1 = self.rk4_lanes(samples, ta, tb, x).ok()?;
+            let start = match carried.take() {
+                Some(st) if st.t_actual == ta && st.inst.t == samples[0].t => st,
+                _ => self.stage(&self.device, &samples[0], ta),
+            };
+            let tm = ta + 0.5 * (tb - ta);
+            let middle = self.stage(&self.device, &samples[1], tm);
+            let end = self.stage(&self.device, &samples[2], tb);
+            let x1 = self.rk4_lanes([&start, &middle, &end], ta, tb, x).ok()?;
             for (l, sh) in shortest.iter_mut().enumerate() {
                 let (ya, yb) = (x.map(|v| v.lane(l)), x1.map(|v| v.lane(l)));
                 if yb.iter().any(|v| !v.is_finite()) {
@@ -101,13 +111,14 @@ impl Simulator {
                 }
             }
             *x = x1;
+            carried = Some(end);
         }
         Some(())
     }
 
-    /// [`Simulator::rk4`] on (q, q̇) in four lanes (the objective's quadratures left out: the
-    /// cycle map needs the state only).
-    fn rk4_lanes(&self, s: &[TimeSample], ta: f64, tb: f64, x: &X4) -> Result<X4, ModelError> {
+    /// [`Simulator::rk4`] on (q, q̇) in four lanes at the stage instants `st` (start, middle,
+    /// end) (the objective's quadratures left out: the cycle map needs the state only).
+    fn rk4_lanes(&self, st: [&Stage; 3], ta: f64, tb: f64, x: &X4) -> Result<X4, ModelError> {
         let h = tb - ta;
         let add = |y: &X4, k: &X4, c: f64| {
             let mut o = *y;
@@ -116,10 +127,10 @@ impl Simulator {
             }
             o
         };
-        let k1 = self.deriv_lanes(&s[0], x, self.ctx.model.options.spring_min_length_m)?;
-        let k2 = self.deriv_lanes(&s[1], &add(x, &k1, 0.5 * h), 0.0)?;
-        let k3 = self.deriv_lanes(&s[1], &add(x, &k2, 0.5 * h), 0.0)?;
-        let k4 = self.deriv_lanes(&s[2], &add(x, &k3, h), 0.0)?;
+        let k1 = self.deriv_lanes(st[0], x, self.ctx.model.options.spring_min_length_m)?;
+        let k2 = self.deriv_lanes(st[1], &add(x, &k1, 0.5 * h), 0.0)?;
+        let k3 = self.deriv_lanes(st[1], &add(x, &k2, 0.5 * h), 0.0)?;
+        let k4 = self.deriv_lanes(st[2], &add(x, &k3, h), 0.0)?;
         let mut o = *x;
         let c = h / 6.0;
         for i in 0..6 {
@@ -128,22 +139,16 @@ impl Simulator {
         Ok(o)
     }
 
-    /// (q̇, q̈) at time sample `ts` in four lanes, springs shorter than `min_length_m` (m)
-    /// collapsed.
+    /// (q̇, q̈) at the stage instant `st` in four lanes, springs shorter than `min_length_m`
+    /// (m) collapsed.
     #[inline]
-    fn deriv_lanes(&self, ts: &TimeSample, x: &X4, min_length_m: f64) -> Result<X4, ModelError> {
+    fn deriv_lanes(&self, st: &Stage, x: &X4, min_length_m: f64) -> Result<X4, ModelError> {
         let q = Vector3::new(x[0], x[1], x[2]);
         let qd = Vector3::new(x[3], x[4], x[5]);
-        let tau = ts.tau_d * self.ability + self.tau_ext_n;
-        let qdd = self.ctx.model.forward_min(
-            &self.device,
-            ts,
-            &q,
-            &qd,
-            &tau,
-            self.f_ext_n,
-            min_length_m,
-        )?;
+        let qdd =
+            self.ctx
+                .model
+                .forward_at(&st.inst, &q, &qd, &st.tau_n, self.f_ext_n, min_length_m)?;
         Ok([qd.x, qd.y, qd.z, qdd.x, qdd.y, qdd.z])
     }
 }

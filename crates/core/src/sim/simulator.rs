@@ -2,7 +2,7 @@
 //! spring-collapse detection.
 
 use crate::model::dual::Dual6;
-use crate::model::dynamics::{Device, Model, TimeSample};
+use crate::model::dynamics::{Device, Instant, Model, TimeSample};
 use crate::model::error::ModelError;
 use crate::model::scalar::{self, Real};
 use crate::model::Design;
@@ -115,6 +115,22 @@ pub struct Simulator {
 struct Y<S> {
     x: [S; 6],
     quad: [f64; 4],
+}
+
+/// The time-only data of one RK4 stage instant of a simulator: the model's [`Instant`] of the
+/// device and the stance hip torque and desired angles there. Built once per distinct instant
+/// ([`Simulator::stage`]): an RK4 step's middle serves its k2 and k3, its end the next step's
+/// k1.
+#[derive(Clone, Debug)]
+pub(super) struct Stage<'a> {
+    /// The model's per-instant data.
+    pub(super) inst: Instant<'a>,
+    /// The actual time (s): the time of the sample shifted to the run's cycle, for errors.
+    pub(super) t_actual: f64,
+    /// The stance hip torque τ = a·τ_d + τ_ext (N·m, N frame).
+    pub(super) tau_n: Vector3<f64>,
+    /// The desired angles q_d (rad).
+    pub(super) q_d: Vector3<f64>,
 }
 
 /// The values (real parts) of a state.
@@ -316,24 +332,31 @@ impl Simulator {
         Ok(())
     }
 
-    /// The right-hand side at (q, q̇) = `x`: (q̇, q̈) in the kernel's scalar, and the
-    /// objective's integrands (values); springs shorter than `min_length_m` (m) end the run
-    /// (the 1 mm rule at a point of the solution, 0 at a stage state).
+    /// The time-only data of the stage instant of time sample `ts` at the actual time
+    /// `t_actual` (s) for the device `dev` (this simulator's).
     #[inline]
-    fn deriv<S: Real>(
+    pub(super) fn stage<'a>(&self, dev: &'a Device, ts: &TimeSample, t_actual: f64) -> Stage<'a> {
+        Stage {
+            inst: self.ctx.model.instant(dev, ts),
+            t_actual,
+            tau_n: ts.tau_d * self.ability + self.tau_ext_n,
+            q_d: ts.q_d,
+        }
+    }
+
+    /// q̈ (rad/s²) at the stage instant `st` and state (q, q̇) (rad, rad/s); springs shorter
+    /// than `min_length_m` (m) end the run, an error carrying the actual time.
+    #[inline]
+    fn qdd_at<S: Real>(
         &self,
-        ts: &TimeSample,
-        t_actual: f64,
-        x: &[S; 6],
+        st: &Stage,
+        q: &Vector3<S>,
+        qd: &Vector3<S>,
         min_length_m: f64,
-    ) -> Result<Y<S>, ModelError> {
-        let q = Vector3::new(x[0], x[1], x[2]);
-        let qd = Vector3::new(x[3], x[4], x[5]);
-        let tau = ts.tau_d * self.ability + self.tau_ext_n;
-        let qdd = self
-            .ctx
+    ) -> Result<Vector3<S>, ModelError> {
+        self.ctx
             .model
-            .forward_min(&self.device, ts, &q, &qd, &tau, self.f_ext_n, min_length_m)
+            .forward_at(&st.inst, q, qd, &st.tau_n, self.f_ext_n, min_length_m)
             .map_err(|e| match e {
                 ModelError::SpringCollapsed {
                     rod,
@@ -342,14 +365,31 @@ impl Simulator {
                     ..
                 } => ModelError::SpringCollapsed {
                     rod,
-                    time_s: t_actual,
+                    time_s: st.t_actual,
                     length_m,
                     min_length_m,
                 },
-                ModelError::Singular { .. } => ModelError::Singular { time_s: t_actual },
+                ModelError::Singular { .. } => ModelError::Singular {
+                    time_s: st.t_actual,
+                },
                 other => other,
-            })?;
-        let e = scalar::re(&q) - ts.q_d;
+            })
+    }
+
+    /// The right-hand side at (q, q̇) = `x` at the stage instant `st`: (q̇, q̈) in the kernel's
+    /// scalar, and the objective's integrands (values); springs shorter than `min_length_m`
+    /// (m) end the run (the 1 mm rule at a point of the solution, 0 at a stage state).
+    #[inline]
+    fn deriv<S: Real>(
+        &self,
+        st: &Stage,
+        x: &[S; 6],
+        min_length_m: f64,
+    ) -> Result<Y<S>, ModelError> {
+        let q = Vector3::new(x[0], x[1], x[2]);
+        let qd = Vector3::new(x[3], x[4], x[5]);
+        let qdd = self.qdd_at(st, &q, &qd, min_length_m)?;
+        let e = scalar::re(&q) - st.q_d;
         let tun = &self.ctx.config.tunnel;
         Ok(Y {
             x: [qd.x, qd.y, qd.z, qdd.x, qdd.y, qdd.z],
@@ -357,17 +397,16 @@ impl Simulator {
         })
     }
 
-    /// One RK4 step from `ta` to `tb` with time samples (start, middle, end).
+    /// One RK4 step from `ta` to `tb` (s) at the stage instants `st` (start, middle, end).
     #[inline]
     fn rk4<S: Real>(
         &self,
-        s: &[TimeSample],
+        st: [&Stage; 3],
         ta: f64,
         tb: f64,
         y: &Y<S>,
     ) -> Result<Y<S>, ModelError> {
         let h = tb - ta;
-        let tm = ta + 0.5 * h;
         let add = |y: &Y<S>, k: &Y<S>, c: f64| {
             let mut o = y.x;
             for (oi, ki) in o.iter_mut().zip(&k.x) {
@@ -377,10 +416,10 @@ impl Simulator {
         };
         // k1 is at a point of the solution; the other stages are predictor states, which
         // never decide a collapse (docs/MODEL.md §4): the accepted step's interpolant does.
-        let k1 = self.deriv(&s[0], ta, &y.x, self.ctx.model.options.spring_min_length_m)?;
-        let k2 = self.deriv(&s[1], tm, &add(y, &k1, 0.5 * h), 0.0)?;
-        let k3 = self.deriv(&s[1], tm, &add(y, &k2, 0.5 * h), 0.0)?;
-        let k4 = self.deriv(&s[2], tb, &add(y, &k3, h), 0.0)?;
+        let k1 = self.deriv(st[0], &y.x, self.ctx.model.options.spring_min_length_m)?;
+        let k2 = self.deriv(st[1], &add(y, &k1, 0.5 * h), 0.0)?;
+        let k3 = self.deriv(st[1], &add(y, &k2, 0.5 * h), 0.0)?;
+        let k4 = self.deriv(st[2], &add(y, &k3, h), 0.0)?;
         let mut o = *y;
         let c = h / 6.0;
         for i in 0..6 {
@@ -402,7 +441,8 @@ impl Simulator {
         min_length_m: f64,
     ) -> Result<[f64; 10], ModelError> {
         let x = [y[0], y[1], y[2], y[3], y[4], y[5]];
-        let d = self.deriv(ts, t_actual, &x, min_length_m)?;
+        let st = self.stage(&self.device, ts, t_actual);
+        let d = self.deriv(&st, &x, min_length_m)?;
         let (a, b) = (d.x, d.quad);
         Ok([a[0], a[1], a[2], a[3], a[4], a[5], b[0], b[1], b[2], b[3]])
     }
@@ -503,9 +543,21 @@ impl Simulator {
         // Per rod, a lower bound of its length at the current time (unknown at the start of a
         // segment): most steps then need no trigonometry for the 1 mm rule.
         let mut shortest = vec![f64::NEG_INFINITY; self.device.rods.len()];
+        // The device does not change within a segment; its copy lets the stage instants
+        // outlive a step while the step's end updates the simulator.
+        let device = self.device.clone();
+        // The end instant of the step before, the start of this one (the same sample).
+        let mut carried: Option<Stage> = None;
         for k in 0..grid.steps() {
             let (ta, tb, samples) = grid.step(k);
-            let y1 = match self.rk4(samples, ta, tb, &y) {
+            let start = match carried.take() {
+                Some(st) if st.t_actual == ta && st.inst.t == samples[0].t => st,
+                _ => self.stage(&device, &samples[0], ta),
+            };
+            let tm = ta + 0.5 * (tb - ta);
+            let middle = self.stage(&device, &samples[1], tm);
+            let end = self.stage(&device, &samples[2], tb);
+            let y1 = match self.rk4([&start, &middle, &end], ta, tb, &y) {
                 Ok(v) => v,
                 Err(e) => {
                     let message = e.to_string();
@@ -578,6 +630,7 @@ impl Simulator {
             self.t = tb;
             self.steps += 1;
             on_step(self);
+            carried = Some(end);
         }
         Ok(())
     }
