@@ -175,16 +175,18 @@ fn bisect(margin: &dyn Fn(f64) -> f64, mut a: f64, mut b: f64) -> f64 {
     b
 }
 
-/// A bound on |L̇| of a rod with its attachment at distance `attach_m` from G along the
-/// interpolant of the step (m/s): |ṙ_G| + |ω|·|s|, with |ω| ≤ Σ_j |q̇_j| (the columns of E are
-/// unit vectors) and the derivative of a cubic Hermite bounded by 1.5|Δp|/h + |v_a| + |v_b|.
-fn speed_bound(ip: &StepInterpolant, attach_m: f64) -> f64 {
+/// A bound on |L̇| of a rod with its attachment at distance |s| from G along the interpolant of
+/// the step (m/s): |ṙ_G| + |ω|·|s|, with |ω| ≤ Σ_j |q̇_j| (the columns of E are unit vectors)
+/// and the derivative of a cubic Hermite bounded by 1.5|Δp|/h + |v_a| + |v_b|. Returned as its
+/// two rod-independent parts, computed once per step: the COM's bound (m/s) and the bound on |ω|
+/// (rad/s); a rod's bound is `com + rate·|s|`.
+fn speed_bound_parts(ip: &StepInterpolant) -> (f64, f64) {
     let h = ip.h;
     let com = 1.5 * (ip.r_g[1] - ip.r_g[0]).norm() / h + ip.v_g[0].norm() + ip.v_g[1].norm();
     let rate: f64 = (0..3)
         .map(|j| 1.5 * (ip.q[1][j] - ip.q[0][j]).abs() / h + ip.qd[0][j].abs() + ip.qd[1][j].abs())
         .sum();
-    com + rate * attach_m
+    (com, rate)
 }
 
 /// The first event of the continuous run over the step of `ip`: an angle beyond `limit_rad`,
@@ -223,11 +225,14 @@ pub(crate) fn first_event(
         }
     }
     let mut ends = None;
+    // The rod-independent parts of the speed bound, once per step (only when a rod acts).
+    let mut speed = None;
     for (i, rod) in dev.rods.iter().enumerate() {
         if !rod.acts() {
             continue;
         }
-        let travel = h * speed_bound(ip, rod.attach_p.norm());
+        let (com, rate) = *speed.get_or_insert_with(|| speed_bound_parts(ip));
+        let travel = h * (com + rate * rod.attach_p.norm());
         if shortest[i] - travel > min_length_m {
             shortest[i] -= travel;
             continue;
