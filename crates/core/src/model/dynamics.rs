@@ -171,7 +171,8 @@ pub struct RodInstant {
 /// The per-instant data of a device at one time sample, in the spirit of pinocchio's `Data`
 /// (the [`Model`] stays read-only): everything of the right-hand side that depends on the
 /// device and the time only, not on the state (q, q̇). Built once per distinct instant by
-/// [`Model::instant`] and read by [`Model::forward_at`] at every stage there (an RK4 step needs
+/// [`Model::instant`] (or renewed in place, [`Instant::update`]) and read by
+/// [`Model::forward_at`] at every stage there (an RK4 step needs
 /// two new instants, its middle and its end, the end being the next step's start).
 #[derive(Clone, Debug)]
 pub struct Instant<'a> {
@@ -192,6 +193,33 @@ pub struct Instant<'a> {
     /// The first [`MAX_RODS`] rods' time-only data (a hand-built device with more rods has the
     /// rest computed where they are read).
     pub rods: [RodInstant; MAX_RODS],
+}
+
+impl Instant<'_> {
+    /// Make this the instant of its device at time sample `ts` of `model`, in place (what
+    /// [`Model::instant`] builds, without moving a new one into place: an RK4 step renews two).
+    #[inline]
+    pub fn update(&mut self, model: &Model, ts: &TimeSample) {
+        self.t = ts.t;
+        self.r_g = ts.r_g;
+        self.v_g = ts.v_g;
+        self.bodies = self.dev.fixed;
+        self.bodies += &ts.swing;
+        self.terms = BalanceTerms::new(model, &self.bodies, ts);
+        self.m_inv = self.terms.m.try_inverse();
+        self.fill_rods();
+    }
+
+    /// The rods' time-only data from the COM position and the stance hip.
+    #[inline]
+    fn fill_rods(&mut self) {
+        for (r, rod) in self.rods.iter_mut().zip(&self.dev.rods) {
+            *r = RodInstant {
+                anchor_rel_n: rod.anchor_n - self.r_g,
+                attach_rel_hip_p: rod.attach_p - self.terms.hip_p,
+            };
+        }
+    }
 }
 
 impl Model {
@@ -411,14 +439,7 @@ impl Model {
         bodies: MassTensors,
     ) -> Instant<'a> {
         let terms = BalanceTerms::new(self, &bodies, ts);
-        let mut rods = [RodInstant::default(); MAX_RODS];
-        for (r, rod) in rods.iter_mut().zip(&dev.rods) {
-            *r = RodInstant {
-                anchor_rel_n: rod.anchor_n - ts.r_g,
-                attach_rel_hip_p: rod.attach_p - terms.hip_p,
-            };
-        }
-        Instant {
+        let mut inst = Instant {
             dev,
             t: ts.t,
             r_g: ts.r_g,
@@ -426,10 +447,11 @@ impl Model {
             bodies,
             m_inv: terms.m.try_inverse(),
             terms,
-            rods,
-        }
+            rods: [RodInstant::default(); MAX_RODS],
+        };
+        inst.fill_rods();
+        inst
     }
-
     /// The per-instant data of a device at (ts, q, q̇): built once, read by forward and
     /// inverse dynamics, the hip force and the outputs.
     #[inline]

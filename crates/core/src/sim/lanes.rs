@@ -6,7 +6,7 @@
 use crate::model::error::ModelError;
 use crate::model::lanes::{F64x4, LANES};
 use crate::sim::run::Status;
-use crate::sim::simulator::Stage;
+use crate::sim::simulator::{SegmentStages, Stage};
 use crate::sim::step_check::{self, StepInterpolant};
 use crate::sim::table::{self, SegmentSteps};
 use crate::sim::Simulator;
@@ -87,19 +87,11 @@ impl Simulator {
         let limit = ctx.config.divergence_limit_rad;
         let min_len = model.options.spring_min_length_m;
         let mut shortest = [(); LANES].map(|_| vec![f64::NEG_INFINITY; self.device.rods.len()]);
-        // The end instant of the step before, the start of this one (as in
-        // `integrate_segment`).
-        let mut carried: Option<Stage> = None;
+        let mut stages = SegmentStages::new(&self.device);
         for k in 0..grid.steps() {
             let (ta, tb, samples) = grid.step(k);
-            let start = match carried.take() {
-                Some(st) if st.t_actual == ta && st.inst.t == samples[0].t => st,
-                _ => self.stage(&self.device, &samples[0], ta),
-            };
-            let tm = ta + 0.5 * (tb - ta);
-            let middle = self.stage(&self.device, &samples[1], tm);
-            let end = self.stage(&self.device, &samples[2], tb);
-            let x1 = self.rk4_lanes([&start, &middle, &end], ta, tb, x).ok()?;
+            let st = stages.step(self, ta, tb, samples);
+            let x1 = self.rk4_lanes(st, ta, tb, x).ok()?;
             for (l, sh) in shortest.iter_mut().enumerate() {
                 let (ya, yb) = (x.map(|v| v.lane(l)), x1.map(|v| v.lane(l)));
                 if yb.iter().any(|v| !v.is_finite()) {
@@ -111,7 +103,6 @@ impl Simulator {
                 }
             }
             *x = x1;
-            carried = Some(end);
         }
         Some(())
     }

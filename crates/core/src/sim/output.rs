@@ -62,7 +62,7 @@ impl Simulator {
         let t = self.t;
         let stance = model.stance(t).side;
         let ts = model.time_sample(t, stance);
-        let tau_patient = ts.tau_d * self.ability + self.tau_ext_n;
+        let tau_patient = self.hip_torque_n(&ts);
         let pose = model.pose(&self.device, &ts, &self.q, &self.qd);
         let kin = &pose.kin;
         let mut springs = vec![SpringState::default(); self.device.rods.len()];

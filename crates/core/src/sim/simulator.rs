@@ -119,7 +119,7 @@ struct Y<S> {
 
 /// The time-only data of one RK4 stage instant of a simulator: the model's [`Instant`] of the
 /// device and the stance hip torque and desired angles there. Built once per distinct instant
-/// ([`Simulator::stage`]): an RK4 step's middle serves its k2 and k3, its end the next step's
+/// ([`SegmentStages`]): an RK4 step's middle serves its k2 and k3, its end the next step's
 /// k1.
 #[derive(Clone, Debug)]
 pub(super) struct Stage<'a> {
@@ -131,6 +131,75 @@ pub(super) struct Stage<'a> {
     pub(super) tau_n: Vector3<f64>,
     /// The desired angles q_d (rad).
     pub(super) q_d: Vector3<f64>,
+}
+
+/// The stage instants of the RK4 steps of one segment (one stance): per step the middle
+/// instant (shared by k2 and k3) and the end instant, which the next step takes as its start
+/// when it is the same sample (always, within a segment). The start and end live in two slots
+/// that swap roles each step, so the carried instant is not copied, and a new instant is
+/// computed in its slot ([`Instant::update`]), not moved there. Never carried across
+/// segments: a new segment (a stance switch) makes new stages.
+pub(super) struct SegmentStages<'a> {
+    dev: &'a Device,
+    ends: [Option<Stage<'a>>; 2],
+    middle: Option<Stage<'a>>,
+    parity: usize,
+}
+
+impl<'a> SegmentStages<'a> {
+    /// No stage yet, for the device `dev`.
+    pub(super) fn new(dev: &'a Device) -> Self {
+        SegmentStages {
+            dev,
+            ends: [None, None],
+            middle: None,
+            parity: 0,
+        }
+    }
+
+    /// The stage instants (start, middle, end) of `sim`'s step from `ta` to `tb` (s) with time
+    /// samples `samples` (start, middle, end): the start is the step before's end when that is
+    /// the same instant (its actual and its sample time), else it is built.
+    #[inline]
+    pub(super) fn step(
+        &mut self,
+        sim: &Simulator,
+        ta: f64,
+        tb: f64,
+        samples: &[TimeSample],
+    ) -> [&Stage<'a>; 3] {
+        let dev = self.dev;
+        let [a, b] = &mut self.ends;
+        let (start_slot, end_slot) = if self.parity == 0 { (a, b) } else { (b, a) };
+        self.parity ^= 1;
+        let carried =
+            matches!(start_slot, Some(st) if st.t_actual == ta && st.inst.t == samples[0].t);
+        let start = if carried {
+            &*start_slot.get_or_insert_with(|| sim.stage(dev, &samples[0], ta))
+        } else {
+            renew(start_slot, sim, dev, &samples[0], ta)
+        };
+        let tm = ta + 0.5 * (tb - ta);
+        let middle = renew(&mut self.middle, sim, dev, &samples[1], tm);
+        let end = renew(end_slot, sim, dev, &samples[2], tb);
+        [start, middle, end]
+    }
+}
+
+/// `slot` made the stage of time sample `ts` at the actual time `t_actual` (s), in place when
+/// it holds one.
+#[inline]
+fn renew<'s, 'a>(
+    slot: &'s mut Option<Stage<'a>>,
+    sim: &Simulator,
+    dev: &'a Device,
+    ts: &TimeSample,
+    t_actual: f64,
+) -> &'s Stage<'a> {
+    if let Some(st) = slot.as_mut() {
+        sim.restage(st, ts, t_actual);
+    }
+    slot.get_or_insert_with(|| sim.stage(dev, ts, t_actual))
 }
 
 /// The values (real parts) of a state.
@@ -335,13 +404,29 @@ impl Simulator {
     /// The time-only data of the stage instant of time sample `ts` at the actual time
     /// `t_actual` (s) for the device `dev` (this simulator's).
     #[inline]
-    pub(super) fn stage<'a>(&self, dev: &'a Device, ts: &TimeSample, t_actual: f64) -> Stage<'a> {
+    fn stage<'a>(&self, dev: &'a Device, ts: &TimeSample, t_actual: f64) -> Stage<'a> {
         Stage {
             inst: self.ctx.model.instant(dev, ts),
             t_actual,
-            tau_n: ts.tau_d * self.ability + self.tau_ext_n,
+            tau_n: self.hip_torque_n(ts),
             q_d: ts.q_d,
         }
+    }
+
+    /// The patient's stance hip torque at time sample `ts`: τ = a·τ_d + τ_ext (N·m, N frame).
+    #[inline]
+    pub(super) fn hip_torque_n(&self, ts: &TimeSample) -> Vector3<f64> {
+        ts.tau_d * self.ability + self.tau_ext_n
+    }
+
+    /// Make `st` the stage instant of time sample `ts` at `t_actual` (s), in place: what
+    /// [`Simulator::stage`] builds for its device.
+    #[inline]
+    fn restage(&self, st: &mut Stage, ts: &TimeSample, t_actual: f64) {
+        st.inst.update(&self.ctx.model, ts);
+        st.t_actual = t_actual;
+        st.tau_n = self.hip_torque_n(ts);
+        st.q_d = ts.q_d;
     }
 
     /// q̈ (rad/s²) at the stage instant `st` and state (q, q̇) (rad, rad/s); springs shorter
@@ -546,18 +631,11 @@ impl Simulator {
         // The device does not change within a segment; its copy lets the stage instants
         // outlive a step while the step's end updates the simulator.
         let device = self.device.clone();
-        // The end instant of the step before, the start of this one (the same sample).
-        let mut carried: Option<Stage> = None;
+        let mut stages = SegmentStages::new(&device);
         for k in 0..grid.steps() {
             let (ta, tb, samples) = grid.step(k);
-            let start = match carried.take() {
-                Some(st) if st.t_actual == ta && st.inst.t == samples[0].t => st,
-                _ => self.stage(&device, &samples[0], ta),
-            };
-            let tm = ta + 0.5 * (tb - ta);
-            let middle = self.stage(&device, &samples[1], tm);
-            let end = self.stage(&device, &samples[2], tb);
-            let y1 = match self.rk4([&start, &middle, &end], ta, tb, &y) {
+            let st = stages.step(self, ta, tb, samples);
+            let y1 = match self.rk4(st, ta, tb, &y) {
                 Ok(v) => v,
                 Err(e) => {
                     let message = e.to_string();
@@ -630,7 +708,6 @@ impl Simulator {
             self.t = tb;
             self.steps += 1;
             on_step(self);
-            carried = Some(end);
         }
         Ok(())
     }
