@@ -201,11 +201,18 @@ fn a_ladder_runs_each_candidate_at_the_largest_step_that_resolves_it() {
     let three = job::search_ladder_s(3.0 * 0.0072, 0.0072);
     assert_eq!(three.len(), 2);
     assert_eq!(three[1], 2.0 * 0.0072);
-    let odd = job::search_ladder_s(0.05, 0.0072);
-    assert_eq!(odd.len(), 6, "{odd:?}");
-    assert_eq!(odd[0], 0.05);
-    assert!(odd.windows(2).all(|w| w[0] > w[1]) && odd[5] == 2.0 * 0.0072);
+    // 50 ms: 33.3 ms holds 4 case steps (28.8 ms), 19.2 ms holds 2 (14.4 ms), 9.6 ms 1.
+    assert_eq!(
+        job::search_ladder_s(0.05, 0.0072),
+        vec![0.05, 4.0 * 0.0072, 2.0 * 0.0072]
+    );
     assert_eq!(job::search_ladder_s(0.0072, 0.0072), vec![0.0072]);
+    // The extreme admissible pair (0.1 s over 1 µs): a few dozen steps, each at least 1.5×
+    // the next, down to 2 µs; never one per multiple.
+    let long = job::search_ladder_s(0.1, 1e-6);
+    assert!(long.len() <= 30, "{}", long.len());
+    assert!(long.windows(2).all(|w| w[0] >= 1.5 * w[1] * (1.0 - 1e-9)));
+    assert!(*long.last().unwrap() >= 2e-6 * (1.0 - 1e-9));
     // Steps of 30 and 20 ms: Table 2's device (|λ|_bound ≈ 9 /s) runs at 30 ms; the far
     // dampers (≈ 85 /s: h·|λ|_bound ≈ 2.6 at 30 ms, 1.7 at 20 ms) at 20 ms.
     let (fine, top) = contexts(0.03);

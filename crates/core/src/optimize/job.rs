@@ -68,26 +68,39 @@ pub struct OptimizeJob {
     pub check_subjects: Option<SubjectSet>,
     /// The search step h_search (s; `quantity::RunValue::SearchStep`): the largest RK4 step of
     /// every candidate it resolves, not below the case's step. A candidate it does not resolve
-    /// runs at the largest multiple of the case's step below it that does ([`search_ladder_s`],
-    /// `DesignProblem::with_search_steps`), else at the case's `max_step_s`. The optimum is scored again at the
-    /// case's step: the result's numbers are the case's, its `search` says what the search
-    /// saw. Absent (the default): every candidate at the case's step, and the job is written
+    /// runs at the largest step of the ladder below it that does ([`search_ladder_s`],
+    /// `DesignProblem::with_search_steps`), else at the case's `max_step_s`. The optimum is
+    /// scored again at the case's step: the result's numbers are the case's, its `search`
+    /// says what the search saw. Absent (the default): every candidate at the case's step, and the job is written
     /// (and hashed) as before the key existed.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub search_step_s: Option<f64>,
 }
 
-/// The search steps of a job (s), largest first: `search_step_s`, then each multiple m·h of
-/// the case's step h = `case_step_s` below it (m ≥ 2, descending); e.g. 21.6 and 14.4 ms for
-/// 21.6 ms over 7.2 ms, 14.4 ms alone for 14.4 ms. A candidate runs at the first that resolves
-/// it (`DesignProblem::with_search_steps`).
+/// The search steps of a job (s), largest first: `search_step_s`, then, while one exists, the
+/// largest multiple m·h (m ≥ 2) of the case's step h = `case_step_s` that is at most 2/3 of
+/// the step above it ([`LADDER_RATIO`]); e.g. 21.6 and 14.4 ms for 21.6 ms over 7.2 ms,
+/// 14.4 ms alone for 14.4 ms, 50, 28.8 and 14.4 ms for 50 ms. Each step costs at most 2/3 of
+/// the next one down, so the ladder's tables together cost at most about twice the case's
+/// own, whatever the two steps. A candidate runs at the first step that resolves it
+/// (`DesignProblem::with_search_steps`).
 pub fn search_ladder_s(search_step_s: f64, case_step_s: f64) -> Vec<f64> {
     let mut steps = vec![search_step_s];
-    // The largest multiple strictly below the search step (1e-9 relative: 3 × 7.2 ms is 21.6 ms).
-    let top = ((search_step_s / case_step_s) * (1.0 - 1e-9)).floor() as u64;
-    steps.extend((2..=top).rev().map(|m| m as f64 * case_step_s));
-    steps
+    loop {
+        let above = steps[steps.len() - 1];
+        // The largest m with m·h ≤ above / ratio (1e-9 relative: 2 × 7.2 ms is 21.6 ms / 1.5).
+        let m = ((above / LADDER_RATIO / case_step_s) * (1.0 + 1e-9)).floor();
+        // (NaN, from steps that validation refuses, ends it too.)
+        if m.is_nan() || m < 2.0 {
+            return steps;
+        }
+        steps.push(m * case_step_s);
+    }
 }
+
+/// How much larger each step of a search ladder is than the next one down, at least
+/// ([`search_ladder_s`]): 1.5.
+pub const LADDER_RATIO: f64 = 1.5;
 
 /// Improvements of the best design (the latest ones) that a job with a search step scores
 /// again at the case's step, keeping the best there: the search presses its optimum against
