@@ -111,11 +111,19 @@ fn benches(c: &mut Criterion) {
         ))
         .unwrap()
     };
-    for (label, name) in [
-        ("stable 30 % optimum", "ability30_free_stable"),
+    // (The 60 % damped optimum's ρ, 0.31, lies clear of the margin, where the objective's warm
+    // search takes its tangent on the first step; the 30 % ones' lie within 0.05 of it.)
+    for (label, name, ability) in [
+        ("stable 30 % optimum", "ability30_free_stable", 0.3),
         (
             "stable + dampers 30 % optimum",
             "ability30_free_stable_dampers",
+            0.3,
+        ),
+        (
+            "stable + dampers 60 % optimum",
+            "ability60_free_stable_dampers",
+            0.6,
         ),
     ] {
         let d = study(name);
@@ -126,7 +134,7 @@ fn benches(c: &mut Criterion) {
                 r.k_n_per_m *= 1.0 + eps;
             }
             n.f_g_n *= 1.0 + eps / 2.0;
-            periodic::find_single(&ctx, &n, 0.3).unwrap()
+            periodic::find_single(&ctx, &n, ability).unwrap()
         };
         let (near, nearer) = (neighbour_gait(1e-2), neighbour_gait(1e-4));
         let warm = |g: &periodic::PeriodicGait, with_dp: bool| periodic::SearchStart {
@@ -146,13 +154,17 @@ fn benches(c: &mut Criterion) {
             warm: None,
             ..objective_start.clone()
         };
+        let objective_nearer = periodic::SearchStart {
+            shortcut: Some(periodic::TierShortcut::objective(0.8)),
+            ..warm(&nearer, true)
+        };
         c.bench_function(&format!("one plain cycle, {label}"), |b| {
-            let map = periodic::CycleMap::new(&ctx, &d, 0.3).unwrap();
+            let map = periodic::CycleMap::new(&ctx, &d, ability).unwrap();
             let x = map.reference();
             b.iter(|| map.apply(black_box(&x)).unwrap())
         });
         c.bench_function(&format!("one tangent cycle (P and DP), {label}"), |b| {
-            let map = periodic::CycleMap::new(&ctx, &d, 0.3).unwrap();
+            let map = periodic::CycleMap::new(&ctx, &d, ability).unwrap();
             let x = map.reference();
             b.iter(|| map.apply_with_tangent(black_box(&x)).unwrap())
         });
@@ -177,16 +189,20 @@ fn benches(c: &mut Criterion) {
                 "find_single warm (neighbour's gait and DP), the objective's shortcuts",
                 objective_start,
             ),
+            (
+                "the objective's warm search (gait and DP of a neighbour 1e-4 away)",
+                objective_nearer,
+            ),
         ];
         let mut counts = Vec::new();
         for (row, start) in &searches {
             c.bench_function(&format!("{row}, {label}"), |b| {
                 b.iter(|| {
-                    let map = periodic::CycleMap::new(&ctx, black_box(&d), 0.3).unwrap();
+                    let map = periodic::CycleMap::new(&ctx, black_box(&d), ability).unwrap();
                     periodic::find_from(&map, start).unwrap().spectral_radius
                 })
             });
-            let map = periodic::CycleMap::new(&ctx, &d, 0.3).unwrap();
+            let map = periodic::CycleMap::new(&ctx, &d, ability).unwrap();
             periodic::find_from(&map, start).unwrap();
             counts.push(format!("{row} {} ({})", map.count(), map.tangent_count()));
         }

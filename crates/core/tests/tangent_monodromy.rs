@@ -141,7 +141,8 @@ fn a_jacobian_taken_near_the_gait_moves_the_radius_by_less_than_the_shortcuts_ma
 #[test]
 fn the_objectives_shortcut_search_finds_the_same_gait_in_the_same_tier_for_less() {
     // The stable objective's search (periodic::TierShortcut::objective) against the whole
-    // search the analyses run: the same fixed point, ρ on the same side of ρ_max and within
+    // search the analyses run: the same fixed point (within what its residual tolerance
+    // allows: |x − x*| ≲ |(I − DP)⁻¹|·|P(x) − x|), ρ on the same side of ρ_max and within
     // 0.01, at no more cycles' worth of work.
     let ctx = SimContext::default_context();
     let rho_max = 0.8;
@@ -169,7 +170,9 @@ fn the_objectives_shortcut_search_finds_the_same_gait_in_the_same_tier_for_less(
             map.cost_cycles(),
             full_map.cost_cycles()
         );
-        assert!(dx <= 1e-8, "{name}: {dx:e}");
+        let allowed = 1.1 * within_residual(&full, short.residual);
+        assert!(short.residual <= periodic::TierShortcut::objective(rho_max).residual_tol);
+        assert!(dx <= allowed.max(1e-8), "{name}: {dx:e} > {allowed:e}");
         assert_eq!(
             short.stable_within(rho_max),
             full.stable_within(rho_max),
@@ -180,6 +183,98 @@ fn the_objectives_shortcut_search_finds_the_same_gait_in_the_same_tier_for_less(
             "{name}"
         );
         assert!(map.cost_cycles() <= full_map.cost_cycles(), "{name}");
+    }
+}
+
+/// How far from the gait `g` a state with residual |P(x) − x| = `residual` lies at most, to
+/// first order: |(I − DP)⁻¹|₂ · residual (rad, rad/s).
+fn within_residual(g: &periodic::PeriodicGait, residual: f64) -> f64 {
+    let dp = nalgebra::Matrix6::from_fn(|i, j| g.monodromy[i][j]);
+    let s = (nalgebra::Matrix6::identity() - dp).singular_values();
+    residual / s.min()
+}
+
+#[test]
+fn the_objectives_warm_search_takes_its_one_tangent_on_the_first_step_when_clear_of_the_margin() {
+    // The stable objective's warm search (TierShortcut::objective, as each generation's
+    // candidates run it from the last best gait and its DP) on damped optima whose radius lies
+    // clear of ρ_max: its first full Newton step runs with its tangent, so that from the gait
+    // of a neighbour 1e-4 away (springs) it costs the warm start's cycle, that tangent and at
+    // most one plain cycle: 1–2 plain + 1 tangent, 5–6 cycles' worth. The gait is the whole search's
+    // within its residual tolerance, its ρ within 1e-3 (the far Jacobian's error), in the same
+    // tier; the tracking over the cycle from its x* within 1e-6 relative of the one from the
+    // whole search's x*. On optima near the margin (ρ = 0.786 with dampers, 0.800 without)
+    // the first tangent waits for a step within the reuse distance, as before: still one.
+    let ctx = SimContext::default_context();
+    let rho_max = 0.8;
+    let shortcut = periodic::TierShortcut::objective(rho_max);
+    let cases = [
+        ("ability0_free_stable_dampers", 0.0, true),
+        ("ability60_free_stable_dampers", 0.6, true),
+        ("ability90_free_stable_dampers", 0.9, true),
+        ("ability30_free_stable_dampers", 0.3, false),
+        ("ability60_support30_stable", 0.6, false),
+    ];
+    let tracking = |d: &Design, ability: f64, x: &[f64; 6]| {
+        let mut sim = pelvic_core::sim::Simulator::new(ctx.clone(), d, ability, 0.0).unwrap();
+        sim.set_state([x[0], x[1], x[2]].into(), [x[3], x[4], x[5]].into());
+        sim.run_cycles(1, None).objective
+    };
+    for (name, ability, clear) in cases {
+        let d = study(name);
+        let (full, _) = search(&ctx, &d, ability, &Default::default());
+        assert_eq!(
+            (full.spectral_radius - rho_max).abs() >= shortcut.rho_margin,
+            clear,
+            "{name}: ρ {}",
+            full.spectral_radius
+        );
+        // (Springs only: some optima have their support at its bound.)
+        let mut stiffer = d.clone();
+        stiffer
+            .rods
+            .iter_mut()
+            .for_each(|r| r.k_n_per_m *= 1.0 + 1e-4);
+        let near = periodic::find_single(&ctx, &stiffer, ability).unwrap();
+        let start = periodic::SearchStart {
+            warm: Some(periodic::WarmStart::from(&near)),
+            shortcut: Some(shortcut),
+            ..Default::default()
+        };
+        let (warm, map) = search(&ctx, &d, ability, &start);
+        let plain = map.count() - map.tangent_count();
+        let dx =
+            (Vector6::from_row_slice(&warm.state) - Vector6::from_row_slice(&full.state)).norm();
+        let (f_warm, f_full) = (
+            tracking(&d, ability, &warm.state),
+            tracking(&d, ability, &full.state),
+        );
+        eprintln!(
+            "{name}: {plain} plain + {} tangent; |Δx*| = {dx:.1e}, ρ {:.5} / {:.5}, tracking \
+             {:.1e} relative",
+            map.tangent_count(),
+            warm.spectral_radius,
+            full.spectral_radius,
+            (f_warm - f_full).abs() / f_full
+        );
+        assert_eq!(map.tangent_count(), 1, "{name}");
+        if clear {
+            assert!(plain <= 2, "{name}: {plain} plain cycles");
+        }
+        assert!(
+            dx <= (1.1 * within_residual(&full, warm.residual)).max(1e-8),
+            "{name}: {dx:e}"
+        );
+        assert!(
+            (warm.spectral_radius - full.spectral_radius).abs() <= 1e-3,
+            "{name}"
+        );
+        assert_eq!(
+            warm.stable_within(rho_max),
+            full.stable_within(rho_max),
+            "{name}"
+        );
+        assert!((f_warm - f_full).abs() <= 1e-6 * f_full, "{name}");
     }
 }
 

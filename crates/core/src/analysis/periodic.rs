@@ -485,6 +485,17 @@ pub struct TierShortcut {
     pub far_distance: f64,
     /// How far from ρ_max the radius of a far Jacobian must lie (dimensionless).
     pub rho_margin: f64,
+    /// A warm search whose warm DP's radius lies at least [`TierShortcut::rho_margin`] from
+    /// ρ_max runs the trial point of its first full Newton step up to this long (rad, rad/s)
+    /// with its tangent: the step lands near x* (a median 2e-5 residual from a parent 5e-3
+    /// away, late in a damped job), inside the far distance, so that exact Jacobian is DP(x*)
+    /// and the search ends one plain cycle later. Near the margin, and for the later steps,
+    /// the rule is the analyses': a full step within the reuse distance.
+    pub tangent_step: f64,
+    /// The search stops at this residual |P(x) − x| (rad, rad/s; the analyses':
+    /// [`RESIDUAL_TOL`]): x then lies within about |(I − DP)⁻¹|·residual of x*, which moves
+    /// the tracking over the cycle from it by ≲ 1e-6 relative (`tests/tangent_monodromy.rs`).
+    pub residual_tol: f64,
     /// The search gives up (no gait; the smallest residual met so far is the tier's slope)
     /// once it has spent this many plain cycles' worth ([`CycleMap::cost_cycles`]).
     pub max_cost_cycles: usize,
@@ -492,8 +503,10 @@ pub struct TierShortcut {
 
 impl TierShortcut {
     /// The optimizer's: an exact Jacobian up to 1e-4 from x* is DP(x*), and a far one up to
-    /// 1e-3 from x* when its ρ lies at least 0.05 from ρ_max;
-    /// give up after 100 cycles' worth (the whole search of the study's undamped stable optima
+    /// 1e-3 from x* when its ρ lies at least 0.05 from ρ_max; a warm search clear of the
+    /// margin takes its tangent on a first step up to 2e-2 long; stop at a residual of 3e-8
+    /// (the last Newton step from an exact Jacobian mostly lands at 1e-9–2e-8, one plain cycle
+    /// short of the analyses' 1e-9); give up after 100 cycles' worth (the whole search of the study's undamped stable optima
     /// spends 25–56, 32–79 in the previous snapshot, of a damped one about 15; of the searches
     /// of an undamped job's candidates that find no gait, a tenth spends more than 88 and up
     /// to 178).
@@ -503,6 +516,8 @@ impl TierShortcut {
             reuse_distance: 1e-4,
             far_distance: 1e-3,
             rho_margin: 0.05,
+            tangent_step: 2e-2,
+            residual_tol: 3e-8,
             max_cost_cycles: 100,
         }
     }
@@ -511,8 +526,9 @@ impl TierShortcut {
 /// Single shooting from `start`. From a warm start ([`SearchStart::warm`]) first: Newton at
 /// once (its first Jacobian the warm start's, else an exact one there), whose full steps
 /// shorter than the reuse distance run their trial point with its tangent, so that the exact
-/// Jacobian is taken where it can serve as DP(x*); from the reference start when that finds
-/// no gait. From the reference start: up to three plain iterations of P (kept while each at
+/// Jacobian is taken where it can serve as DP(x*) (the objective's: also its first step up to
+/// [`TierShortcut::tangent_step`] when clear of the margin); from the reference start when
+/// that finds no gait. From the reference start: up to three plain iterations of P (kept while each at
 /// least halves the residual), then Newton on P(x) − x with exact Jacobians (the cycle's
 /// tangent, [`CycleMap::apply_with_tangent`]) and Broyden updates between them, a backtracking
 /// line search on |P(x) − x| (halving up to six times; trial points run plain) and at most 25
@@ -550,7 +566,15 @@ fn search_warm(map: &CycleMap, w: &WarmStart, start: &SearchStart) -> Option<Per
             Search::new(x, px, Some(jac), Some((x, jac)))
         }
     };
-    s.newton(map, start, true).ok()?;
+    // The objective's first exact Jacobian may be taken a long step away when the warm
+    // start's radius is clear of the margin: the far distance then likely covers it.
+    let first_step = match (start.shortcut, &s.jac) {
+        (Some(sc), Some(j)) if (multipliers_of(j).1 - sc.rho_max).abs() >= sc.rho_margin => {
+            sc.tangent_step
+        }
+        _ => reuse_distance(start),
+    };
+    s.newton(map, start, Some(first_step)).ok()?;
     s.finish(map, start).ok()
 }
 
@@ -577,7 +601,7 @@ fn search_cold(map: &CycleMap, start: &SearchStart) -> Result<PeriodicGait, Orbi
     };
     for k in 0..plain_iterations {
         let r = s.r.norm();
-        if r <= RESIDUAL_TOL || (k >= PLAIN_ITERATIONS && r <= FAST_PLAIN_RESIDUAL) {
+        if r <= residual_tol(start) || (k >= PLAIN_ITERATIONS && r <= FAST_PLAIN_RESIDUAL) {
             break;
         }
         let Ok(pp) = map.apply(&s.px) else { break };
@@ -588,7 +612,7 @@ fn search_cold(map: &CycleMap, start: &SearchStart) -> Result<PeriodicGait, Orbi
         }
         s.moved_to(s.px, pp);
     }
-    s.newton(map, start, false)?;
+    s.newton(map, start, None)?;
     s.finish(map, start)
 }
 
@@ -660,7 +684,7 @@ impl Search {
         &mut self,
         map: &CycleMap,
         start: &SearchStart,
-        tangent_trials: bool,
+        tangent_trials: Option<f64>,
     ) -> Result<(), OrbitError> {
         let over_budget = |map: &CycleMap| {
             start
@@ -674,7 +698,7 @@ impl Search {
         };
         let mut polished = false;
         let mut iterations = 0;
-        while self.r.norm() > RESIDUAL_TOL {
+        while self.r.norm() > residual_tol(start) {
             if iterations == NEWTON_ITERATIONS || over_budget(map) {
                 return Err(self.not_found(map));
             }
@@ -707,10 +731,13 @@ impl Search {
             let mut accepted = None;
             for _ in 0..=HALVINGS {
                 let xt = x + step * lambda;
-                let with_tangent = tangent_trials
-                    && lambda == 1.0
-                    && step.norm() <= reuse_distance(start)
-                    && !usable_at(&self.exact, &xt);
+                let longest = match tangent_trials {
+                    Some(first) if self.exact.is_none() => first,
+                    Some(_) => reuse_distance(start),
+                    None => -1.0,
+                };
+                let with_tangent =
+                    lambda == 1.0 && step.norm() <= longest && !usable_at(&self.exact, &xt);
                 let trial = if with_tangent {
                     map.apply_with_tangent(&xt).map(|(p, jt)| (p, Some(jt)))
                 } else {
@@ -780,6 +807,11 @@ impl Search {
             shooting_nodes: 1,
         })
     }
+}
+
+/// The residual the search stops at (rad, rad/s): the objective's, else [`RESIDUAL_TOL`].
+fn residual_tol(start: &SearchStart) -> f64 {
+    start.shortcut.map_or(RESIDUAL_TOL, |s| s.residual_tol)
 }
 
 /// The distance within which an exact Jacobian is DP(x*) (rad, rad/s): the objective's, else
