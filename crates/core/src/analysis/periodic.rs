@@ -14,7 +14,8 @@
 //! that did not halve the residual and once below 1e-7 (unless one already lies within the
 //! reuse distance); Broyden updates between them, and a
 //! backtracking line search on |P(x) − x| (up to six halvings; trial points run plain, a
-//! tangent costing 4–5 plain cycles). It stops at |P(x) − x| ≤ [`RESIDUAL_TOL`]; DP(x*)
+//! tangent costing 4–5 plain cycles). It stops at |P(x) − x| ≤ [`RESIDUAL_TOL`] (the
+//! objective's: [`TierShortcut::residual_tol`]); DP(x*)
 //! is the last exact Jacobian when it was taken within [`REUSE_DISTANCE`] of x* (or the
 //! objective's [`TierShortcut::reuse_distance`]), else a tangent cycle at x*. From a warm start
 //! ([`WarmStart`], e.g. a nearby design's gait and its DP) Newton begins at once, its first
@@ -505,11 +506,11 @@ impl TierShortcut {
     /// The optimizer's: an exact Jacobian up to 1e-4 from x* is DP(x*), and a far one up to
     /// 1e-3 from x* when its ρ lies at least 0.05 from ρ_max; a warm search clear of the
     /// margin takes its tangent on a first step up to 2e-2 long; stop at a residual of 3e-8
-    /// (the last Newton step from an exact Jacobian mostly lands at 1e-9–2e-8, one plain cycle
-    /// short of the analyses' 1e-9); give up after 100 cycles' worth (the whole search of the study's undamped stable optima
-    /// spends 25–56, 32–79 in the previous snapshot, of a damped one about 15; of the searches
-    /// of an undamped job's candidates that find no gait, a tenth spends more than 88 and up
-    /// to 178).
+    /// (the last Newton step from an exact Jacobian mostly lands at 1e-9–2e-8, one plain
+    /// cycle short of the analyses' 1e-9); give up after 100 cycles' worth (the whole search
+    /// of the study's undamped stable optima spends 25–56, 32–79 in the previous snapshot, of
+    /// a damped one about 15; of the searches of an undamped job's candidates that find no
+    /// gait, a tenth spends more than 88 and up to 178).
     pub fn objective(rho_max: f64) -> Self {
         TierShortcut {
             rho_max,
@@ -677,9 +678,11 @@ impl Search {
             })
     }
 
-    /// Newton on P(x) − x down to [`RESIDUAL_TOL`] (the doc of [`find_from`]); with
-    /// `tangent_trials`, a full step shorter than the reuse distance runs its trial point with
-    /// its tangent when no exact Jacobian held could serve there.
+    /// Newton on P(x) − x down to [`RESIDUAL_TOL`] (the objective's
+    /// [`TierShortcut::residual_tol`]; the doc of [`find_from`]). With `tangent_trials`
+    /// (rad, rad/s), a full step up to that long while no exact Jacobian has been taken, and
+    /// up to the reuse distance after, runs its trial point with its tangent when no exact
+    /// Jacobian held could serve there.
     fn newton(
         &mut self,
         map: &CycleMap,
@@ -731,13 +734,13 @@ impl Search {
             let mut accepted = None;
             for _ in 0..=HALVINGS {
                 let xt = x + step * lambda;
-                let longest = match tangent_trials {
-                    Some(first) if self.exact.is_none() => first,
+                let longest = tangent_trials.map(|first| match self.exact {
+                    None => first,
                     Some(_) => reuse_distance(start),
-                    None => -1.0,
-                };
-                let with_tangent =
-                    lambda == 1.0 && step.norm() <= longest && !usable_at(&self.exact, &xt);
+                });
+                let with_tangent = lambda == 1.0
+                    && longest.is_some_and(|l| step.norm() <= l)
+                    && !usable_at(&self.exact, &xt);
                 let trial = if with_tangent {
                     map.apply_with_tangent(&xt).map(|(p, jt)| (p, Some(jt)))
                 } else {
