@@ -200,10 +200,10 @@ fn the_objectives_warm_search_takes_its_one_tangent_on_the_first_step_when_clear
     // candidates run it from the last best gait and its DP) on damped optima whose radius lies
     // clear of ρ_max: its first full Newton step runs with its tangent, so that from the gait
     // of a neighbour 1e-4 away (springs) it costs the warm start's cycle, that tangent and at
-    // most one plain cycle: 1–2 plain + 1 tangent, 5–6 cycles' worth. The gait is the whole search's
-    // within its residual tolerance, its ρ within 1e-3 (the far Jacobian's error), in the same
-    // tier; the tracking over the cycle from its x* within 1e-6 relative of the one from the
-    // whole search's x*. On optima near the margin (ρ = 0.786 with dampers, 0.800 without)
+    // most one plain cycle: 1–2 plain + 1 tangent, 5–6 cycles' worth. The gait is the whole
+    // search's within its residual tolerance, its ρ within 1e-3 (the far Jacobian's error), in
+    // the same tier; the tracking over the cycle from its x* within 1e-6 relative of the one
+    // from the whole search's x*. On optima near the margin (ρ = 0.786 with dampers, 0.800 without)
     // the first tangent waits for a step within the reuse distance, as before: still one.
     let ctx = SimContext::default_context();
     let rho_max = 0.8;
