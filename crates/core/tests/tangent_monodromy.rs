@@ -199,11 +199,13 @@ fn the_objectives_warm_search_takes_its_one_tangent_on_the_first_step_when_clear
     // The stable objective's warm search (TierShortcut::objective, as each generation's
     // candidates run it from the last best gait and its DP) on damped optima whose radius lies
     // clear of ρ_max: its first full Newton step runs with its tangent, so that from the gait
-    // of a neighbour 1e-4 away (springs) it costs the warm start's cycle, that tangent and at
-    // most one plain cycle: 1–2 plain + 1 tangent, 5–6 cycles' worth. The gait is the whole
-    // search's within its residual tolerance, its ρ within 1e-3 (the far Jacobian's error), in
-    // the same tier; the tracking over the cycle from its x* within 1e-6 relative of the one
-    // from the whole search's x*. On optima near the margin (ρ = 0.786 with dampers, 0.800 without)
+    // of a neighbour 1e-3 away (springs) it costs the warm start's cycle, that tangent and at
+    // most one plain cycle: 1–2 plain + 1 tangent, 5–6 cycles' worth (with the tangent only
+    // within the reuse distance, as the analyses take it, the 90 % optimum takes 3 plain
+    // cycles; from a neighbour 1e-4 away the first step is that short already). The gait is
+    // the whole search's within its residual tolerance, its ρ within 1e-3 (the far Jacobian's
+    // error), in the same tier; the tracking over the cycle from its x* within 1e-6 relative
+    // of the one from the whole search's x*. On optima near the margin (ρ = 0.786 with dampers, 0.800 without)
     // the first tangent waits for a step within the reuse distance, as before: still one.
     let ctx = SimContext::default_context();
     let rho_max = 0.8;
@@ -234,7 +236,7 @@ fn the_objectives_warm_search_takes_its_one_tangent_on_the_first_step_when_clear
         stiffer
             .rods
             .iter_mut()
-            .for_each(|r| r.k_n_per_m *= 1.0 + 1e-4);
+            .for_each(|r| r.k_n_per_m *= 1.0 + 1e-3);
         let near = periodic::find_single(&ctx, &stiffer, ability).unwrap();
         let start = periodic::SearchStart {
             warm: Some(periodic::WarmStart::from(&near)),
