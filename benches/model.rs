@@ -141,6 +141,7 @@ fn benches(c: &mut Criterion) {
             warm: Some(periodic::WarmStart {
                 state: g.state,
                 monodromy: with_dp.then_some(g.monodromy),
+                monodromy_radius: with_dp.then_some(g.spectral_radius),
             }),
             ..Default::default()
         };

@@ -92,6 +92,7 @@ fn the_exact_newton_finds_the_gait_the_differences_confirm() {
         warm: Some(periodic::WarmStart {
             state: g.state,
             monodromy: None,
+            monodromy_radius: None,
         }),
         shortcut: None,
     };
@@ -277,6 +278,26 @@ fn the_objectives_warm_search_takes_its_one_tangent_on_the_first_step_when_clear
             "{name}"
         );
         assert!((f_warm - f_full).abs() <= 1e-6 * f_full, "{name}");
+        // The radius the warm start carries is its matrix's, so the search that computes it
+        // again takes the same steps to the same gait, bit for bit.
+        let carried = periodic::WarmStart::from(&near);
+        let m = nalgebra::Matrix6::from_fn(|i, j| near.monodromy[i][j]);
+        assert_eq!(
+            carried.monodromy_radius,
+            Some(periodic::multipliers_of(&m).1),
+            "{name}"
+        );
+        let recomputed = periodic::SearchStart {
+            warm: Some(periodic::WarmStart {
+                monodromy_radius: None,
+                ..carried
+            }),
+            shortcut: Some(shortcut),
+            ..Default::default()
+        };
+        let (again, again_map) = search(&ctx, &d, ability, &recomputed);
+        assert_eq!(again.state, warm.state, "{name}");
+        assert_eq!(again_map.count(), map.count(), "{name}");
     }
 }
 
@@ -368,7 +389,11 @@ fn a_warm_start_that_fails_hands_over_to_the_reference_start() {
     ];
     for (state, monodromy, spent) in starts {
         let start = periodic::SearchStart {
-            warm: Some(periodic::WarmStart { state, monodromy }),
+            warm: Some(periodic::WarmStart {
+                state,
+                monodromy,
+                monodromy_radius: None,
+            }),
             ..Default::default()
         };
         let (g, map) = search(&ctx, &d, 0.3, &start);
@@ -411,6 +436,7 @@ fn find_warm_reports_the_gait_it_is_started_at() {
     let warm = periodic::WarmStart {
         state: near,
         monodromy: None,
+        monodromy_radius: None,
     };
     let stable = periodic::find_warm(&ctx, &d, 0.0, Some(&warm)).unwrap();
     // Both are fixed points of the same cycle map, far apart.

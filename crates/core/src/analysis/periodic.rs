@@ -455,6 +455,11 @@ pub struct WarmStart {
     /// plain cycle and takes its first exact Jacobian only where that can serve as DP(x*).
     /// `None`: the first cycle is a tangent one.
     pub monodromy: Option<[[f64; 6]; 6]>,
+    /// The spectral radius of `monodromy` (dimensionless, [`multipliers_of`]'s) when the
+    /// caller already has it (a gait's [`PeriodicGait::spectral_radius`]): the objective's
+    /// search compares it with its margin, and a generation's candidates share one warm
+    /// start, so each need not decompose that matrix again. `None`: the search computes it.
+    pub monodromy_radius: Option<f64>,
 }
 
 impl From<&PeriodicGait> for WarmStart {
@@ -463,6 +468,7 @@ impl From<&PeriodicGait> for WarmStart {
         WarmStart {
             state: g.state,
             monodromy: Some(g.monodromy),
+            monodromy_radius: Some(g.spectral_radius),
         }
     }
 }
@@ -570,8 +576,16 @@ fn search_warm(map: &CycleMap, w: &WarmStart, start: &SearchStart) -> Option<Per
     // The objective's first exact Jacobian may be taken a long step away when the warm
     // start's radius is clear of the margin: the far distance then likely covers it.
     let first_step = match (start.shortcut, &s.jac) {
-        (Some(sc), Some(j)) if (multipliers_of(j).1 - sc.rho_max).abs() >= sc.rho_margin => {
-            sc.tangent_step
+        (Some(sc), Some(j)) => {
+            let rho = match (w.monodromy, w.monodromy_radius) {
+                (Some(_), Some(rho)) => rho,
+                _ => multipliers_of(j).1,
+            };
+            if (rho - sc.rho_max).abs() >= sc.rho_margin {
+                sc.tangent_step
+            } else {
+                reuse_distance(start)
+            }
         }
         _ => reuse_distance(start),
     };
