@@ -459,6 +459,8 @@ pub struct WarmStart {
     /// caller already has it (a gait's [`PeriodicGait::spectral_radius`]): the objective's
     /// search compares it with its margin, and a generation's candidates share one warm
     /// start, so each need not decompose that matrix again. `None`: the search computes it.
+    /// Only the cost depends on it (which Newton step takes its tangent), never the gait found
+    /// nor its multipliers, which come from the search's own exact Jacobians.
     pub monodromy_radius: Option<f64>,
 }
 
