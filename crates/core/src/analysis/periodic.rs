@@ -459,8 +459,9 @@ pub struct WarmStart {
     /// caller already has it (a gait's [`PeriodicGait::spectral_radius`]): the objective's
     /// search compares it with its margin, and a generation's candidates share one warm
     /// start, so each need not decompose that matrix again. `None`: the search computes it.
-    /// Only the cost depends on it (which Newton step takes its tangent), never the gait found
-    /// nor its multipliers, which come from the search's own exact Jacobians.
+    /// A wrong value only moves the point where the search takes its exact Jacobian (hence its
+    /// cost): the gait is still found to the search's tolerance, and DP(x*) is still an exact
+    /// Jacobian that the distance rules admit.
     pub monodromy_radius: Option<f64>,
 }
 
