@@ -578,18 +578,15 @@ fn search_warm(map: &CycleMap, w: &WarmStart, start: &SearchStart) -> Option<Per
     };
     // The objective's first exact Jacobian may be taken a long step away when the warm
     // start's radius is clear of the margin: the far distance then likely covers it.
+    // (The carried radius is the warm matrix's; a first Jacobian of our own has none.)
+    let radius = |j: &Matrix6<f64>| {
+        w.monodromy
+            .as_ref()
+            .and(w.monodromy_radius)
+            .unwrap_or_else(|| multipliers_of(j).1)
+    };
     let first_step = match (start.shortcut, &s.jac) {
-        (Some(sc), Some(j)) => {
-            let rho = match (w.monodromy, w.monodromy_radius) {
-                (Some(_), Some(rho)) => rho,
-                _ => multipliers_of(j).1,
-            };
-            if (rho - sc.rho_max).abs() >= sc.rho_margin {
-                sc.tangent_step
-            } else {
-                reuse_distance(start)
-            }
-        }
+        (Some(sc), Some(j)) if (radius(j) - sc.rho_max).abs() >= sc.rho_margin => sc.tangent_step,
         _ => reuse_distance(start),
     };
     s.newton(map, start, Some(first_step)).ok()?;
