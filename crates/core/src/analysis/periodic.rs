@@ -14,7 +14,7 @@
 //! that did not halve the residual and once below 1e-7 (unless one already lies within the
 //! reuse distance); Broyden updates between them, and a
 //! backtracking line search on |P(x) − x| (up to six halvings; trial points run plain, a
-//! tangent costing 4–5 plain cycles). It stops at |P(x) − x| ≤ [`RESIDUAL_TOL`] (the
+//! tangent costing 3–5 plain cycles, by the day). It stops at |P(x) − x| ≤ [`RESIDUAL_TOL`] (the
 //! objective's: [`TierShortcut::residual_tol`]); DP(x*)
 //! is the last exact Jacobian when it was taken within [`REUSE_DISTANCE`] of x* (or the
 //! objective's [`TierShortcut::reuse_distance`]), else a tangent cycle at x*. From a warm start
